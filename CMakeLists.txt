@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(hybridbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HB_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(HB_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+
+# Warnings for the project's own targets only (third-party headers are included as SYSTEM).
+add_library(hb_warnings INTERFACE)
+target_compile_options(hb_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(HB_WERROR)
+  target_compile_options(hb_warnings INTERFACE -Werror)
+endif()
+if(HB_SANITIZE)
+  target_compile_options(hb_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                               -fno-sanitize-recover=undefined)
+  target_link_options(hb_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(environments)
+add_subdirectory(controllers)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,33 @@
+// LyapunovFunction: a C^1 function V on an open set O (V = +inf outside O) with its gradient,
+// the building block of the paper's controllers: kappa = -grad V for a single integrator,
+// and the family {V_q} of the hybrid controller of Section IV.
+#pragma once
+
+#include <memory>
+
+#include "core/vec.hpp"
+
+namespace hb {
+
+class LyapunovFunction {
+ public:
+  virtual ~LyapunovFunction() = default;
+  virtual double value(const Vec& x) const = 0;
+  // Writes grad V(x); only called where value(x) is finite.
+  virtual void gradient(const Vec& x, Vec& g) const = 0;
+};
+
+// V(x) = scale * |x - center|^2 (Example 5.1: scale 1, centers A_1, A_2).
+class QuadraticLyapunov final : public LyapunovFunction {
+ public:
+  QuadraticLyapunov(const Vec& center, double scale = 1.0) : c_(center), k_(scale) {}
+  double value(const Vec& x) const override { return k_ * (x - c_).squaredNorm(); }
+  void gradient(const Vec& x, Vec& g) const override { g = 2.0 * k_ * (x - c_); }
+  const Vec& center() const { return c_; }
+
+ private:
+  Vec c_;
+  double k_;
+};
+
+}  // namespace hb

@@ -1,0 +1,2 @@
+#include "controllers/robustness_margins.hpp"
+// Placeholder translation unit: implementation in progress.

@@ -1,0 +1,8 @@
+add_library(hb_core
+  closed_loop.cpp
+  hybrid_arc.cpp
+  integrator.cpp
+  noise_model.cpp
+  simulator.cpp)
+target_include_directories(hb_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hb_core PUBLIC Eigen3::Eigen PRIVATE hb_warnings)

@@ -1,0 +1,2 @@
+add_library(hb_environments multi_target_environment.cpp)
+target_link_libraries(hb_environments PUBLIC hb_core PRIVATE hb_warnings)

@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# One test executable per file tests/test_<unit>.cpp, linked against every project library.
+file(GLOB HB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${HB_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hb_app GTest::gtest_main GTest::gmock Threads::Threads
+                                        hb_warnings)
+  target_compile_definitions(${name} PRIVATE
+    HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HB_BINARY="$<TARGET_FILE:hybridbench>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
