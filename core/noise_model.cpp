@@ -14,13 +14,14 @@ void HeldRandomNoise::reset(const Vec& x0, int, std::uint64_t seed, const Hybrid
   rng_.reseed(seed);
   e_ = Vec::Zero(x0.size());
   draw(e_);
+  holds_ = 1;
   next_ = tau_;
   switches_ = 0;
 }
 
-void HeldRandomNoise::onTimeEvent(double t, const Vec&, int) {
+void HeldRandomNoise::onTimeEvent(double, const Vec&, int) {
   draw(e_);
-  next_ = t + tau_;
+  next_ = static_cast<double>(++holds_) * tau_;  // on the grid k tau, without drift
   ++switches_;
 }
 
@@ -53,14 +54,15 @@ void BinaryNoise::reset(const Vec& x0, int, std::uint64_t, const HybridSystem&) 
   if (d_.size() != x0.size()) throw std::invalid_argument("binary noise: direction dimension");
   sign_ = 1.0;
   e_ = eps_ * d_;
+  holds_ = 1;
   next_ = tau_;
   switches_ = 0;
 }
 
-void BinaryNoise::onTimeEvent(double t, const Vec&, int) {
+void BinaryNoise::onTimeEvent(double, const Vec&, int) {
   sign_ = -sign_;
   e_ = sign_ * eps_ * d_;
-  next_ = t + tau_;
+  next_ = static_cast<double>(++holds_) * tau_;
   ++switches_;
 }
 
@@ -100,13 +102,14 @@ void SeparatrixAdversary::apply(const Vec& x) { e_ = -eps_ * sigma_ * boundary_-
 void ModeAwareAdversary::reset(const Vec& x0, int q0, std::uint64_t, const HybridSystem& system) {
   system_ = &system;
   aim(x0, q0);
+  holds_ = 1;
   next_ = tau_;
   switches_ = 0;
 }
 
-void ModeAwareAdversary::onTimeEvent(double t, const Vec& x, int q) {
+void ModeAwareAdversary::onTimeEvent(double, const Vec& x, int q) {
   aim(x, q);
-  next_ = t + tau_;
+  next_ = static_cast<double>(++holds_) * tau_;
   ++switches_;
 }
 

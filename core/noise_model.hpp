@@ -69,6 +69,7 @@ class HeldRandomNoise : public NoiseModel {
   virtual void draw(Vec& e) = 0;
   double tau_;
   double next_ = 0.0;
+  long holds_ = 0;
   Rng rng_;
 };
 
@@ -108,6 +109,7 @@ class BinaryNoise final : public NoiseModel {
   Vec d_;
   double sign_ = 1.0;
   double next_ = 0.0;
+  long holds_ = 0;
 };
 
 // A decision boundary M = {s(x) = 0} with a unit normal n, as Theorem 2.6's adversary needs it.
@@ -164,6 +166,7 @@ class ModeAwareAdversary final : public NoiseModel {
   void aim(const Vec& x, int q);
   double tau_;
   double next_ = 0.0;
+  long holds_ = 0;
   const HybridSystem* system_ = nullptr;
 };
 

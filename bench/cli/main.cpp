@@ -1,1 +1,3 @@
-int main() { return 0; }
+#include "bench/cli/commands.hpp"
+
+int main(int argc, char** argv) { return hb::runCli(argc, argv); }

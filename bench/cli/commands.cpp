@@ -1,0 +1,285 @@
+#include "bench/cli/commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "bench/cli/errors.hpp"
+#include "bench/cli/options.hpp"
+#include "bench/cli/result_writer.hpp"
+#include "bench/cli/tolerance_sweep.hpp"
+#include "controllers/robustness_margins.hpp"
+
+namespace hb {
+namespace fs = std::filesystem;
+
+namespace {
+
+void prepareOutputDir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : s) {
+    if (c == ',') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+MarginOptions marginOptionsFor(const Problem& p, double resolution) {
+  MarginOptions m;
+  m.region = p.environment.region;
+  m.resolution = resolution;
+  return m;
+}
+
+nlohmann::json distanceJson(const BoundaryDistance& d) {
+  return {{"distance", d.distance}, {"a", vecJson(d.a)}, {"b", vecJson(d.b)},
+          {"mode_a", d.modeA + 1},  {"mode_b", d.modeB + 1}};
+}
+
+}  // namespace
+
+Command addSimulate(CLI::App& app) {
+  auto* cmd = app.add_subcommand("simulate", "Simulate one closed loop; writes arc.csv and summary.json");
+  auto o = std::make_shared<CommonOptions>();
+  auto out = std::make_shared<std::string>();
+  auto name = std::make_shared<std::string>();
+  addProblemOptions(*cmd, *o);
+  addTrialOptions(*cmd, *o);
+  cmd->add_option("--start", o->start, "Initial state X1,X2")->capture_default_str();
+  cmd->add_option("--mode", o->mode, "Initial mode q0 (1-based; default: least V_q)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--record-every", o->trial.simulation.recordEvery, "Record every k-th step")
+      ->capture_default_str();
+  cmd->add_option("--name", *name, "Run name recorded in summary.json");
+  cmd->add_option("--out", *out, "Output directory")->required();
+  return [o, out, name] {
+    const Problem problem = makeExample(o->example, o->controller);
+    finishTrialOptions(*o, problem);
+    prepareOutputDir(*out);
+    const auto t0 = std::chrono::steady_clock::now();
+    const TrialResult r = runTrial(problem, o->trial);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const fs::path dir(*out);
+    writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, problem.system->dimension()));
+    nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
+                                   o->controller.kind, o->trial, r);
+    s["example"] = o->example;
+    if (o->controller.kind == "hybrid")
+      s["hysteresis"] = {{"mu", o->controller.hysteresis.mu},
+                         {"lambda", o->controller.hysteresis.lambda},
+                         {"gamma", o->controller.hysteresis.gamma}};
+    s["wall_seconds"] = wall;
+    writeFileAtomically(dir / "summary.json", s.dump(2) + "\n");
+    std::printf("%s: outcome=%s t=%.6g jumps=%d final=(%s) q=%d\n", dir.string().c_str(),
+                std::string(toString(r.sim.outcome)).c_str(), r.sim.t, r.sim.j,
+                vecJson(r.sim.x).dump().c_str(), r.sim.q + 1);
+    return 0;
+  };
+}
+
+Command addMargins(CLI::App& app) {
+  auto* cmd = app.add_subcommand("margins", "Existence and jump margins of the hybrid controller");
+  auto o = std::make_shared<CommonOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto resolution = std::make_shared<double>(2e-3);
+  auto out = std::make_shared<std::string>();
+  addProblemOptions(*cmd, *o);
+  cmd->add_flag("--json", *json, "Print JSON");
+  cmd->add_option("--resolution", *resolution, "Contour grid spacing")->capture_default_str();
+  cmd->add_option("--out", *out, "Also write the JSON to this file");
+  return [o, json, resolution, out] {
+    requirePositive("--resolution", *resolution);
+    o->controller.kind = "hybrid";
+    const Problem problem = makeExample(o->example, o->controller);
+    const RobustnessMargins m = computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
+    const HysteresisParameters& h = o->controller.hysteresis;
+    nlohmann::json j = {{"example", o->example}, {"mu", h.mu}, {"lambda", h.lambda},
+                        {"gamma", h.gamma},      {"existence", distanceJson(m.existence)},
+                        {"jump", distanceJson(m.jump)}};
+    if (o->example == "5.1") j["paper"] = {{"existence", 0.1}, {"jump", 0.12}};
+    if (!out->empty()) writeFileAtomically(*out, j.dump(2) + "\n");
+    if (*json) {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("existence margin %.6f  (between the boundaries of C_c^%d and D_c^%d)\n",
+                  m.existence.distance, m.existence.modeA + 1, m.existence.modeB + 1);
+      std::printf("jump margin      %.6f  (between the boundaries of D_c^%d and D_c^%d)\n",
+                  m.jump.distance, m.jump.modeA + 1, m.jump.modeB + 1);
+    }
+    return 0;
+  };
+}
+
+Command addSets(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sets", "Write V_q, h_C and h_D on a grid (sets.csv) for plots");
+  auto o = std::make_shared<CommonOptions>();
+  auto spacing = std::make_shared<double>(0.02);
+  auto out = std::make_shared<std::string>();
+  addProblemOptions(*cmd, *o);
+  cmd->add_option("--spacing", *spacing, "Grid spacing")->capture_default_str();
+  cmd->add_option("--out", *out, "Output CSV file")->required();
+  return [o, spacing, out] {
+    requirePositive("--spacing", *spacing);
+    o->controller.kind = "hybrid";
+    const Problem problem = makeExample(o->example, o->controller);
+    const auto& c = static_cast<const HybridLyapunovController&>(*problem.controller);
+    const Box& b = problem.environment.region;
+    const int m = c.numModes();
+    std::string s = "x1,x2";
+    for (const char* col : {"V", "hC", "hD"})
+      for (int q = 1; q <= m; ++q) s += "," + std::string(col) + std::to_string(q);
+    s += "\n";
+    const int n1 = static_cast<int>(std::round((b.hi[0] - b.lo[0]) / *spacing));
+    const int n2 = static_cast<int>(std::round((b.hi[1] - b.lo[1]) / *spacing));
+    char buf[64];
+    Vec y(2);
+    for (int i2 = 0; i2 <= n2; ++i2)
+      for (int i1 = 0; i1 <= n1; ++i1) {
+        y << b.lo[0] + i1 * *spacing, b.lo[1] + i2 * *spacing;
+        std::snprintf(buf, sizeof buf, "%.6g,%.6g", y[0], y[1]);
+        s += buf;
+        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.lyapunov(y, q)), s += buf;
+        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.flowSetValue(y, q)), s += buf;
+        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.jumpSetValue(y, q)), s += buf;
+        s += "\n";
+      }
+    const fs::path path(*out);
+    if (path.has_parent_path()) prepareOutputDir(path.parent_path());
+    writeFileAtomically(path, s);
+    return 0;
+  };
+}
+
+Command addTolerance(CLI::App& app) {
+  auto* cmd = app.add_subcommand("tolerance", "Measure noise tolerance by simulation over an eps grid");
+  auto o = std::make_shared<CommonOptions>();
+  auto controllers = std::make_shared<std::string>("hybrid");
+  auto noises = std::make_shared<std::string>("mode-aware");
+  auto sweep = std::make_shared<ToleranceSweepOptions>();
+  auto randomStarts = std::make_shared<int>(16);
+  auto out = std::make_shared<std::string>();
+  addProblemOptions(*cmd, *o);
+  addTrialOptions(*cmd, *o);
+  o->trial.goalRadius = 0.25;
+  sweep->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  cmd->get_option("--goal-radius")->default_val(0.25);
+  cmd->get_option("--controller")->description("Comma-separated list: hybrid,switching");
+  cmd->get_option("--noise")->description("Comma-separated list of noise models");
+  cmd->remove_option(cmd->get_option("--controller"));
+  cmd->remove_option(cmd->get_option("--noise"));
+  cmd->add_option("--controller", *controllers, "Comma-separated: hybrid,switching")->capture_default_str();
+  cmd->add_option("--noise", *noises, "Comma-separated noise models")->capture_default_str();
+  cmd->add_option("--eps-max", sweep->epsMax, "Largest eps of the grid")->capture_default_str();
+  cmd->add_option("--eps-step", sweep->epsStep, "Grid step")->capture_default_str();
+  cmd->add_option("--refine", sweep->refine, "Bisection accuracy")->capture_default_str();
+  cmd->add_option("--seeds-per-start", sweep->seedsPerStart, "Trials per start")->capture_default_str();
+  cmd->add_option("--random-starts", *randomStarts, "Random starts in [-2,2]^2")->capture_default_str();
+  cmd->add_option("--threads", sweep->threads, "Worker threads")->capture_default_str();
+  cmd->add_option("--out", *out, "Output directory (tolerance.csv, tolerance.json)")->required();
+  return [o, controllers, noises, sweep, randomStarts, out] {
+    if (*randomStarts < 0) throw UsageError("--random-starts: must be >= 0");
+    const auto controllerList = splitList(*controllers);
+    const auto noiseList = splitList(*noises);
+    if (controllerList.empty()) throw UsageError("--controller: empty list");
+    if (noiseList.empty()) throw UsageError("--noise: empty list");
+    // Validate everything before running anything.
+    std::vector<Problem> problems;
+    for (const std::string& c : controllerList) {
+      ControllerSpec spec = o->controller;
+      spec.kind = c;
+      problems.push_back(makeExample(o->example, spec));
+      for (const std::string& n : noiseList) {
+        CommonOptions check = *o;
+        check.noise.kind = n;
+        check.noise.eps = 0;
+        finishTrialOptions(check, problems.back());
+      }
+    }
+    prepareOutputDir(*out);
+    std::string csv = toleranceCsvHeader();
+    nlohmann::json list = nlohmann::json::array();
+    for (const Problem& p : problems) {
+      CommonOptions finished = *o;
+      finishTrialOptions(finished, p);
+      const auto starts = example51ToleranceStarts(p.controller->numModes(), *randomStarts, o->trial.seed);
+      const ToleranceSweep s(p, finished.trial, starts, *sweep);
+      for (const std::string& n : noiseList) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const ToleranceResult r = s.run(n);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        csv += toleranceCsvRows(r);
+        nlohmann::json j = toleranceJson(r);
+        j["wall_seconds"] = wall;
+        j["starts"] = static_cast<int>(starts.size());
+        j["seed"] = o->trial.seed;
+        j["goal_radius"] = o->trial.goalRadius;
+        j["priority"] = o->priority;
+        list.push_back(j);
+        std::printf("%-10s %-11s tau=%-6g tolerance=%.5f (grid %.4f, first failure %.4f)  %.1fs\n",
+                    r.controller.c_str(), n.c_str(), r.tau, r.tolerance, r.gridTolerance,
+                    r.firstFailure, wall);
+        std::fflush(stdout);
+      }
+    }
+    const fs::path dir(*out);
+    writeFileAtomically(dir / "tolerance.csv", csv);
+    writeFileAtomically(dir / "tolerance.json", list.dump(2) + "\n");
+    return 0;
+  };
+}
+
+int runCli(int argc, char** argv) {
+  CLI::App app{
+      "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
+      "(reproduces Sanfelice, Messina, Tuna, Teel: robust hybrid controllers)"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, Command>> commands;
+  auto add = [&](Command (*f)(CLI::App&)) {
+    Command c = f(app);
+    commands.emplace_back(app.get_subcommands().back(), std::move(c));
+  };
+  add(addSimulate);
+  add(addMargins);
+  add(addSets);
+  add(addTolerance);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    std::fprintf(stderr, "hybridbench: error: %s\n", msg.c_str());
+    return 2;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "hybridbench %s: error: %s\n", app.get_subcommands().front()->get_name().c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hybridbench: error: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}
+
+}  // namespace hb

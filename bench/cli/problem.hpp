@@ -1,0 +1,38 @@
+// Problem: one closed loop ready to simulate - the environment, the controller by name, the
+// closed-loop HybridSystem, its goal set and the decision boundary that the Theorem 2.6
+// adversary attacks. Built from the command line (`--example 5.1`) or, later, from files.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/hybrid_lyapunov_controller.hpp"
+#include "core/closed_loop.hpp"
+#include "core/noise_model.hpp"
+#include "environments/multi_target_environment.hpp"
+
+namespace hb {
+
+struct ControllerSpec {
+  std::string kind = "hybrid";  // hybrid | switching
+  HysteresisParameters hysteresis;
+};
+
+struct Problem {
+  MultiTargetEnvironment environment;
+  std::shared_ptr<const Controller> controller;
+  std::shared_ptr<const HybridSystem> system;
+  std::shared_ptr<const DecisionBoundary> boundary;
+};
+
+const std::vector<std::string>& controllerKinds();
+
+// Example 5.1: x' = u in R^2, A_1 = (-1, 0), A_2 = (1, 0), V_i = |x - A_i|^2, M = {x_1 = 0}.
+// Throws UsageError for an unknown controller or impossible hysteresis parameters.
+Problem makeExample51(const ControllerSpec& spec);
+
+// Builds the problem named by --example (only "5.1" for now).
+Problem makeExample(const std::string& example, const ControllerSpec& spec);
+
+}  // namespace hb

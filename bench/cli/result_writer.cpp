@@ -1,0 +1,100 @@
+#include "bench/cli/result_writer.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace hb {
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content) {
+  std::string tmpName = ".";
+  tmpName += path.filename().string();
+  tmpName += ".tmp.";
+  tmpName += std::to_string(::getpid());
+  const std::filesystem::path tmp = path.parent_path() / tmpName;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+namespace {
+void appendNumber(std::string& s, double v) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%.12g", v);
+  s.append(buf, static_cast<std::size_t>(n));
+}
+}  // namespace
+
+std::string arcCsv(const HybridArc& arc, int n) {
+  std::string s = "t,j";
+  for (char v : {'x', 'q', 'y', 'e'}) {
+    if (v == 'q') {
+      s += ",q";
+      continue;
+    }
+    for (int i = 1; i <= n; ++i) {
+      s += ',';
+      s += v;
+      s += std::to_string(i);
+    }
+  }
+  s += '\n';
+  s.reserve(arc.samples().size() * (16 * (3 * n + 2)));
+  for (const ArcSample& a : arc.samples()) {
+    appendNumber(s, a.t);
+    s += ',';
+    s += std::to_string(a.j);
+    for (int i = 0; i < n; ++i) s += ',', appendNumber(s, a.x[i]);
+    s += ',';
+    s += std::to_string(a.q + 1);
+    for (int i = 0; i < n; ++i) s += ',', appendNumber(s, a.y[i]);
+    for (int i = 0; i < n; ++i) s += ',', appendNumber(s, a.e[i]);
+    s += '\n';
+  }
+  return s;
+}
+
+nlohmann::json vecJson(const Vec& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) j.push_back(v[i]);
+  return j;
+}
+
+nlohmann::json summaryJson(const std::string& name, const std::string& controller,
+                           const TrialSpec& spec, const TrialResult& r) {
+  const SimulationResult& s = r.sim;
+  nlohmann::json j;
+  j["name"] = name;
+  j["controller"] = controller;
+  j["noise"] = spec.noise.kind;
+  j["eps"] = spec.noise.eps;
+  j["tau"] = spec.noise.tau;
+  j["seed"] = spec.seed;
+  j["start"] = vecJson(spec.start);
+  j["initial_mode"] = r.initialMode + 1;
+  j["goal_radius"] = r.goalRadius;
+  j["horizon"] = spec.simulation.horizon;
+  j["outcome"] = std::string(toString(s.outcome));
+  j["time"] = s.t;
+  j["jumps"] = s.j;
+  j["final_state"] = vecJson(s.x);
+  j["final_measurement"] = vecJson(s.y);
+  j["final_mode"] = s.q + 1;
+  j["min_goal_distance"] = s.minTerminalValue.empty() ? 0.0 : s.minTerminalValue[0] + r.goalRadius;
+  j["jump_times"] = s.arc.jumpTimes();
+  j["flow_lengths"] = s.arc.flowLengths(s.t);
+  j["noise_switches"] = s.stats.noiseSwitches;
+  j["steps"] = s.stats.steps;
+  j["rhs_evaluations"] = s.stats.rhsEvaluations;
+  j["events_located"] = s.stats.eventsLocated;
+  j["restarts"] = s.stats.restarts;
+  return j;
+}
+
+}  // namespace hb

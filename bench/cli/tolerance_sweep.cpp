@@ -1,0 +1,141 @@
+#include "bench/cli/tolerance_sweep.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "bench/cli/errors.hpp"
+#include "core/rng.hpp"
+
+namespace hb {
+
+ToleranceSweep::ToleranceSweep(const Problem& problem, TrialSpec base,
+                               std::vector<StartPoint> starts, ToleranceSweepOptions options)
+    : problem_(problem), base_(std::move(base)), starts_(std::move(starts)), opt_(options) {
+  base_.simulation.recordArc = false;
+  requirePositive("--eps-max", opt_.epsMax);
+  requirePositive("--eps-step", opt_.epsStep);
+  requirePositive("--refine", opt_.refine);
+  if (opt_.threads < 1) throw UsageError("--threads: must be >= 1");
+  if (base_.goalRadius <= opt_.epsMax)
+    throw UsageError("--goal-radius: must exceed --eps-max (" + formatNumber(opt_.epsMax) +
+                     "), or the sweep measures the goal radius instead of the controller");
+}
+
+ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps) const {
+  const int perStart = std::max(opt_.seedsPerStart, 1);
+  const int n = static_cast<int>(starts_.size()) * perStart;
+  std::vector<Outcome> outcomes(static_cast<std::size_t>(n));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < n; i = next++) {
+      TrialSpec spec = base_;
+      const StartPoint& s = starts_[static_cast<std::size_t>(i / perStart)];
+      spec.start = s.x;
+      spec.mode = s.mode;
+      spec.noise.kind = noiseKind;
+      spec.noise.eps = eps;
+      spec.seed = deriveSeed(base_.seed, static_cast<std::uint64_t>(i));
+      outcomes[static_cast<std::size_t>(i)] = runTrial(problem_, spec).sim.outcome;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < opt_.threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  ToleranceRow row;
+  row.eps = eps;
+  row.trials = n;
+  for (Outcome o : outcomes) {
+    ++row.counts[static_cast<std::size_t>(o)];
+    if (o == Outcome::kReached) ++row.successes;
+  }
+  return row;
+}
+
+ToleranceResult ToleranceSweep::run(const std::string& noiseKind) const {
+  ToleranceResult r;
+  r.controller = problem_.controller->name();
+  r.noise = noiseKind;
+  r.tau = base_.noise.tau;
+  r.gridStep = opt_.epsStep;
+  const int steps = static_cast<int>(std::floor(opt_.epsMax / opt_.epsStep + 1e-9));
+  bool passing = true;
+  for (int k = 0; k <= steps; ++k) {
+    const double eps = k * opt_.epsStep;
+    r.rows.push_back(evaluate(noiseKind, eps));
+    const bool ok = r.rows.back().successes == r.rows.back().trials;
+    if (passing && ok) r.gridTolerance = eps;
+    if (passing && !ok) {
+      r.firstFailure = eps;
+      passing = false;
+    }
+  }
+  r.tolerance = r.gridTolerance;
+  if (r.firstFailure > 0) {
+    double lo = r.gridTolerance, hi = r.firstFailure;
+    while (hi - lo > opt_.refine) {
+      const double mid = 0.5 * (lo + hi);
+      const ToleranceRow row = evaluate(noiseKind, mid);
+      (row.successes == row.trials ? lo : hi) = mid;
+    }
+    r.tolerance = lo;
+  }
+  return r;
+}
+
+std::string toleranceCsvHeader() {
+  std::string h = "controller,noise,tau,eps,trials,successes";
+  for (Outcome o : kAllOutcomes) {
+    h += ',';
+    h += toString(o);
+  }
+  h += '\n';
+  return h;
+}
+
+std::string toleranceCsvRows(const ToleranceResult& r) {
+  std::string s;
+  for (const ToleranceRow& row : r.rows) {
+    for (const std::string& field :
+         {r.controller, r.noise, formatNumber(r.tau), formatNumber(row.eps),
+          std::to_string(row.trials), std::to_string(row.successes)}) {
+      s += field;
+      s += ',';
+    }
+    for (int c : row.counts) {
+      s += std::to_string(c);
+      s += ',';
+    }
+    s.back() = '\n';
+  }
+  return s;
+}
+
+nlohmann::json toleranceJson(const ToleranceResult& r) {
+  return {{"controller", r.controller},  {"noise", r.noise},
+          {"tau", r.tau},                {"tolerance", r.tolerance},
+          {"grid_tolerance", r.gridTolerance}, {"first_failure", r.firstFailure},
+          {"grid_step", r.gridStep},     {"trials_per_eps", r.rows.empty() ? 0 : r.rows[0].trials}};
+}
+
+std::vector<StartPoint> example51ToleranceStarts(int modes, int randomStarts,
+                                                 std::uint64_t seed) {
+  std::vector<StartPoint> starts;
+  for (double x2 : {0.0, 0.5, 1.0})
+    for (double x1 : {-0.1, -0.05, -0.02, 0.0, 0.02, 0.05, 0.1})
+      for (int q = 0; q < std::max(modes, 1); ++q) {
+        Vec x(2);
+        x << x1, x2;
+        starts.push_back({x, modes > 1 ? q : -1});
+      }
+  Rng rng(deriveSeed(seed, 77));
+  for (int i = 0; i < randomStarts; ++i) {
+    Vec x(2);
+    x << rng.uniform(-2, 2), rng.uniform(-2, 2);
+    starts.push_back({x, -1});
+  }
+  return starts;
+}
+
+}  // namespace hb

@@ -1,0 +1,46 @@
+#include "bench/cli/trial.hpp"
+
+#include "bench/cli/errors.hpp"
+#include "core/terminal_set.hpp"
+
+namespace hb {
+
+void validate(const Problem& problem, const TrialSpec& spec) {
+  validate(spec.noise);
+  if (spec.start.size() != problem.system->dimension())
+    throw UsageError("--start: needs " + std::to_string(problem.system->dimension()) +
+                     " comma-separated numbers");
+  for (int i = 0; i < spec.start.size(); ++i) requireFinite("--start", spec.start[i]);
+  if (spec.mode < -1 || spec.mode >= problem.system->numModes())
+    throw UsageError("--mode: must be between 1 and " +
+                     std::to_string(problem.system->numModes()) + " (got " +
+                     std::to_string(spec.mode + 1) + ")");
+  requirePositive("--goal-radius", spec.goalRadius);
+  if (spec.goalRadius <= spec.noise.eps)
+    throw UsageError("--goal-radius: must exceed --eps (" + formatNumber(spec.noise.eps) +
+                     "): noise of size eps moves a gradient law's equilibrium by up to eps");
+  const SimulationOptions& s = spec.simulation;
+  requirePositive("--horizon", s.horizon);
+  requirePositive("--step", s.integrator.step);
+  requirePositive("--rtol", s.integrator.rtol);
+  requirePositive("--atol", s.integrator.atol);
+  requirePositive("--max-step", s.integrator.maxStep);
+  requirePositive("--chatter-window", s.chattering.window);
+  if (s.chattering.jumps < 1) throw UsageError("--chatter-jumps: must be >= 1");
+  if (s.maxJumps < 0) throw UsageError("--max-jumps: must be >= 0");
+  if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
+}
+
+TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
+  TrialResult r;
+  r.goalRadius = spec.goalRadius;
+  r.initialMode = spec.mode >= 0 ? spec.mode : problem.controller->initialMode(spec.start);
+  const GoalBalls goal(problem.environment.targets, spec.goalRadius);
+  const std::vector<const TerminalSet*> terminals{&goal};
+  auto noise = makeNoise(spec.noise, problem.boundary, spec.start);
+  const Simulator sim(spec.simulation);
+  r.sim = sim.run(*problem.system, *noise, spec.start, r.initialMode, terminals, spec.seed);
+  return r;
+}
+
+}  // namespace hb
