@@ -1,6 +1,7 @@
 #include "controllers/hybrid_lyapunov_controller.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -11,8 +12,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void validate(const HysteresisParameters& p) {
   auto bad = [](const char* name, double v, const char* why) {
-    throw std::invalid_argument(std::string(name) + ": " + why + " (got " + std::to_string(v) +
-                                ")");
+    char got[48];
+    std::snprintf(got, sizeof got, " (got %.10g)", v);
+    throw std::invalid_argument(std::string(name) + ": " + why + got);
   };
   if (!std::isfinite(p.mu)) bad("mu", p.mu, "must be a finite number");
   if (!std::isfinite(p.lambda)) bad("lambda", p.lambda, "must be a finite number");
@@ -20,8 +22,8 @@ void validate(const HysteresisParameters& p) {
   if (p.mu <= 1) bad("mu", p.mu, "must be > 1");
   if (p.lambda <= 0) bad("lambda", p.lambda, "must be > 0");
   if (p.mu - p.lambda <= 1)
-    bad("lambda", p.lambda,
-        "mu - lambda must be > 1, or a jump can land in the jump set again");
+    bad("lambda", p.mu - p.lambda,
+        "mu - lambda must be > 1, or a jump can land in the jump set again; mu - lambda");
   if (p.gamma <= 0) bad("gamma", p.gamma, "must be > 0");
 }
 

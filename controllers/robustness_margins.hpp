@@ -26,7 +26,8 @@ struct MarginOptions {
 
 struct BoundaryDistance {
   double distance = 0.0;  // +inf when a boundary does not meet the region
-  Vec a, b;               // closest points, a on the first boundary, b on the second
+  Vec a, b;               // closest points, a on the first boundary, b on the second; empty
+                          // when distance is +inf
   int modeA = 0, modeB = 0;
 };
 

@@ -7,7 +7,8 @@ namespace hb {
 
 double Integrator::advance(const FlowField& f, const Vec& x, double hMax, Vec& xNew) {
   if (s_.kind == IntegratorKind::kRK4) {
-    const double h = std::min(s_.step, hMax);
+    // Interval ends one rounding error past a whole step are taken in one step, not two.
+    const double h = hMax <= s_.step * (1.0 + 1e-9) ? hMax : s_.step;
     rk4(f, x, h, xNew);
     return h;
   }

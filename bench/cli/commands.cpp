@@ -61,13 +61,13 @@ Command addSimulate(CLI::App& app) {
   addProblemOptions(*cmd, *o);
   addTrialOptions(*cmd, *o);
   cmd->add_option("--start", o->start, "Initial state X1,X2")->capture_default_str();
-  cmd->add_option("--mode", o->mode, "Initial mode q0 (1-based; default: least V_q)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mode", o->mode, "Initial mode q0 (1-based; default: least V_q)");
   cmd->add_option("--record-every", o->trial.simulation.recordEvery, "Record every k-th step")
       ->capture_default_str();
   cmd->add_option("--name", *name, "Run name recorded in summary.json");
   cmd->add_option("--out", *out, "Output directory")->required();
-  return [o, out, name] {
+  return [cmd, o, out, name] {
+    o->modeGiven = cmd->count("--mode") > 0;
     const Problem problem = makeExample(o->example, o->controller);
     finishTrialOptions(*o, problem);
     prepareOutputDir(*out);
@@ -193,6 +193,7 @@ Command addTolerance(CLI::App& app) {
   cmd->add_option("--out", *out, "Output directory (tolerance.csv, tolerance.json)")->required();
   return [o, controllers, noises, sweep, randomStarts, out] {
     if (*randomStarts < 0) throw UsageError("--random-starts: must be >= 0");
+    validate(*sweep, o->trial.goalRadius);
     const auto controllerList = splitList(*controllers);
     const auto noiseList = splitList(*noises);
     if (controllerList.empty()) throw UsageError("--controller: empty list");
@@ -248,15 +249,11 @@ int runCli(int argc, char** argv) {
       "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
       "(reproduces Sanfelice, Messina, Tuna, Teel: robust hybrid controllers)"};
   app.require_subcommand(1);
-  std::vector<std::pair<CLI::App*, Command>> commands;
-  auto add = [&](Command (*f)(CLI::App&)) {
-    Command c = f(app);
-    commands.emplace_back(app.get_subcommands().back(), std::move(c));
-  };
-  add(addSimulate);
-  add(addMargins);
-  add(addSets);
-  add(addTolerance);
+  const std::vector<std::pair<std::string, Command>> commands = {
+      {"simulate", addSimulate(app)},
+      {"margins", addMargins(app)},
+      {"sets", addSets(app)},
+      {"tolerance", addTolerance(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -269,11 +266,15 @@ int runCli(int argc, char** argv) {
     std::fprintf(stderr, "hybridbench: error: %s\n", msg.c_str());
     return 2;
   }
+  std::string name;
   try {
-    for (auto& [sub, run] : commands)
-      if (sub->parsed()) return run();
+    for (const auto& [n, run] : commands) {
+      if (!app.get_subcommand(n)->parsed()) continue;
+      name = n;
+      return run();
+    }
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "hybridbench %s: error: %s\n", app.get_subcommands().front()->get_name().c_str(), e.what());
+    std::fprintf(stderr, "hybridbench %s: error: %s\n", name.c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hybridbench: error: %s\n", e.what());

@@ -84,6 +84,10 @@ void finishTrialOptions(CommonOptions& o, const Problem& problem) {
   if (!o.direction.empty()) o.noise.direction = parseVector("--direction", o.direction);
   o.trial.noise = o.noise;
   o.trial.start = parseVector("--start", o.start);
+  if (o.mode < 0 || (o.modeGiven && o.mode == 0))
+    throw UsageError("--mode: must be between 1 and " +
+                     std::to_string(problem.system->numModes()) + " (got " +
+                     std::to_string(o.mode) + ")");
   o.trial.mode = o.mode - 1;
   validate(problem, o.trial);
   if (o.noise.direction.size() > 0 && o.noise.direction.size() != o.trial.start.size())

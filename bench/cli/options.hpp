@@ -17,6 +17,7 @@ struct CommonOptions {
   ControllerSpec controller;
   std::string start = "0.0005,1";
   int mode = 0;  // 1-based on the command line; 0 = the controller's choice
+  bool modeGiven = false;
   NoiseSpec noise;
   std::string direction;
   std::string integrator = "rk4";

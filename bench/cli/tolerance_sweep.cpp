@@ -13,12 +13,17 @@ ToleranceSweep::ToleranceSweep(const Problem& problem, TrialSpec base,
                                std::vector<StartPoint> starts, ToleranceSweepOptions options)
     : problem_(problem), base_(std::move(base)), starts_(std::move(starts)), opt_(options) {
   base_.simulation.recordArc = false;
-  requirePositive("--eps-max", opt_.epsMax);
-  requirePositive("--eps-step", opt_.epsStep);
-  requirePositive("--refine", opt_.refine);
-  if (opt_.threads < 1) throw UsageError("--threads: must be >= 1");
-  if (base_.goalRadius <= opt_.epsMax)
-    throw UsageError("--goal-radius: must exceed --eps-max (" + formatNumber(opt_.epsMax) +
+  validate(opt_, base_.goalRadius);
+}
+
+void validate(const ToleranceSweepOptions& o, double goalRadius) {
+  requirePositive("--eps-max", o.epsMax);
+  requirePositive("--eps-step", o.epsStep);
+  requirePositive("--refine", o.refine);
+  if (o.threads < 1) throw UsageError("--threads: must be >= 1");
+  if (o.seedsPerStart < 1) throw UsageError("--seeds-per-start: must be >= 1");
+  if (goalRadius <= o.epsMax)
+    throw UsageError("--goal-radius: must exceed --eps-max (" + formatNumber(o.epsMax) +
                      "), or the sweep measures the goal radius instead of the controller");
 }
 

@@ -49,6 +49,9 @@ struct ToleranceSweepOptions {
   int threads = 1;
 };
 
+// Throws UsageError naming the option when a sweep setting is impossible.
+void validate(const ToleranceSweepOptions& options, double goalRadius);
+
 class ToleranceSweep {
  public:
   ToleranceSweep(const Problem& problem, TrialSpec base, std::vector<StartPoint> starts,

@@ -1,0 +1,61 @@
+// The step loop allocates nothing: the number of heap allocations of a trial (arc not recorded)
+// does not depend on how many steps, events and noise changes it takes.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "bench/cli/trial.hpp"
+#include "test_systems.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace hb {
+namespace {
+
+// One trial without a goal set (it runs to the horizon), from the noise model's construction
+// to the result.
+long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, double horizon) {
+  NoiseSpec n;
+  n.kind = noise;
+  n.eps = eps;
+  n.tau = 0.01;
+  SimulationOptions o;
+  o.horizon = horizon;
+  o.recordArc = false;
+  const Vec x0 = testing::vec2(0.0005, 1.0);
+  const long before = g_allocations.load();
+  auto model = makeNoise(n, p.boundary, x0);
+  const SimulationResult r = Simulator(o).run(*p.system, *model, x0, 0, {}, 3);
+  const long used = g_allocations.load() - before;
+  EXPECT_GE(r.stats.steps, 100 * horizon);
+  return used;
+}
+
+TEST(Allocation, TrialAllocationsDoNotGrowWithItsLength) {
+  for (const char* kind : {"hybrid", "switching"}) {
+    ControllerSpec spec;
+    spec.kind = kind;
+    const Problem p = makeExample51(spec);
+    for (const char* noise : {"uniform", "separatrix", "mode-aware", "binary"}) {
+      const long shortRun = allocationsOfTrial(p, noise, 0.001, 2.0);
+      const long longRun = allocationsOfTrial(p, noise, 0.001, 20.0);
+      EXPECT_EQ(shortRun, longRun) << kind << " " << noise;
+      EXPECT_LT(shortRun, 20) << kind << " " << noise;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hb

@@ -1,0 +1,137 @@
+// The hybridbench executable: outputs, determinism and one-line errors with exit code 2.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hb_cli_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const CliRun r = run("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* sub : {"simulate", "margins", "sets", "tolerance"})
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+}
+
+TEST(Cli, SimulateWritesArcAndSummary) {
+  const fs::path d = tempDir("simulate");
+  const CliRun r = run("simulate --example 5.1 --controller switching --start 0.0005,1 --noise separatrix "
+                    "--eps 1e-3 --seed 7 --horizon 2 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string arc = slurp(d / "arc.csv");
+  EXPECT_EQ(arc.substr(0, arc.find('\n')), "t,j,x1,x2,q,y1,y2,e1,e2");
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(s["outcome"], "timeout");
+  EXPECT_EQ(s["seed"], 7);
+  EXPECT_EQ(s["jumps"], 0);
+  EXPECT_DOUBLE_EQ(s["time"].get<double>(), 2.0);
+  EXPECT_EQ(s["final_state"].size(), 2u);
+  EXPECT_LE(std::abs(s["final_state"][0].get<double>()), 1e-3);
+  // No temporary files left behind by the atomic writes.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file();
+  EXPECT_EQ(files, 2);
+}
+
+TEST(Cli, SameSeedGivesByteIdenticalFiles) {
+  const fs::path a = tempDir("seed_a"), b = tempDir("seed_b");
+  const std::string args = "simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 "
+                           "--seed 11 --horizon 3 --goal-radius 0.1 --out ";
+  ASSERT_EQ(run(args + a.string()).code, 0);
+  ASSERT_EQ(run(args + b.string()).code, 0);
+  EXPECT_EQ(slurp(a / "arc.csv"), slurp(b / "arc.csv"));
+  const fs::path c = tempDir("seed_c");
+  ASSERT_EQ(run("simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 --seed 12 "
+                "--horizon 3 --goal-radius 0.1 --out " + c.string()).code, 0);
+  EXPECT_NE(slurp(a / "arc.csv"), slurp(c / "arc.csv"));
+}
+
+TEST(Cli, MarginsJson) {
+  const CliRun r = run("margins --example 5.1 --mu 2 --lambda 0.7 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["existence"]["distance"].get<double>(), 0.106076, 1e-4);
+  EXPECT_NEAR(j["jump"]["distance"].get<double>(), 0.130993, 1e-4);
+}
+
+struct BadInput {
+  const char* args;
+  const char* mentions;
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, OneLineErrorExitTwoNothingWritten) {
+  const fs::path d = tempDir("bad");
+  const CliRun r = run(std::string(GetParam().args) + " --out " + d.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find(GetParam().mentions), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d)) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, CliBadInput,
+    ::testing::Values(BadInput{"simulate --bogus 1", "--bogus"},
+                      BadInput{"simulate --mu 1", "--mu"},
+                      BadInput{"simulate --mu 0.5", "--mu"},
+                      BadInput{"simulate --lambda 0", "--lambda"},
+                      BadInput{"simulate --lambda -0.2", "--lambda"},
+                      BadInput{"simulate --mu 1.5 --lambda 0.5", "mu - lambda"},
+                      BadInput{"simulate --gamma 0", "--gamma"},
+                      BadInput{"simulate --mu nan", "--mu"},
+                      BadInput{"simulate --eps -0.1", "--eps"},
+                      BadInput{"simulate --eps inf", "--eps"},
+                      BadInput{"simulate --tau 0", "--tau"},
+                      BadInput{"simulate --tau -1", "--tau"},
+                      BadInput{"simulate --start 1,nan", "--start"},
+                      BadInput{"simulate --start 1", "--start"},
+                      BadInput{"simulate --start a,b", "--start"},
+                      BadInput{"simulate --mode 3", "--mode"},
+                      BadInput{"simulate --noise loud", "--noise"},
+                      BadInput{"simulate --controller pid", "--controller"},
+                      BadInput{"simulate --example 9.9", "--example"},
+                      BadInput{"simulate --eps 0.2 --goal-radius 0.1", "--goal-radius"},
+                      BadInput{"simulate --horizon 0", "--horizon"},
+                      BadInput{"simulate --integrator euler", "--integrator"},
+                      BadInput{"simulate --priority sometimes", "--priority"},
+                      BadInput{"tolerance --eps-max 0.3 --goal-radius 0.2", "--goal-radius"},
+                      BadInput{"tolerance --noise zero,loud", "--noise"}));
+
+}  // namespace
