@@ -220,6 +220,12 @@ Command addTolerance(CLI::App& app) {
       const auto starts = example51ToleranceStarts(p.controller->numModes(), *randomStarts, o->trial.seed);
       const ToleranceSweep s(p, finished.trial, starts, *sweep);
       for (const std::string& n : noiseList) {
+        if (n == "mode-aware" && p.controller->numModes() < 2) {
+          // Without a jump set the mode-aware adversary is zero noise: a sweep would say nothing.
+          std::printf("%-10s %-11s skipped: the controller has no jump set\n",
+                      p.controller->name().c_str(), n.c_str());
+          continue;
+        }
         const auto t0 = std::chrono::steady_clock::now();
         const ToleranceResult r = s.run(n);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
