@@ -1,5 +1,6 @@
 #include "controllers/hybrid_lyapunov_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>

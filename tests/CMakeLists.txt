@@ -12,3 +12,9 @@ foreach(src ${HB_TEST_SOURCES})
     HB_BINARY="$<TARGET_FILE:hybridbench>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The whole Example 5.1 pipeline through the executable and the plotting script.
+add_test(NAME example51_pipeline
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example51_pipeline.sh $<TARGET_FILE:hybridbench>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -201,7 +202,12 @@ TEST(ComputeMargins, ThreeModesReportEveryModeAndPair) {
     least = std::min(least, d.distance);
   }
   EXPECT_EQ(m.jump.distance, least);
-  for (int q = 0; q < 3; ++q) EXPECT_LE(m.existence.distance, m.existencePerMode[q].distance);
+  least = kInf;
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_EQ(m.existencePerMode[q].modeA, q);
+    least = std::min(least, m.existencePerMode[q].distance);
+  }
+  EXPECT_EQ(m.existence.distance, least);
 }
 
 TEST(ComputeMargins, RejectsOneModeAndNonPlanarRegions) {
