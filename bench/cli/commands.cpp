@@ -83,11 +83,11 @@ Command addSimulate(CLI::App& app) {
       s["hysteresis"] = {{"mu", o->controller.hysteresis.mu},
                          {"lambda", o->controller.hysteresis.lambda},
                          {"gamma", o->controller.hysteresis.gamma}};
-    s["wall_seconds"] = wall;
     writeFileAtomically(dir / "summary.json", s.dump(2) + "\n");
-    std::printf("%s: outcome=%s t=%.6g jumps=%d final=(%s) q=%d\n", dir.string().c_str(),
+    // Wall time goes to the terminal only: result files must not depend on the machine.
+    std::printf("%s: outcome=%s t=%.6g jumps=%d final=%s q=%d (%.3g ms)\n", dir.string().c_str(),
                 std::string(toString(r.sim.outcome)).c_str(), r.sim.t, r.sim.j,
-                vecJson(r.sim.x).dump().c_str(), r.sim.q + 1);
+                vecJson(r.sim.x).dump().c_str(), r.sim.q + 1, 1e3 * wall);
     return 0;
   };
 }
@@ -231,7 +231,6 @@ Command addTolerance(CLI::App& app) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         csv += toleranceCsvRows(r);
         nlohmann::json j = toleranceJson(r);
-        j["wall_seconds"] = wall;
         j["starts"] = static_cast<int>(starts.size());
         j["seed"] = o->trial.seed;
         j["goal_radius"] = o->trial.goalRadius;
