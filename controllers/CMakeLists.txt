@@ -1,4 +1,7 @@
 add_library(hb_controllers
+  critical_points.cpp
+  barrier_lyapunov.cpp
+  gradient_controller.cpp
   hybrid_lyapunov_controller.cpp
   robustness_margins.cpp)
 target_link_libraries(hb_controllers PUBLIC hb_core hb_environments PRIVATE hb_warnings)

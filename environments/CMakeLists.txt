@@ -1,2 +1,11 @@
-add_library(hb_environments multi_target_environment.cpp)
-target_link_libraries(hb_environments PUBLIC hb_core PRIVATE hb_warnings)
+find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_library(hb_environments
+  blocking_wedge.cpp
+  environment_loader.cpp
+  multi_target_environment.cpp
+  obstacle_distance.cpp)
+target_link_libraries(hb_environments PUBLIC hb_core PRIVATE yaml-cpp hb_warnings)
+# FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.
+target_link_libraries(hb_environments PRIVATE fcl)

@@ -9,9 +9,11 @@
 
 #include "bench/cli/errors.hpp"
 #include "bench/cli/options.hpp"
+#include "bench/cli/problem_loader.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/tolerance_sweep.hpp"
 #include "controllers/robustness_margins.hpp"
+#include "environments/environment_loader.hpp"
 
 namespace hb {
 namespace fs = std::filesystem;
@@ -68,8 +70,16 @@ Command addSimulate(CLI::App& app) {
   cmd->add_option("--out", *out, "Output directory")->required();
   return [cmd, o, out, name] {
     o->modeGiven = cmd->count("--mode") > 0;
-    const Problem problem = makeExample(o->example, o->controller);
+    const LoadedProblem lp = loadProblem(*cmd, *o);
+    const Problem& problem = lp.problem;
+    o->resolvedStart = resolveStart(lp, o->start);
     finishTrialOptions(*o, problem);
+    for (const auto& h : problem.hazards)
+      if (h->value(o->trial.start) <= 0)
+        throw UsageError("--start: " + vecJson(o->trial.start).dump() + " is " +
+                         (h->outcome() == Outcome::kCollision ? "inside an obstacle"
+                                                              : "outside the workspace") +
+                         " (value " + formatNumber(h->value(o->trial.start)) + ")");
     prepareOutputDir(*out);
     const auto t0 = std::chrono::steady_clock::now();
     const TrialResult r = runTrial(problem, o->trial);
@@ -78,7 +88,8 @@ Command addSimulate(CLI::App& app) {
     writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, problem.system->dimension()));
     nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
                                    o->controller.kind, o->trial, r);
-    s["example"] = o->example;
+    if (lp.env) s["env"] = o->env; else s["example"] = o->example;
+    if (lp.env) s["barrier_width"] = lp.env->controller.barrierWidth.value_or(1.0);
     if (o->controller.kind == "hybrid")
       s["hysteresis"] = {{"mu", o->controller.hysteresis.mu},
                          {"lambda", o->controller.hysteresis.lambda},
@@ -249,6 +260,74 @@ Command addTolerance(CLI::App& app) {
   };
 }
 
+namespace {
+
+nlohmann::json criticalJson(const CriticalPoint& c) {
+  return {{"kind", toString(c.kind)},
+          {"position", {c.position.x(), c.position.y()}},
+          {"value", c.value},
+          {"eigenvalues", {c.eigenvalues.x(), c.eigenvalues.y()}},
+          {"stable_direction", {c.stableDirection.x(), c.stableDirection.y()}},
+          {"unstable_direction", {c.unstableDirection.x(), c.unstableDirection.y()}},
+          {"gradient_norm", c.gradientNorm}};
+}
+
+void printCritical(const char* label, const std::vector<CriticalPoint>& points) {
+  std::printf("%s: %zu critical point(s)\n", label, points.size());
+  for (const CriticalPoint& c : points)
+    std::printf("  %-10s (%.8f, %.8f)  V=%.6g  eig=(%.5g, %.5g)  stable=(%.4f, %.4f)  "
+                "unstable=(%.4f, %.4f)\n",
+                toString(c.kind), c.position.x(), c.position.y(), c.value, c.eigenvalues.x(),
+                c.eigenvalues.y(), c.stableDirection.x(), c.stableDirection.y(),
+                c.unstableDirection.x(), c.unstableDirection.y());
+}
+
+EnvironmentSpec loadEnvOrThrow(const std::string& path) {
+  try {
+    return loadEnvironment(path);
+  } catch (const EnvironmentError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace
+
+Command addSaddles(CLI::App& app) {
+  auto* cmd = app.add_subcommand("saddles", "Critical points of the single-barrier V (and V_q)");
+  auto env = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto modes = std::make_shared<bool>(false);
+  cmd->add_option("--env", *env, "Environment file")->required();
+  cmd->add_flag("--json", *json, "Print JSON");
+  cmd->add_flag("--modes", *modes, "Also the critical points of each V_q of the hybrid controller");
+  return [env, json, modes] {
+    const EnvironmentSpec spec = loadEnvOrThrow(*env);
+    const MapFields fields = buildMapFields(spec);
+    const auto single = criticalPoints(spec, fields);
+    if (!*json) {
+      printCritical("single-barrier V", single);
+      if (*modes)
+        for (int q = 0; q < 2; ++q)
+          printCritical(q == 0 ? "V_1" : "V_2", criticalPoints(spec, fields, q));
+      return 0;
+    }
+    nlohmann::json out = nlohmann::json::array();
+    for (const CriticalPoint& c : single) out.push_back(criticalJson(c));
+    if (!*modes) {
+      std::cout << out.dump(2) << "\n";
+      return 0;
+    }
+    nlohmann::json all = {{"single_barrier", out}};
+    for (int q = 0; q < 2; ++q) {
+      nlohmann::json m = nlohmann::json::array();
+      for (const CriticalPoint& c : criticalPoints(spec, fields, q)) m.push_back(criticalJson(c));
+      all["V_" + std::to_string(q + 1)] = m;
+    }
+    std::cout << all.dump(2) << "\n";
+    return 0;
+  };
+}
+
 int runCli(int argc, char** argv) {
   CLI::App app{
       "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
@@ -258,7 +337,8 @@ int runCli(int argc, char** argv) {
       {"simulate", addSimulate(app)},
       {"margins", addMargins(app)},
       {"sets", addSets(app)},
-      {"tolerance", addTolerance(app)}};
+      {"tolerance", addTolerance(app)},
+      {"saddles", addSaddles(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -15,6 +15,7 @@ Command addSimulate(CLI::App& app);
 Command addMargins(CLI::App& app);
 Command addSets(CLI::App& app);
 Command addTolerance(CLI::App& app);
+Command addSaddles(CLI::App& app);
 
 // Parses and runs; prints one-line errors; returns the process exit code.
 int runCli(int argc, char** argv);

@@ -9,6 +9,7 @@ namespace hb {
 
 void addProblemOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--example", o.example, "Paper example to run (5.1)")->capture_default_str();
+  app.add_option("--env", o.env, "Environment file (YAML); overrides --example");
   app.add_option("--mu", o.controller.hysteresis.mu, "Hysteresis mu > 1")->capture_default_str();
   app.add_option("--lambda", o.controller.hysteresis.lambda, "Hysteresis lambda > 0, mu - lambda > 1")
       ->capture_default_str();
@@ -83,7 +84,7 @@ void finishTrialOptions(CommonOptions& o, const Problem& problem) {
   requirePositive("--event-tol", s.eventTolerance);
   if (!o.direction.empty()) o.noise.direction = parseVector("--direction", o.direction);
   o.trial.noise = o.noise;
-  o.trial.start = parseVector("--start", o.start);
+  o.trial.start = o.resolvedStart ? *o.resolvedStart : parseVector("--start", o.start);
   if (o.mode < 0 || (o.modeGiven && o.mode == 0))
     throw UsageError("--mode: must be between 1 and " +
                      std::to_string(problem.system->numModes()) + " (got " +

@@ -3,6 +3,7 @@
 // library's own structs; strings are converted and checked by parse*() after CLI11 has run.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,8 +15,10 @@ namespace hb {
 
 struct CommonOptions {
   std::string example = "5.1";
+  std::string env;  // environment file; overrides --example
   ControllerSpec controller;
   std::string start = "0.0005,1";
+  std::optional<Vec> resolvedStart;  // set when --start named a start of the map
   int mode = 0;  // 1-based on the command line; 0 = the controller's choice
   bool modeGiven = false;
   NoiseSpec noise;

@@ -37,6 +37,14 @@ Problem makeExample51(const ControllerSpec& spec) {
   return p;
 }
 
+std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) const {
+  if (saddles.empty()) return boundary;
+  const SaddleBoundary* best = &saddles.front();
+  for (const SaddleBoundary& s : saddles)
+    if ((s.saddle - start).norm() < (best->saddle - start).norm()) best = &s;
+  return best->boundary;
+}
+
 Problem makeExample(const std::string& example, const ControllerSpec& spec) {
   if (example == "5.1") return makeExample51(spec);
   throw UsageError("--example: unknown example '" + example + "' (known: 5.1)");

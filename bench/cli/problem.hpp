@@ -10,6 +10,7 @@
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
+#include "core/terminal_set.hpp"
 #include "environments/multi_target_environment.hpp"
 
 namespace hb {
@@ -24,6 +25,19 @@ struct Problem {
   std::shared_ptr<const Controller> controller;
   std::shared_ptr<const HybridSystem> system;
   std::shared_ptr<const DecisionBoundary> boundary;
+  // Further terminal sets besides the goal (collision, left_workspace); hazards[0], if present,
+  // is the collision set whose minimum along the arc is the trial's minimum clearance.
+  std::vector<std::shared_ptr<const TerminalSet>> hazards;
+  // Obstacle maps: one decision boundary per saddle of the single-barrier V (the tangent of its
+  // stable manifold, normal = the unstable direction); a trial attacks the one nearest its start.
+  struct SaddleBoundary {
+    Vec saddle;
+    std::shared_ptr<const DecisionBoundary> boundary;
+  };
+  std::vector<SaddleBoundary> saddles;
+
+  // The decision boundary a trial from `start` is attacked at.
+  std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;
 };
 
 const std::vector<std::string>& controllerKinds();

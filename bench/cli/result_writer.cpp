@@ -87,6 +87,7 @@ nlohmann::json summaryJson(const std::string& name, const std::string& controlle
   j["final_measurement"] = vecJson(s.y);
   j["final_mode"] = s.q + 1;
   j["min_goal_distance"] = s.minTerminalValue.empty() ? 0.0 : s.minTerminalValue[0] + r.goalRadius;
+  if (s.minTerminalValue.size() > 1) j["min_clearance"] = s.minTerminalValue[1];
   j["jump_times"] = s.arc.jumpTimes();
   j["flow_lengths"] = s.arc.flowLengths(s.t);
   j["noise_switches"] = s.stats.noiseSwitches;

@@ -36,8 +36,9 @@ TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
   r.goalRadius = spec.goalRadius;
   r.initialMode = spec.mode >= 0 ? spec.mode : problem.controller->initialMode(spec.start);
   const GoalBalls goal(problem.environment.targets, spec.goalRadius);
-  const std::vector<const TerminalSet*> terminals{&goal};
-  auto noise = makeNoise(spec.noise, problem.boundary, spec.start);
+  std::vector<const TerminalSet*> terminals{&goal};
+  for (const auto& h : problem.hazards) terminals.push_back(h.get());
+  auto noise = makeNoise(spec.noise, problem.boundaryFor(spec.start), spec.start);
   const Simulator sim(spec.simulation);
   r.sim = sim.run(*problem.system, *noise, spec.start, r.initialMode, terminals, spec.seed);
   return r;

@@ -1,0 +1,45 @@
+// Problems on obstacle maps (environment files): the single-barrier gradient flow of eq. (11)
+// and the hybrid two-region barrier controller of Section IV / Example 5.2, both on a single
+// integrator, with the goal ball, collision and left-workspace terminal sets, and the decision
+// boundary of the Theorem 2.6 adversary at the single-barrier V's saddle.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "bench/cli/problem.hpp"
+#include "controllers/barrier_lyapunov.hpp"
+#include "controllers/critical_points.hpp"
+#include "environments/environment_spec.hpp"
+
+namespace hb {
+
+// The FCL-backed distance fields of a map: to the obstacles, and to the complement of each
+// region O_q (obstacles plus blocking wedges on side q).
+struct MapFields {
+  std::shared_ptr<const DistanceField> obstacles;
+  std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
+  Barrier barrier;
+  std::vector<CriticalPoint> singleBarrierCritical;  // of V = 1/2|x - x_t|^2 + B(d(x))
+  std::array<std::vector<ObstacleSpec>, 2> wedges;    // W_q, one per saddle of V
+};
+
+// Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
+// blocking wedges at each: apex at the saddle's nearest obstacle point, back direction towards
+// the saddle (see environments/blocking_wedge.hpp). Anchoring at the saddle, rather than at the
+// obstacle's centre, removes the saddle from both V_q even behind rotated boxes and polygons.
+MapFields buildMapFields(const EnvironmentSpec& env);
+
+// The map's controller parameters, falling back to the given defaults where the map is silent.
+HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisParameters& defaults);
+
+// Critical points of the single-barrier V (or of V_q with mode = 0, 1) in the workspace's free
+// space.
+std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
+                                          int mode = -1);
+
+// kind: single-barrier | hybrid. Throws UsageError on an unknown kind.
+Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
+                       const ControllerSpec& spec);
+
+}  // namespace hb

@@ -1,0 +1,66 @@
+#include "bench/cli/problem_loader.hpp"
+
+#include <cctype>
+
+#include "bench/cli/errors.hpp"
+#include "environments/environment_loader.hpp"
+
+namespace hb {
+
+LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
+  LoadedProblem lp;
+  if (o.env.empty()) {
+    lp.problem = makeExample(o.example, o.controller);
+    return lp;
+  }
+  try {
+    lp.env = loadEnvironment(o.env);
+  } catch (const EnvironmentError& e) {
+    throw UsageError(e.what());
+  }
+  HysteresisParameters& h = o.controller.hysteresis;
+  const HysteresisParameters fromMap = mapHysteresis(*lp.env, h);
+  if (cmd.count("--mu") == 0) h.mu = fromMap.mu;
+  if (cmd.count("--lambda") == 0) h.lambda = fromMap.lambda;
+  if (cmd.count("--gamma") == 0) h.gamma = fromMap.gamma;
+  const MapFields fields = buildMapFields(*lp.env);
+  lp.problem = makeMapProblem(*lp.env, fields, o.controller);
+  return lp;
+}
+
+std::vector<NamedPoint> saddleStarts(const Problem& p, double radius, int count) {
+  std::vector<NamedPoint> out;
+  for (std::size_t i = 0; i < p.saddles.size(); ++i) {
+    const auto& s = p.saddles[i];
+    const std::string base = "saddle" + std::to_string(i);
+    out.push_back({base, s.saddle});
+    const Vec n = s.boundary->normal(s.saddle);
+    Vec t(2);
+    t << -n[1], n[0];  // along the stable manifold's tangent
+    for (int k = -count; k <= count; ++k) {
+      if (k == 0) continue;
+      const double off = radius * k / count;
+      out.push_back({base + "_s" + std::to_string(k), s.saddle + off * t});
+      out.push_back({base + "_u" + std::to_string(k), s.saddle + off * n});
+    }
+  }
+  return out;
+}
+
+Vec resolveStart(const LoadedProblem& lp, const std::string& text) {
+  if (!text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' ||
+                        text[0] == '.' || text[0] == '+'))
+    return parseVector("--start", text);
+  if (lp.env)
+    for (const NamedStart& s : lp.env->starts)
+      if (s.name == text) {
+        Vec v(2);
+        v << s.position.x(), s.position.y();
+        return v;
+      }
+  for (const NamedPoint& s : saddleStarts(lp.problem))
+    if (s.name == text) return s.x;
+  throw UsageError("--start: '" + text + "' is neither X1,X2 nor a start of this map");
+}
+
+}  // namespace hb

@@ -1,0 +1,48 @@
+#include "controllers/barrier_lyapunov.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hb {
+
+Barrier::Barrier(double width) : w_(width) {
+  if (!(width > 0) || !std::isfinite(width))
+    throw std::invalid_argument("barrier_width: must be a finite number > 0");
+}
+
+double Barrier::value(double z) const {
+  if (!(z > 0)) return std::numeric_limits<double>::infinity();
+  const double s = z / w_;
+  if (s >= 1.0) return 0.0;
+  return (s - 1.0) * (s - 1.0) * -std::log(s);
+}
+
+double Barrier::derivative(double z) const {
+  const double s = z / w_;
+  if (s >= 1.0) return 0.0;
+  // d/ds [(s - 1)^2 ln(1/s)] = 2 (s - 1) ln(1/s) - (s - 1)^2 / s.
+  return (2.0 * (s - 1.0) * -std::log(s) - (s - 1.0) * (s - 1.0) / s) / w_;
+}
+
+BarrierLyapunov::BarrierLyapunov(const Eigen::Vector2d& target,
+                                 std::shared_ptr<const DistanceField> field, Barrier barrier)
+    : target_(target), field_(std::move(field)), barrier_(barrier) {
+  if (!field_) throw std::invalid_argument("BarrierLyapunov: no distance field");
+}
+
+double BarrierLyapunov::value(const Vec& x) const {
+  const Eigen::Vector2d p(x[0], x[1]);
+  const Clearance c = field_->clearance(p);
+  return 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
+}
+
+void BarrierLyapunov::gradient(const Vec& x, Vec& g) const {
+  const Eigen::Vector2d p(x[0], x[1]);
+  const Clearance c = field_->clearance(p);
+  g.resize(2);
+  const Eigen::Vector2d grad = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
+  g << grad[0], grad[1];
+}
+
+}  // namespace hb

@@ -1,0 +1,45 @@
+// BarrierLyapunov: eq. (11) of the paper, V(x) = 1/2 |x - x_t|^2 + B(d(x)), with
+// B(z) = (z/w - 1)^2 ln(w/z) for 0 < z <= w and 0 beyond (w the barrier width; the paper's
+// w = 1), V = +inf where d <= 0. With d the clearance from the obstacles this is the single
+// barrier function of Example 5.2 (C^1; its gradient flow has a saddle behind each obstacle);
+// with d = d̄_q, the distance to the complement of a region O_q, it is the hybrid controller's V_q.
+// Metres; V in m^2.
+#pragma once
+
+#include <memory>
+
+#include "controllers/lyapunov_function.hpp"
+#include "environments/distance_field.hpp"
+
+namespace hb {
+
+class Barrier {
+ public:
+  explicit Barrier(double width = 1.0);
+  double width() const { return w_; }
+  // B(z), +inf for z <= 0.
+  double value(double z) const;
+  // dB/dz, for z > 0 (0 beyond the width).
+  double derivative(double z) const;
+
+ private:
+  double w_;
+};
+
+class BarrierLyapunov final : public LyapunovFunction {
+ public:
+  BarrierLyapunov(const Eigen::Vector2d& target, std::shared_ptr<const DistanceField> field,
+                  Barrier barrier);
+  double value(const Vec& x) const override;
+  void gradient(const Vec& x, Vec& g) const override;
+  const Eigen::Vector2d& target() const { return target_; }
+  const DistanceField& field() const { return *field_; }
+  const Barrier& barrier() const { return barrier_; }
+
+ private:
+  Eigen::Vector2d target_;
+  std::shared_ptr<const DistanceField> field_;
+  Barrier barrier_;
+};
+
+}  // namespace hb

@@ -1,0 +1,29 @@
+#include "controllers/gradient_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hb {
+
+GradientController::GradientController(std::string name, std::shared_ptr<const LyapunovFunction> v,
+                                       double maxSpeed, Escape escape)
+    : name_(std::move(name)), v_(std::move(v)), maxSpeed_(maxSpeed), escape_(std::move(escape)) {
+  if (!v_) throw std::invalid_argument("GradientController: no Lyapunov function");
+  if (!std::isfinite(maxSpeed_)) throw std::invalid_argument("max_speed: must be finite");
+}
+
+void GradientController::control(const Vec& y, int, Vec& u) const {
+  if (!std::isfinite(v_->value(y))) {
+    u = Vec::Zero(y.size());
+    if (escape_) escape_(y, u);
+    const double n = u.norm();
+    if (n > 0) u *= (maxSpeed_ > 0 ? maxSpeed_ : 1.0) / n;
+    return;
+  }
+  v_->gradient(y, u);
+  u = -u;
+  const double n = u.norm();
+  if (maxSpeed_ > 0 && n > maxSpeed_) u *= maxSpeed_ / n;
+}
+
+}  // namespace hb

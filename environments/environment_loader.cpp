@@ -1,0 +1,830 @@
+// Environment files (see environment_loader.hpp for the format). The reader walks the YAML tree
+// with a path string ("obstacles[2].radius") and a line beside every node, so any refusal can
+// name where it happened; the polygon helpers below it are plain 2-D geometry.
+#include "environments/environment_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace hb {
+
+// ---- EnvironmentError ---------------------------------------------------------------------------
+
+namespace {
+
+// Messages are one line whatever a name or a yaml-cpp message contains.
+std::string oneLine(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  return s;
+}
+
+std::string formatMessage(const std::string& file, int line, const std::string& field,
+                          const std::string& reason) {
+  std::string head = line > 0 ? file + ":" + std::to_string(line) : file;
+  return oneLine(head + ": " + field + ": " + reason);
+}
+
+}  // namespace
+
+EnvironmentError::EnvironmentError(std::string file, int line, std::string field,
+                                   std::string reason)
+    : std::runtime_error(formatMessage(file, line, field, reason)),
+      file_(std::move(file)),
+      line_(line),
+      field_(oneLine(std::move(field))),
+      reason_(oneLine(std::move(reason))) {}
+
+// ---- Polygon geometry ---------------------------------------------------------------------------
+
+namespace {
+
+constexpr double kRelativeTolerance = 1e-9;
+
+double cross(const Point2& u, const Point2& v) {
+  return u.x() * v.y() - u.y() * v.x();
+}
+
+// Twice the signed area of triangle (a, b, c): > 0 when c is left of a->b.
+double orient(const Point2& a, const Point2& b, const Point2& c) {
+  return cross(b - a, c - a);
+}
+
+// Length tolerance for a polygon: a fraction of its bounding box (at least of a unit box, so a
+// degenerate outline still gets a usable tolerance).
+double lengthTolerance(const std::vector<Point2>& polygon) {
+  if (polygon.empty()) return kRelativeTolerance;
+  Point2 lo = polygon.front(), hi = polygon.front();
+  for (const Point2& p : polygon) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  return kRelativeTolerance * (extent > 0 ? extent : 1.0);
+}
+
+// -1, 0 or +1: the side of c with respect to the line a->b, 0 within `eps` of the line.
+int side(const Point2& a, const Point2& b, const Point2& c, double eps) {
+  const double o = orient(a, b, c);
+  const double band = eps * (b - a).norm();
+  return o > band ? 1 : (o < -band ? -1 : 0);
+}
+
+double pointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const Point2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+bool segmentsWithin(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
+                    double eps) {
+  // A proper crossing has distance 0; otherwise the closest pair involves an endpoint.
+  if (side(a, b, c, 0) * side(a, b, d, 0) < 0 && side(c, d, a, 0) * side(c, d, b, 0) < 0) {
+    return true;
+  }
+  const double dist = std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d),
+                                pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)});
+  return dist <= eps;
+}
+
+const Point2& vertexAt(const std::vector<Point2>& polygon, std::size_t i) {
+  return polygon[i % polygon.size()];
+}
+
+// Neighbouring edges (p, s) and (s, q) overlap beyond s iff one far end lies on the other edge.
+bool foldsBack(const Point2& p, const Point2& s, const Point2& q, double eps) {
+  return pointSegmentDistance(q, s, p) <= eps || pointSegmentDistance(p, s, q) <= eps;
+}
+
+}  // namespace
+
+double polygonSignedArea(const std::vector<Point2>& polygon) {
+  double twice = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    twice += cross(polygon[i], vertexAt(polygon, i + 1));
+  }
+  return twice / 2;
+}
+
+bool makeCounterClockwise(std::vector<Point2>& polygon) {
+  if (polygonSignedArea(polygon) >= 0) return false;
+  std::reverse(polygon.begin() + 1, polygon.end());
+  return true;
+}
+
+bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  return segmentsWithin(a, b, c, d, lengthTolerance({a, b, c, d}));
+}
+
+std::optional<std::pair<int, int>> findPolygonSelfIntersection(const std::vector<Point2>& polygon) {
+  const int n = static_cast<int>(polygon.size());
+  const double eps = lengthTolerance(polygon);
+  for (int i = 0; i < n; ++i) {
+    if ((vertexAt(polygon, i + 1) - polygon[i]).norm() <= eps) return std::pair{i, i};
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const Point2 &a = polygon[i], &b = vertexAt(polygon, i + 1);
+      const Point2 &c = polygon[j], &d = vertexAt(polygon, j + 1);
+      bool meet;
+      if (j == i + 1) {
+        meet = foldsBack(a, b, d, eps);  // shared vertex b == c
+      } else if (i == 0 && j == n - 1) {
+        meet = foldsBack(b, a, c, eps);  // shared vertex a == d
+      } else {
+        meet = segmentsWithin(a, b, c, d, eps);
+      }
+      if (meet) return std::pair{i, j};
+    }
+  }
+  return std::nullopt;
+}
+
+bool isSimplePolygon(const std::vector<Point2>& polygon) {
+  return polygon.size() >= 3 && !findPolygonSelfIntersection(polygon);
+}
+
+bool isConvexPolygon(const std::vector<Point2>& polygon) {
+  if (!isSimplePolygon(polygon)) return false;
+  const double eps = lengthTolerance(polygon);
+  const std::size_t n = polygon.size();
+  int left = 0, right = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int s = side(polygon[i], vertexAt(polygon, i + 1), vertexAt(polygon, i + 2), eps);
+    left += s > 0;
+    right += s < 0;
+  }
+  // A simple polygon that turns only one way (straight angles aside) is convex.
+  return left == 0 || right == 0;
+}
+
+bool pointInPolygon(const Point2& p, const std::vector<Point2>& polygon) {
+  const double eps = lengthTolerance(polygon);
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pointSegmentDistance(p, polygon[i], vertexAt(polygon, i + 1)) <= eps) return true;
+  }
+  // Even-odd rule: count edges crossing the ray from p towards +x (half-open in y, so a ray
+  // through a vertex counts it once).
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Point2 &a = polygon[i], &b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+namespace {
+
+using IndexRing = std::vector<int>;
+
+// Whether p lies in the triangle (a, b, c) (counter-clockwise): in the closed triangle (boundary
+// within eps included) or, without `boundary`, strictly inside by more than eps.
+bool inTriangle(const Point2& p, const Point2& a, const Point2& b, const Point2& c, double eps,
+                bool boundary) {
+  const int least = boundary ? 0 : 1;
+  return side(a, b, p, eps) >= least && side(b, c, p, eps) >= least && side(c, a, p, eps) >= least;
+}
+
+// Whether the corner at position k of `ring` is an ear: strictly convex, with no other remaining
+// vertex in its triangle. `strict` also refuses vertices on the triangle's boundary, so diagonals
+// never touch the outline; the loose test is a fallback for degenerate inputs.
+bool isEar(const std::vector<Point2>& pts, const IndexRing& ring, std::size_t k, double eps,
+           bool strict) {
+  const std::size_t m = ring.size();
+  const int ia = ring[(k + m - 1) % m], ib = ring[k], ic = ring[(k + 1) % m];
+  const Point2 &a = pts[ia], &b = pts[ib], &c = pts[ic];
+  if (side(a, b, c, eps) <= 0) return false;
+  for (int iv : ring) {
+    if (iv == ia || iv == ib || iv == ic) continue;
+    if (inTriangle(pts[iv], a, b, c, eps, strict)) return false;
+  }
+  return true;
+}
+
+// Ear clipping of a counter-clockwise simple polygon: n - 2 triangles (fewer if a last sliver
+// has no area), as index triples into `pts`.
+std::vector<IndexRing> triangulate(const std::vector<Point2>& pts, double eps) {
+  IndexRing ring(pts.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) ring[i] = static_cast<int>(i);
+  std::vector<IndexRing> triangles;
+  while (ring.size() > 3) {
+    std::optional<std::size_t> ear;
+    for (bool strict : {true, false}) {
+      for (std::size_t k = 0; k < ring.size() && !ear; ++k) {
+        if (isEar(pts, ring, k, eps, strict)) ear = k;
+      }
+      if (ear) break;
+    }
+    if (!ear) throw std::invalid_argument("polygon triangulation found no ear (not simple?)");
+    const std::size_t m = ring.size(), k = *ear;
+    triangles.push_back({ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]});
+    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
+  }
+  if (side(pts[ring[0]], pts[ring[1]], pts[ring[2]], eps) > 0) triangles.push_back(ring);
+  return triangles;
+}
+
+// The ring with the corner at every position non-reflex (counter-clockwise convex).
+bool ringIsConvex(const std::vector<Point2>& pts, const IndexRing& ring, double eps) {
+  const std::size_t m = ring.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    if (side(pts[ring[k]], pts[ring[(k + 1) % m]], pts[ring[(k + 2) % m]], eps) < 0) return false;
+  }
+  return true;
+}
+
+// Merges two counter-clockwise rings across a shared edge, or returns nullopt if they share none.
+// A runs ... u, v ...; B runs ... v, u ...; the union runs v ... u (all of A) then B after u.
+std::optional<IndexRing> mergeAcrossSharedEdge(const IndexRing& a, const IndexRing& b) {
+  const std::size_t na = a.size(), nb = b.size();
+  for (std::size_t i = 0; i < na; ++i) {
+    const int u = a[i], v = a[(i + 1) % na];
+    for (std::size_t j = 0; j < nb; ++j) {
+      if (b[j] != v || b[(j + 1) % nb] != u) continue;
+      IndexRing merged;
+      for (std::size_t s = 0; s < na; ++s) merged.push_back(a[(i + 1 + s) % na]);
+      for (std::size_t s = 2; s < nb; ++s) merged.push_back(b[(j + s) % nb]);
+      return merged;
+    }
+  }
+  return std::nullopt;
+}
+
+// Hertel-Mehlhorn: drop diagonals greedily while the two parts they separate stay convex.
+void mergeConvexParts(const std::vector<Point2>& pts, std::vector<IndexRing>& parts, double eps) {
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t i = 0; i < parts.size() && !changed; ++i) {
+      for (std::size_t j = i + 1; j < parts.size() && !changed; ++j) {
+        std::optional<IndexRing> merged = mergeAcrossSharedEdge(parts[i], parts[j]);
+        if (!merged || !ringIsConvex(pts, *merged, eps)) continue;
+        parts[i] = std::move(*merged);
+        parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(j));
+        changed = true;
+      }
+    }
+  }
+}
+
+// Points of a ring without its straight-angle vertices (merging can leave some at diagonals).
+std::vector<Point2> ringPoints(const std::vector<Point2>& pts, const IndexRing& ring, double eps) {
+  std::vector<Point2> out;
+  const std::size_t m = ring.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Point2 &prev = pts[ring[(k + m - 1) % m]], &cur = pts[ring[k]];
+    if (side(prev, cur, pts[ring[(k + 1) % m]], eps) != 0) out.push_back(cur);
+  }
+  return out;
+}
+
+// One Sutherland-Hodgman step: the part of `poly` left of (or on) the directed line a->b.
+std::vector<Point2> clipByHalfPlane(const std::vector<Point2>& poly, const Point2& a,
+                                    const Point2& b) {
+  std::vector<Point2> out;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &p = poly[i], &q = vertexAt(poly, i + 1);
+    const double op = orient(a, b, p), oq = orient(a, b, q);
+    if (op >= 0) out.push_back(p);
+    if ((op > 0 && oq < 0) || (op < 0 && oq > 0)) out.push_back(p + (q - p) * (op / (op - oq)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<Point2>> decomposeIntoConvexParts(const std::vector<Point2>& polygon) {
+  std::vector<Point2> pts = polygon;
+  makeCounterClockwise(pts);
+  if (isConvexPolygon(pts)) return {pts};
+  const double eps = lengthTolerance(pts);
+  std::vector<IndexRing> parts = triangulate(pts, eps);
+  mergeConvexParts(pts, parts, eps);
+  std::vector<std::vector<Point2>> out;
+  for (const IndexRing& ring : parts) out.push_back(ringPoints(pts, ring, eps));
+  return out;
+}
+
+double clippedArea(const std::vector<Point2>& subject, const std::vector<Point2>& convexClip) {
+  std::vector<Point2> clip = convexClip;
+  makeCounterClockwise(clip);
+  std::vector<Point2> result = subject;
+  for (std::size_t i = 0; i < clip.size() && !result.empty(); ++i) {
+    result = clipByHalfPlane(result, clip[i], vertexAt(clip, i + 1));
+  }
+  return std::abs(polygonSignedArea(result));
+}
+
+// ---- The YAML reader ----------------------------------------------------------------------------
+
+namespace {
+
+// A node, the path that names it in messages, and the 1-based line to blame.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  int line = 0;
+};
+
+// A map node's members by key, with the map itself for "missing field" messages.
+struct MapView {
+  Field self;
+  std::map<std::string, Field> members;
+  std::vector<std::string> order;  // keys in file order, for the unknown-key check
+
+  const Field* find(const std::string& key) const {
+    auto it = members.find(key);
+    return it == members.end() ? nullptr : &it->second;
+  }
+};
+
+std::string joinKeys(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+std::string childPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string indexPath(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+// yaml-cpp marks are 0-based; an empty value (`radius:`) is marked at the next token, so a null
+// node is blamed on the line of its key instead.
+int lineOf(const YAML::Node& node, int fallback) {
+  const YAML::Mark mark = node.Mark();
+  if (node.IsNull() || mark.line < 0) return fallback;
+  return mark.line + 1;
+}
+
+bool isQuoted(const YAML::Node& node) {
+  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
+}
+
+// How a node looks, for "(got ...)".
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) {
+    const std::size_t n = node.size();
+    return "a list of " + std::to_string(n) + (n == 1 ? " item" : " items");
+  }
+  if (isQuoted(node)) return "the string \"" + node.Scalar() + "\"";
+  return node.Scalar();
+}
+
+std::string formatValue(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string formatPoint(const Point2& p) {
+  return "[" + formatValue(p.x()) + ", " + formatValue(p.y()) + "]";
+}
+
+bool inBox(const Point2& p, const Point2& lo, const Point2& hi) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+const std::vector<std::string> kTopKeys = {"name",   "description",    "bounds",
+                                           "target", "vehicle_radius", "obstacles",
+                                           "starts", "start_regions",  "controller"};
+const std::vector<std::string> kCircleKeys = {"name", "type", "center", "radius"};
+const std::vector<std::string> kBoxKeys = {"name", "type", "center", "size", "angle_deg"};
+const std::vector<std::string> kPolygonKeys = {"name", "type", "vertices", "parts"};
+const std::vector<std::string> kStartKeys = {"name", "position"};
+const std::vector<std::string> kRegionKeys = {"name", "lo", "hi", "count"};
+const std::vector<std::string> kBoundsKeys = {"lo", "hi"};
+const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma",
+                                                  "wedge_half_angle_deg"};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  EnvironmentSpec environment(const YAML::Node& root) const;
+
+ private:
+  [[noreturn]] void fail(const Field& f, const std::string& reason) const {
+    throw EnvironmentError(file_, f.line, f.path, reason);
+  }
+
+  // --- generic shapes
+  MapView map(const Field& f) const;
+  void checkKeys(const MapView& view, const std::vector<std::string>& allowed,
+                 const std::string& what) const;
+  Field required(const MapView& view, const std::string& key) const;
+  std::vector<Field> list(const Field& f) const;
+  double number(const Field& f) const;
+  double positive(const Field& f) const;
+  double nonNegative(const Field& f) const;
+  int count(const Field& f) const;
+  std::string text(const Field& f) const;
+  std::string name(const Field& f) const;
+  Point2 point(const Field& f) const;
+  std::vector<Point2> ring(const Field& f) const;
+
+  // --- the map's parts
+  void bounds(const Field& f, EnvironmentSpec& spec) const;
+  ObstacleSpec obstacle(const Field& f) const;
+  void circle(const MapView& view, ObstacleSpec& ob) const;
+  void box(const MapView& view, ObstacleSpec& ob) const;
+  void polygon(const MapView& view, ObstacleSpec& ob) const;
+  std::vector<std::vector<Point2>> parts(const Field& f, const std::vector<Point2>& outline) const;
+  NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
+  StartRegion startRegion(const Field& f, const EnvironmentSpec& spec) const;
+  void controller(const Field& f, MapControllerParameters& out) const;
+  void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
+
+  std::string file_;
+};
+
+MapView Reader::map(const Field& f) const {
+  if (!f.node.IsMap()) fail(f, "must be a map (got " + describe(f.node) + ")");
+  MapView view{f, {}, {}};
+  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+    const int keyLine = lineOf(it->first, f.line);
+    Field keyField{it->first, f.path.empty() ? "(root)" : f.path, keyLine};
+    if (!it->first.IsScalar())
+      fail(keyField, "keys must be plain words (got " + describe(it->first) + ")");
+    const std::string key = it->first.Scalar();
+    Field child{it->second, childPath(f.path, key), lineOf(it->second, keyLine)};
+    // yaml-cpp keeps both copies of a repeated key and lookups see the first; refuse instead.
+    if (view.members.count(key)) {
+      fail(Field{it->first, child.path, keyLine},
+           "duplicate key (first at line " + std::to_string(view.members[key].line) + ")");
+    }
+    view.members.emplace(key, child);
+    view.order.push_back(key);
+  }
+  return view;
+}
+
+void Reader::checkKeys(const MapView& view, const std::vector<std::string>& allowed,
+                       const std::string& what) const {
+  for (const std::string& key : view.order) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const Field& f = view.members.at(key);
+    fail(f, "unknown key (allowed" + what + ": " + joinKeys(allowed) + ")");
+  }
+}
+
+Field Reader::required(const MapView& view, const std::string& key) const {
+  if (const Field* f = view.find(key)) return *f;
+  fail(Field{view.self.node, childPath(view.self.path, key), view.self.line},
+       "missing required field");
+}
+
+// A list; an empty value (`obstacles:`) reads as an empty list.
+std::vector<Field> Reader::list(const Field& f) const {
+  if (f.node.IsNull()) return {};
+  if (!f.node.IsSequence()) fail(f, "must be a list (got " + describe(f.node) + ")");
+  std::vector<Field> items;
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    items.push_back(Field{f.node[i], indexPath(f.path, i), lineOf(f.node[i], f.line)});
+  }
+  return items;
+}
+
+double Reader::number(const Field& f) const {
+  double v = 0;
+  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<double>::decode(f.node, v)) {
+    fail(f, "must be a number (got " + describe(f.node) + ")");
+  }
+  if (!std::isfinite(v)) fail(f, "must be a finite number (got " + f.node.Scalar() + ")");
+  return v;
+}
+
+double Reader::positive(const Field& f) const {
+  const double v = number(f);
+  if (v <= 0) fail(f, "must be > 0 (got " + f.node.Scalar() + ")");
+  return v;
+}
+
+double Reader::nonNegative(const Field& f) const {
+  const double v = number(f);
+  if (v < 0) fail(f, "must be >= 0 (got " + f.node.Scalar() + ")");
+  return v;
+}
+
+int Reader::count(const Field& f) const {
+  int v = 0;
+  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<int>::decode(f.node, v)) {
+    fail(f, "must be an integer (got " + describe(f.node) + ")");
+  }
+  if (v < 1) fail(f, "must be >= 1 (got " + f.node.Scalar() + ")");
+  return v;
+}
+
+std::string Reader::text(const Field& f) const {
+  if (!f.node.IsScalar()) fail(f, "must be a string (got " + describe(f.node) + ")");
+  return f.node.Scalar();
+}
+
+// Names end up in file names, CSV columns and command-line options, so keep them plain.
+std::string Reader::name(const Field& f) const {
+  const std::string s = text(f);
+  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  });
+  if (!plain) {
+    fail(f, "must be a non-empty name of letters, digits, '_', '-', '.' (got \"" + s + "\")");
+  }
+  return s;
+}
+
+Point2 Reader::point(const Field& f) const {
+  if (!f.node.IsSequence() || f.node.size() != 2) {
+    fail(f, "must be a point [x, y] (got " + describe(f.node) + ")");
+  }
+  const std::vector<Field> xy = list(f);
+  return Point2(number(xy[0]), number(xy[1]));
+}
+
+// A polygon outline: >= 3 points, simple, made counter-clockwise (vertex numbers in messages are
+// the file's, since the check runs before any reversal).
+std::vector<Point2> Reader::ring(const Field& f) const {
+  std::vector<Point2> pts;
+  for (const Field& item : list(f)) pts.push_back(point(item));
+  if (pts.size() < 3) {
+    fail(f, "a polygon needs at least 3 vertices (got " + std::to_string(pts.size()) + ")");
+  }
+  if (auto bad = findPolygonSelfIntersection(pts)) {
+    const int n = static_cast<int>(pts.size());
+    const auto edge = [n](int e) {
+      return "edge " + std::to_string(e) + " (vertices " + std::to_string(e) + "-" +
+             std::to_string((e + 1) % n) + ")";
+    };
+    if (bad->first == bad->second) {
+      fail(f, "polygon is not simple: vertices " + std::to_string(bad->first) + " and " +
+                  std::to_string((bad->first + 1) % n) + " coincide");
+    }
+    fail(f, "polygon is not simple: " + edge(bad->first) + " and " + edge(bad->second) + " meet");
+  }
+  makeCounterClockwise(pts);
+  return pts;
+}
+
+void Reader::bounds(const Field& f, EnvironmentSpec& spec) const {
+  const MapView view = map(f);
+  checkKeys(view, kBoundsKeys, "");
+  spec.boundsLo = point(required(view, "lo"));
+  spec.boundsHi = point(required(view, "hi"));
+  for (int k = 0; k < 2; ++k) {
+    if (spec.boundsLo[k] < spec.boundsHi[k]) continue;
+    fail(f, "lo[" + std::to_string(k) + "] = " + formatValue(spec.boundsLo[k]) + " must be < hi[" +
+                std::to_string(k) + "] = " + formatValue(spec.boundsHi[k]));
+  }
+}
+
+void Reader::requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const {
+  if (inBox(p, spec.boundsLo, spec.boundsHi)) return;
+  fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
+              formatPoint(spec.boundsHi));
+}
+
+ObstacleSpec Reader::obstacle(const Field& f) const {
+  const MapView view = map(f);
+  ObstacleSpec ob;
+  ob.line = f.line;
+  // The type decides which keys are allowed, so it is read before anything else.
+  const Field typeField = required(view, "type");
+  const std::string type = text(typeField);
+  if (type == "circle") {
+    checkKeys(view, kCircleKeys, " for a circle");
+    ob.kind = ObstacleKind::kCircle;
+  } else if (type == "box") {
+    checkKeys(view, kBoxKeys, " for a box");
+    ob.kind = ObstacleKind::kBox;
+  } else if (type == "polygon") {
+    checkKeys(view, kPolygonKeys, " for a polygon");
+    ob.kind = ObstacleKind::kPolygon;
+  } else {
+    fail(typeField, "unknown obstacle type \"" + type + "\" (allowed: circle, box, polygon)");
+  }
+  ob.name = name(required(view, "name"));
+  if (ob.kind == ObstacleKind::kCircle) circle(view, ob);
+  if (ob.kind == ObstacleKind::kBox) box(view, ob);
+  if (ob.kind == ObstacleKind::kPolygon) polygon(view, ob);
+  return ob;
+}
+
+void Reader::circle(const MapView& view, ObstacleSpec& ob) const {
+  ob.center = point(required(view, "center"));
+  ob.radius = positive(required(view, "radius"));
+}
+
+void Reader::box(const MapView& view, ObstacleSpec& ob) const {
+  ob.center = point(required(view, "center"));
+  const Field sizeField = required(view, "size");
+  if (!sizeField.node.IsSequence() || sizeField.node.size() != 2) {
+    fail(sizeField, "must be full sizes [width, height] (got " + describe(sizeField.node) + ")");
+  }
+  const std::vector<Field> wh = list(sizeField);
+  ob.halfExtents = Point2(positive(wh[0]), positive(wh[1])) / 2;
+  if (const Field* angle = view.find("angle_deg")) {
+    ob.angle = number(*angle) * std::numbers::pi / 180;
+  }
+}
+
+void Reader::polygon(const MapView& view, ObstacleSpec& ob) const {
+  ob.vertices = ring(required(view, "vertices"));
+  if (const Field* given = view.find("parts")) {
+    ob.convexParts = parts(*given, ob.vertices);
+    return;
+  }
+  try {
+    ob.convexParts = decomposeIntoConvexParts(ob.vertices);
+  } catch (const std::invalid_argument& e) {
+    fail(required(view, "vertices"), e.what());
+  }
+}
+
+// The file's own convex parts must tile the outline: each inside it, no two overlapping, and
+// together as large as it. Areas decide all three (Sutherland-Hodgman clipping), with a
+// tolerance relative to the outline's area.
+std::vector<std::vector<Point2>> Reader::parts(const Field& f,
+                                               const std::vector<Point2>& outline) const {
+  const double area = polygonSignedArea(outline);
+  const double tol = 1e-9 * area;
+  std::vector<std::vector<Point2>> out;
+  const std::vector<Field> items = list(f);
+  if (items.empty()) fail(f, "must list at least one convex part");
+  for (const Field& item : items) {
+    std::vector<Point2> part = ring(item);
+    if (!isConvexPolygon(part)) fail(item, "part is not convex");
+    const double outside = polygonSignedArea(part) - clippedArea(outline, part);
+    if (outside > tol) {
+      fail(item, "part extends outside the polygon (area " + formatValue(outside) + " outside)");
+    }
+    out.push_back(std::move(part));
+  }
+  double total = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    total += polygonSignedArea(out[i]);
+    for (std::size_t j = i + 1; j < out.size(); ++j) {
+      const double overlap = clippedArea(out[i], out[j]);
+      if (overlap <= tol) continue;
+      fail(items[j],
+           "part overlaps part " + std::to_string(i) + " (area " + formatValue(overlap) + ")");
+    }
+  }
+  if (std::abs(total - area) > tol) {
+    fail(f, "parts do not cover the polygon (parts' area " + formatValue(total) +
+                ", polygon area " + formatValue(area) + ")");
+  }
+  return out;
+}
+
+NamedStart Reader::start(const Field& f, const EnvironmentSpec& spec) const {
+  const MapView view = map(f);
+  checkKeys(view, kStartKeys, "");
+  NamedStart s;
+  s.line = f.line;
+  s.name = name(required(view, "name"));
+  const Field pos = required(view, "position");
+  s.position = point(pos);
+  requireInBounds(pos, s.position, spec);
+  return s;
+}
+
+StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) const {
+  const MapView view = map(f);
+  checkKeys(view, kRegionKeys, "");
+  StartRegion r;
+  r.line = f.line;
+  r.name = name(required(view, "name"));
+  r.lo = point(required(view, "lo"));
+  r.hi = point(required(view, "hi"));
+  if (const Field* c = view.find("count")) r.count = count(*c);
+  for (int k = 0; k < 2; ++k) {
+    if (r.lo[k] < r.hi[k]) continue;
+    fail(f, "lo[" + std::to_string(k) + "] = " + formatValue(r.lo[k]) + " must be < hi[" +
+                std::to_string(k) + "] = " + formatValue(r.hi[k]));
+  }
+  if (!inBox(r.lo, spec.boundsLo, spec.boundsHi) || !inBox(r.hi, spec.boundsLo, spec.boundsHi)) {
+    fail(f, "region " + formatPoint(r.lo) + " - " + formatPoint(r.hi) + " must lie inside bounds " +
+                formatPoint(spec.boundsLo) + " - " + formatPoint(spec.boundsHi));
+  }
+  return r;
+}
+
+// The paper's constraints: mu > 1, lambda > 0, gamma > 0 (Assumption 4.2).
+void Reader::controller(const Field& f, MapControllerParameters& out) const {
+  if (f.node.IsNull()) return;
+  const MapView view = map(f);
+  checkKeys(view, kControllerKeys, "");
+  if (const Field* w = view.find("barrier_width")) out.barrierWidth = positive(*w);
+  if (const Field* m = view.find("mu")) {
+    out.mu = number(*m);
+    if (*out.mu <= 1) fail(*m, "must be > 1 (got " + m->node.Scalar() + ")");
+  }
+  if (const Field* l = view.find("lambda")) out.lambda = positive(*l);
+  if (const Field* g = view.find("gamma")) out.gamma = positive(*g);
+  if (const Field* a = view.find("wedge_half_angle_deg")) {
+    const double deg = number(*a);
+    if (deg <= 0 || deg >= 90)
+      fail(*a, "must be in (0, 90) degrees (got " + a->node.Scalar() + ")");
+    out.wedgeHalfAngle = deg * std::numbers::pi / 180;
+  }
+}
+
+// Names must be unique within a list, so later messages and result rows can use them as keys.
+template <typename Item>
+void checkUniqueNames(const std::vector<Item>& items, const std::vector<Field>& fields,
+                      const std::string& file) {
+  std::map<std::string, int> seen;  // name -> line of its first use
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const int line = lineOf(fields[i].node["name"], fields[i].line);
+    auto [it, fresh] = seen.emplace(items[i].name, line);
+    if (fresh) continue;
+    throw EnvironmentError(file, line, fields[i].path + ".name",
+                           "duplicate name \"" + items[i].name + "\" (first at line " +
+                               std::to_string(it->second) + ")");
+  }
+}
+
+EnvironmentSpec Reader::environment(const YAML::Node& root) const {
+  const Field rootField{root, "", 1};
+  if (!root.IsMap()) {
+    fail(Field{root, "(root)", 1},
+         "must be a map with keys " + joinKeys(kTopKeys) + " (got " + describe(root) + ")");
+  }
+  const MapView view = map(rootField);
+  checkKeys(view, kTopKeys, "");
+  EnvironmentSpec spec;
+  spec.name = name(required(view, "name"));
+  if (const Field* d = view.find("description")) spec.description = text(*d);
+  bounds(required(view, "bounds"), spec);
+  const Field targetField = required(view, "target");
+  spec.target = point(targetField);
+  requireInBounds(targetField, spec.target, spec);
+  if (const Field* v = view.find("vehicle_radius")) spec.vehicleRadius = nonNegative(*v);
+
+  std::vector<Field> items =
+      view.find("obstacles") ? list(*view.find("obstacles")) : std::vector<Field>{};
+  for (const Field& item : items) spec.obstacles.push_back(obstacle(item));
+  checkUniqueNames(spec.obstacles, items, file_);
+
+  items = view.find("starts") ? list(*view.find("starts")) : std::vector<Field>{};
+  for (const Field& item : items) spec.starts.push_back(start(item, spec));
+  checkUniqueNames(spec.starts, items, file_);
+
+  items = view.find("start_regions") ? list(*view.find("start_regions")) : std::vector<Field>{};
+  for (const Field& item : items) spec.startRegions.push_back(startRegion(item, spec));
+  checkUniqueNames(spec.startRegions, items, file_);
+
+  if (const Field* c = view.find("controller")) controller(*c, spec.controller);
+  return spec;
+}
+
+}  // namespace
+
+EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string& fileName) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yamlText);
+  } catch (const YAML::ParserException& e) {
+    throw EnvironmentError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(syntax)", e.msg);
+  }
+  try {
+    EnvironmentSpec spec = Reader(fileName).environment(root);
+    spec.file = fileName;
+    return spec;
+  } catch (const YAML::Exception& e) {
+    // The reader checks shapes before converting, so this is a safety net, not a path in use.
+    throw EnvironmentError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(yaml)", e.msg);
+  }
+}
+
+EnvironmentSpec loadEnvironment(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw EnvironmentError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw EnvironmentError(path, 0, "(file)", "read error");
+  return parseEnvironment(text.str(), path);
+}
+
+}  // namespace hb

@@ -1,0 +1,108 @@
+// Environment files: reading an obstacle map from YAML into an EnvironmentSpec, and the plain
+// polygon geometry the loader needs (orientation, simplicity, convexity, point location, convex
+// decomposition). Nothing here knows about FCL or distances between obstacles: the checks that
+// need them (a start inside an obstacle, barrier supports that meet) live with the collision
+// module. What the loader refuses is what a reader of the file alone can see is wrong.
+//
+// File format (YAML 1.1 as read by yaml-cpp 0.7; coordinates in metres, angles in degrees):
+//
+//   name: paper_ex52            # required; letters, digits, '_', '-', '.'
+//   description: "..."          # optional string
+//   bounds: {lo: [-1, -2], hi: [4, 2]}   # required workspace box, lo < hi in each coordinate
+//   target: [3, 0]              # required, inside bounds (the closed box)
+//   vehicle_radius: 0.0         # optional, >= 0 (0 = a point vehicle)
+//   obstacles:                  # optional list; names unique among obstacles
+//     - {name: disk, type: circle, center: [1, 0], radius: 0.035355339059327376}   # radius > 0
+//     - {name: crate, type: box, center: [2, 1], size: [0.4, 0.2], angle_deg: 30}  # full sizes
+//     - {name: L, type: polygon, vertices: [[0,0.5],[1,0.5],[1,1.5],[0.5,1.5],[0.5,1],[0,1]]}
+//     # polygon: >= 3 vertices, either orientation, simple (no two edges meet except neighbours
+//     # at their shared vertex). Optional `parts: [[[x,y],...], ...]` gives convex parts that
+//     # must tile the polygon (each convex, inside it, pairwise non-overlapping, areas summing to
+//     # the polygon's); without parts a non-convex polygon is decomposed here.
+//   starts:                     # optional named starts, inside bounds; names unique
+//     - {name: x0_0, position: [0, -0.01]}
+//   start_regions:              # optional boxes to sample starts from, inside bounds
+//     - {name: left, lo: [-1, -1], hi: [0, 1], count: 20}   # lo < hi; count >= 1, default 10
+//   controller:                 # optional, all keys optional
+//     barrier_width: 1.0        # > 0, support of the barrier B
+//     mu: 1.1                   # > 1 (hysteresis factor of the paper's H_c)
+//     lambda: 0.09              # > 0
+//     gamma: 0.5                # > 0
+//     wedge_half_angle_deg: 30  # in (0, 90)
+//
+// Numbers are plain YAML numbers (no expressions; a quoted "0.5" is a string and refused); .nan
+// and .inf are refused. Unknown keys, duplicate keys, wrong types and missing required fields
+// are refused. Every refusal throws EnvironmentError with a one-line message
+// `FILE:LINE: FIELD: reason`, e.g. `maps/x.yaml:12: obstacles[2].radius: must be > 0 (got -1)`.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "environments/environment_spec.hpp"
+
+namespace hb {
+
+// A file that cannot be read or does not describe a valid map. LINE is 1-based; it is 0 (and left
+// out of what()) only when there is no line to blame, e.g. a file that cannot be opened.
+class EnvironmentError : public std::runtime_error {
+ public:
+  EnvironmentError(std::string file, int line, std::string field, std::string reason);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string reason_;
+};
+
+// Reads and validates the map at `path`; spec.file = path. Throws EnvironmentError.
+EnvironmentSpec loadEnvironment(const std::string& path);
+
+// Same, from text already in memory; `fileName` is used in messages and stored in spec.file.
+EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string& fileName);
+
+// ---- Polygon geometry -------------------------------------------------------------------------
+// Polygons are vertex lists without the closing repeat. Tolerances are relative to the polygon's
+// size (1e-9 of its bounding box), so the same outline in millimetres or kilometres behaves alike.
+
+// Shoelace area: > 0 for counter-clockwise, < 0 for clockwise.
+double polygonSignedArea(const std::vector<Point2>& polygon);
+
+// Reverses a clockwise polygon in place, keeping vertex 0 first; returns whether it reversed.
+bool makeCounterClockwise(std::vector<Point2>& polygon);
+
+// Whether closed segments [a, b] and [c, d] share a point (touching counts).
+bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+
+// The first violation of simplicity as a pair of edge indices (edge i runs from vertex i to
+// vertex i+1): two non-neighbouring edges that meet, two neighbours that fold back over each other,
+// or (i, i) for a zero-length edge. nullopt for a simple polygon. O(n^2).
+std::optional<std::pair<int, int>> findPolygonSelfIntersection(const std::vector<Point2>& polygon);
+bool isSimplePolygon(const std::vector<Point2>& polygon);
+
+// Simple, with no reflex vertex (straight angles allowed), either orientation.
+bool isConvexPolygon(const std::vector<Point2>& polygon);
+
+// Whether p lies in the closed polygon (boundary included); any simple polygon, either orientation.
+bool pointInPolygon(const Point2& p, const std::vector<Point2>& polygon);
+
+// Convex parts whose union is the polygon and whose interiors are disjoint, each counter-
+// clockwise: the polygon itself when convex, else an ear-clipping triangulation merged by
+// Hertel-Mehlhorn (at most four times the minimum number of parts). Precondition: simple.
+// Throws std::invalid_argument if the triangulation gets stuck (only on a non-simple input).
+std::vector<std::vector<Point2>> decomposeIntoConvexParts(const std::vector<Point2>& polygon);
+
+// Area of subject ∩ clip, clip convex (any orientation), subject any simple polygon
+// (Sutherland-Hodgman: its output may contain zero-width bridges, which carry no area).
+double clippedArea(const std::vector<Point2>& subject, const std::vector<Point2>& convexClip);
+
+}  // namespace hb

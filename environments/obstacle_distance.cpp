@@ -1,0 +1,479 @@
+// ObstacleField: FCL collision objects for the map's obstacles, a broadphase over them, and the
+// 2-D post-processing (inside tests, depth, gradient) that turns FCL's unsigned 3-D distances into
+// the exact signed 2-D clearance. See the header for the definition and the design.
+#include "environments/obstacle_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <Eigen/Geometry>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_shape_distance_traversal_node.h>
+#include <fcl/narrowphase/distance.h>
+
+namespace hb {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Every obstacle is extruded over z in [kLift, kLift + kHeight] while the query point is at
+// z = 0, so FCL's 3-D distance is sqrt(d^2 + kLift^2) > 0: it never reports contact (-1, no
+// nearest point; on meshes an uninitialised value) and its nearest point lies on the bottom rim,
+// directly above the 2-D nearest point. kLift must be far above rounding at the map's scale
+// (eps * 1e3 m ~ 2e-13) for FCL's triangle projection to classify the point correctly, and small
+// so that FCL's argmin over triangles, made on squared 3-D distances, resolves 2-D distances
+// finely (worst case ~ sqrt(eps) * kLift ~ 1e-14 m). A power of two keeps kLift^2 exact.
+constexpr double kLift = 1.0 / (1 << 20);
+constexpr double kHeight = 1.0;
+
+// Below this 2-D distance (relative to the coordinates' size) x - p is dominated by rounding and
+// the boundary's normal is used as the gradient instead.
+double tinyDistance(const Point2& x) { return 1e-13 * (1.0 + x.cwiseAbs().maxCoeff()); }
+
+// One obstacle as the queries see it: the 2-D data for inside tests and normals, and its FCL
+// object (whose user data points back here).
+struct Entry {
+  int index = -1;
+  ObstacleKind kind = ObstacleKind::kCircle;
+  Point2 center = Point2::Zero();
+  double radius = 0.0;                                     // circle
+  Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();  // box: local -> world
+  Point2 halfExtents = Point2::Zero();                     // box
+  std::vector<Point2> ring;            // polygon, counter-clockwise, no repeated vertices
+  std::vector<Point2> outwardNormals;  // polygon, one per edge ring[i] -> ring[i + 1]
+  std::unique_ptr<fcl::CollisionObjectd> object;
+};
+
+struct Candidate {
+  double signedDistance = kInf;  // sd_O(x), vehicle radius not yet subtracted
+  Point2 nearest = Point2::Zero();
+  Point2 gradient = Point2::Zero();
+  int obstacle = -1;
+};
+
+fcl::Transform3d liftedPose(const Point2& center, double angle) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tf.translation() << center.x(), center.y(), kLift + 0.5 * kHeight;
+  return tf;
+}
+
+void requireFinite(const Point2& p, const std::string& what) {
+  if (!p.allFinite()) throw std::invalid_argument(what + ": non-finite coordinate");
+}
+
+// The outline without repeated consecutive vertices (zero-length edges would give FCL degenerate
+// triangles), counter-clockwise.
+std::vector<Point2> cleanRing(const std::vector<Point2>& vertices, const std::string& what) {
+  std::vector<Point2> ring;
+  for (const Point2& v : vertices) {
+    requireFinite(v, what);
+    if (ring.empty() || v != ring.back()) ring.push_back(v);
+  }
+  while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  if (ring.size() < 3) throw std::invalid_argument(what + ": fewer than 3 distinct vertices");
+  double twiceArea = 0.0;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    twiceArea += ring[j].x() * ring[i].y() - ring[i].x() * ring[j].y();
+  }
+  if (!(std::abs(twiceArea) > 0.0)) throw std::invalid_argument(what + ": zero area");
+  if (twiceArea < 0.0) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+// The triangle mesh of the polygon's edge walls: edge i is the rectangle over ring[i] ->
+// ring[i+1], split into triangles 2i and 2i+1.
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> wallMesh(const std::vector<Point2>& ring) {
+  const int n = static_cast<int>(ring.size());
+  std::vector<fcl::Vector3d> vertices;
+  std::vector<fcl::Triangle> triangles;
+  vertices.reserve(2 * n);
+  triangles.reserve(2 * n);
+  for (const Point2& v : ring) {
+    vertices.emplace_back(v.x(), v.y(), kLift);
+    vertices.emplace_back(v.x(), v.y(), kLift + kHeight);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    triangles.emplace_back(2 * i, 2 * j, 2 * j + 1);
+    triangles.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
+  }
+  auto mesh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  if (mesh->beginModel(2 * n, 2 * n) != fcl::BVH_OK ||
+      mesh->addSubModel(vertices, triangles) != fcl::BVH_OK || mesh->endModel() != fcl::BVH_OK) {
+    throw std::runtime_error("ObstacleField: FCL could not build a polygon mesh");
+  }
+  return mesh;
+}
+
+Entry makeEntry(const ObstacleSpec& spec, int index) {
+  const std::string what = "obstacle " + std::to_string(index) + " '" + spec.name + "'";
+  Entry e;
+  e.index = index;
+  e.kind = spec.kind;
+  switch (spec.kind) {
+    case ObstacleKind::kCircle: {
+      requireFinite(spec.center, what);
+      if (!(spec.radius > 0.0) || !std::isfinite(spec.radius)) {
+        throw std::invalid_argument(what + ": circle radius must be positive");
+      }
+      e.center = spec.center;
+      e.radius = spec.radius;
+      e.object = std::make_unique<fcl::CollisionObjectd>(
+          std::make_shared<fcl::Cylinderd>(spec.radius, kHeight), liftedPose(spec.center, 0.0));
+      break;
+    }
+    case ObstacleKind::kBox: {
+      requireFinite(spec.center, what);
+      requireFinite(spec.halfExtents, what);
+      if (!(spec.halfExtents.minCoeff() > 0.0) || !std::isfinite(spec.angle)) {
+        throw std::invalid_argument(what + ": box half extents must be positive");
+      }
+      e.center = spec.center;
+      e.halfExtents = spec.halfExtents;
+      e.rotation = Eigen::Rotation2Dd(spec.angle).toRotationMatrix();
+      e.object = std::make_unique<fcl::CollisionObjectd>(
+          std::make_shared<fcl::Boxd>(2 * spec.halfExtents.x(), 2 * spec.halfExtents.y(), kHeight),
+          liftedPose(spec.center, spec.angle));
+      break;
+    }
+    case ObstacleKind::kPolygon: {
+      e.ring = cleanRing(spec.vertices, what);
+      const std::size_t n = e.ring.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Point2 edge = e.ring[(i + 1) % n] - e.ring[i];
+        e.outwardNormals.emplace_back(Point2(edge.y(), -edge.x()).normalized());
+      }
+      e.object = std::make_unique<fcl::CollisionObjectd>(wallMesh(e.ring));
+      break;
+    }
+  }
+  return e;
+}
+
+// Even-odd crossing test. Points on the boundary may go either way; their distance is ~0.
+bool insidePolygon(const std::vector<Point2>& ring, const Point2& x) {
+  bool inside = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[j];
+    if ((a.y() > x.y()) != (b.y() > x.y()) &&
+        x.x() < (b.x() - a.x()) * (x.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+// Fills the gradient from the nearest boundary point: pointing away from the obstacle outside,
+// towards the boundary inside; `normal` when x is (numerically) on the boundary.
+// Normalised by the vector's own length (not |sd|, which may come from another formula and
+// differ by rounding) so that it is a unit vector to rounding.
+void setGradient(Candidate& c, const Point2& x, bool inside, const Point2& normal) {
+  const Point2 away = inside ? Point2(c.nearest - x) : Point2(x - c.nearest);
+  const double d = away.norm();
+  c.gradient = d > tinyDistance(x) ? Point2(away / d) : normal;
+}
+
+Candidate circleCandidate(const Entry& e, const Point2& x, const Point2& fclNearest) {
+  Candidate c;
+  const Point2 rel = x - e.center;
+  const double rho = rel.norm();
+  const Point2 radial = rho > 0.0 ? Point2(rel / rho) : Point2(1.0, 0.0);
+  const bool inside = rho <= e.radius;
+  if (inside) {
+    // FCL sees the point under the disk and reports x itself; the boundary point is radial.
+    c.nearest = e.center + e.radius * radial;
+    c.signedDistance = rho - e.radius;
+  } else {
+    c.nearest = fclNearest;
+    c.signedDistance = (x - fclNearest).norm();
+  }
+  setGradient(c, x, inside, radial);
+  return c;
+}
+
+Candidate boxCandidate(const Entry& e, const Point2& x, const Point2& fclNearest) {
+  Candidate c;
+  const Point2 local = e.rotation.transpose() * (x - e.center);
+  const Point2 slack = e.halfExtents - local.cwiseAbs();  // >= 0 per axis inside
+  // The face nearest (inside) or most violated (outside): the axis with the least slack.
+  const int axis = slack.x() <= slack.y() ? 0 : 1;
+  Point2 normalLocal = Point2::Zero();
+  normalLocal[axis] = local[axis] >= 0.0 ? 1.0 : -1.0;
+  const bool inside = slack.minCoeff() >= 0.0;
+  if (inside) {
+    Point2 onFace = local;
+    onFace[axis] = normalLocal[axis] * e.halfExtents[axis];
+    c.nearest = e.center + e.rotation * onFace;
+    c.signedDistance = -slack[axis];
+  } else {
+    c.nearest = fclNearest;
+    c.signedDistance = (x - fclNearest).norm();
+  }
+  setGradient(c, x, inside, e.rotation * normalLocal);
+  return c;
+}
+
+Candidate polygonCandidate(const Entry& e, const Point2& x, const Point2& fclNearest,
+                           int triangle) {
+  Candidate c;
+  // The walls give the boundary distance inside as well as outside; only the sign is 2-D.
+  const bool inside = insidePolygon(e.ring, x);
+  c.nearest = fclNearest;
+  const double d = (x - fclNearest).norm();
+  c.signedDistance = inside ? -d : d;
+  const int edges = static_cast<int>(e.outwardNormals.size());
+  const int edge = triangle >= 0 ? std::min(triangle / 2, edges - 1) : 0;
+  setGradient(c, x, inside, e.outwardNormals[edge]);
+  return c;
+}
+
+// The OBBRSS of a point: what fcl's generic fitter computes for a radius-0 sphere, built directly.
+fcl::OBBRSSd pointVolume(const fcl::Vector3d& p) {
+  fcl::OBBRSSd bv;
+  bv.obb.axis.setIdentity();
+  bv.obb.To = p;
+  bv.obb.extent.setZero();
+  bv.rss.axis.setIdentity();
+  bv.rss.To = p;
+  bv.rss.l[0] = bv.rss.l[1] = 0.0;
+  bv.rss.r = 0.0;
+  return bv;
+}
+
+// Mesh-vs-probe distance by FCL's own traversal (the one fcl::distance runs for a
+// BVHModel<OBBRSS> and a sphere), set up here because fcl::distance fits the probe's bounding
+// volume with a generic fitter that allocates two std::vectors per call.
+void meshDistance(const fcl::CollisionObjectd& mesh, const fcl::CollisionObjectd& probe,
+                  const fcl::DistanceRequestd& request, fcl::DistanceResultd& result) {
+  using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+  using Solver = fcl::detail::GJKSolver_libccdd;
+  const auto& model = static_cast<const Mesh&>(*mesh.collisionGeometry());
+  const Solver solver;
+  fcl::detail::MeshShapeDistanceTraversalNodeOBBRSS<fcl::Sphered, Solver> node;
+  node.request = request;
+  node.result = &result;
+  node.model1 = &model;
+  node.tf1 = mesh.getTransform();
+  node.model2 = &static_cast<const fcl::Sphered&>(*probe.collisionGeometry());
+  node.tf2 = probe.getTransform();
+  node.nsolver = &solver;
+  node.vertices = model.vertices;
+  node.tri_indices = model.tri_indices;
+  node.model2_bv = pointVolume(probe.getTranslation());
+  fcl::detail::distance(&node);
+}
+
+// How evaluate() calls FCL: the public fcl::distance for every kind (brute force), or with the
+// allocation-free mesh traversal (broadphase).
+enum class MeshPath { kFclDistance, kNoAllocation };
+
+// One narrow-phase query of obstacle e against the point probe at x.
+Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Point2& x,
+                   MeshPath meshPath) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  fcl::DistanceResultd result;  // fresh: a result keeps a running minimum across queries
+  if (e.kind == ObstacleKind::kPolygon && meshPath == MeshPath::kNoAllocation) {
+    meshDistance(*e.object, probe, request, result);
+  } else {
+    fcl::distance(e.object.get(), &probe, request, result);
+  }
+  // nearest_points[0] is on e (the first object), in the world frame, at z = kLift.
+  const Point2 p = result.nearest_points[0].head<2>();
+  Candidate c;
+  switch (e.kind) {
+    case ObstacleKind::kCircle: c = circleCandidate(e, x, p); break;
+    case ObstacleKind::kBox: c = boxCandidate(e, x, p); break;
+    case ObstacleKind::kPolygon: c = polygonCandidate(e, x, p, result.b1); break;
+  }
+  c.obstacle = e.index;
+  return c;
+}
+
+// The query point: a radius-0 sphere at (x, y, 0) with its AABB computed for the broadphase.
+// It lives on the caller's stack; the non-owning aliasing shared_ptr avoids any allocation.
+class Probe {
+ public:
+  explicit Probe(const Point2& x)
+      : sphere_(0.0),
+        object_(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &sphere_),
+                pose(x)) {}
+  const fcl::CollisionObjectd& object() const { return object_; }
+  fcl::CollisionObjectd* mutableObject() { return &object_; }
+
+ private:
+  static fcl::Transform3d pose(const Point2& x) {
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.translation() << x.x(), x.y(), 0.0;
+    return tf;
+  }
+  fcl::Sphered sphere_;
+  fcl::CollisionObjectd object_;  // its constructor computes the AABB
+};
+
+// The broadphase's pruning bound for a best signed distance so far: the 3-D FCL distance an
+// obstacle would need to improve on it, slightly enlarged against rounding. When x is inside an
+// obstacle (best <= 0) only obstacles whose footprint contains x can be deeper; their AABBs are
+// at 3-D distance kLift, which the bound still admits.
+double pruneBound(double best) {
+  const double planar = std::max(best, 0.0);
+  return std::sqrt(planar * planar + kLift * kLift) * (1.0 + 1e-10);
+}
+
+struct BroadphaseData {
+  const Point2* x = nullptr;
+  const fcl::CollisionObjectd* probe = nullptr;
+  Candidate best;
+};
+
+bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
+                        double& minDistance) {
+  auto& q = *static_cast<BroadphaseData*>(data);
+  const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
+  const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
+  const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
+  if (c.signedDistance < q.best.signedDistance) q.best = c;
+  minDistance = pruneBound(q.best.signedDistance);
+  return false;  // never stop early: another obstacle may still be nearer
+}
+
+// Independent closed forms for closedForm(): signed distance of one obstacle.
+double closedCircle(const ObstacleSpec& s, const Point2& x) {
+  return (x - s.center).norm() - s.radius;
+}
+
+double closedBox(const ObstacleSpec& s, const Point2& x) {
+  const Point2 local = Eigen::Rotation2Dd(-s.angle) * (x - s.center);
+  const Point2 q = local.cwiseAbs() - s.halfExtents;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+double segmentDistance(const Point2& a, const Point2& b, const Point2& x) {
+  const Point2 ab = b - a;
+  const double t = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (x - (a + t * ab)).norm();
+}
+
+double closedPolygon(const ObstacleSpec& s, const Point2& x) {
+  const std::vector<Point2>& v = s.vertices;
+  double d = kInf;
+  int winding = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point2& a = v[i];
+    const Point2& b = v[(i + 1) % v.size()];
+    if (a != b) d = std::min(d, segmentDistance(a, b, x));
+    const double side = (b.x() - a.x()) * (x.y() - a.y()) - (x.x() - a.x()) * (b.y() - a.y());
+    if (a.y() <= x.y()) {
+      if (b.y() > x.y() && side > 0) ++winding;
+    } else if (b.y() <= x.y() && side < 0) {
+      --winding;
+    }
+  }
+  return winding != 0 ? -d : d;
+}
+
+}  // namespace
+
+struct ObstacleField::Impl {
+  double vehicleRadius = 0.0;
+  std::vector<ObstacleSpec> specs;
+  std::vector<Entry> entries;  // not resized after construction: FCL user data points here
+  fcl::DynamicAABBTreeCollisionManagerd broadphase;
+
+  ClearanceQuery finish(const Candidate& c, const Point2& x) const {
+    ClearanceQuery q;
+    q.distance = c.signedDistance - vehicleRadius;
+    q.nearest = c.obstacle >= 0 ? c.nearest : x;
+    q.gradient = c.gradient;
+    q.obstacle = c.obstacle;
+    return q;
+  }
+};
+
+ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius)) {
+    throw std::invalid_argument("ObstacleField: vehicle radius must be finite and >= 0");
+  }
+  impl_->vehicleRadius = vehicleRadius;
+  impl_->specs = std::move(obstacles);
+  impl_->entries.reserve(impl_->specs.size());
+  std::vector<fcl::CollisionObjectd*> objects;
+  for (std::size_t i = 0; i < impl_->specs.size(); ++i) {
+    impl_->entries.push_back(makeEntry(impl_->specs[i], static_cast<int>(i)));
+  }
+  for (Entry& e : impl_->entries) {
+    e.object->setUserData(&e);
+    objects.push_back(e.object.get());
+  }
+  impl_->broadphase.registerObjects(objects);
+  impl_->broadphase.setup();
+}
+
+ObstacleField ObstacleField::fromPolygons(const std::vector<std::vector<Point2>>& polygons,
+                                          double vehicleRadius) {
+  std::vector<ObstacleSpec> specs;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    ObstacleSpec s;
+    s.name = "polygon " + std::to_string(i);
+    s.kind = ObstacleKind::kPolygon;
+    s.vertices = polygons[i];  // convexParts left empty: the outline may be non-convex
+    specs.push_back(std::move(s));
+  }
+  return ObstacleField(std::move(specs), vehicleRadius);
+}
+
+ObstacleField::ObstacleField(ObstacleField&&) noexcept = default;
+ObstacleField& ObstacleField::operator=(ObstacleField&&) noexcept = default;
+ObstacleField::~ObstacleField() = default;
+
+ClearanceQuery ObstacleField::query(const Point2& x) const {
+  Probe probe(x);
+  BroadphaseData data;
+  data.x = &x;
+  data.probe = &probe.object();
+  impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
+  return impl_->finish(data.best, x);
+}
+
+ClearanceQuery ObstacleField::queryBruteForce(const Point2& x) const {
+  Probe probe(x);
+  Candidate best;
+  for (const Entry& e : impl_->entries) {
+    const Candidate c = evaluate(e, probe.object(), x, MeshPath::kFclDistance);
+    if (c.signedDistance < best.signedDistance) best = c;
+  }
+  return impl_->finish(best, x);
+}
+
+double ObstacleField::closedForm(const Point2& x) const {
+  double best = kInf;
+  for (const ObstacleSpec& s : impl_->specs) {
+    switch (s.kind) {
+      case ObstacleKind::kCircle: best = std::min(best, closedCircle(s, x)); break;
+      case ObstacleKind::kBox: best = std::min(best, closedBox(s, x)); break;
+      case ObstacleKind::kPolygon: best = std::min(best, closedPolygon(s, x)); break;
+    }
+  }
+  return best - impl_->vehicleRadius;
+}
+
+double ObstacleField::vehicleRadius() const { return impl_->vehicleRadius; }
+int ObstacleField::size() const { return static_cast<int>(impl_->specs.size()); }
+const std::vector<ObstacleSpec>& ObstacleField::obstacles() const { return impl_->specs; }
+
+}  // namespace hb

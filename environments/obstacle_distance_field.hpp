@@ -1,0 +1,23 @@
+// ObstacleDistanceField: an ObstacleField (FCL) seen through the DistanceField interface that
+// barrier functions and hazard sets use.
+#pragma once
+
+#include "environments/distance_field.hpp"
+#include "environments/obstacle_distance.hpp"
+
+namespace hb {
+
+class ObstacleDistanceField final : public DistanceField {
+ public:
+  explicit ObstacleDistanceField(ObstacleField field) : field_(std::move(field)) {}
+  Clearance clearance(const Eigen::Vector2d& x) const override {
+    const ClearanceQuery q = field_.query(x);
+    return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
+  }
+  const ObstacleField& field() const { return field_; }
+
+ private:
+  ObstacleField field_;
+};
+
+}  // namespace hb
