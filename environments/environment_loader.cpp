@@ -743,8 +743,8 @@ void Reader::controller(const Field& f, MapControllerParameters& out) const {
   if (const Field* g = view.find("gamma")) out.gamma = positive(*g);
   if (const Field* a = view.find("wedge_half_angle_deg")) {
     const double deg = number(*a);
-    if (deg <= 0 || deg >= 90)
-      fail(*a, "must be in (0, 90) degrees (got " + a->node.Scalar() + ")");
+    if (deg <= 0 || deg > 45)
+      fail(*a, "must be in (0, 45] degrees (got " + a->node.Scalar() + ")");
     out.wedgeHalfAngle = deg * std::numbers::pi / 180;
   }
 }
@@ -778,6 +778,7 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   bounds(required(view, "bounds"), spec);
   const Field targetField = required(view, "target");
   spec.target = point(targetField);
+  spec.targetLine = targetField.line;
   requireInBounds(targetField, spec.target, spec);
   if (const Field* v = view.find("vehicle_radius")) spec.vehicleRadius = nonNegative(*v);
 

@@ -28,7 +28,7 @@
 //     mu: 1.1                   # > 1 (hysteresis factor of the paper's H_c)
 //     lambda: 0.09              # > 0
 //     gamma: 0.5                # > 0
-//     wedge_half_angle_deg: 30  # in (0, 90)
+//     wedge_half_angle_deg: 30  # in (0, 45]
 //
 // Numbers are plain YAML numbers (no expressions; a quoted "0.5" is a string and refused); .nan
 // and .inf are refused. Unknown keys, duplicate keys, wrong types and missing required fields

@@ -58,6 +58,7 @@ struct EnvironmentSpec {
   std::string description;  // free text from the file, may be empty
   Point2 boundsLo = Point2(-1, -1), boundsHi = Point2(1, 1);
   Point2 target = Point2::Zero();
+  int targetLine = 0;
   double vehicleRadius = 0.0;  // 0 = a point vehicle
   std::vector<ObstacleSpec> obstacles;
   std::vector<NamedStart> starts;

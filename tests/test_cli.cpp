@@ -90,6 +90,87 @@ TEST(Cli, MarginsJson) {
   EXPECT_NEAR(j["jump"]["distance"].get<double>(), 0.130993, 1e-4);
 }
 
+std::string mapFile(const std::string& name) {
+  return std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml";
+}
+
+TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
+  const CliRun ok = run("check-env " + mapFile("paper_ex52"));
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("saddle"), std::string::npos);
+  EXPECT_NE(ok.out.find("hybrid two-region construction: valid"), std::string::npos);
+  const CliRun trap = run("check-env " + mapFile("bad_trap"));
+  EXPECT_EQ(trap.code, 3) << trap.out;
+  EXPECT_NE(trap.out.find("REFUSED"), std::string::npos);
+  EXPECT_NE(trap.out.find("has a minimum at (2.03"), std::string::npos) << trap.out;
+  // And the controller itself is refused there, with the reason, before anything is written.
+  const fs::path d = tempDir("trap");
+  const CliRun sim = run("simulate --env " + mapFile("bad_trap") + " --controller hybrid --start outside --out " + d.string());
+  EXPECT_EQ(sim.code, 2) << sim.out;
+  EXPECT_NE(sim.out.find("does not apply"), std::string::npos) << sim.out;
+  EXPECT_FALSE(fs::exists(d));
+}
+
+TEST(CliEnv, SimulateOnAMapWithANamedStart) {
+  const fs::path d = tempDir("env_sim");
+  const CliRun r = run("simulate --env " + mapFile("paper_ex52") +
+                       " --controller single-barrier --start x0_0 --noise zero --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(s["outcome"], "reached");
+  EXPECT_GT(s["min_clearance"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["start"][1].get<double>(), -0.01);
+}
+
+TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
+  const CliRun r = run("saddles --env " + mapFile("paper_ex52") + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  int saddles = 0;
+  for (const auto& c : j) {
+    for (const char* k : {"kind", "position", "eigenvalues", "stable_direction", "unstable_direction"})
+      EXPECT_TRUE(c.contains(k)) << k;
+    saddles += c["kind"] == "saddle";
+  }
+  EXPECT_EQ(saddles, 1);
+}
+
+TEST(CliEnv, BadEnvironmentFilesGetFileLineFieldAndExitTwo) {
+  const fs::path dir = tempDir("bad_env");
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string base = "name: t\nbounds: {lo: [-1, -1], hi: [4, 1]}\n";
+  struct Case {
+    std::string text, mentions;
+  };
+  const std::vector<Case> cases = {
+      {base + "target: [3, 0]\ncolour: red\n", ":4: colour"},
+      {base + "target: [3, .nan]\n", ":3: target"},
+      {base + "target: [1, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n",
+       ":3: target: inside obstacle 'd'"},
+      {base + "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n"
+              "starts:\n  - {name: s, position: [1.1, 0]}\n",
+       ":7: starts[0]: start 's' inside obstacle 'd'"},
+      {base + "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: -1}\n",
+       "radius"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    std::string name = "m";  // appended piecewise: GCC 12 warns (-Wrestrict) on "m" + to_string
+    name += std::to_string(i);
+    name += ".yaml";
+    const std::string f = write(name, cases[i].text);
+    const CliRun r = run("check-env " + f);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_NE(r.out.find(f), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(cases[i].mentions), std::string::npos) << r.out;
+  }
+}
+
 struct BadInput {
   const char* args;
   const char* mentions;

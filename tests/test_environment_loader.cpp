@@ -90,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
                                            MapCounts{"sphere_world.yaml", 4, 8, 0},
                                            MapCounts{"forest20.yaml", 22, 5, 1},
                                            MapCounts{"clutter.yaml", 4, 3, 1},
-                                           MapCounts{"bad_overlap.yaml", 2, 1, 0}),
+                                           MapCounts{"close_pair.yaml", 2, 1, 0},
+                                           MapCounts{"bad_trap.yaml", 1, 2, 0}),
                          [](const auto& info) {
                            const std::string& f = info.param.file;
                            return f.substr(0, f.find('.'));
@@ -184,8 +185,8 @@ TEST(ShippedMaps, ClutterShapesAreWellSeparatedAndDecomposed) {
   }
 }
 
-TEST(ShippedMaps, BadOverlapParsesButItsBarrierSupportsMeet) {
-  const EnvironmentSpec spec = hb::loadEnvironment(mapPath("bad_overlap.yaml"));
+TEST(ShippedMaps, ClosePairParsesAndItsBarrierSupportsMeet) {
+  const EnvironmentSpec spec = hb::loadEnvironment(mapPath("close_pair.yaml"));
   ASSERT_EQ(spec.obstacles.size(), 2u);
   const auto &a = spec.obstacles[0], &b = spec.obstacles[1];
   const double gap = (a.center - b.center).norm() - a.radius - b.radius;
@@ -325,7 +326,7 @@ TEST(Refusals, SizesMustBePositive) {
   expectRefusal(kHead + "controller: {mu: 1}\n",
                 "maps/x.yaml:5: controller.mu: must be > 1 (got 1)");
   expectRefusal(kHead + "controller: {wedge_half_angle_deg: 90}\n",
-                "maps/x.yaml:5: controller.wedge_half_angle_deg: must be in (0, 90) degrees (got "
+                "maps/x.yaml:5: controller.wedge_half_angle_deg: must be in (0, 45] degrees (got "
                 "90)");
 }
 

@@ -15,6 +15,8 @@
 #include "controllers/robustness_margins.hpp"
 #include "environments/environment_loader.hpp"
 
+#include <Eigen/Geometry>
+
 namespace hb {
 namespace fs = std::filesystem;
 
@@ -144,14 +146,22 @@ Command addSets(CLI::App& app) {
   addProblemOptions(*cmd, *o);
   cmd->add_option("--spacing", *spacing, "Grid spacing")->capture_default_str();
   cmd->add_option("--out", *out, "Output CSV file")->required();
-  return [o, spacing, out] {
+  return [cmd, o, spacing, out] {
     requirePositive("--spacing", *spacing);
     o->controller.kind = "hybrid";
-    const Problem problem = makeExample(o->example, o->controller);
-    const auto& c = static_cast<const HybridLyapunovController&>(*problem.controller);
-    const Box& b = problem.environment.region;
+    const LoadedProblem lp = loadProblem(*cmd, *o);
+    const auto& c = static_cast<const HybridLyapunovController&>(*lp.problem.controller);
+    // On maps, also the clearance d and the single-barrier V of eq. (11).
+    std::shared_ptr<const LyapunovFunction> single;
+    std::shared_ptr<const DistanceField> clearance;
+    if (lp.env) {
+      const MapFields fields = buildMapFields(*lp.env);
+      clearance = fields.obstacles;
+      single = std::make_shared<BarrierLyapunov>(lp.env->target, fields.obstacles, fields.barrier);
+    }
+    const Box& b = lp.problem.environment.region;
     const int m = c.numModes();
-    std::string s = "x1,x2";
+    std::string s = single ? "x1,x2,d,V" : "x1,x2";
     for (const char* col : {"V", "hC", "hD"})
       for (int q = 1; q <= m; ++q) s += "," + std::string(col) + std::to_string(q);
     s += "\n";
@@ -159,14 +169,22 @@ Command addSets(CLI::App& app) {
     const int n2 = static_cast<int>(std::round((b.hi[1] - b.lo[1]) / *spacing));
     char buf[64];
     Vec y(2);
+    auto put = [&](double v) {
+      std::snprintf(buf, sizeof buf, ",%.8g", v);
+      s += buf;
+    };
     for (int i2 = 0; i2 <= n2; ++i2)
       for (int i1 = 0; i1 <= n1; ++i1) {
         y << b.lo[0] + i1 * *spacing, b.lo[1] + i2 * *spacing;
         std::snprintf(buf, sizeof buf, "%.6g,%.6g", y[0], y[1]);
         s += buf;
-        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.lyapunov(y, q)), s += buf;
-        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.flowSetValue(y, q)), s += buf;
-        for (int q = 0; q < m; ++q) std::snprintf(buf, sizeof buf, ",%.8g", c.jumpSetValue(y, q)), s += buf;
+        if (single) {
+          put(clearance->clearance(Eigen::Vector2d(y[0], y[1])).distance);
+          put(single->value(y));
+        }
+        for (int q = 0; q < m; ++q) put(c.lyapunov(y, q));
+        for (int q = 0; q < m; ++q) put(c.flowSetValue(y, q));
+        for (int q = 0; q < m; ++q) put(c.jumpSetValue(y, q));
         s += "\n";
       }
     const fs::path path(*out);
@@ -328,6 +346,115 @@ Command addSaddles(CLI::App& app) {
   };
 }
 
+namespace {
+
+const char* kindName(ObstacleKind k) {
+  switch (k) {
+    case ObstacleKind::kCircle: return "circle";
+    case ObstacleKind::kBox: return "box";
+    case ObstacleKind::kPolygon: return "polygon";
+  }
+  return "?";
+}
+
+nlohmann::json pointJson(const Point2& p) { return {p.x(), p.y()}; }
+
+// The outline of a box or polygon (counter-clockwise), for plots.
+std::vector<Point2> outline(const ObstacleSpec& o) {
+  if (o.kind == ObstacleKind::kPolygon) return o.vertices;
+  std::vector<Point2> v;
+  const Eigen::Rotation2Dd r(o.angle);
+  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
+    v.push_back(o.center + r * Point2(s.x() * o.halfExtents.x(), s.y() * o.halfExtents.y()));
+  if (o.kind == ObstacleKind::kCircle) v.clear();
+  return v;
+}
+
+nlohmann::json obstacleJson(const ObstacleSpec& o) {
+  nlohmann::json j = {{"name", o.name}, {"type", kindName(o.kind)}, {"line", o.line}};
+  if (o.kind == ObstacleKind::kCircle) {
+    j["center"] = pointJson(o.center);
+    j["radius"] = o.radius;
+  } else {
+    nlohmann::json v = nlohmann::json::array();
+    for (const Point2& p : outline(o)) v.push_back(pointJson(p));
+    j["outline"] = v;
+  }
+  return j;
+}
+
+nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
+  nlohmann::json j = {{"name", env.name}, {"file", env.file},
+                      {"bounds", {{"lo", pointJson(env.boundsLo)}, {"hi", pointJson(env.boundsHi)}}},
+                      {"target", pointJson(env.target)}, {"vehicle_radius", env.vehicleRadius},
+                      {"barrier_width", f.barrier.width()}};
+  j["obstacles"] = nlohmann::json::array();
+  for (const ObstacleSpec& o : env.obstacles) j["obstacles"].push_back(obstacleJson(o));
+  j["starts"] = nlohmann::json::array();
+  for (const NamedStart& s : env.starts)
+    j["starts"].push_back({{"name", s.name}, {"position", pointJson(s.position)}});
+  for (int q = 0; q < 2; ++q) {
+    nlohmann::json w = nlohmann::json::array();
+    for (const ObstacleSpec& o : f.wedges[static_cast<std::size_t>(q)]) w.push_back(obstacleJson(o));
+    j["wedges"][std::to_string(q + 1)] = w;
+  }
+  nlohmann::json single = nlohmann::json::array();
+  for (const CriticalPoint& c : f.singleBarrierCritical) single.push_back(criticalJson(c));
+  j["critical_points"]["single_barrier"] = single;
+  for (int q = 0; q < 2; ++q) {
+    nlohmann::json m = nlohmann::json::array();
+    for (const CriticalPoint& c : h.critical[static_cast<std::size_t>(q)]) m.push_back(criticalJson(c));
+    j["critical_points"]["V_" + std::to_string(q + 1)] = m;
+  }
+  j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};
+  return j;
+}
+
+void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
+  std::printf("%s (%s)\n", env.name.c_str(), env.file.c_str());
+  std::printf("  workspace [%g, %g] x [%g, %g], target (%g, %g), vehicle radius %g, barrier width %g\n",
+              env.boundsLo.x(), env.boundsHi.x(), env.boundsLo.y(), env.boundsHi.y(),
+              env.target.x(), env.target.y(), env.vehicleRadius, f.barrier.width());
+  std::printf("  obstacles: %zu\n", env.obstacles.size());
+  for (const ObstacleSpec& o : env.obstacles)
+    std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
+  std::printf("  free space: target clearance %.4g\n", f.obstacles->clearance(env.target).distance);
+  for (const NamedStart& s : env.starts)
+    std::printf("    start %-10s (%g, %g) clearance %.4g\n", s.name.c_str(), s.position.x(),
+                s.position.y(), f.obstacles->clearance(s.position).distance);
+  printCritical("  single-barrier V", f.singleBarrierCritical);
+  std::printf("  regions: %zu blocking wedge pair(s), one per saddle of V\n", f.wedges[0].size());
+  printCritical("  V_1", h.critical[0]);
+  printCritical("  V_2", h.critical[1]);
+  if (h.valid) {
+    std::printf("  hybrid two-region construction: valid\n");
+  } else {
+    std::printf("  hybrid two-region construction: REFUSED\n");
+    for (const std::string& r : h.reasons) std::printf("    - %s\n", r.c_str());
+  }
+}
+
+}  // namespace
+
+Command addCheckEnv(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check-env", "Validate an environment file and report what it holds");
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("file", *file, "Environment file (YAML)")->required();
+  cmd->add_flag("--json", *json, "Print the report as JSON (geometry, regions, critical points)");
+  return [file, json] {
+    const EnvironmentSpec env = loadEnvOrThrow(*file);
+    const MapFields fields = buildMapFields(env);
+    checkFreeSpace(env, fields);
+    const HybridValidity h = checkHybridConstruction(env, fields);
+    if (*json)
+      std::cout << envJson(env, fields, h).dump(2) << "\n";
+    else
+      printEnvReport(env, fields, h);
+    return h.valid ? 0 : 3;
+  };
+}
+
 int runCli(int argc, char** argv) {
   CLI::App app{
       "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
@@ -338,7 +465,8 @@ int runCli(int argc, char** argv) {
       {"margins", addMargins(app)},
       {"sets", addSets(app)},
       {"tolerance", addTolerance(app)},
-      {"saddles", addSaddles(app)}};
+      {"saddles", addSaddles(app)},
+      {"check-env", addCheckEnv(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,6 +16,7 @@ Command addMargins(CLI::App& app);
 Command addSets(CLI::App& app);
 Command addTolerance(CLI::App& app);
 Command addSaddles(CLI::App& app);
+Command addCheckEnv(CLI::App& app);
 
 // Parses and runs; prints one-line errors; returns the process exit code.
 int runCli(int argc, char** argv);

@@ -1,6 +1,7 @@
 #include "bench/cli/env_problem.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "bench/cli/errors.hpp"
 #include "controllers/gradient_controller.hpp"
@@ -66,6 +67,70 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
   return findCriticalPoints(v, free, o);
 }
 
+namespace {
+
+std::string pointText(const Point2& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", p.x(), p.y());
+  return buf;
+}
+
+}  // namespace
+
+HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields,
+                                       double spacing) {
+  HybridValidity v;
+  for (int q = 0; q < 2; ++q) {
+    auto& points = v.critical[static_cast<std::size_t>(q)];
+    points = criticalPoints(env, fields, q);
+    for (const CriticalPoint& c : points) {
+      const bool target = c.kind == CriticalKind::kMinimum && (c.position - env.target).norm() < 1e-6;
+      if (target) continue;
+      v.valid = false;
+      v.reasons.push_back("V_" + std::to_string(q + 1) + " has a " + toString(c.kind) + " at " +
+                          pointText(c.position) + " in O_" + std::to_string(q + 1) +
+                          ", besides the target: a solution can stop there in mode " +
+                          std::to_string(q + 1));
+    }
+  }
+  const Point2 extent = env.boundsHi - env.boundsLo;
+  const double h = spacing > 0 ? spacing : std::min(extent.x(), extent.y()) / 100.0;
+  int uncovered = 0;
+  Point2 first = Point2::Zero();
+  for (double x = env.boundsLo.x(); x <= env.boundsHi.x(); x += h)
+    for (double y = env.boundsLo.y(); y <= env.boundsHi.y(); y += h) {
+      const Point2 p(x, y);
+      if (fields.obstacles->clearance(p).distance <= 0) continue;
+      if (fields.regionComplement[0]->clearance(p).distance > 0 ||
+          fields.regionComplement[1]->clearance(p).distance > 0)
+        continue;
+      if (uncovered++ == 0) first = p;
+    }
+  if (uncovered > 0) {
+    v.valid = false;
+    v.reasons.push_back(std::to_string(uncovered) + " free grid point(s), e.g. " +
+                        pointText(first) + ", lie in neither O_1 nor O_2 (two wedges cross)");
+  }
+  return v;
+}
+
+void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields) {
+  auto where = [&](int line, const std::string& field) {
+    return env.file + ":" + std::to_string(line) + ": " + field + ": ";
+  };
+  auto inside = [&](const Point2& p) {
+    const Clearance c = fields.obstacles->clearance(p);
+    return c.distance <= 0 ? env.obstacles[static_cast<std::size_t>(c.obstacle)].name : "";
+  };
+  if (const std::string o = inside(env.target); !o.empty())
+    throw UsageError(where(env.targetLine, "target") + "inside obstacle '" + o +
+                     "' (for vehicle radius " + formatNumber(env.vehicleRadius) + ")");
+  for (std::size_t i = 0; i < env.starts.size(); ++i)
+    if (const std::string o = inside(env.starts[i].position); !o.empty())
+      throw UsageError(where(env.starts[i].line, "starts[" + std::to_string(i) + "]") +
+                       "start '" + env.starts[i].name + "' inside obstacle '" + o + "'");
+}
+
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec) {
   Problem p;
@@ -80,6 +145,10 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     };
     p.controller = std::make_shared<GradientController>("single-barrier", v, 0.0, escape);
   } else if (spec.kind == "hybrid") {
+    const HybridValidity validity = checkHybridConstruction(env, fields);
+    if (!validity.valid)
+      throw UsageError("--controller hybrid: the two-region construction does not apply to " +
+                       env.file + ": " + validity.reasons.front());
     std::vector<std::shared_ptr<const LyapunovFunction>> v;
     for (const auto& field : fields.regionComplement)
       v.push_back(std::make_shared<BarrierLyapunov>(env.target, field, fields.barrier));

@@ -38,7 +38,23 @@ HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisP
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode = -1);
 
-// kind: single-barrier | hybrid. Throws UsageError on an unknown kind.
+// Whether the hybrid two-region construction is valid on the map: neither V_q may have a
+// critical point in the free space other than the minimum at the target (a trap the hysteresis
+// cannot leave), and every free point must lie in O_1 or O_2 (checked on a grid of `spacing`).
+struct HybridValidity {
+  bool valid = true;
+  std::vector<std::string> reasons;  // one sentence each
+  std::array<std::vector<CriticalPoint>, 2> critical;  // of V_1, V_2
+};
+HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields,
+                                       double spacing = 0.0);
+
+// File-level geometric checks that need distances: the target and the named starts must be in
+// free space. Throws UsageError `FILE:LINE: FIELD: reason`.
+void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields);
+
+// kind: single-barrier | hybrid. The hybrid controller is refused (UsageError with the reasons)
+// where checkHybridConstruction fails. Throws UsageError on an unknown kind.
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec);
 

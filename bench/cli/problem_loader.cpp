@@ -24,6 +24,7 @@ LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
   if (cmd.count("--lambda") == 0) h.lambda = fromMap.lambda;
   if (cmd.count("--gamma") == 0) h.gamma = fromMap.gamma;
   const MapFields fields = buildMapFields(*lp.env);
+  checkFreeSpace(*lp.env, fields);
   lp.problem = makeMapProblem(*lp.env, fields, o.controller);
   return lp;
 }

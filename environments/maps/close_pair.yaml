@@ -1,7 +1,7 @@
-# Deliberately bad: two disks 0.3 apart (boundary to boundary), so their barrier supports of
-# width 0.5 overlap. The file is well formed and loads; the multi-obstacle construction, which
-# needs disjoint supports, must refuse it. Kept as a test fixture for that refusal.
-name: bad_overlap
+# Two disks 0.3 apart (boundary to boundary), so their barrier supports of width 0.5 overlap and
+# the single-barrier V has a saddle behind each. The hybrid construction anchors a wedge pair at
+# each saddle and stays valid: close obstacles are not what breaks it (see bad_trap.yaml).
+name: close_pair
 description: "Two disks whose barrier supports (width 0.5) meet: gap 0.3 < 2 * 0.5"
 bounds: {lo: [-1, -2], hi: [5, 2]}
 target: [4, 0]
