@@ -3,5 +3,6 @@ add_library(hb_controllers
   barrier_lyapunov.cpp
   gradient_controller.cpp
   hybrid_lyapunov_controller.cpp
-  robustness_margins.cpp)
+  robustness_margins.cpp
+  wedge_hybrid_controller.cpp)
 target_link_libraries(hb_controllers PUBLIC hb_core hb_environments PRIVATE hb_warnings)

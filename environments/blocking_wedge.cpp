@@ -71,4 +71,28 @@ std::array<ObstacleSpec, 2> blockingWedgesAt(const std::string& name, int line, 
   return w;
 }
 
+std::vector<Point2> clipConvexToBox(const std::vector<Point2>& polygon, const Point2& lo,
+                                    const Point2& hi) {
+  std::vector<Point2> out = polygon;
+  // Each box side as a half-plane  s * (p[axis] - bound) <= 0.
+  const struct {
+    int axis;
+    double bound, sign;
+  } sides[4] = {{0, hi.x(), 1}, {0, lo.x(), -1}, {1, hi.y(), 1}, {1, lo.y(), -1}};
+  for (const auto& side : sides) {
+    std::vector<Point2> in;
+    in.swap(out);
+    const auto value = [&](const Point2& p) { return side.sign * (p[side.axis] - side.bound); };
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const Point2& a = in[i];
+      const Point2& b = in[(i + 1) % in.size()];
+      const double va = value(a), vb = value(b);
+      if (va <= 0) out.push_back(a);
+      if ((va < 0 && vb > 0) || (va > 0 && vb < 0)) out.push_back(a + (b - a) * (va / (va - vb)));
+    }
+    if (out.empty()) break;
+  }
+  return out;
+}
+
 }  // namespace hb

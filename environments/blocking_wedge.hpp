@@ -14,6 +14,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "environments/environment_spec.hpp"
 
@@ -31,5 +32,11 @@ std::array<ObstacleSpec, 2> blockingWedges(const ObstacleSpec& obstacle, const P
 // of the single-barrier V: apex = the saddle's nearest obstacle point, b towards the saddle).
 std::array<ObstacleSpec, 2> blockingWedgesAt(const std::string& name, int line, const Point2& apex,
                                              const Point2& b, double halfAngle, double length);
+
+// The convex polygon clipped to the box [lo, hi] (Sutherland-Hodgman); empty if disjoint. The
+// wedges are clipped to the workspace grown by more than the barrier width: beyond that they
+// change nothing inside the workspace, and small wedges let the broadphase prune.
+std::vector<Point2> clipConvexToBox(const std::vector<Point2>& polygon, const Point2& lo,
+                                    const Point2& hi);
 
 }  // namespace hb

@@ -337,6 +337,7 @@ double pruneBound(double best) {
 struct BroadphaseData {
   const Point2* x = nullptr;
   const fcl::CollisionObjectd* probe = nullptr;
+  ObstacleFilter filter;
   Candidate best;
 };
 
@@ -345,6 +346,10 @@ bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
   auto& q = *static_cast<BroadphaseData*>(data);
   const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
   const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
+  if (q.filter.include && !q.filter.include(entry.index, q.filter.context)) {
+    minDistance = pruneBound(q.best.signedDistance);
+    return false;
+  }
   const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
   if (c.signedDistance < q.best.signedDistance) q.best = c;
   minDistance = pruneBound(q.best.signedDistance);
@@ -441,11 +446,14 @@ ObstacleField::ObstacleField(ObstacleField&&) noexcept = default;
 ObstacleField& ObstacleField::operator=(ObstacleField&&) noexcept = default;
 ObstacleField::~ObstacleField() = default;
 
-ClearanceQuery ObstacleField::query(const Point2& x) const {
+ClearanceQuery ObstacleField::query(const Point2& x) const { return query(x, ObstacleFilter{}); }
+
+ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter) const {
   Probe probe(x);
   BroadphaseData data;
   data.x = &x;
   data.probe = &probe.object();
+  data.filter = filter;
   impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
   return impl_->finish(data.best, x);
 }

@@ -55,6 +55,15 @@ struct ClearanceQuery {
   int obstacle = -1;
 };
 
+// Restricts a query to some obstacles: include(index, context) says whether obstacle `index`
+// takes part (a plain function pointer, so that filtered queries stay allocation-free). The
+// hybrid controller on maps keeps every blocking wedge in one field and selects, per mode,
+// which wedges count.
+struct ObstacleFilter {
+  bool (*include)(int index, const void* context) = nullptr;  // null: every obstacle
+  const void* context = nullptr;
+};
+
 class ObstacleField {
  public:
   // Throws std::invalid_argument for a negative or non-finite vehicle radius, a circle without a
@@ -74,6 +83,8 @@ class ObstacleField {
 
   // The clearance at x through the FCL broadphase (the production path).
   ClearanceQuery query(const Point2& x) const;
+  // The clearance from the obstacles the filter includes (+inf, obstacle -1 if none).
+  ClearanceQuery query(const Point2& x, const ObstacleFilter& filter) const;
   // The same by calling fcl::distance on every obstacle: a cross-check of the broadphase.
   ClearanceQuery queryBruteForce(const Point2& x) const;
   // The clearance from independent closed forms (circle, rotated box, polygon edges with a

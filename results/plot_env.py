@@ -370,15 +370,25 @@ def diagonal(env):
 
 
 def finite(h):
-    """Replace +-inf (and NaN) by finite stand-ins beyond the data range, so
-    that contourf can shade {h <= 0} including the infinite parts."""
+    """Replace +-inf (and NaN, as +inf) by finite stand-ins, so that contourf
+    can shade {h <= 0} including the infinite parts.  A node next to finite
+    ones gets the largest neighbouring magnitude (with its own sign), which
+    puts the zero crossing midway between the two nodes: the real boundary
+    (obstacle or wedge edge) lies somewhere in that cell.  Nodes further in
+    get a value beyond the whole data range."""
+    h = np.where(np.isnan(h), np.inf, h)
     ok = np.isfinite(h)
     if not ok.any():
-        return np.where(np.isposinf(h), 1.0, -1.0)
-    span = max(float(np.ptp(h[ok])), 1.0)
-    lo, hi = float(h[ok].min()) - span, float(h[ok].max()) + span
-    out = np.where(np.isposinf(h) | np.isnan(h), hi, h)
-    return np.where(np.isneginf(h), lo, out)
+        return np.where(h > 0, 1.0, -1.0)
+    big = 2.0 * max(float(np.abs(h[ok]).max()), 1.0)
+    mag = np.where(ok, np.abs(h), 0.0)
+    near = np.zeros_like(mag)
+    near[1:, :] = np.maximum(near[1:, :], mag[:-1, :])
+    near[:-1, :] = np.maximum(near[:-1, :], mag[1:, :])
+    near[:, 1:] = np.maximum(near[:, 1:], mag[:, :-1])
+    near[:, :-1] = np.maximum(near[:, :-1], mag[:, 1:])
+    near = np.where(near > 0, near, big)
+    return np.where(ok, h, np.where(h > 0, near, -near))
 
 
 def jump_rows(arc):
@@ -390,12 +400,12 @@ def jump_rows(arc):
 # Drawing helpers shared by the figures
 # --------------------------------------------------------------------------
 
-def workspace_axes(env, width=10.0, extra_h=0.0, max_h=8.5):
+def workspace_axes(env, width=10.0, max_h=8.5):
+    """Figure sized to the workspace's aspect ratio (equal axes), at most
+    width wide and max_h tall."""
     lx, ly = env["hi"][0] - env["lo"][0], env["hi"][1] - env["lo"][1]
     h = min(width * ly / lx, max_h)
-    fig, ax = plt.subplots(figsize=(width if h < max_h else max_h * lx / ly,
-                                    h + extra_h))
-    return fig, ax
+    return plt.subplots(figsize=(width if h < max_h else max_h * lx / ly, h))
 
 
 def frame(ax, env, pad=0.0):
@@ -416,6 +426,10 @@ def draw_obstacles(ax, env, ring=True, zorder=5):
         kw = dict(fc=OBSTACLE_FACE, ec=OBSTACLE_EDGE, lw=0.8, zorder=zorder)
         if o["type"] == "circle":
             ax.add_patch(Circle(o["center"], o["radius"], **kw))
+            if env["vehicle_radius"] > 0:  # what the vehicle's centre must avoid
+                ax.add_patch(Circle(o["center"], o["radius"] + env["vehicle_radius"],
+                                    fill=False, ec=OBSTACLE_EDGE, lw=0.8, ls="--",
+                                    zorder=zorder))
         else:
             ax.add_patch(Polygon(o["outline"], closed=True, **kw))
         if ring and obstacle_extent(o) < TINY_FRACTION * diagonal(env):
@@ -426,8 +440,11 @@ def draw_obstacles(ax, env, ring=True, zorder=5):
     return rings
 
 
-def obstacle_handles(rings):
+def obstacle_handles(rings, env):
     h = [Patch(fc=OBSTACLE_FACE, ec=OBSTACLE_EDGE, label="obstacle (to scale)")]
+    if env["vehicle_radius"] > 0 and any(o["type"] == "circle" for o in env["obstacles"]):
+        h.append(Line2D([], [], color=OBSTACLE_EDGE, lw=0.8, ls="--",
+                        label=f"disk grown by the vehicle radius {env['vehicle_radius']:g}"))
     if rings:
         h.append(Line2D([], [], marker="o", ms=12, mfc="none", mec=OBSTACLE_EDGE,
                         mew=1.2, ls="", label="ring around a tiny obstacle"))
@@ -762,7 +779,8 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
             norm = LogNorm(levels[0], levels[-1])
             # V = 0 at the target: masked, as LogNorm cannot place it.
             positive = np.ma.masked_where(~(grid["V"] > 0), grid["V"])
-            cs = ax.contour(grid["x1"], grid["x2"], positive, levels=levels, cmap=LEVEL_CMAP, norm=norm,
+            cs = ax.contour(grid["x1"], grid["x2"], positive, levels=levels,
+                            cmap=LEVEL_CMAP, norm=norm,
                             linewidths=0.7, zorder=2)
             cb = fig.colorbar(cs, ax=ax, fraction=0.03, pad=0.015)
             ticks = [m * 10.0 ** k for k in range(-4, 6) for m in (1, 2, 5)
@@ -775,7 +793,9 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
             level_items.append((Line2D([], [], color=LEVEL_CMAP(0.5), lw=0.8),
                                 f"level sets of $V$ ({len(levels)}, log-spaced)"))
         # The level through the saddle separates the ways around the obstacle.
-        sv = sorted({s["value"] for s in saddles(env) if "value" in s})
+        fin = grid["V"][np.isfinite(grid["V"])]
+        sv = sorted({s["value"] for s in saddles(env) if "value" in s
+                     and fin.size and fin.min() < s["value"] < fin.max()})
         if sv:
             ax.contour(grid["x1"], grid["x2"], np.ma.masked_invalid(grid["V"]),
                        levels=sv, colors="0.15", linewidths=1.0,
@@ -797,7 +817,7 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
     for sad in saddles(env):
         ax.plot(*sad["position"], ls="", zorder=9, **CP_STYLE["saddle"])
         draw_direction_arrows(ax, sad, arrow)
-    symbol_items = [(h, h.get_label()) for h in obstacle_handles(rings) + [target_handle()]]
+    symbol_items = [(h, h.get_label()) for h in obstacle_handles(rings, env) + [target_handle()]]
     symbol_items.append((Line2D([], [], color="0.3", marker=">", mec="white", ls="",
                                 ms=10), "start"))
     if saddles(env):
@@ -807,9 +827,9 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
              "stable direction (into the saddle)"),
             (Line2D([], [], color=UNSTABLE_COLOUR, marker=">", ls="-", lw=1.6, ms=6),
              "unstable direction (out of it)")]
-    if saddles(env) and single:
+    held = held_run(single, saddles(env)[0]) if saddles(env) and single else None
+    if held is not None:  # the zooms are about the run held at the saddle
         sad = saddles(env)[0]
-        held = held_run(single, sad)
         # Insets in the corners that cover the fewest trajectory points.
         lx, ly = env["hi"][0] - env["lo"][0], env["hi"][1] - env["lo"][1]
         side = 0.46
@@ -819,13 +839,12 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
         zoom_rect = corners[0]
         draw_saddle_zoom(ax, with_label_room(zoom_rect), env, single, styles, widths,
                          sad, held)
-        if held is not None:
-            w, h = size[0] * 1.15, size[1] * 0.55
-            rest = [c for c in free_corners(ax, single, avoid, (w, h))
-                    if not overlaps(c, zoom_rect)]
-            if rest:
-                draw_held_timeseries(ax, with_label_room(rest[0]), single, styles,
-                                     widths, sad, held)
+        w, h = size[0] * 1.15, size[1] * 0.55
+        rest = [c for c in free_corners(ax, single, avoid, (w, h))
+                if not overlaps(c, zoom_rect)]
+        if rest:
+            draw_held_timeseries(ax, with_label_room(rest[0]), single, styles,
+                                 widths, sad, held)
     ax.set_title(f"Example 5.2 / Figure 4 ({env['name']}): single-barrier "
                  f"controller $u = -\\nabla V(y)$", fontsize=11)
     fig.tight_layout()
@@ -833,7 +852,7 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
     save(fig, out_dir, "figure4.png", dpi)
 
 
-def with_label_room(rect, left=0.05, bottom=0.07, top=0.035):
+def with_label_room(rect, left=0.06, bottom=0.07, top=0.035):
     """Shrink an inset's box (axes fraction) so that its tick labels, axis
     labels (left, bottom) and title stay inside the main axes."""
     x, y, w, h = rect
@@ -957,7 +976,7 @@ def plot_figure5(env, grid, runs, out_dir, dpi):
                              "jump (mode switch)"))
         symbol_items.append((Line2D([], [], marker="o", color="0.45", mec="white", ms=9,
                                     ls=""), "start (marker per run, colour = $q_0$)"))
-    symbol_items += [(h, h.get_label()) for h in obstacle_handles(rings) + [target_handle()]]
+    symbol_items += [(h, h.get_label()) for h in obstacle_handles(rings, env) + [target_handle()]]
     frame(ax, env)
     hyst = hysteresis_text(hybrid)
     ax.set_title(f"Example 5.2 / Figure 5 ({env['name']}): hybrid controller"
@@ -1060,8 +1079,8 @@ def plot_map(env, out_dir, dpi):
         ax.plot(*c["position"], ls="", zorder=11, **CP_STYLE[c["kind"]])
     frame(ax, env, pad=0.02)
     wh, wl = wedge_handles(fill=False)
-    handles = [Line2D([], [], color="k", lw=1.2)] + obstacle_handles(rings) + wh
-    labels = ["workspace bounds"] + [h.get_label() for h in obstacle_handles(rings)] + wl
+    handles = [Line2D([], [], color="k", lw=1.2)] + obstacle_handles(rings, env) + wh
+    labels = ["workspace bounds"] + [h.get_label() for h in obstacle_handles(rings, env)] + wl
     handles.append(target_handle())
     labels.append("target")
     for kind in CP_KINDS:
@@ -1082,11 +1101,14 @@ def plot_map(env, out_dir, dpi):
     fig.tight_layout()
     label_starts(ax, env)  # after the layout: placement is in display space
     # The validity box goes under the axes, left-aligned with them.
-    # x from the axes, y from the bottom of the x-axis label.
-    ax.annotate(text, xy=(0.0, 0.0), xycoords=(ax.transAxes, ax.xaxis.label),
-                xytext=(0, -8), textcoords="offset points", ha="left", va="top",
-                fontsize=8.5, color=colour, family="monospace",
-                bbox=dict(boxstyle="round,pad=0.4", fc="white", ec=colour))
+    # Under the x-axis label, left-aligned with the axes (positions are
+    # final after the layout, and bbox_inches="tight" only crops).
+    fig.canvas.draw()
+    label_box = ax.xaxis.label.get_window_extent(fig.canvas.get_renderer())
+    y = ax.transAxes.inverted().transform((0.0, label_box.y0 - 10 * fig.dpi / 72))[1]
+    ax.text(0.0, y, text, transform=ax.transAxes, ha="left", va="top",
+            fontsize=8.5, color=colour, family="monospace",
+            bbox=dict(boxstyle="round,pad=0.4", fc="white", ec=colour))
     save(fig, out_dir, "map.png", dpi)
 
 

@@ -2,10 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include <Eigen/Geometry>
 
 #include "bench/cli/errors.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
+#include "controllers/wedge_hybrid_controller.hpp"
 #include "environments/blocking_wedge.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
@@ -38,8 +42,14 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
     const Clearance near = f.obstacles->clearance(c.position);
     const Point2 b = (c.position - near.nearest).normalized();
     const ObstacleSpec& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
-    const auto w = blockingWedgesAt(o.name, o.line, near.nearest, b, h, 10 * diag + 10 * width);
-    for (int q = 0; q < 2; ++q) f.wedges[static_cast<std::size_t>(q)].push_back(w[static_cast<std::size_t>(q)]);
+    auto w = blockingWedgesAt(o.name, o.line, near.nearest, b, h, 10 * diag + 10 * width);
+    const Point2 margin = Point2::Constant(width + 0.05 * diag);
+    for (int q = 0; q < 2; ++q) {
+      ObstacleSpec& wedge = w[static_cast<std::size_t>(q)];
+      wedge.vertices = clipConvexToBox(wedge.vertices, env.boundsLo - margin, env.boundsHi + margin);
+      wedge.convexParts = {wedge.vertices};
+      f.wedges[static_cast<std::size_t>(q)].push_back(wedge);
+    }
   }
   for (int q = 0; q < 2; ++q) {
     std::vector<ObstacleSpec> complement = env.obstacles;
@@ -77,8 +87,57 @@ std::string pointText(const Point2& p) {
 
 }  // namespace
 
-HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields,
-                                       double spacing) {
+namespace {
+
+// Points on the boundary of an obstacle, about `step` apart.
+std::vector<Point2> boundarySamples(const ObstacleSpec& o, double step) {
+  std::vector<Point2> ring;
+  if (o.kind == ObstacleKind::kCircle) {
+    const int n = std::max(64, static_cast<int>(2 * M_PI * o.radius / step));
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n;
+      ring.push_back(o.center + o.radius * Point2(std::cos(a), std::sin(a)));
+    }
+    return ring;
+  }
+  std::vector<Point2> corners = o.vertices;
+  if (o.kind == ObstacleKind::kBox) {
+    const Eigen::Rotation2Dd r(o.angle);
+    corners.clear();
+    for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
+      corners.push_back(o.center + r * s.cwiseProduct(o.halfExtents));
+  }
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Point2 a = corners[i], b = corners[(i + 1) % corners.size()];
+    const int n = std::max(1, static_cast<int>((b - a).norm() / step));
+    for (int k = 0; k < n; ++k) ring.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  return ring;
+}
+
+}  // namespace
+
+std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double width) {
+  std::vector<std::string> reasons;
+  const std::size_t n = env.obstacles.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<Point2> ring = boundarySamples(env.obstacles[i], width / 50);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const ObstacleField other({env.obstacles[j]}, env.vehicleRadius);
+      double gap = std::numeric_limits<double>::infinity();
+      for (const Point2& p : ring) gap = std::min(gap, other.query(p).distance);
+      gap -= env.vehicleRadius;  // the vehicle must fit: both sides are inflated
+      if (gap >= 2 * width) continue;
+      reasons.push_back("the barrier supports of '" + env.obstacles[i].name + "' and '" +
+                        env.obstacles[j].name + "' meet (gap " + formatNumber(std::round(gap * 1e4) / 1e4) +
+                        " < 2 x barrier width " + formatNumber(width) +
+                        "): B(min d) has a kink there whose valley can hold the vehicle");
+    }
+  }
+  return reasons;
+}
+
+HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields) {
   HybridValidity v;
   for (int q = 0; q < 2; ++q) {
     auto& points = v.critical[static_cast<std::size_t>(q)];
@@ -93,23 +152,9 @@ HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFiel
                           std::to_string(q + 1));
     }
   }
-  const Point2 extent = env.boundsHi - env.boundsLo;
-  const double h = spacing > 0 ? spacing : std::min(extent.x(), extent.y()) / 100.0;
-  int uncovered = 0;
-  Point2 first = Point2::Zero();
-  for (double x = env.boundsLo.x(); x <= env.boundsHi.x(); x += h)
-    for (double y = env.boundsLo.y(); y <= env.boundsHi.y(); y += h) {
-      const Point2 p(x, y);
-      if (fields.obstacles->clearance(p).distance <= 0) continue;
-      if (fields.regionComplement[0]->clearance(p).distance > 0 ||
-          fields.regionComplement[1]->clearance(p).distance > 0)
-        continue;
-      if (uncovered++ == 0) first = p;
-    }
-  if (uncovered > 0) {
+  for (const std::string& r : meetingSupports(env, fields.barrier.width())) {
     v.valid = false;
-    v.reasons.push_back(std::to_string(uncovered) + " free grid point(s), e.g. " +
-                        pointText(first) + ", lie in neither O_1 nor O_2 (two wedges cross)");
+    v.reasons.push_back(r);
   }
   return v;
 }
@@ -149,11 +194,12 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     if (!validity.valid)
       throw UsageError("--controller hybrid: the two-region construction does not apply to " +
                        env.file + ": " + validity.reasons.front());
-    std::vector<std::shared_ptr<const LyapunovFunction>> v;
-    for (const auto& field : fields.regionComplement)
-      v.push_back(std::make_shared<BarrierLyapunov>(env.target, field, fields.barrier));
+    std::vector<std::array<ObstacleSpec, 2>> pairs;
+    for (std::size_t k = 0; k < fields.wedges[0].size(); ++k)
+      pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
     try {
-      p.controller = std::make_shared<HybridLyapunovController>(v, spec.hysteresis);
+      p.controller = std::make_shared<WedgeHybridController>(
+          env.obstacles, pairs, env.vehicleRadius, env.target, fields.barrier, spec.hysteresis);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--") + e.what());
     }

@@ -38,16 +38,23 @@ HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisP
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode = -1);
 
-// Whether the hybrid two-region construction is valid on the map: neither V_q may have a
-// critical point in the free space other than the minimum at the target (a trap the hysteresis
-// cannot leave), and every free point must lie in O_1 or O_2 (checked on a grid of `spacing`).
+// Whether the hybrid construction is valid on the map: V_q may have no critical point in the
+// free space other than the minimum at the target (a trap the hysteresis cannot leave). Checked
+// for the two extreme modes (every pair excluding its first wedge, every pair its second): with
+// K pairs there are 2^K modes, and the others are not searched. Coverage needs no check: the two
+// wedges of a pair share only their apex, so every free point lies in some O_q.
 struct HybridValidity {
   bool valid = true;
   std::vector<std::string> reasons;  // one sentence each
   std::array<std::vector<CriticalPoint>, 2> critical;  // of V_1, V_2
 };
-HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields,
-                                       double spacing = 0.0);
+HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields);
+
+// Pairs of obstacles closer than twice the barrier width (their barrier supports meet): there
+// d is a minimum of two distances, V has a kink, and the kink is a valley of V along which the
+// gradient flow can stop without grad V ever vanishing (the critical-point search cannot see
+// it). One sentence per pair; the hybrid construction assumes there are none.
+std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double width);
 
 // File-level geometric checks that need distances: the target and the named starts must be in
 // free space. Throws UsageError `FILE:LINE: FIELD: reason`.

@@ -1,0 +1,73 @@
+// WedgeHybridController: the hybrid controller H_c of Section IV on an obstacle map, for any
+// number K of blocking-wedge pairs (one pair per saddle of the single-barrier V, see
+// environments/blocking_wedge.hpp), on a single integrator.
+//
+// Mode q in {0, ..., 2^K - 1}: bit k says which wedge of pair k is excluded from O_q (0: W_k1,
+// 1: W_k2). V_q(x) = 1/2 |x - x_t|^2 + B(d̄_q(x)), d̄_q the clearance from the obstacles and the
+// selected wedge of every pair (FCL, one broadphase over all of them with a per-mode filter),
+// V_q = +inf outside O_q. The hysteresis compares V_q with its neighbours q^k (pair k flipped):
+//   C_c = {V_q <= mu min(V_q, min_k V_q^k)} u {V_q <= gamma}
+//   D_c = {V_q >= (mu - lambda) min_k V_q^k},   Q_c = {q^k : V_q >= (mu - lambda) V_q^k}.
+// Flipping a pair whose wedge is not the nearest part of the excluded set can only bring a wedge
+// nearer, so it never lowers V: only the pair k* of the nearest wedge (within the barrier width)
+// matters, and an evaluation costs two field queries whatever K is. With K = 1 this is exactly
+// the paper's controller with V_1, V_2 of Example 5.2. Where no wedge is nearest the jump-set
+// function is (mu - lambda - 1) V_q > 0 (its value where k* appears, so it stays continuous),
+// and at the target, where V_q = 0, it is the least positive double: as for the
+// HybridLyapunovController, A x {q} is taken out of D_c (see that header). Metres, m^2.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/barrier_lyapunov.hpp"
+#include "controllers/hybrid_lyapunov_controller.hpp"
+#include "core/closed_loop.hpp"
+#include "environments/obstacle_distance.hpp"
+
+namespace hb {
+
+class WedgeHybridController final : public Controller {
+ public:
+  // Throws std::invalid_argument for more than 30 pairs or impossible parameters.
+  WedgeHybridController(const std::vector<ObstacleSpec>& obstacles,
+                        const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs,
+                        double vehicleRadius, const Point2& target, Barrier barrier,
+                        HysteresisParameters parameters);
+
+  std::string name() const override { return "hybrid"; }
+  int numModes() const override { return 1 << pairs_; }
+  void control(const Vec& y, int q, Vec& u) const override;
+  double flowSetValue(const Vec& y, int q) const override;
+  double jumpSetValue(const Vec& y, int q) const override;
+  void jumpModes(const Vec& y, int q, ModeCandidates& out) const override;
+  // Per pair, the wedge farther from y0 is excluded (the vehicle starts well inside O_q).
+  int initialMode(const Vec& y0) const override;
+
+  int pairs() const { return pairs_; }
+  // V_q(y) and its clearance d̄_q(y).
+  double lyapunov(const Vec& y, int q) const;
+  Clearance regionClearance(const Point2& y, int q) const;
+  const HysteresisParameters& parameters() const { return p_; }
+
+ private:
+  struct Evaluation {
+    double v;      // V_q(y)
+    double vFlip;  // V_q^k*(y), +inf when there is no k*
+    int kStar;     // -1 when the nearest part is an obstacle or none is within the width
+    Clearance c;   // d̄_q(y)
+  };
+  Evaluation evaluate(const Vec& y, int q) const;
+  double valueFrom(const Point2& y, double clearance) const;
+
+  ObstacleField field_;  // obstacles first, then W_k1, W_k2 for k = 0, ..., K-1
+  int obstacles_;
+  int pairs_;
+  Point2 target_;
+  Barrier barrier_;
+  HysteresisParameters p_;
+};
+
+}  // namespace hb
