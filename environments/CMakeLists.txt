@@ -2,7 +2,7 @@ find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_library(hb_environments
-  blocking_wedge.cpp
+  blocking_blade.cpp
   environment_loader.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp)

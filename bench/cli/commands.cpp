@@ -13,6 +13,7 @@
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/tolerance_sweep.hpp"
 #include "controllers/robustness_margins.hpp"
+#include "controllers/blade_hybrid_controller.hpp"
 #include "environments/environment_loader.hpp"
 
 #include <Eigen/Geometry>
@@ -150,7 +151,17 @@ Command addSets(CLI::App& app) {
     requirePositive("--spacing", *spacing);
     o->controller.kind = "hybrid";
     const LoadedProblem lp = loadProblem(*cmd, *o);
-    const auto& c = static_cast<const HybridLyapunovController&>(*lp.problem.controller);
+    const Controller& c = *lp.problem.controller;
+    // V_q by controller type; on maps with K wedge pairs, columns 1 and 2 are the two extreme
+    // modes (every pair excluding its first wedge, and every pair its second).
+    std::function<double(const Vec&, int)> lyapunov;
+    if (const auto* h = dynamic_cast<const HybridLyapunovController*>(&c))
+      lyapunov = [h](const Vec& y, int q) { return h->lyapunov(y, q); };
+    else if (const auto* w = dynamic_cast<const BladeHybridController*>(&c))
+      lyapunov = [w](const Vec& y, int q) { return w->lyapunov(y, q); };
+    else
+      throw UsageError("sets: the hybrid controller is not available here");
+    const int modes[2] = {0, c.numModes() - 1};
     // On maps, also the clearance d and the single-barrier V of eq. (11).
     std::shared_ptr<const LyapunovFunction> single;
     std::shared_ptr<const DistanceField> clearance;
@@ -160,10 +171,9 @@ Command addSets(CLI::App& app) {
       single = std::make_shared<BarrierLyapunov>(lp.env->target, fields.obstacles, fields.barrier);
     }
     const Box& b = lp.problem.environment.region;
-    const int m = c.numModes();
     std::string s = single ? "x1,x2,d,V" : "x1,x2";
     for (const char* col : {"V", "hC", "hD"})
-      for (int q = 1; q <= m; ++q) s += "," + std::string(col) + std::to_string(q);
+      for (int q = 1; q <= 2; ++q) s += "," + std::string(col) + std::to_string(q);
     s += "\n";
     const int n1 = static_cast<int>(std::round((b.hi[0] - b.lo[0]) / *spacing));
     const int n2 = static_cast<int>(std::round((b.hi[1] - b.lo[1]) / *spacing));
@@ -182,9 +192,9 @@ Command addSets(CLI::App& app) {
           put(clearance->clearance(Eigen::Vector2d(y[0], y[1])).distance);
           put(single->value(y));
         }
-        for (int q = 0; q < m; ++q) put(c.lyapunov(y, q));
-        for (int q = 0; q < m; ++q) put(c.flowSetValue(y, q));
-        for (int q = 0; q < m; ++q) put(c.jumpSetValue(y, q));
+        for (int q : modes) put(lyapunov(y, q));
+        for (int q : modes) put(c.flowSetValue(y, q));
+        for (int q : modes) put(c.jumpSetValue(y, q));
         s += "\n";
       }
     const fs::path path(*out);

@@ -9,8 +9,8 @@
 #include "bench/cli/errors.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
-#include "controllers/wedge_hybrid_controller.hpp"
-#include "environments/blocking_wedge.hpp"
+#include "controllers/blade_hybrid_controller.hpp"
+#include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
 
@@ -42,14 +42,11 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
     const Clearance near = f.obstacles->clearance(c.position);
     const Point2 b = (c.position - near.nearest).normalized();
     const ObstacleSpec& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
-    auto w = blockingWedgesAt(o.name, o.line, near.nearest, b, h, 10 * diag + 10 * width);
-    const Point2 margin = Point2::Constant(width + 0.05 * diag);
-    for (int q = 0; q < 2; ++q) {
-      ObstacleSpec& wedge = w[static_cast<std::size_t>(q)];
-      wedge.vertices = clipConvexToBox(wedge.vertices, env.boundsLo - margin, env.boundsHi + margin);
-      wedge.convexParts = {wedge.vertices};
-      f.wedges[static_cast<std::size_t>(q)].push_back(wedge);
-    }
+    // Long enough to leave the workspace grown by the barrier width from anywhere inside it.
+    const double length = 1.2 * diag + 3 * width;
+    const auto w = blockingBlades(o.name, o.line, near.nearest, b, h, length, 1e-3 * diag);
+    for (int q = 0; q < 2; ++q)
+      f.wedges[static_cast<std::size_t>(q)].push_back(w[static_cast<std::size_t>(q)]);
   }
   for (int q = 0; q < 2; ++q) {
     std::vector<ObstacleSpec> complement = env.obstacles;
@@ -198,7 +195,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     for (std::size_t k = 0; k < fields.wedges[0].size(); ++k)
       pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
     try {
-      p.controller = std::make_shared<WedgeHybridController>(
+      p.controller = std::make_shared<BladeHybridController>(
           env.obstacles, pairs, env.vehicleRadius, env.target, fields.barrier, spec.hysteresis);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--") + e.what());

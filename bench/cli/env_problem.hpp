@@ -26,7 +26,7 @@ struct MapFields {
 
 // Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
 // blocking wedges at each: apex at the saddle's nearest obstacle point, back direction towards
-// the saddle (see environments/blocking_wedge.hpp). Anchoring at the saddle, rather than at the
+// the saddle (see environments/blocking_blade.hpp). Anchoring at the saddle, rather than at the
 // obstacle's centre, removes the saddle from both V_q even behind rotated boxes and polygons.
 MapFields buildMapFields(const EnvironmentSpec& env);
 

@@ -1,10 +1,11 @@
-// WedgeHybridController: the hybrid controller H_c of Section IV on an obstacle map, for any
-// number K of blocking-wedge pairs (one pair per saddle of the single-barrier V, see
-// environments/blocking_wedge.hpp), on a single integrator.
+// BladeHybridController: the hybrid controller H_c of Section IV on an obstacle map, for any
+// number K of blocking-blade pairs (one pair per saddle of the single-barrier V, see
+// environments/blocking_blade.hpp), on a single integrator.
 //
 // Mode q in {0, ..., 2^K - 1}: bit k says which wedge of pair k is excluded from O_q (0: W_k1,
 // 1: W_k2). V_q(x) = 1/2 |x - x_t|^2 + B(d̄_q(x)), d̄_q the clearance from the obstacles and the
-// selected wedge of every pair (FCL, one broadphase over all of them with a per-mode filter),
+// selected wedge of every pair (FCL, one broadphase over all of them, blades cut into short pieces so that it prunes, with a
+// per-mode filter),
 // V_q = +inf outside O_q. The hysteresis compares V_q with its neighbours q^k (pair k flipped):
 //   C_c = {V_q <= mu min(V_q, min_k V_q^k)} u {V_q <= gamma}
 //   D_c = {V_q >= (mu - lambda) min_k V_q^k},   Q_c = {q^k : V_q >= (mu - lambda) V_q^k}.
@@ -29,10 +30,10 @@
 
 namespace hb {
 
-class WedgeHybridController final : public Controller {
+class BladeHybridController final : public Controller {
  public:
   // Throws std::invalid_argument for more than 30 pairs or impossible parameters.
-  WedgeHybridController(const std::vector<ObstacleSpec>& obstacles,
+  BladeHybridController(const std::vector<ObstacleSpec>& obstacles,
                         const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs,
                         double vehicleRadius, const Point2& target, Barrier barrier,
                         HysteresisParameters parameters);
@@ -62,7 +63,17 @@ class WedgeHybridController final : public Controller {
   Evaluation evaluate(const Vec& y, int q) const;
   double valueFrom(const Point2& y, double clearance) const;
 
-  ObstacleField field_;  // obstacles first, then W_k1, W_k2 for k = 0, ..., K-1
+  // The field's parts: the obstacles, then every blade cut into pieces no longer than the
+  // barrier width; group[i] is -1 for an obstacle, 2 k + side for a piece of blade (k, side).
+  struct Parts {
+    std::vector<ObstacleSpec> specs;
+    std::vector<int> group;
+  };
+  static Parts layout(const std::vector<ObstacleSpec>& obstacles,
+                      const std::vector<std::array<ObstacleSpec, 2>>& pairs, double piece);
+
+  Parts parts_;
+  ObstacleField field_;
   int obstacles_;
   int pairs_;
   Point2 target_;

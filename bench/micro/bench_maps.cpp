@@ -1,0 +1,86 @@
+// Controllers on obstacle maps: one control evaluation (kappa, h_C, h_D at one measurement) and
+// one whole 20 s trial with noise held 0.01 s, on the paper's map and on the 20-disk forest.
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "bench/cli/env_problem.hpp"
+#include "bench/cli/trial.hpp"
+#include "environments/environment_loader.hpp"
+
+namespace hb {
+namespace {
+
+struct MapProblems {
+  Problem single, hybrid;
+};
+
+const MapProblems& problems(const std::string& name) {
+  static std::map<std::string, MapProblems> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  const EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+  const MapFields f = buildMapFields(env);
+  ControllerSpec s;
+  s.hysteresis = mapHysteresis(env, s.hysteresis);
+  s.kind = "single-barrier";
+  Problem single = makeMapProblem(env, f, s);
+  s.kind = "hybrid";
+  Problem hybrid = makeMapProblem(env, f, s);
+  return cache.emplace(name, MapProblems{std::move(single), std::move(hybrid)}).first->second;
+}
+
+const Problem& pick(const std::string& map, bool hybrid) {
+  const MapProblems& p = problems(map);
+  return hybrid ? p.hybrid : p.single;
+}
+
+// A measurement inside the barrier support of the first saddle's obstacle, in a mode where
+// the saddle's wedge is active: the expensive case.
+Vec nearSaddle(const Problem& p) {
+  const auto& s = p.saddles.front();
+  return s.saddle + 0.05 * s.boundary->normal(s.saddle);
+}
+
+void BM_Map_ControlEvaluation(benchmark::State& state, const char* map, bool hybrid) {
+  const Problem& p = pick(map, hybrid);
+  Vec y = nearSaddle(p), u(2);
+  const int q = p.controller->initialMode(y);
+  for (auto _ : state) {
+    p.controller->control(y, q, u);
+    const double c = p.controller->flowSetValue(y, q);
+    const double d = p.controller->jumpSetValue(y, q);
+    benchmark::DoNotOptimize(u);
+    benchmark::DoNotOptimize(c + d);
+    y[0] += 1e-12;
+  }
+}
+BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, paper_single, "paper_ex52", false);
+BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, paper_hybrid, "paper_ex52", true);
+BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, forest_single, "forest20", false);
+BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, forest_hybrid, "forest20", true);
+
+void BM_Map_Trial20s(benchmark::State& state, const char* map, bool hybrid) {
+  const Problem& p = pick(map, hybrid);
+  TrialSpec t;
+  t.start = nearSaddle(p);
+  t.noise.kind = "uniform";
+  t.noise.eps = 1e-3;
+  t.noise.tau = 0.01;
+  t.simulation.horizon = 20.0;
+  t.simulation.recordArc = false;
+  t.goalRadius = 1e-2;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    t.seed = ++seed;
+    const TrialResult r = runTrial(p, t);
+    benchmark::DoNotOptimize(r.sim.x);
+  }
+}
+BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_single, "paper_ex52", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_hybrid, "paper_ex52", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Map_Trial20s, forest_hybrid, "forest20", true)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hb

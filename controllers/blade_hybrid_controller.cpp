@@ -1,0 +1,167 @@
+#include "controllers/blade_hybrid_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <limits>
+#include <stdexcept>
+
+namespace hb {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct ModeFilter {
+  const std::vector<int>* group;  // per part: -1 (obstacle) or 2 k + side
+  int mode;
+};
+
+// Obstacles always count; a part of blade (k, side) counts when bit k of the mode selects side.
+bool includeInMode(int index, const void* context) {
+  const auto& f = *static_cast<const ModeFilter*>(context);
+  const int g = (*f.group)[static_cast<std::size_t>(index)];
+  return g < 0 || ((f.mode >> (g / 2)) & 1) == g % 2;
+}
+
+// A long box cut along its length into pieces no longer than `piece`: the union is the same
+// set, but each piece has a small bounding box, so the broadphase can prune far pieces.
+std::vector<ObstacleSpec> cutAlongLength(const ObstacleSpec& box, double piece) {
+  const Eigen::Rotation2Dd r(box.angle);
+  const Point2 axis = r * Point2(1, 0);
+  const double length = 2 * box.halfExtents.x();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / piece)));
+  std::vector<ObstacleSpec> parts;
+  for (int i = 0; i < n; ++i) {
+    ObstacleSpec s = box;
+    s.name = box.name + "#" + std::to_string(i);
+    s.halfExtents.x() = 0.5 * length / n;
+    s.center = box.center + axis * (-0.5 * length + (i + 0.5) * length / n);
+    parts.push_back(s);
+  }
+  return parts;
+}
+
+}  // namespace
+
+BladeHybridController::Parts BladeHybridController::layout(
+    const std::vector<ObstacleSpec>& obstacles,
+    const std::vector<std::array<ObstacleSpec, 2>>& pairs, double piece) {
+  Parts p{obstacles, std::vector<int>(obstacles.size(), -1)};
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    for (int side = 0; side < 2; ++side) {
+      const ObstacleSpec& blade = pairs[k][static_cast<std::size_t>(side)];
+      for (ObstacleSpec& s : blade.kind == ObstacleKind::kBox ? cutAlongLength(blade, piece)
+                                                              : std::vector<ObstacleSpec>{blade}) {
+        p.specs.push_back(std::move(s));
+        p.group.push_back(2 * static_cast<int>(k) + side);
+      }
+    }
+  return p;
+}
+
+namespace {
+
+Point2 point(const Vec& y) { return Point2(y[0], y[1]); }
+
+}  // namespace
+
+BladeHybridController::BladeHybridController(
+    const std::vector<ObstacleSpec>& obstacles,
+    const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs, double vehicleRadius,
+    const Point2& target, Barrier barrier, HysteresisParameters parameters)
+    : parts_(layout(obstacles, wedgePairs, barrier.width())),
+      field_(parts_.specs, vehicleRadius),
+      obstacles_(static_cast<int>(obstacles.size())),
+      pairs_(static_cast<int>(wedgePairs.size())),
+      target_(target),
+      barrier_(barrier),
+      p_(parameters) {
+  validate(p_);
+  if (pairs_ > 30) throw std::invalid_argument("hybrid: more than 30 wedge pairs (saddles)");
+}
+
+Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
+  const ModeFilter f{&parts_.group, q};
+  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeInMode, &f});
+  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+}
+
+double BladeHybridController::valueFrom(const Point2& y, double clearance) const {
+  return 0.5 * (y - target_).squaredNorm() + barrier_.value(clearance);
+}
+
+double BladeHybridController::lyapunov(const Vec& y, int q) const {
+  const Point2 p = point(y);
+  return valueFrom(p, regionClearance(p, q).distance);
+}
+
+BladeHybridController::Evaluation BladeHybridController::evaluate(const Vec& y, int q) const {
+  const Point2 p = point(y);
+  Evaluation e{0.0, kInf, -1, regionClearance(p, q)};
+  e.v = valueFrom(p, e.c.distance);
+  if (e.c.obstacle >= obstacles_ && e.c.distance < barrier_.width()) {
+    e.kStar = parts_.group[static_cast<std::size_t>(e.c.obstacle)] / 2;
+    e.vFlip = valueFrom(p, regionClearance(p, q ^ (1 << e.kStar)).distance);
+  }
+  return e;
+}
+
+void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
+  const Point2 p = point(y);
+  const Clearance c = regionClearance(p, q);
+  u.resize(2);
+  if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
+    u << c.gradient.x(), c.gradient.y();
+    return;
+  }
+  const Point2 g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
+  u << -g.x(), -g.y();
+}
+
+double BladeHybridController::flowSetValue(const Vec& y, int q) const {
+  const Evaluation e = evaluate(y, q);
+  if (e.v == kInf) return kInf;
+  return std::min(e.v - p_.mu * std::min(e.v, e.vFlip), e.v - p_.gamma);
+}
+
+double BladeHybridController::jumpSetValue(const Vec& y, int q) const {
+  const Evaluation e = evaluate(y, q);
+  if (e.kStar < 0) {
+    if (e.v == kInf) return pairs_ > 0 ? -kInf : kInf;  // inside a wedge: leave the mode
+    return std::max((p_.mu - p_.lambda - 1.0) * e.v, std::numeric_limits<double>::min());
+  }
+  if (e.v == kInf) return e.vFlip < kInf ? -kInf : kInf;
+  return (p_.mu - p_.lambda) * e.vFlip - e.v;
+}
+
+void BladeHybridController::jumpModes(const Vec& y, int q, ModeCandidates& out) const {
+  out.clear();
+  const Evaluation e = evaluate(y, q);
+  if (e.kStar >= 0 && e.vFlip < kInf && e.v >= (p_.mu - p_.lambda) * e.vFlip)
+    out.add(Vec::Zero(2), q ^ (1 << e.kStar), e.vFlip);
+}
+
+int BladeHybridController::initialMode(const Vec& y0) const {
+  const Point2 p = point(y0);
+  int q = 0;
+  for (int k = 0; k < pairs_; ++k) {
+    // Distance to each wedge of pair k alone: a filter that admits just that wedge.
+    double d[2];
+    for (int side = 0; side < 2; ++side) {
+      struct Only {
+        const std::vector<int>* group;
+        int id;
+      } only{&parts_.group, 2 * k + side};
+      auto include = [](int index, const void* ctx) {
+        const auto& o = *static_cast<const Only*>(ctx);
+        return (*o.group)[static_cast<std::size_t>(index)] == o.id;
+      };
+      d[side] = field_.query(p, ObstacleFilter{include, &only}).distance;
+    }
+    if (d[1] > d[0]) q |= 1 << k;  // exclude the farther wedge, W_k2, keeping the nearer open
+  }
+  return q;
+}
+
+}  // namespace hb

@@ -1,0 +1,116 @@
+// The hybrid controller on maps (one blocking-blade pair per saddle): with one pair it is the
+// paper's H_c built from V_1, V_2 (checked against HybridLyapunovController on the same
+// fields), and on a many-obstacle map it flips only the pair whose blade is nearest.
+#include <gtest/gtest.h>
+
+#include "bench/cli/env_problem.hpp"
+#include "bench/cli/trial.hpp"
+#include "controllers/blade_hybrid_controller.hpp"
+#include "core/rng.hpp"
+#include "environments/environment_loader.hpp"
+
+namespace hb {
+namespace {
+
+EnvironmentSpec map(const std::string& name) {
+  return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+}
+
+Vec v2(double a, double b) {
+  Vec v(2);
+  v << a, b;
+  return v;
+}
+
+TEST(BladeHybrid, WithOnePairItIsThePapersControllerOnVOneAndVTwo) {
+  const EnvironmentSpec env = map("paper_ex52");
+  const MapFields f = buildMapFields(env);
+  ASSERT_EQ(f.wedges[0].size(), 1u);
+  const HysteresisParameters h = mapHysteresis(env, {});
+  const BladeHybridController blade(env.obstacles, {{f.wedges[0][0], f.wedges[1][0]}},
+                                    env.vehicleRadius, env.target, f.barrier, h);
+  std::vector<std::shared_ptr<const LyapunovFunction>> v;
+  for (const auto& field : f.regionComplement)
+    v.push_back(std::make_shared<BarrierLyapunov>(env.target, field, f.barrier));
+  const HybridLyapunovController paper(v, h);
+  ASSERT_EQ(blade.numModes(), 2);
+  Rng rng(5);
+  int inD = 0, inBand = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec y = v2(rng.uniform(-1, 4), rng.uniform(-1.5, 1.5));
+    if (f.obstacles->clearance(Point2(y[0], y[1])).distance <= 0) continue;
+    for (int q = 0; q < 2; ++q) {
+      const double vq = paper.lyapunov(y, q);
+      if (std::isfinite(vq)) EXPECT_NEAR(blade.lyapunov(y, q), vq, 1e-9 * vq);
+      else EXPECT_EQ(blade.lyapunov(y, q), vq);
+      if (!std::isfinite(vq)) continue;
+      const double hc = paper.flowSetValue(y, q), hd = paper.jumpSetValue(y, q);
+      // Same sets: the sign functions agree in sign (and in value where a blade is nearest).
+      EXPECT_EQ(blade.flowSetValue(y, q) <= 0, hc <= 0) << y.transpose() << " q" << q;
+      EXPECT_EQ(blade.jumpSetValue(y, q) <= 0, hd <= 0) << y.transpose() << " q" << q;
+      inD += hd <= 0;
+      inBand += hd <= 0 && hc <= 0;
+      Vec u1(2), u2(2);
+      blade.control(y, q, u1);
+      paper.control(y, q, u2);
+      EXPECT_LT((u1 - u2).norm(), 1e-9 * (1 + u2.norm()));
+    }
+  }
+  EXPECT_GT(inD, 100);     // the comparison covered the jump sets ...
+  EXPECT_GT(inBand, 10);   // ... and their overlap with the flow sets
+}
+
+TEST(BladeHybrid, OnTheForestEachSaddleHasItsPairAndFlipsAreLocal) {
+  const EnvironmentSpec env = map("forest20");
+  const MapFields f = buildMapFields(env);
+  ControllerSpec spec;
+  spec.kind = "hybrid";
+  const Problem p = makeMapProblem(env, f, spec);
+  const auto& c = static_cast<const BladeHybridController&>(*p.controller);
+  EXPECT_EQ(c.pairs(), static_cast<int>(p.saddles.size()));
+  EXPECT_EQ(c.pairs(), 22);
+  // Near a saddle its own pair is the one a jump flips, and a jump changes exactly one bit.
+  for (const auto& s : p.saddles) {
+    const int q = c.initialMode(s.saddle);
+    const Vec y = s.saddle + 0.02 * s.boundary->normal(s.saddle);
+    ModeCandidates out;
+    for (int mode : {q, q ^ 1, q ^ (1 << 5)}) {
+      c.jumpModes(y, mode, out);
+      for (int i = 0; i < out.size(); ++i) {
+        const int diff = out[i].q ^ mode;
+        EXPECT_EQ(diff & (diff - 1), 0) << "one pair flipped";
+        EXPECT_LT(out[i].score, c.lyapunov(y, mode));
+      }
+    }
+  }
+}
+
+TEST(BladeHybrid, ReachesTheTargetFromTheForestsSaddleStartsUnderTheTheorem26Adversary) {
+  const EnvironmentSpec env = map("forest20");
+  const MapFields f = buildMapFields(env);
+  ControllerSpec spec;
+  spec.kind = "hybrid";
+  const Problem hybrid = makeMapProblem(env, f, spec);
+  spec.kind = "single-barrier";
+  const Problem single = makeMapProblem(env, f, spec);
+  int singleHeld = 0;
+  for (std::size_t i = 0; i < hybrid.saddles.size(); i += 3) {
+    const auto& s = hybrid.saddles[i];
+    Vec n = s.boundary->normal(s.saddle);
+    const Vec start = s.saddle + 0.05 * Vec(v2(-n[1], n[0]));  // on the stable tangent
+    TrialSpec t;
+    t.start = start;
+    t.noise.kind = "separatrix";
+    t.noise.eps = 1e-3;
+    t.simulation.horizon = 40;
+    t.goalRadius = 0.1;
+    const TrialResult h = runTrial(hybrid, t);
+    EXPECT_EQ(h.sim.outcome, Outcome::kReached) << "saddle " << i;
+    EXPECT_GT(h.sim.minTerminalValue[1], 0.0);
+    singleHeld += runTrial(single, t).sim.outcome != Outcome::kReached;
+  }
+  EXPECT_GT(singleHeld, 0);  // the single barrier is held at some of them
+}
+
+}  // namespace
+}  // namespace hb
