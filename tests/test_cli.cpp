@@ -122,6 +122,29 @@ TEST(CliEnv, SimulateOnAMapWithANamedStart) {
   EXPECT_DOUBLE_EQ(s["start"][1].get<double>(), -0.01);
 }
 
+TEST(CliEnv, SaddleStartsByNameAndTheAdversaryHoldsTheSingleBarrierThere) {
+  const fs::path d = tempDir("saddle_start");
+  const CliRun r = run("simulate --env " + mapFile("paper_ex52") +
+                       " --controller single-barrier --start saddle0_s1 --noise separatrix "
+                       "--eps 1e-3 --horizon 10 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  // saddle0_s1: 5 mm from the saddle (0.6008, 0) along its stable direction (the axis).
+  EXPECT_NEAR(std::abs(s["start"][0].get<double>() - 0.6008449465), 0.005, 1e-9);
+  EXPECT_NEAR(s["start"][1].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(s["outcome"], "timeout");
+  const CliRun bad = run("simulate --env " + mapFile("paper_ex52") + " --start saddle7 --out " +
+                         d.string() + "_x");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--start"), std::string::npos);
+}
+
+TEST(CliEnv, ClosePairIsRefusedForTheHybridBecauseSupportsMeet) {
+  const CliRun r = run("check-env " + mapFile("close_pair"));
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("barrier supports of 'upper' and 'lower' meet"), std::string::npos) << r.out;
+}
+
 TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
   const CliRun r = run("saddles --env " + mapFile("paper_ex52") + " --json");
   ASSERT_EQ(r.code, 0) << r.out;

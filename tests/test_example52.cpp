@@ -7,6 +7,7 @@
 #include "bench/cli/env_problem.hpp"
 #include "bench/cli/trial.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/hazard_sets.hpp"
 
 namespace hb {
 namespace {
@@ -146,6 +147,79 @@ TEST(Example52Hybrid, NoCriticalPointOtherThanTheTargetInEitherRegion) {
     EXPECT_EQ(points[0].kind, CriticalKind::kMinimum);
     EXPECT_NEAR((points[0].position - Point2(3, 0)).norm(), 0.0, 1e-6);
   }
+}
+
+}  // namespace
+}  // namespace hb
+
+namespace hb {
+namespace {
+
+TEST(Example52Hazards, CollisionAndLeavingTheWorkspaceAreOutcomesWithLocatedTimes) {
+  // x' = (1, 0) from (0, 0): enters the disk (centre (1, 0), radius delta) at t = 1 - delta.
+  const auto& e = ex52();
+  const CollisionSet collision(e.fields.obstacles);
+  const WorkspaceExit exit(e.env.boundsLo, e.env.boundsHi);
+  class Straight final : public HybridSystem {
+   public:
+    explicit Straight(Vec v) : v_(std::move(v)) {}
+    int dimension() const override { return 2; }
+    void flowMap(const Vec&, int, const Vec&, Vec& d) const override { d = v_; }
+    double flowSetValue(const Vec&, int) const override { return -1; }
+
+   private:
+    Vec v_;
+  };
+  ZeroNoise noise;
+  SimulationOptions o;
+  o.horizon = 10;
+  const double delta = e.env.obstacles[0].radius;
+  SimulationResult r = Simulator(o).run(Straight(v2(1, 0)), noise, v2(0, 0), 0,
+                                        {&collision, &exit}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kCollision);
+  EXPECT_NEAR(r.t, 1 - delta, 1e-8);
+  EXPECT_NEAR(r.minTerminalValue[0], 0.0, 1e-8);
+  r = Simulator(o).run(Straight(v2(0, 1)), noise, v2(0, 0), 0, {&collision, &exit}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kLeftWorkspace);
+  EXPECT_NEAR(r.t, 1.5, 1e-8);
+  EXPECT_NEAR(r.minTerminalValue[0], 1 - delta, 1e-12);  // the least clearance: at the start
+}
+
+TEST(Example52Hybrid, ModeAwareAdversaryOnTheMapBelowAndAboveItsTolerance) {
+  const Problem p = ex52().problem("hybrid");
+  int reached = 0;
+  for (const Vec& x0 : {v2(0, 0.3), v2(0, -0.3), v2(0.3, 0.6), v2(0.3, -0.6)}) {
+    TrialSpec t = trial(x0, "mode-aware", 0.01);
+    t.goalRadius = 0.1;
+    const TrialResult r = runTrial(p, t);
+    reached += r.sim.outcome == Outcome::kReached;
+    EXPECT_GT(r.sim.minTerminalValue[1], 0.0);
+  }
+  EXPECT_EQ(reached, 4);
+  // Near the axis behind the obstacle, a large mode-aware noise toggles the mode at once.
+  TrialSpec big = trial(v2(0.5, 0.0), "mode-aware", 0.3);
+  big.goalRadius = 0.5;
+  EXPECT_EQ(runTrial(p, big).sim.outcome, Outcome::kChattering);
+}
+
+}  // namespace
+}  // namespace hb
+
+namespace hb {
+namespace {
+
+TEST(Example52SingleBarrier, SaturationBoundsTheSpeedAndStillArrives) {
+  ControllerSpec s;
+  s.kind = "single-barrier";
+  s.maxSpeed = 0.5;
+  const Problem slow = makeMapProblem(ex52().env, ex52().fields, s);
+  Vec u(2);
+  slow.controller->control(v2(0.9, 0.05), 0, u);  // deep in the barrier: |grad V| >> 0.5
+  EXPECT_NEAR(u.norm(), 0.5, 1e-12);
+  const TrialResult r = runTrial(slow, trial(v2(0, -0.01), "zero", 0.0));
+  EXPECT_EQ(r.sim.outcome, Outcome::kReached);
+  const TrialResult fast = runTrial(ex52().problem("single-barrier"), trial(v2(0, -0.01), "zero", 0.0));
+  EXPECT_GT(r.sim.t, fast.sim.t);
 }
 
 }  // namespace

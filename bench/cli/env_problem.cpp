@@ -185,7 +185,8 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
       const Clearance c = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
       d = toVec(c.gradient);
     };
-    p.controller = std::make_shared<GradientController>("single-barrier", v, 0.0, escape);
+    requireNonNegative("--max-speed", spec.maxSpeed);
+    p.controller = std::make_shared<GradientController>("single-barrier", v, spec.maxSpeed, escape);
   } else if (spec.kind == "hybrid") {
     const HybridValidity validity = checkHybridConstruction(env, fields);
     if (!validity.valid)

@@ -15,6 +15,8 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--gamma", o.controller.hysteresis.gamma, "Flow-set level gamma > 0 (Assumption 4.2)")
       ->capture_default_str();
+  app.add_option("--max-speed", o.controller.maxSpeed, "Single barrier: saturate |u| (m/s); 0 = none")
+      ->capture_default_str();
 }
 
 void addTrialOptions(CLI::App& app, CommonOptions& o) {

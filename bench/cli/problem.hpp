@@ -16,8 +16,9 @@
 namespace hb {
 
 struct ControllerSpec {
-  std::string kind = "hybrid";  // hybrid | switching
+  std::string kind = "hybrid";  // hybrid | switching | single-barrier
   HysteresisParameters hysteresis;
+  double maxSpeed = 0.0;  // single barrier: saturation |u| <= maxSpeed (m/s); 0 = none
 };
 
 struct Problem {
