@@ -62,7 +62,9 @@ BladeHybridController::Parts BladeHybridController::layout(
 
 namespace {
 
-Point2 point(const Vec& y) { return Point2(y[0], y[1]); }
+Point2 point(const Vec& y) {
+  return Point2(y[0], y[1]);
+}
 
 }  // namespace
 

@@ -4,9 +4,9 @@
 //
 // Mode q in {0, ..., 2^K - 1}: bit k says which wedge of pair k is excluded from O_q (0: W_k1,
 // 1: W_k2). V_q(x) = 1/2 |x - x_t|^2 + B(d̄_q(x)), d̄_q the clearance from the obstacles and the
-// selected wedge of every pair (FCL, one broadphase over all of them, blades cut into short pieces so that it prunes, with a
-// per-mode filter),
-// V_q = +inf outside O_q. The hysteresis compares V_q with its neighbours q^k (pair k flipped):
+// selected wedge of every pair (FCL, one broadphase over all of them, blades cut into short pieces
+// so that it prunes, with a per-mode filter), V_q = +inf outside O_q. The hysteresis compares V_q
+// with its neighbours q^k (pair k flipped):
 //   C_c = {V_q <= mu min(V_q, min_k V_q^k)} u {V_q <= gamma}
 //   D_c = {V_q >= (mu - lambda) min_k V_q^k},   Q_c = {q^k : V_q >= (mu - lambda) V_q^k}.
 // Flipping a pair whose wedge is not the nearest part of the excluded set can only bring a wedge

@@ -19,7 +19,7 @@ using Eigen::Matrix2d;
 using Eigen::Vector2d;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr int kMaxHalvings = 30;     // line-search backtracking steps per attempt
+constexpr int kMaxHalvings = 30;      // line-search backtracking steps per attempt
 constexpr int kMaxDampingRaises = 8;  // LM damping increases per iteration before giving up
 constexpr double kArmijo = 1e-4;
 
@@ -132,9 +132,8 @@ struct Step {
 };
 
 // Backtracking line search on phi = |g|^2 / 2 along s (Armijo), admissible trials only.
-std::optional<Step> lineSearch(const Probe& probe, const CriticalPointOptions& o,
-                               const Vector2d& x, const Vector2d& g, const Matrix2d& h,
-                               const Vector2d& s) {
+std::optional<Step> lineSearch(const Probe& probe, const CriticalPointOptions& o, const Vector2d& x,
+                               const Vector2d& g, const Matrix2d& h, const Vector2d& s) {
   const double phi = 0.5 * g.squaredNorm();
   const double slope = (h * g).dot(s);  // d phi / d alpha at 0 (grad phi = H g)
   if (!(slope < 0.0)) return std::nullopt;
@@ -152,8 +151,7 @@ std::optional<Step> lineSearch(const Probe& probe, const CriticalPointOptions& o
 // One seed's run. Keeps iterating past the acceptance threshold while |grad V| still
 // decreases, so that runs from different seeds end within rounding of each other (needed for
 // merging, especially at degenerate points where convergence is only linear).
-std::optional<Candidate> refine(const Probe& probe, const CriticalPointOptions& o,
-                                Vector2d x) {
+std::optional<Candidate> refine(const Probe& probe, const CriticalPointOptions& o, Vector2d x) {
   auto g = probe.gradient(x);
   if (!g) return std::nullopt;
   double mu = 0.0;
@@ -279,10 +277,14 @@ std::vector<CriticalPoint> findCriticalPoints(
 
 const char* toString(CriticalKind kind) {
   switch (kind) {
-    case CriticalKind::kMinimum: return "minimum";
-    case CriticalKind::kSaddle: return "saddle";
-    case CriticalKind::kMaximum: return "maximum";
-    case CriticalKind::kDegenerate: return "degenerate";
+    case CriticalKind::kMinimum:
+      return "minimum";
+    case CriticalKind::kSaddle:
+      return "saddle";
+    case CriticalKind::kMaximum:
+      return "maximum";
+    case CriticalKind::kDegenerate:
+      return "degenerate";
   }
   return "unknown";
 }

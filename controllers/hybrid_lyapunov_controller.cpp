@@ -33,8 +33,8 @@ HybridLyapunovController::HybridLyapunovController(
     : v_(std::move(v)), p_(p) {
   validate(p_);
   if (v_.empty() || static_cast<int>(v_.size()) > kMaxJumpCandidates)
-    throw std::invalid_argument("hybrid controller: need 1.." +
-                                std::to_string(kMaxJumpCandidates) + " modes");
+    throw std::invalid_argument("hybrid controller: need 1.." + std::to_string(kMaxJumpCandidates) +
+                                " modes");
 }
 
 void HybridLyapunovController::control(const Vec& y, int q, Vec& u) const {

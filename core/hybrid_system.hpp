@@ -63,8 +63,7 @@ class HybridSystem {
   }
 
   // G(x, q) evaluated with measurement y; called only where (y, q) is in D.
-  virtual void jumpMap(const Vec& /*x*/, int /*q*/, const Vec& /*y*/,
-                       JumpCandidates& out) const {
+  virtual void jumpMap(const Vec& /*x*/, int /*q*/, const Vec& /*y*/, JumpCandidates& out) const {
     out.clear();
   }
 

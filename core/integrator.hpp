@@ -32,9 +32,9 @@ enum class IntegratorKind { kRK4, kDormandPrince };
 
 struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::kRK4;
-  double step = 1e-2;     // RK4: the step; Dormand-Prince: the first trial step
-  double maxStep = 0.1;   // Dormand-Prince: largest step
-  double minStep = 1e-12; // Dormand-Prince: below this the step is taken regardless of error
+  double step = 1e-2;      // RK4: the step; Dormand-Prince: the first trial step
+  double maxStep = 0.1;    // Dormand-Prince: largest step
+  double minStep = 1e-12;  // Dormand-Prince: below this the step is taken regardless of error
   double rtol = 1e-8;
   double atol = 1e-10;
 };

@@ -97,7 +97,9 @@ void SeparatrixAdversary::onStateEvent(double, const Vec& x, int) {
   ++switches_;
 }
 
-void SeparatrixAdversary::apply(const Vec& x) { e_ = -eps_ * sigma_ * boundary_->normal(x); }
+void SeparatrixAdversary::apply(const Vec& x) {
+  e_ = -eps_ * sigma_ * boundary_->normal(x);
+}
 
 void ModeAwareAdversary::reset(const Vec& x0, int q0, std::uint64_t, const HybridSystem& system) {
   system_ = &system;

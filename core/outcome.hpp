@@ -19,21 +19,30 @@ enum class Outcome {
 };
 
 inline constexpr Outcome kAllOutcomes[] = {
-    Outcome::kReached,    Outcome::kCollision,  Outcome::kLeftWorkspace,
-    Outcome::kTimeout,    Outcome::kNoSolution, Outcome::kChattering,
-    Outcome::kJumpLimit,  Outcome::kNonFinite,  Outcome::kNoPlan};
+    Outcome::kReached,   Outcome::kCollision,  Outcome::kLeftWorkspace,
+    Outcome::kTimeout,   Outcome::kNoSolution, Outcome::kChattering,
+    Outcome::kJumpLimit, Outcome::kNonFinite,  Outcome::kNoPlan};
 
 constexpr std::string_view toString(Outcome o) {
   switch (o) {
-    case Outcome::kReached: return "reached";
-    case Outcome::kCollision: return "collision";
-    case Outcome::kLeftWorkspace: return "left_workspace";
-    case Outcome::kTimeout: return "timeout";
-    case Outcome::kNoSolution: return "no_solution";
-    case Outcome::kChattering: return "chattering";
-    case Outcome::kJumpLimit: return "jump_limit";
-    case Outcome::kNonFinite: return "non_finite";
-    case Outcome::kNoPlan: return "no_plan";
+    case Outcome::kReached:
+      return "reached";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kLeftWorkspace:
+      return "left_workspace";
+    case Outcome::kTimeout:
+      return "timeout";
+    case Outcome::kNoSolution:
+      return "no_solution";
+    case Outcome::kChattering:
+      return "chattering";
+    case Outcome::kJumpLimit:
+      return "jump_limit";
+    case Outcome::kNonFinite:
+      return "non_finite";
+    case Outcome::kNoPlan:
+      return "no_plan";
   }
   return "unknown";
 }

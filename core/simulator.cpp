@@ -17,7 +17,7 @@ enum class WatchKind { kJumpEntry, kFlowExit, kTerminal, kNoise, kDiscontinuity 
 
 struct Watch {
   WatchKind kind;
-  int index = 0;        // terminal set or discontinuity surface
+  int index = 0;             // terminal set or discontinuity surface
   double orientation = 1.0;  // discontinuity: sign of the surface value at the interval's start
 };
 
@@ -48,15 +48,25 @@ class SolutionBuilder {
  public:
   SolutionBuilder(const SimulationOptions& opt, const HybridSystem& sys, NoiseModel& noise,
                   const std::vector<const TerminalSet*>& terminals, std::uint64_t seed)
-      : opt_(opt), sys_(sys), noise_(noise), terminals_(terminals),
-        rng_(deriveSeed(seed, 1)), integrator_(opt.integrator), jumpWindow_(opt.chattering),
+      : opt_(opt),
+        sys_(sys),
+        noise_(noise),
+        terminals_(terminals),
+        rng_(deriveSeed(seed, 1)),
+        integrator_(opt.integrator),
+        jumpWindow_(opt.chattering),
         restartWindow_(opt.chattering) {}
 
   SimulationResult run(const Vec& x0, int q0, std::uint64_t seed);
 
  private:
-  bool end(Outcome o) { res_.outcome = o; return true; }
-  void record() { if (opt_.recordArc) res_.arc.add(t_, j_, x_, q_, noise_.value()); }
+  bool end(Outcome o) {
+    res_.outcome = o;
+    return true;
+  }
+  void record() {
+    if (opt_.recordArc) res_.arc.add(t_, j_, x_, q_, noise_.value());
+  }
   void applyDueNoiseEvents();
   bool checkTerminals();
   bool node();  // one decision at the current point; true when the solution has ended
@@ -93,8 +103,10 @@ SimulationResult SolutionBuilder::run(const Vec& x0, int q0, std::uint64_t seed)
   noise_.reset(x0, q0, deriveSeed(seed, 2), sys_);
   res_.minTerminalValue.assign(terminals_.size(), kInf);
   if (opt_.recordArc)
-    res_.arc.reserve(static_cast<std::size_t>(
-        std::min(opt_.horizon / opt_.integrator.step / std::max(opt_.recordEvery, 1), 2e6)) + 64);
+    res_.arc.reserve(
+        static_cast<std::size_t>(
+            std::min(opt_.horizon / opt_.integrator.step / std::max(opt_.recordEvery, 1), 2e6)) +
+        64);
   trackMinima();
   record();
   while (!node()) {
@@ -140,9 +152,15 @@ bool SolutionBuilder::node() {
   bool doJump = false;
   if (inD) {
     switch (opt_.priority) {
-      case Priority::kJumpsFirst: doJump = true; break;
-      case Priority::kFlowsFirst: doJump = !inC; break;
-      case Priority::kRandom: doJump = !inC || rng_.coin(); break;
+      case Priority::kJumpsFirst:
+        doJump = true;
+        break;
+      case Priority::kFlowsFirst:
+        doJump = !inC;
+        break;
+      case Priority::kRandom:
+        doJump = !inC || rng_.coin();
+        break;
     }
   }
   if (doJump) return jump();
@@ -194,10 +212,14 @@ int SolutionBuilder::collectWatches(std::array<Watch, kMaxWatches>& w, bool inD)
 double SolutionBuilder::phi(const Watch& w, const Vec& x) const {
   const Vec& e = noise_.value();
   switch (w.kind) {
-    case WatchKind::kJumpEntry: return sys_.jumpSetValue(x + e, q_);
-    case WatchKind::kFlowExit: return -sys_.flowSetValue(x + e, q_);
-    case WatchKind::kTerminal: return terminals_[w.index]->value(x);
-    case WatchKind::kNoise: return noise_.stateEventValue(x);
+    case WatchKind::kJumpEntry:
+      return sys_.jumpSetValue(x + e, q_);
+    case WatchKind::kFlowExit:
+      return -sys_.flowSetValue(x + e, q_);
+    case WatchKind::kTerminal:
+      return terminals_[w.index]->value(x);
+    case WatchKind::kNoise:
+      return noise_.stateEventValue(x);
     case WatchKind::kDiscontinuity:
       return w.orientation * sys_.flowDiscontinuityValue(x + e, q_, w.index);
   }
@@ -207,8 +229,7 @@ double SolutionBuilder::phi(const Watch& w, const Vec& x) const {
 // Root of tau -> phi(step(x0, tau)) in (0, h], where the event has not happened at 0 and has
 // at h: Illinois (modified regula falsi) with a bisection fallback, to a bracket of
 // eventTolerance seconds; returns the bracket's right end, where the event has happened.
-double SolutionBuilder::locate(const FlowField& f, const Watch& w, const Vec& x0,
-                               double h) const {
+double SolutionBuilder::locate(const FlowField& f, const Watch& w, const Vec& x0, double h) const {
   double a = 0.0, b = h;
   double fa = phi(w, x0);
   Vec xb(x0.size());
@@ -263,7 +284,10 @@ bool SolutionBuilder::flow() {
     for (int i = 0; i < nw; ++i) {
       if (!occurred(watches[i], phi(watches[i], xNew))) continue;
       const double tau = locate(f, watches[i], x_, hTaken);
-      if (tau < tauFirst) { tauFirst = tau; first = i; }
+      if (tau < tauFirst) {
+        tauFirst = tau;
+        first = i;
+      }
     }
     if (first >= 0) {
       integrator_.step(f, x_, tauFirst, xNew);

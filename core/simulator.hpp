@@ -73,8 +73,7 @@ class Simulator {
   explicit Simulator(SimulationOptions options) : opt_(std::move(options)) {}
 
   SimulationResult run(const HybridSystem& system, NoiseModel& noise, const Vec& x0, int q0,
-                       const std::vector<const TerminalSet*>& terminals,
-                       std::uint64_t seed) const;
+                       const std::vector<const TerminalSet*>& terminals, std::uint64_t seed) const;
 
   const SimulationOptions& options() const { return opt_; }
 

@@ -13,6 +13,8 @@ inline constexpr int kMaxStateDim = 8;
 
 using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1>;
 
-inline bool allFinite(const Vec& v) { return v.allFinite(); }
+inline bool allFinite(const Vec& v) {
+  return v.allFinite();
+}
 
 }  // namespace hb

@@ -10,8 +10,10 @@ std::array<ObstacleSpec, 2> blockingBlades(const std::string& name, int line, co
                                            double thickness) {
   if (!(halfAngle > 0) || halfAngle > M_PI / 4)
     throw std::invalid_argument("wedge_half_angle: must be in (0, 45] degrees");
-  if (std::abs(b.norm() - 1.0) > 1e-9) throw std::invalid_argument("blade: b must be a unit vector");
-  if (!(length > 0) || !(thickness > 0)) throw std::invalid_argument("blade: bad length or thickness");
+  if (std::abs(b.norm() - 1.0) > 1e-9)
+    throw std::invalid_argument("blade: b must be a unit vector");
+  if (!(length > 0) || !(thickness > 0))
+    throw std::invalid_argument("blade: bad length or thickness");
   const Point2 n(b.y(), -b.x());  // left of the forward direction -b
   const double theta = M_PI / 2 - 2 * halfAngle;
   std::array<ObstacleSpec, 2> w;

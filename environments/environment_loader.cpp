@@ -743,8 +743,7 @@ void Reader::controller(const Field& f, MapControllerParameters& out) const {
   if (const Field* g = view.find("gamma")) out.gamma = positive(*g);
   if (const Field* a = view.find("wedge_half_angle_deg")) {
     const double deg = number(*a);
-    if (deg <= 0 || deg > 45)
-      fail(*a, "must be in (0, 45] degrees (got " + a->node.Scalar() + ")");
+    if (deg <= 0 || deg > 45) fail(*a, "must be in (0, 45] degrees (got " + a->node.Scalar() + ")");
     out.wedgeHalfAngle = deg * std::numbers::pi / 180;
   }
 }

@@ -54,7 +54,7 @@ struct MapControllerParameters {
 
 struct EnvironmentSpec {
   std::string name;
-  std::string file;  // where it was read from ("" when built in code)
+  std::string file;         // where it was read from ("" when built in code)
   std::string description;  // free text from the file, may be empty
   Point2 boundsLo = Point2(-1, -1), boundsHi = Point2(1, 1);
   Point2 target = Point2::Zero();

@@ -10,7 +10,6 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/Geometry>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
@@ -22,6 +21,7 @@
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
 #include <fcl/narrowphase/detail/traversal/distance/mesh_shape_distance_traversal_node.h>
 #include <fcl/narrowphase/distance.h>
+#include <Eigen/Geometry>
 
 namespace hb {
 namespace {
@@ -40,7 +40,9 @@ constexpr double kHeight = 1.0;
 
 // Below this 2-D distance (relative to the coordinates' size) x - p is dominated by rounding and
 // the boundary's normal is used as the gradient instead.
-double tinyDistance(const Point2& x) { return 1e-13 * (1.0 + x.cwiseAbs().maxCoeff()); }
+double tinyDistance(const Point2& x) {
+  return 1e-13 * (1.0 + x.cwiseAbs().maxCoeff());
+}
 
 // One obstacle as the queries see it: the 2-D data for inside tests and normals, and its FCL
 // object (whose user data points back here).
@@ -296,9 +298,15 @@ Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Poi
   const Point2 p = result.nearest_points[0].head<2>();
   Candidate c;
   switch (e.kind) {
-    case ObstacleKind::kCircle: c = circleCandidate(e, x, p); break;
-    case ObstacleKind::kBox: c = boxCandidate(e, x, p); break;
-    case ObstacleKind::kPolygon: c = polygonCandidate(e, x, p, result.b1); break;
+    case ObstacleKind::kCircle:
+      c = circleCandidate(e, x, p);
+      break;
+    case ObstacleKind::kBox:
+      c = boxCandidate(e, x, p);
+      break;
+    case ObstacleKind::kPolygon:
+      c = polygonCandidate(e, x, p, result.b1);
+      break;
   }
   c.obstacle = e.index;
   return c;
@@ -446,7 +454,9 @@ ObstacleField::ObstacleField(ObstacleField&&) noexcept = default;
 ObstacleField& ObstacleField::operator=(ObstacleField&&) noexcept = default;
 ObstacleField::~ObstacleField() = default;
 
-ClearanceQuery ObstacleField::query(const Point2& x) const { return query(x, ObstacleFilter{}); }
+ClearanceQuery ObstacleField::query(const Point2& x) const {
+  return query(x, ObstacleFilter{});
+}
 
 ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter) const {
   Probe probe(x);
@@ -472,16 +482,28 @@ double ObstacleField::closedForm(const Point2& x) const {
   double best = kInf;
   for (const ObstacleSpec& s : impl_->specs) {
     switch (s.kind) {
-      case ObstacleKind::kCircle: best = std::min(best, closedCircle(s, x)); break;
-      case ObstacleKind::kBox: best = std::min(best, closedBox(s, x)); break;
-      case ObstacleKind::kPolygon: best = std::min(best, closedPolygon(s, x)); break;
+      case ObstacleKind::kCircle:
+        best = std::min(best, closedCircle(s, x));
+        break;
+      case ObstacleKind::kBox:
+        best = std::min(best, closedBox(s, x));
+        break;
+      case ObstacleKind::kPolygon:
+        best = std::min(best, closedPolygon(s, x));
+        break;
     }
   }
   return best - impl_->vehicleRadius;
 }
 
-double ObstacleField::vehicleRadius() const { return impl_->vehicleRadius; }
-int ObstacleField::size() const { return static_cast<int>(impl_->specs.size()); }
-const std::vector<ObstacleSpec>& ObstacleField::obstacles() const { return impl_->specs; }
+double ObstacleField::vehicleRadius() const {
+  return impl_->vehicleRadius;
+}
+int ObstacleField::size() const {
+  return static_cast<int>(impl_->specs.size());
+}
+const std::vector<ObstacleSpec>& ObstacleField::obstacles() const {
+  return impl_->specs;
+}
 
 }  // namespace hb

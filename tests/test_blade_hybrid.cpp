@@ -41,8 +41,10 @@ TEST(BladeHybrid, WithOnePairItIsThePapersControllerOnVOneAndVTwo) {
     if (f.obstacles->clearance(Point2(y[0], y[1])).distance <= 0) continue;
     for (int q = 0; q < 2; ++q) {
       const double vq = paper.lyapunov(y, q);
-      if (std::isfinite(vq)) EXPECT_NEAR(blade.lyapunov(y, q), vq, 1e-9 * vq);
-      else EXPECT_EQ(blade.lyapunov(y, q), vq);
+      if (std::isfinite(vq))
+        EXPECT_NEAR(blade.lyapunov(y, q), vq, 1e-9 * vq);
+      else
+        EXPECT_EQ(blade.lyapunov(y, q), vq);
       if (!std::isfinite(vq)) continue;
       const double hc = paper.flowSetValue(y, q), hd = paper.jumpSetValue(y, q);
       // Same sets: the sign functions agree in sign (and in value where a blade is nearest).
@@ -56,8 +58,8 @@ TEST(BladeHybrid, WithOnePairItIsThePapersControllerOnVOneAndVTwo) {
       EXPECT_LT((u1 - u2).norm(), 1e-9 * (1 + u2.norm()));
     }
   }
-  EXPECT_GT(inD, 100);     // the comparison covered the jump sets ...
-  EXPECT_GT(inBand, 10);   // ... and their overlap with the flow sets
+  EXPECT_GT(inD, 100);    // the comparison covered the jump sets ...
+  EXPECT_GT(inBand, 10);  // ... and their overlap with the flow sets
 }
 
 TEST(BladeHybrid, OnTheForestEachSaddleHasItsPairAndFlipsAreLocal) {

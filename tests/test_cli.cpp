@@ -51,8 +51,10 @@ TEST(Cli, HelpListsTheSubcommands) {
 
 TEST(Cli, SimulateWritesArcAndSummary) {
   const fs::path d = tempDir("simulate");
-  const CliRun r = run("simulate --example 5.1 --controller switching --start 0.0005,1 --noise separatrix "
-                    "--eps 1e-3 --seed 7 --horizon 2 --out " + d.string());
+  const CliRun r =
+      run("simulate --example 5.1 --controller switching --start 0.0005,1 --noise separatrix "
+          "--eps 1e-3 --seed 7 --horizon 2 --out " +
+          d.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string arc = slurp(d / "arc.csv");
   EXPECT_EQ(arc.substr(0, arc.find('\n')), "t,j,x1,x2,q,y1,y2,e1,e2");
@@ -71,14 +73,18 @@ TEST(Cli, SimulateWritesArcAndSummary) {
 
 TEST(Cli, SameSeedGivesByteIdenticalFiles) {
   const fs::path a = tempDir("seed_a"), b = tempDir("seed_b");
-  const std::string args = "simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 "
-                           "--seed 11 --horizon 3 --goal-radius 0.1 --out ";
+  const std::string args =
+      "simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 "
+      "--seed 11 --horizon 3 --goal-radius 0.1 --out ";
   ASSERT_EQ(run(args + a.string()).code, 0);
   ASSERT_EQ(run(args + b.string()).code, 0);
   EXPECT_EQ(slurp(a / "arc.csv"), slurp(b / "arc.csv"));
   const fs::path c = tempDir("seed_c");
   ASSERT_EQ(run("simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 --seed 12 "
-                "--horizon 3 --goal-radius 0.1 --out " + c.string()).code, 0);
+                "--horizon 3 --goal-radius 0.1 --out " +
+                c.string())
+                .code,
+            0);
   EXPECT_NE(slurp(a / "arc.csv"), slurp(c / "arc.csv"));
 }
 
@@ -105,7 +111,8 @@ TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
   EXPECT_NE(trap.out.find("has a minimum at (2.03"), std::string::npos) << trap.out;
   // And the controller itself is refused there, with the reason, before anything is written.
   const fs::path d = tempDir("trap");
-  const CliRun sim = run("simulate --env " + mapFile("bad_trap") + " --controller hybrid --start outside --out " + d.string());
+  const CliRun sim = run("simulate --env " + mapFile("bad_trap") +
+                         " --controller hybrid --start outside --out " + d.string());
   EXPECT_EQ(sim.code, 2) << sim.out;
   EXPECT_NE(sim.out.find("does not apply"), std::string::npos) << sim.out;
   EXPECT_FALSE(fs::exists(d));
@@ -113,8 +120,9 @@ TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
 
 TEST(CliEnv, SimulateOnAMapWithANamedStart) {
   const fs::path d = tempDir("env_sim");
-  const CliRun r = run("simulate --env " + mapFile("paper_ex52") +
-                       " --controller single-barrier --start x0_0 --noise zero --out " + d.string());
+  const CliRun r =
+      run("simulate --env " + mapFile("paper_ex52") +
+          " --controller single-barrier --start x0_0 --noise zero --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
   EXPECT_EQ(s["outcome"], "reached");
@@ -126,7 +134,8 @@ TEST(CliEnv, SaddleStartsByNameAndTheAdversaryHoldsTheSingleBarrierThere) {
   const fs::path d = tempDir("saddle_start");
   const CliRun r = run("simulate --env " + mapFile("paper_ex52") +
                        " --controller single-barrier --start saddle0_s1 --noise separatrix "
-                       "--eps 1e-3 --horizon 10 --out " + d.string());
+                       "--eps 1e-3 --horizon 10 --out " +
+                       d.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
   // saddle0_s1: 5 mm from the saddle (0.6008, 0) along its stable direction (the axis).
@@ -152,7 +161,8 @@ TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
   ASSERT_EQ(j.size(), 2u);
   int saddles = 0;
   for (const auto& c : j) {
-    for (const char* k : {"kind", "position", "eigenvalues", "stable_direction", "unstable_direction"})
+    for (const char* k :
+         {"kind", "position", "eigenvalues", "stable_direction", "unstable_direction"})
       EXPECT_TRUE(c.contains(k)) << k;
     saddles += c["kind"] == "saddle";
   }
@@ -173,12 +183,15 @@ TEST(CliEnv, BadEnvironmentFilesGetFileLineFieldAndExitTwo) {
   const std::vector<Case> cases = {
       {base + "target: [3, 0]\ncolour: red\n", ":4: colour"},
       {base + "target: [3, .nan]\n", ":3: target"},
-      {base + "target: [1, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n",
+      {base +
+           "target: [1, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n",
        ":3: target: inside obstacle 'd'"},
-      {base + "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n"
-              "starts:\n  - {name: s, position: [1.1, 0]}\n",
+      {base +
+           "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: 0.2}\n"
+           "starts:\n  - {name: s, position: [1.1, 0]}\n",
        ":7: starts[0]: start 's' inside obstacle 'd'"},
-      {base + "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: -1}\n",
+      {base +
+           "target: [3, 0]\nobstacles:\n  - {name: d, type: circle, center: [1, 0], radius: -1}\n",
        "radius"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -212,30 +225,24 @@ TEST_P(CliBadInput, OneLineErrorExitTwoNothingWritten) {
 
 INSTANTIATE_TEST_SUITE_P(
     Options, CliBadInput,
-    ::testing::Values(BadInput{"simulate --bogus 1", "--bogus"},
-                      BadInput{"simulate --mu 1", "--mu"},
-                      BadInput{"simulate --mu 0.5", "--mu"},
-                      BadInput{"simulate --lambda 0", "--lambda"},
-                      BadInput{"simulate --lambda -0.2", "--lambda"},
-                      BadInput{"simulate --mu 1.5 --lambda 0.5", "mu - lambda"},
-                      BadInput{"simulate --gamma 0", "--gamma"},
-                      BadInput{"simulate --mu nan", "--mu"},
-                      BadInput{"simulate --eps -0.1", "--eps"},
-                      BadInput{"simulate --eps inf", "--eps"},
-                      BadInput{"simulate --tau 0", "--tau"},
-                      BadInput{"simulate --tau -1", "--tau"},
-                      BadInput{"simulate --start 1,nan", "--start"},
-                      BadInput{"simulate --start 1", "--start"},
-                      BadInput{"simulate --start a,b", "--start"},
-                      BadInput{"simulate --mode 3", "--mode"},
-                      BadInput{"simulate --noise loud", "--noise"},
-                      BadInput{"simulate --controller pid", "--controller"},
-                      BadInput{"simulate --example 9.9", "--example"},
-                      BadInput{"simulate --eps 0.2 --goal-radius 0.1", "--goal-radius"},
-                      BadInput{"simulate --horizon 0", "--horizon"},
-                      BadInput{"simulate --integrator euler", "--integrator"},
-                      BadInput{"simulate --priority sometimes", "--priority"},
-                      BadInput{"tolerance --eps-max 0.3 --goal-radius 0.2", "--goal-radius"},
-                      BadInput{"tolerance --noise zero,loud", "--noise"}));
+    ::testing::Values(
+        BadInput{"simulate --bogus 1", "--bogus"}, BadInput{"simulate --mu 1", "--mu"},
+        BadInput{"simulate --mu 0.5", "--mu"}, BadInput{"simulate --lambda 0", "--lambda"},
+        BadInput{"simulate --lambda -0.2", "--lambda"},
+        BadInput{"simulate --mu 1.5 --lambda 0.5", "mu - lambda"},
+        BadInput{"simulate --gamma 0", "--gamma"}, BadInput{"simulate --mu nan", "--mu"},
+        BadInput{"simulate --eps -0.1", "--eps"}, BadInput{"simulate --eps inf", "--eps"},
+        BadInput{"simulate --tau 0", "--tau"}, BadInput{"simulate --tau -1", "--tau"},
+        BadInput{"simulate --start 1,nan", "--start"}, BadInput{"simulate --start 1", "--start"},
+        BadInput{"simulate --start a,b", "--start"}, BadInput{"simulate --mode 3", "--mode"},
+        BadInput{"simulate --noise loud", "--noise"},
+        BadInput{"simulate --controller pid", "--controller"},
+        BadInput{"simulate --example 9.9", "--example"},
+        BadInput{"simulate --eps 0.2 --goal-radius 0.1", "--goal-radius"},
+        BadInput{"simulate --horizon 0", "--horizon"},
+        BadInput{"simulate --integrator euler", "--integrator"},
+        BadInput{"simulate --priority sometimes", "--priority"},
+        BadInput{"tolerance --eps-max 0.3 --goal-radius 0.2", "--goal-radius"},
+        BadInput{"tolerance --noise zero,loud", "--noise"}));
 
 }  // namespace

@@ -22,7 +22,9 @@ using Eigen::Vector2d;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool anywhere(const Vector2d&) { return true; }
+bool anywhere(const Vector2d&) {
+  return true;
+}
 
 // Full-precision number for RecordProperty (std::to_string keeps only 6 digits).
 std::string digits(double x) {
@@ -39,8 +41,8 @@ CriticalPointOptions box(double x0, double y0, double x1, double y1) {
 }
 
 int count(const std::vector<CriticalPoint>& pts, CriticalKind kind) {
-  return static_cast<int>(std::count_if(
-      pts.begin(), pts.end(), [kind](const CriticalPoint& p) { return p.kind == kind; }));
+  return static_cast<int>(std::count_if(pts.begin(), pts.end(),
+                                        [kind](const CriticalPoint& p) { return p.kind == kind; }));
 }
 
 // |cos angle| between two directions (sign-free comparison of eigenvectors).
@@ -99,7 +101,9 @@ constexpr double kDelta = 1.0 / (20.0 * M_SQRT2);
 const Vector2d kTarget(3.0, 0.0);
 const Vector2d kObstacle(1.0, 0.0);
 
-double barrier(double z) { return z >= 1.0 ? 0.0 : (z - 1.0) * (z - 1.0) * -std::log(z); }
+double barrier(double z) {
+  return z >= 1.0 ? 0.0 : (z - 1.0) * (z - 1.0) * -std::log(z);
+}
 double barrierSlope(double z) {
   return z >= 1.0 ? 0.0 : -2.0 * (z - 1.0) * std::log(z) - (z - 1.0) * (z - 1.0) / z;
 }
@@ -123,9 +127,13 @@ class SingleBarrier final : public LyapunovFunction {
   }
 };
 
-bool outsideObstacle(const Vector2d& x) { return (x - kObstacle).norm() > kDelta; }
+bool outsideObstacle(const Vector2d& x) {
+  return (x - kObstacle).norm() > kDelta;
+}
 
-CriticalPointOptions example52Box() { return box(-1.0, -2.0, 5.0, 2.0); }
+CriticalPointOptions example52Box() {
+  return box(-1.0, -2.0, 5.0, 2.0);
+}
 
 // dV/dx1 on the axis behind the obstacle changes sign once: +inf at the obstacle's surface
 // (x1 -> 1 - delta), -3 - delta where the barrier ends (x1 = -delta). Bisection to the last

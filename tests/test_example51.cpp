@@ -32,7 +32,9 @@ TrialSpec trial(const Vec& start, const std::string& noise, double eps, double h
   return t;
 }
 
-int nearestTarget(const Vec& x) { return x[0] < 0 ? 0 : 1; }
+int nearestTarget(const Vec& x) {
+  return x[0] < 0 ? 0 : 1;
+}
 
 // Half the gap between the boundaries of D_c^1 and D_c^2 on the x1 axis: the Apollonius circle
 // |x - A1|^2 = c |x - A2|^2 (c = mu - lambda) crosses the axis at (sqrt c - 1) / (sqrt c + 1).
@@ -58,7 +60,7 @@ TEST(Example51Switching, Theorem26AdversaryHoldsItAtTheDecisionBoundary) {
   EXPECT_DOUBLE_EQ(r.sim.t, 20.0);
   double maxAbsX1 = 0.0;
   for (const ArcSample& s : r.sim.arc.samples()) maxAbsX1 = std::max(maxAbsX1, std::abs(s.x[0]));
-  EXPECT_LE(maxAbsX1, eps);           // within eps of M = {x1 = 0} over the whole horizon
+  EXPECT_LE(maxAbsX1, eps);               // within eps of M = {x1 = 0} over the whole horizon
   EXPECT_LE(maxAbsX1, 0.5 * eps + 1e-9);  // in fact inside the hysteresis band
   // Far from both targets: it slides down M to the origin, halfway between them.
   EXPECT_GT(r.sim.minTerminalValue[0], 0.9);
@@ -126,8 +128,7 @@ TEST(Example51Hybrid, RestingAtItsTargetDoesNotJump) {
   ZeroNoise noise;
   SimulationOptions o;
   o.horizon = 5.0;
-  const SimulationResult r =
-      Simulator(o).run(*p.system, noise, vec2(-1.0 + 1e-9, 0), 0, {}, 1);
+  const SimulationResult r = Simulator(o).run(*p.system, noise, vec2(-1.0 + 1e-9, 0), 0, {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_EQ(r.j, 0);
 }

@@ -19,8 +19,8 @@ Vec v2(double a, double b) {
 }
 
 struct Ex52 {
-  EnvironmentSpec env = loadEnvironment(std::string(HB_SOURCE_DIR) +
-                                        "/environments/maps/paper_ex52.yaml");
+  EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
   MapFields fields = buildMapFields(env);
   Problem problem(const std::string& kind) const {
     ControllerSpec s;
@@ -174,8 +174,8 @@ TEST(Example52Hazards, CollisionAndLeavingTheWorkspaceAreOutcomesWithLocatedTime
   SimulationOptions o;
   o.horizon = 10;
   const double delta = e.env.obstacles[0].radius;
-  SimulationResult r = Simulator(o).run(Straight(v2(1, 0)), noise, v2(0, 0), 0,
-                                        {&collision, &exit}, 1);
+  SimulationResult r =
+      Simulator(o).run(Straight(v2(1, 0)), noise, v2(0, 0), 0, {&collision, &exit}, 1);
   EXPECT_EQ(r.outcome, Outcome::kCollision);
   EXPECT_NEAR(r.t, 1 - delta, 1e-8);
   EXPECT_NEAR(r.minTerminalValue[0], 0.0, 1e-8);
@@ -218,7 +218,8 @@ TEST(Example52SingleBarrier, SaturationBoundsTheSpeedAndStillArrives) {
   EXPECT_NEAR(u.norm(), 0.5, 1e-12);
   const TrialResult r = runTrial(slow, trial(v2(0, -0.01), "zero", 0.0));
   EXPECT_EQ(r.sim.outcome, Outcome::kReached);
-  const TrialResult fast = runTrial(ex52().problem("single-barrier"), trial(v2(0, -0.01), "zero", 0.0));
+  const TrialResult fast =
+      runTrial(ex52().problem("single-barrier"), trial(v2(0, -0.01), "zero", 0.0));
   EXPECT_GT(r.sim.t, fast.sim.t);
 }
 

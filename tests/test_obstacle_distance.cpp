@@ -42,8 +42,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 #pragma GCC diagnostic pop
 
 namespace hb {
@@ -209,8 +213,8 @@ void checkSingle(const ObstacleSpec& s, Point2 lo, Point2 hi, bool convex, doubl
 }
 
 TEST(ObstacleDistance, CircleMatchesClosedForm) {
-  checkSingle(circle({1.0, 0.0}, 1.0 / (20 * std::sqrt(2.0))), {-0.5, -1.5}, {2.5, 1.5}, true,
-              0.03, "circle");
+  checkSingle(circle({1.0, 0.0}, 1.0 / (20 * std::sqrt(2.0))), {-0.5, -1.5}, {2.5, 1.5}, true, 0.03,
+              "circle");
   checkSingle(circle({-3.0, 2.0}, 1.5), {-6, -2}, {0, 5}, true, 1.0, "big circle");
 }
 
@@ -275,12 +279,13 @@ TEST(ObstacleDistance, VehicleRadiusShiftsTheClearance) {
 }
 
 std::vector<ObstacleSpec> mixedMap() {
-  std::vector<ObstacleSpec> specs = {circle({1, 0}, 1.0 / (20 * std::sqrt(2.0))),
-                                     circle({2.0, 1.5}, 0.4),
-                                     box({-1.0, -1.0}, {0.5, 0.2}, 0.3),
-                                     box({-0.8, -0.9}, {0.2, 0.6}, -0.2),  // overlaps the box
-                                     pentagon(),
-                                     polygon({{3, -3}, {5, -3}, {5, -2}, {4, -2}, {4, -1}, {3, -1}})};
+  std::vector<ObstacleSpec> specs = {
+      circle({1, 0}, 1.0 / (20 * std::sqrt(2.0))),
+      circle({2.0, 1.5}, 0.4),
+      box({-1.0, -1.0}, {0.5, 0.2}, 0.3),
+      box({-0.8, -0.9}, {0.2, 0.6}, -0.2),  // overlaps the box
+      pentagon(),
+      polygon({{3, -3}, {5, -3}, {5, -2}, {4, -2}, {4, -1}, {3, -1}})};
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-6, 6), ur(0.05, 0.4);
   for (int i = 0; i < 14; ++i) specs.push_back(circle({u(rng), u(rng)}, ur(rng)));
@@ -362,8 +367,9 @@ TEST(ObstacleDistance, GradientMatchesFiniteDifferences) {
   for (int i = 0; i < 5000; ++i) {
     const Point2 x(u(rng), u(rng));
     auto fd = [&](double step) -> Point2 {
-      return Point2((f.query(x + Point2(step, 0)).distance - f.query(x - Point2(step, 0)).distance),
-                    (f.query(x + Point2(0, step)).distance - f.query(x - Point2(0, step)).distance)) /
+      return Point2(
+                 (f.query(x + Point2(step, 0)).distance - f.query(x - Point2(step, 0)).distance),
+                 (f.query(x + Point2(0, step)).distance - f.query(x - Point2(0, step)).distance)) /
              (2 * step);
     };
     const Point2 g1 = fd(h), g2 = fd(1e-3);

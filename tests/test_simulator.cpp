@@ -195,8 +195,10 @@ TEST(Semantics, RandomPriorityIsSeededAndTakesBothBranches) {
     const auto b = Simulator(o).run(sys, n2, x0, 0, {}, seed);
     ASSERT_EQ(a.arc.jumpTimes(), b.arc.jumpTimes());
     ASSERT_EQ(a.arc.jumpTimes().size(), 1u);
-    if (a.arc.jumpTimes()[0] == 0.0) ++jumpedAtStart;
-    else EXPECT_NEAR(a.arc.jumpTimes()[0], 0.5, 1e-9);
+    if (a.arc.jumpTimes()[0] == 0.0)
+      ++jumpedAtStart;
+    else
+      EXPECT_NEAR(a.arc.jumpTimes()[0], 0.5, 1e-9);
   }
   EXPECT_GT(jumpedAtStart, 16);
   EXPECT_LT(jumpedAtStart, 48);
@@ -218,7 +220,8 @@ TEST(Semantics, JumpPolicyLeastScoreOrSeededRandom) {
   EXPECT_EQ(Simulator(o).run(sys, noise, Vec::Zero(1), 0, {}, 1).q, 2);
   o.jumpPolicy = JumpPolicy::kRandom;
   std::array<int, 4> seen{};
-  for (std::uint64_t s = 0; s < 300; ++s) ++seen[Simulator(o).run(sys, noise, Vec::Zero(1), 0, {}, s).q];
+  for (std::uint64_t s = 0; s < 300; ++s)
+    ++seen[Simulator(o).run(sys, noise, Vec::Zero(1), 0, {}, s).q];
   EXPECT_EQ(seen[0], 0);
   for (int q = 1; q < 4; ++q) EXPECT_GT(seen[q], 60) << q;
 }

@@ -12,8 +12,8 @@
 #include "bench/cli/problem_loader.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/tolerance_sweep.hpp"
-#include "controllers/robustness_margins.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
+#include "controllers/robustness_margins.hpp"
 #include "environments/environment_loader.hpp"
 
 #include <Eigen/Geometry>
@@ -26,7 +26,8 @@ namespace {
 void prepareOutputDir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
+  if (ec)
+    throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
 }
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -52,14 +53,18 @@ MarginOptions marginOptionsFor(const Problem& p, double resolution) {
 }
 
 nlohmann::json distanceJson(const BoundaryDistance& d) {
-  return {{"distance", d.distance}, {"a", vecJson(d.a)}, {"b", vecJson(d.b)},
-          {"mode_a", d.modeA + 1},  {"mode_b", d.modeB + 1}};
+  return {{"distance", d.distance},
+          {"a", vecJson(d.a)},
+          {"b", vecJson(d.b)},
+          {"mode_a", d.modeA + 1},
+          {"mode_b", d.modeB + 1}};
 }
 
 }  // namespace
 
 Command addSimulate(CLI::App& app) {
-  auto* cmd = app.add_subcommand("simulate", "Simulate one closed loop; writes arc.csv and summary.json");
+  auto* cmd =
+      app.add_subcommand("simulate", "Simulate one closed loop; writes arc.csv and summary.json");
   auto o = std::make_shared<CommonOptions>();
   auto out = std::make_shared<std::string>();
   auto name = std::make_shared<std::string>();
@@ -79,19 +84,23 @@ Command addSimulate(CLI::App& app) {
     finishTrialOptions(*o, problem);
     for (const auto& h : problem.hazards)
       if (h->value(o->trial.start) <= 0)
-        throw UsageError("--start: " + vecJson(o->trial.start).dump() + " is " +
-                         (h->outcome() == Outcome::kCollision ? "inside an obstacle"
-                                                              : "outside the workspace") +
-                         " (value " + formatNumber(h->value(o->trial.start)) + ")");
+        throw UsageError(
+            "--start: " + vecJson(o->trial.start).dump() + " is " +
+            (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace") +
+            " (value " + formatNumber(h->value(o->trial.start)) + ")");
     prepareOutputDir(*out);
     const auto t0 = std::chrono::steady_clock::now();
     const TrialResult r = runTrial(problem, o->trial);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const fs::path dir(*out);
     writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, problem.system->dimension()));
     nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
                                    o->controller.kind, o->trial, r);
-    if (lp.env) s["env"] = o->env; else s["example"] = o->example;
+    if (lp.env)
+      s["env"] = o->env;
+    else
+      s["example"] = o->example;
     if (lp.env) s["barrier_width"] = lp.env->controller.barrierWidth.value_or(1.0);
     if (o->controller.kind == "hybrid")
       s["hysteresis"] = {{"mu", o->controller.hysteresis.mu},
@@ -120,10 +129,14 @@ Command addMargins(CLI::App& app) {
     requirePositive("--resolution", *resolution);
     o->controller.kind = "hybrid";
     const Problem problem = makeExample(o->example, o->controller);
-    const RobustnessMargins m = computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
+    const RobustnessMargins m =
+        computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
     const HysteresisParameters& h = o->controller.hysteresis;
-    nlohmann::json j = {{"example", o->example}, {"mu", h.mu}, {"lambda", h.lambda},
-                        {"gamma", h.gamma},      {"existence", distanceJson(m.existence)},
+    nlohmann::json j = {{"example", o->example},
+                        {"mu", h.mu},
+                        {"lambda", h.lambda},
+                        {"gamma", h.gamma},
+                        {"existence", distanceJson(m.existence)},
                         {"jump", distanceJson(m.jump)}};
     if (o->example == "5.1") j["paper"] = {{"existence", 0.1}, {"jump", 0.12}};
     if (!out->empty()) writeFileAtomically(*out, j.dump(2) + "\n");
@@ -205,7 +218,8 @@ Command addSets(CLI::App& app) {
 }
 
 Command addTolerance(CLI::App& app) {
-  auto* cmd = app.add_subcommand("tolerance", "Measure noise tolerance by simulation over an eps grid");
+  auto* cmd =
+      app.add_subcommand("tolerance", "Measure noise tolerance by simulation over an eps grid");
   auto o = std::make_shared<CommonOptions>();
   auto controllers = std::make_shared<std::string>("hybrid");
   auto noises = std::make_shared<std::string>("mode-aware");
@@ -221,13 +235,16 @@ Command addTolerance(CLI::App& app) {
   cmd->get_option("--noise")->description("Comma-separated list of noise models");
   cmd->remove_option(cmd->get_option("--controller"));
   cmd->remove_option(cmd->get_option("--noise"));
-  cmd->add_option("--controller", *controllers, "Comma-separated: hybrid,switching")->capture_default_str();
+  cmd->add_option("--controller", *controllers, "Comma-separated: hybrid,switching")
+      ->capture_default_str();
   cmd->add_option("--noise", *noises, "Comma-separated noise models")->capture_default_str();
   cmd->add_option("--eps-max", sweep->epsMax, "Largest eps of the grid")->capture_default_str();
   cmd->add_option("--eps-step", sweep->epsStep, "Grid step")->capture_default_str();
   cmd->add_option("--refine", sweep->refine, "Bisection accuracy")->capture_default_str();
-  cmd->add_option("--seeds-per-start", sweep->seedsPerStart, "Trials per start")->capture_default_str();
-  cmd->add_option("--random-starts", *randomStarts, "Random starts in [-2,2]^2")->capture_default_str();
+  cmd->add_option("--seeds-per-start", sweep->seedsPerStart, "Trials per start")
+      ->capture_default_str();
+  cmd->add_option("--random-starts", *randomStarts, "Random starts in [-2,2]^2")
+      ->capture_default_str();
   cmd->add_option("--threads", sweep->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--out", *out, "Output directory (tolerance.csv, tolerance.json)")->required();
   return [o, controllers, noises, sweep, randomStarts, out] {
@@ -256,7 +273,8 @@ Command addTolerance(CLI::App& app) {
     for (const Problem& p : problems) {
       CommonOptions finished = *o;
       finishTrialOptions(finished, p);
-      const auto starts = example51ToleranceStarts(p.controller->numModes(), *randomStarts, o->trial.seed);
+      const auto starts =
+          example51ToleranceStarts(p.controller->numModes(), *randomStarts, o->trial.seed);
       const ToleranceSweep s(p, finished.trial, starts, *sweep);
       for (const std::string& n : noiseList) {
         if (n == "mode-aware" && p.controller->numModes() < 2) {
@@ -267,7 +285,8 @@ Command addTolerance(CLI::App& app) {
         }
         const auto t0 = std::chrono::steady_clock::now();
         const ToleranceResult r = s.run(n);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         csv += toleranceCsvRows(r);
         nlohmann::json j = toleranceJson(r);
         j["starts"] = static_cast<int>(starts.size());
@@ -303,11 +322,12 @@ nlohmann::json criticalJson(const CriticalPoint& c) {
 void printCritical(const char* label, const std::vector<CriticalPoint>& points) {
   std::printf("%s: %zu critical point(s)\n", label, points.size());
   for (const CriticalPoint& c : points)
-    std::printf("  %-10s (%.8f, %.8f)  V=%.6g  eig=(%.5g, %.5g)  stable=(%.4f, %.4f)  "
-                "unstable=(%.4f, %.4f)\n",
-                toString(c.kind), c.position.x(), c.position.y(), c.value, c.eigenvalues.x(),
-                c.eigenvalues.y(), c.stableDirection.x(), c.stableDirection.y(),
-                c.unstableDirection.x(), c.unstableDirection.y());
+    std::printf(
+        "  %-10s (%.8f, %.8f)  V=%.6g  eig=(%.5g, %.5g)  stable=(%.4f, %.4f)  "
+        "unstable=(%.4f, %.4f)\n",
+        toString(c.kind), c.position.x(), c.position.y(), c.value, c.eigenvalues.x(),
+        c.eigenvalues.y(), c.stableDirection.x(), c.stableDirection.y(), c.unstableDirection.x(),
+        c.unstableDirection.y());
 }
 
 EnvironmentSpec loadEnvOrThrow(const std::string& path) {
@@ -360,14 +380,19 @@ namespace {
 
 const char* kindName(ObstacleKind k) {
   switch (k) {
-    case ObstacleKind::kCircle: return "circle";
-    case ObstacleKind::kBox: return "box";
-    case ObstacleKind::kPolygon: return "polygon";
+    case ObstacleKind::kCircle:
+      return "circle";
+    case ObstacleKind::kBox:
+      return "box";
+    case ObstacleKind::kPolygon:
+      return "polygon";
   }
   return "?";
 }
 
-nlohmann::json pointJson(const Point2& p) { return {p.x(), p.y()}; }
+nlohmann::json pointJson(const Point2& p) {
+  return {p.x(), p.y()};
+}
 
 // The outline of a box or polygon (counter-clockwise), for plots.
 std::vector<Point2> outline(const ObstacleSpec& o) {
@@ -394,10 +419,13 @@ nlohmann::json obstacleJson(const ObstacleSpec& o) {
 }
 
 nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
-  nlohmann::json j = {{"name", env.name}, {"file", env.file},
-                      {"bounds", {{"lo", pointJson(env.boundsLo)}, {"hi", pointJson(env.boundsHi)}}},
-                      {"target", pointJson(env.target)}, {"vehicle_radius", env.vehicleRadius},
-                      {"barrier_width", f.barrier.width()}};
+  nlohmann::json j = {
+      {"name", env.name},
+      {"file", env.file},
+      {"bounds", {{"lo", pointJson(env.boundsLo)}, {"hi", pointJson(env.boundsHi)}}},
+      {"target", pointJson(env.target)},
+      {"vehicle_radius", env.vehicleRadius},
+      {"barrier_width", f.barrier.width()}};
   j["obstacles"] = nlohmann::json::array();
   for (const ObstacleSpec& o : env.obstacles) j["obstacles"].push_back(obstacleJson(o));
   j["starts"] = nlohmann::json::array();
@@ -405,7 +433,8 @@ nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const Hyb
     j["starts"].push_back({{"name", s.name}, {"position", pointJson(s.position)}});
   for (int q = 0; q < 2; ++q) {
     nlohmann::json w = nlohmann::json::array();
-    for (const ObstacleSpec& o : f.wedges[static_cast<std::size_t>(q)]) w.push_back(obstacleJson(o));
+    for (const ObstacleSpec& o : f.wedges[static_cast<std::size_t>(q)])
+      w.push_back(obstacleJson(o));
     j["wedges"][std::to_string(q + 1)] = w;
   }
   nlohmann::json single = nlohmann::json::array();
@@ -413,7 +442,8 @@ nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const Hyb
   j["critical_points"]["single_barrier"] = single;
   for (int q = 0; q < 2; ++q) {
     nlohmann::json m = nlohmann::json::array();
-    for (const CriticalPoint& c : h.critical[static_cast<std::size_t>(q)]) m.push_back(criticalJson(c));
+    for (const CriticalPoint& c : h.critical[static_cast<std::size_t>(q)])
+      m.push_back(criticalJson(c));
     j["critical_points"]["V_" + std::to_string(q + 1)] = m;
   }
   j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};
@@ -422,9 +452,10 @@ nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const Hyb
 
 void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
   std::printf("%s (%s)\n", env.name.c_str(), env.file.c_str());
-  std::printf("  workspace [%g, %g] x [%g, %g], target (%g, %g), vehicle radius %g, barrier width %g\n",
-              env.boundsLo.x(), env.boundsHi.x(), env.boundsLo.y(), env.boundsHi.y(),
-              env.target.x(), env.target.y(), env.vehicleRadius, f.barrier.width());
+  std::printf(
+      "  workspace [%g, %g] x [%g, %g], target (%g, %g), vehicle radius %g, barrier width %g\n",
+      env.boundsLo.x(), env.boundsHi.x(), env.boundsLo.y(), env.boundsHi.y(), env.target.x(),
+      env.target.y(), env.vehicleRadius, f.barrier.width());
   std::printf("  obstacles: %zu\n", env.obstacles.size());
   for (const ObstacleSpec& o : env.obstacles)
     std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
@@ -447,7 +478,8 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
 }  // namespace
 
 Command addCheckEnv(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check-env", "Validate an environment file and report what it holds");
+  auto* cmd =
+      app.add_subcommand("check-env", "Validate an environment file and report what it holds");
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("file", *file, "Environment file (YAML)")->required();
@@ -471,12 +503,9 @@ int runCli(int argc, char** argv) {
       "(reproduces Sanfelice, Messina, Tuna, Teel: robust hybrid controllers)"};
   app.require_subcommand(1);
   const std::vector<std::pair<std::string, Command>> commands = {
-      {"simulate", addSimulate(app)},
-      {"margins", addMargins(app)},
-      {"sets", addSets(app)},
-      {"tolerance", addTolerance(app)},
-      {"saddles", addSaddles(app)},
-      {"check-env", addCheckEnv(app)}};
+      {"simulate", addSimulate(app)}, {"margins", addMargins(app)},
+      {"sets", addSets(app)},         {"tolerance", addTolerance(app)},
+      {"saddles", addSaddles(app)},   {"check-env", addCheckEnv(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 
 #include "bench/cli/errors.hpp"
+#include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
-#include "controllers/blade_hybrid_controller.hpp"
 #include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
@@ -65,7 +65,8 @@ HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisP
 
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode) {
-  const auto field = mode < 0 ? fields.obstacles : fields.regionComplement[static_cast<std::size_t>(mode)];
+  const auto field =
+      mode < 0 ? fields.obstacles : fields.regionComplement[static_cast<std::size_t>(mode)];
   const BarrierLyapunov v(env.target, field, fields.barrier);
   CriticalPointOptions o;
   o.lo = env.boundsLo;
@@ -125,10 +126,10 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
       for (const Point2& p : ring) gap = std::min(gap, other.query(p).distance);
       gap -= env.vehicleRadius;  // the vehicle must fit: both sides are inflated
       if (gap >= 2 * width) continue;
-      reasons.push_back("the barrier supports of '" + env.obstacles[i].name + "' and '" +
-                        env.obstacles[j].name + "' meet (gap " + formatNumber(std::round(gap * 1e4) / 1e4) +
-                        " < 2 x barrier width " + formatNumber(width) +
-                        "): B(min d) has a kink there whose valley can hold the vehicle");
+      reasons.push_back(
+          "the barrier supports of '" + env.obstacles[i].name + "' and '" + env.obstacles[j].name +
+          "' meet (gap " + formatNumber(std::round(gap * 1e4) / 1e4) + " < 2 x barrier width " +
+          formatNumber(width) + "): B(min d) has a kink there whose valley can hold the vehicle");
     }
   }
   return reasons;
@@ -140,7 +141,8 @@ HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFiel
     auto& points = v.critical[static_cast<std::size_t>(q)];
     points = criticalPoints(env, fields, q);
     for (const CriticalPoint& c : points) {
-      const bool target = c.kind == CriticalKind::kMinimum && (c.position - env.target).norm() < 1e-6;
+      const bool target =
+          c.kind == CriticalKind::kMinimum && (c.position - env.target).norm() < 1e-6;
       if (target) continue;
       v.valid = false;
       v.reasons.push_back("V_" + std::to_string(q + 1) + " has a " + toString(c.kind) + " at " +
@@ -169,15 +171,15 @@ void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields) {
                      "' (for vehicle radius " + formatNumber(env.vehicleRadius) + ")");
   for (std::size_t i = 0; i < env.starts.size(); ++i)
     if (const std::string o = inside(env.starts[i].position); !o.empty())
-      throw UsageError(where(env.starts[i].line, "starts[" + std::to_string(i) + "]") +
-                       "start '" + env.starts[i].name + "' inside obstacle '" + o + "'");
+      throw UsageError(where(env.starts[i].line, "starts[" + std::to_string(i) + "]") + "start '" +
+                       env.starts[i].name + "' inside obstacle '" + o + "'");
 }
 
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec) {
   Problem p;
-  p.environment = MultiTargetEnvironment{env.name, {toVec(env.target)},
-                                         Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
+  p.environment = MultiTargetEnvironment{
+      env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
   if (spec.kind == "single-barrier") {
     auto v = std::make_shared<BarrierLyapunov>(env.target, fields.obstacles, fields.barrier);
     auto obstacles = fields.obstacles;

@@ -21,7 +21,7 @@ struct MapFields {
   std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
   Barrier barrier;
   std::vector<CriticalPoint> singleBarrierCritical;  // of V = 1/2|x - x_t|^2 + B(d(x))
-  std::array<std::vector<ObstacleSpec>, 2> wedges;    // W_q, one per saddle of V
+  std::array<std::vector<ObstacleSpec>, 2> wedges;   // W_q, one per saddle of V
 };
 
 // Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
@@ -31,7 +31,8 @@ struct MapFields {
 MapFields buildMapFields(const EnvironmentSpec& env);
 
 // The map's controller parameters, falling back to the given defaults where the map is silent.
-HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisParameters& defaults);
+HysteresisParameters mapHysteresis(const EnvironmentSpec& env,
+                                   const HysteresisParameters& defaults);
 
 // Critical points of the single-barrier V (or of V_q with mode = 0, 1) in the workspace's free
 // space.
@@ -45,7 +46,7 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
 // wedges of a pair share only their apex, so every free point lies in some O_q.
 struct HybridValidity {
   bool valid = true;
-  std::vector<std::string> reasons;  // one sentence each
+  std::vector<std::string> reasons;                    // one sentence each
   std::array<std::vector<CriticalPoint>, 2> critical;  // of V_1, V_2
 };
 HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields);

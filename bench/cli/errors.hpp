@@ -21,7 +21,8 @@ inline std::string formatNumber(double v) {
 }
 
 inline void requireFinite(const std::string& option, double v) {
-  if (!std::isfinite(v)) throw UsageError(option + ": must be a finite number (got " + formatNumber(v) + ")");
+  if (!std::isfinite(v))
+    throw UsageError(option + ": must be a finite number (got " + formatNumber(v) + ")");
 }
 inline void requirePositive(const std::string& option, double v) {
   requireFinite(option, v);

@@ -1,3 +1,5 @@
 #include "bench/cli/commands.hpp"
 
-int main(int argc, char** argv) { return hb::runCli(argc, argv); }
+int main(int argc, char** argv) {
+  return hb::runCli(argc, argv);
+}

@@ -32,7 +32,8 @@ std::unique_ptr<NoiseModel> makeNoise(const NoiseSpec& spec,
   const std::string& k = spec.kind;
   if (k == "zero" || spec.eps == 0.0) return std::make_unique<ZeroNoise>();
   if (k == "uniform") return std::make_unique<UniformBallNoise>(spec.eps, spec.tau);
-  if (k == "gaussian") return std::make_unique<ClippedGaussianNoise>(spec.eps, spec.tau, spec.sigma);
+  if (k == "gaussian")
+    return std::make_unique<ClippedGaussianNoise>(spec.eps, spec.tau, spec.sigma);
   if (k == "mode-aware") return std::make_unique<ModeAwareAdversary>(spec.eps, spec.tau);
   if (!boundary) throw UsageError("--noise " + k + ": this problem has no decision boundary");
   if (k == "binary") {

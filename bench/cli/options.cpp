@@ -11,11 +11,14 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--example", o.example, "Paper example to run (5.1)")->capture_default_str();
   app.add_option("--env", o.env, "Environment file (YAML); overrides --example");
   app.add_option("--mu", o.controller.hysteresis.mu, "Hysteresis mu > 1")->capture_default_str();
-  app.add_option("--lambda", o.controller.hysteresis.lambda, "Hysteresis lambda > 0, mu - lambda > 1")
+  app.add_option("--lambda", o.controller.hysteresis.lambda,
+                 "Hysteresis lambda > 0, mu - lambda > 1")
       ->capture_default_str();
-  app.add_option("--gamma", o.controller.hysteresis.gamma, "Flow-set level gamma > 0 (Assumption 4.2)")
+  app.add_option("--gamma", o.controller.hysteresis.gamma,
+                 "Flow-set level gamma > 0 (Assumption 4.2)")
       ->capture_default_str();
-  app.add_option("--max-speed", o.controller.maxSpeed, "Single barrier: saturate |u| (m/s); 0 = none")
+  app.add_option("--max-speed", o.controller.maxSpeed,
+                 "Single barrier: saturate |u| (m/s); 0 = none")
       ->capture_default_str();
 }
 
@@ -37,16 +40,21 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--max-step", s.integrator.maxStep, "Largest Dormand-Prince step (s)")
       ->capture_default_str();
-  app.add_option("--rtol", s.integrator.rtol, "Dormand-Prince relative tolerance")->capture_default_str();
-  app.add_option("--atol", s.integrator.atol, "Dormand-Prince absolute tolerance")->capture_default_str();
-  app.add_option("--event-tol", s.eventTolerance, "Event location tolerance (s)")->capture_default_str();
-  app.add_option("--priority", o.priority, "In C and D: jumps | flows | random")->capture_default_str();
+  app.add_option("--rtol", s.integrator.rtol, "Dormand-Prince relative tolerance")
+      ->capture_default_str();
+  app.add_option("--atol", s.integrator.atol, "Dormand-Prince absolute tolerance")
+      ->capture_default_str();
+  app.add_option("--event-tol", s.eventTolerance, "Event location tolerance (s)")
+      ->capture_default_str();
+  app.add_option("--priority", o.priority, "In C and D: jumps | flows | random")
+      ->capture_default_str();
   app.add_option("--jump-policy", o.jumpPolicy, "Set-valued jump map: least | random")
       ->capture_default_str();
   app.add_option("--max-jumps", s.maxJumps, "Jump limit")->capture_default_str();
   app.add_option("--chatter-jumps", s.chattering.jumps, "Chattering: more than K jumps ...")
       ->capture_default_str();
-  app.add_option("--chatter-window", s.chattering.window, "... within W seconds")->capture_default_str();
+  app.add_option("--chatter-window", s.chattering.window, "... within W seconds")
+      ->capture_default_str();
 }
 
 Vec parseVector(const std::string& option, const std::string& text) {
@@ -73,24 +81,33 @@ Vec parseVector(const std::string& option, const std::string& text) {
 
 void finishTrialOptions(CommonOptions& o, const Problem& problem) {
   SimulationOptions& s = o.trial.simulation;
-  if (o.integrator == "rk4") s.integrator.kind = IntegratorKind::kRK4;
-  else if (o.integrator == "dopri5") s.integrator.kind = IntegratorKind::kDormandPrince;
-  else throw UsageError("--integrator: unknown '" + o.integrator + "' (known: rk4, dopri5)");
-  if (o.priority == "jumps") s.priority = Priority::kJumpsFirst;
-  else if (o.priority == "flows") s.priority = Priority::kFlowsFirst;
-  else if (o.priority == "random") s.priority = Priority::kRandom;
-  else throw UsageError("--priority: unknown '" + o.priority + "' (known: jumps, flows, random)");
-  if (o.jumpPolicy == "least") s.jumpPolicy = JumpPolicy::kLeastScore;
-  else if (o.jumpPolicy == "random") s.jumpPolicy = JumpPolicy::kRandom;
-  else throw UsageError("--jump-policy: unknown '" + o.jumpPolicy + "' (known: least, random)");
+  if (o.integrator == "rk4")
+    s.integrator.kind = IntegratorKind::kRK4;
+  else if (o.integrator == "dopri5")
+    s.integrator.kind = IntegratorKind::kDormandPrince;
+  else
+    throw UsageError("--integrator: unknown '" + o.integrator + "' (known: rk4, dopri5)");
+  if (o.priority == "jumps")
+    s.priority = Priority::kJumpsFirst;
+  else if (o.priority == "flows")
+    s.priority = Priority::kFlowsFirst;
+  else if (o.priority == "random")
+    s.priority = Priority::kRandom;
+  else
+    throw UsageError("--priority: unknown '" + o.priority + "' (known: jumps, flows, random)");
+  if (o.jumpPolicy == "least")
+    s.jumpPolicy = JumpPolicy::kLeastScore;
+  else if (o.jumpPolicy == "random")
+    s.jumpPolicy = JumpPolicy::kRandom;
+  else
+    throw UsageError("--jump-policy: unknown '" + o.jumpPolicy + "' (known: least, random)");
   requirePositive("--event-tol", s.eventTolerance);
   if (!o.direction.empty()) o.noise.direction = parseVector("--direction", o.direction);
   o.trial.noise = o.noise;
   o.trial.start = o.resolvedStart ? *o.resolvedStart : parseVector("--start", o.start);
   if (o.mode < 0 || (o.modeGiven && o.mode == 0))
-    throw UsageError("--mode: must be between 1 and " +
-                     std::to_string(problem.system->numModes()) + " (got " +
-                     std::to_string(o.mode) + ")");
+    throw UsageError("--mode: must be between 1 and " + std::to_string(problem.system->numModes()) +
+                     " (got " + std::to_string(o.mode) + ")");
   o.trial.mode = o.mode - 1;
   validate(problem, o.trial);
   if (o.noise.direction.size() > 0 && o.noise.direction.size() != o.trial.start.size())

@@ -19,7 +19,7 @@ struct CommonOptions {
   ControllerSpec controller;
   std::string start = "0.0005,1";
   std::optional<Vec> resolvedStart;  // set when --start named a start of the map
-  int mode = 0;  // 1-based on the command line; 0 = the controller's choice
+  int mode = 0;                      // 1-based on the command line; 0 = the controller's choice
   bool modeGiven = false;
   NoiseSpec noise;
   std::string direction;

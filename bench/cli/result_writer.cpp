@@ -1,9 +1,9 @@
 #include "bench/cli/result_writer.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace hb {
 

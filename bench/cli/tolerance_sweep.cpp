@@ -118,14 +118,17 @@ std::string toleranceCsvRows(const ToleranceResult& r) {
 }
 
 nlohmann::json toleranceJson(const ToleranceResult& r) {
-  return {{"controller", r.controller},  {"noise", r.noise},
-          {"tau", r.tau},                {"tolerance", r.tolerance},
-          {"grid_tolerance", r.gridTolerance}, {"first_failure", r.firstFailure},
-          {"grid_step", r.gridStep},     {"trials_per_eps", r.rows.empty() ? 0 : r.rows[0].trials}};
+  return {{"controller", r.controller},
+          {"noise", r.noise},
+          {"tau", r.tau},
+          {"tolerance", r.tolerance},
+          {"grid_tolerance", r.gridTolerance},
+          {"first_failure", r.firstFailure},
+          {"grid_step", r.gridStep},
+          {"trials_per_eps", r.rows.empty() ? 0 : r.rows[0].trials}};
 }
 
-std::vector<StartPoint> example51ToleranceStarts(int modes, int randomStarts,
-                                                 std::uint64_t seed) {
+std::vector<StartPoint> example51ToleranceStarts(int modes, int randomStarts, std::uint64_t seed) {
   std::vector<StartPoint> starts;
   for (double x2 : {0.0, 0.5, 1.0})
     for (double x1 : {-0.1, -0.05, -0.02, 0.0, 0.02, 0.05, 0.1})

@@ -35,9 +35,9 @@ struct ToleranceResult {
   std::string controller, noise;
   double tau = 0.0;
   std::vector<ToleranceRow> rows;
-  double tolerance = 0.0;     // refined
-  double gridTolerance = 0.0; // largest passing grid point
-  double firstFailure = -1.0; // first failing grid point, -1 if none failed
+  double tolerance = 0.0;      // refined
+  double gridTolerance = 0.0;  // largest passing grid point
+  double firstFailure = -1.0;  // first failing grid point, -1 if none failed
   double gridStep = 0.0;
 };
 

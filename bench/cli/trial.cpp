@@ -12,9 +12,8 @@ void validate(const Problem& problem, const TrialSpec& spec) {
                      " comma-separated numbers");
   for (int i = 0; i < spec.start.size(); ++i) requireFinite("--start", spec.start[i]);
   if (spec.mode < -1 || spec.mode >= problem.system->numModes())
-    throw UsageError("--mode: must be between 1 and " +
-                     std::to_string(problem.system->numModes()) + " (got " +
-                     std::to_string(spec.mode + 1) + ")");
+    throw UsageError("--mode: must be between 1 and " + std::to_string(problem.system->numModes()) +
+                     " (got " + std::to_string(spec.mode + 1) + ")");
   requirePositive("--goal-radius", spec.goalRadius);
   if (spec.goalRadius <= spec.noise.eps)
     throw UsageError("--goal-radius: must exceed --eps (" + formatNumber(spec.noise.eps) +

@@ -92,13 +92,17 @@ void BM_Example51_Trial20s(benchmark::State& state, const char* kind, const char
       benchmark::Counter(static_cast<double>(steps) / static_cast<double>(state.iterations()));
 }
 BENCHMARK_CAPTURE(BM_Example51_Trial20s, hybrid_uniform_rk4, "hybrid", "uniform",
-                  IntegratorKind::kRK4)->Unit(benchmark::kMicrosecond);
+                  IntegratorKind::kRK4)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Example51_Trial20s, hybrid_uniform_dopri5, "hybrid", "uniform",
-                  IntegratorKind::kDormandPrince)->Unit(benchmark::kMicrosecond);
+                  IntegratorKind::kDormandPrince)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Example51_Trial20s, hybrid_modeaware_rk4, "hybrid", "mode-aware",
-                  IntegratorKind::kRK4)->Unit(benchmark::kMicrosecond);
+                  IntegratorKind::kRK4)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Example51_Trial20s, switching_separatrix_rk4, "switching", "separatrix",
-                  IntegratorKind::kRK4)->Unit(benchmark::kMicrosecond);
+                  IntegratorKind::kRK4)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hb

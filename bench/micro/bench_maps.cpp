@@ -78,7 +78,8 @@ void BM_Map_Trial20s(benchmark::State& state, const char* map, bool hybrid) {
     benchmark::DoNotOptimize(r.sim.x);
   }
 }
-BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_single, "paper_ex52", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_single, "paper_ex52", false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_hybrid, "paper_ex52", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Map_Trial20s, forest_hybrid, "forest20", true)->Unit(benchmark::kMillisecond);
 

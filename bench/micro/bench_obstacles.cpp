@@ -38,7 +38,9 @@ std::vector<Point2> samplePoints(Point2 lo, Point2 hi, int n = 1024) {
   return pts;
 }
 
-ObstacleField paperMap() { return ObstacleField({disk({1, 0}, 1.0 / (20 * std::sqrt(2.0)))}, 0.0); }
+ObstacleField paperMap() {
+  return ObstacleField({disk({1, 0}, 1.0 / (20 * std::sqrt(2.0)))}, 0.0);
+}
 
 ObstacleField forest20() {
   std::mt19937_64 rng(7);
@@ -69,9 +71,15 @@ void runQueries(benchmark::State& state, MakeField make, Point2 lo, Point2 hi, P
   for (auto _ : state) {
     const Point2& x = pts[i++ & (pts.size() - 1)];
     switch (path) {
-      case Path::kQuery: benchmark::DoNotOptimize(field.query(x)); break;
-      case Path::kBruteForce: benchmark::DoNotOptimize(field.queryBruteForce(x)); break;
-      case Path::kClosedForm: benchmark::DoNotOptimize(field.closedForm(x)); break;
+      case Path::kQuery:
+        benchmark::DoNotOptimize(field.query(x));
+        break;
+      case Path::kBruteForce:
+        benchmark::DoNotOptimize(field.queryBruteForce(x));
+        break;
+      case Path::kClosedForm:
+        benchmark::DoNotOptimize(field.closedForm(x));
+        break;
     }
   }
 }
