@@ -2,17 +2,17 @@
 // number K of blocking-blade pairs (one pair per saddle of the single-barrier V, see
 // environments/blocking_blade.hpp), on a single integrator.
 //
-// Mode q in {0, ..., 2^K - 1}: bit k says which wedge of pair k is excluded from O_q (0: W_k1,
+// Mode q in {0, ..., 2^K - 1}: bit k says which blade of pair k is excluded from O_q (0: W_k1,
 // 1: W_k2). V_q(x) = 1/2 |x - x_t|^2 + B(d̄_q(x)), d̄_q the clearance from the obstacles and the
-// selected wedge of every pair (FCL, one broadphase over all of them, blades cut into short pieces
+// selected blade of every pair (FCL, one broadphase over all of them, blades cut into short pieces
 // so that it prunes, with a per-mode filter), V_q = +inf outside O_q. The hysteresis compares V_q
 // with its neighbours q^k (pair k flipped):
 //   C_c = {V_q <= mu min(V_q, min_k V_q^k)} u {V_q <= gamma}
 //   D_c = {V_q >= (mu - lambda) min_k V_q^k},   Q_c = {q^k : V_q >= (mu - lambda) V_q^k}.
-// Flipping a pair whose wedge is not the nearest part of the excluded set can only bring a wedge
-// nearer, so it never lowers V: only the pair k* of the nearest wedge (within the barrier width)
+// Flipping a pair whose blade is not the nearest part of the excluded set can only bring a blade
+// nearer, so it never lowers V: only the pair k* of the nearest blade (within the barrier width)
 // matters, and an evaluation costs two field queries whatever K is. With K = 1 this is exactly
-// the paper's controller with V_1, V_2 of Example 5.2. Where no wedge is nearest the jump-set
+// the paper's controller with V_1, V_2 of Example 5.2. Where no blade is nearest the jump-set
 // function is (mu - lambda - 1) V_q > 0 (its value where k* appears, so it stays continuous),
 // and at the target, where V_q = 0, it is the least positive double: as for the
 // HybridLyapunovController, A x {q} is taken out of D_c (see that header). Metres, m^2.

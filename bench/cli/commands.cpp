@@ -165,8 +165,8 @@ Command addSets(CLI::App& app) {
     o->controller.kind = "hybrid";
     const LoadedProblem lp = loadProblem(*cmd, *o);
     const Controller& c = *lp.problem.controller;
-    // V_q by controller type; on maps with K wedge pairs, columns 1 and 2 are the two extreme
-    // modes (every pair excluding its first wedge, and every pair its second).
+    // V_q by controller type; on maps with K blade pairs, columns 1 and 2 are the two extreme
+    // modes (every pair excluding its first blade, and every pair its second).
     std::function<double(const Vec&, int)> lyapunov;
     if (const auto* h = dynamic_cast<const HybridLyapunovController*>(&c))
       lyapunov = [h](const Vec& y, int q) { return h->lyapunov(y, q); };
@@ -464,7 +464,7 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
     std::printf("    start %-10s (%g, %g) clearance %.4g\n", s.name.c_str(), s.position.x(),
                 s.position.y(), f.obstacles->clearance(s.position).distance);
   printCritical("  single-barrier V", f.singleBarrierCritical);
-  std::printf("  regions: %zu blocking wedge pair(s), one per saddle of V\n", f.wedges[0].size());
+  std::printf("  regions: %zu blocking blade pair(s), one per saddle of V\n", f.wedges[0].size());
   printCritical("  V_1", h.critical[0]);
   printCritical("  V_2", h.critical[1]);
   if (h.valid) {

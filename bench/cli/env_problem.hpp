@@ -15,7 +15,7 @@
 namespace hb {
 
 // The FCL-backed distance fields of a map: to the obstacles, and to the complement of each
-// region O_q (obstacles plus blocking wedges on side q).
+// region O_q (obstacles plus blocking blades on side q).
 struct MapFields {
   std::shared_ptr<const DistanceField> obstacles;
   std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
@@ -25,7 +25,7 @@ struct MapFields {
 };
 
 // Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
-// blocking wedges at each: apex at the saddle's nearest obstacle point, back direction towards
+// blocking blades at each: apex at the saddle's nearest obstacle point, back direction towards
 // the saddle (see environments/blocking_blade.hpp). Anchoring at the saddle, rather than at the
 // obstacle's centre, removes the saddle from both V_q even behind rotated boxes and polygons.
 MapFields buildMapFields(const EnvironmentSpec& env);
@@ -41,9 +41,9 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
 
 // Whether the hybrid construction is valid on the map: V_q may have no critical point in the
 // free space other than the minimum at the target (a trap the hysteresis cannot leave). Checked
-// for the two extreme modes (every pair excluding its first wedge, every pair its second): with
+// for the two extreme modes (every pair excluding its first blade, every pair its second): with
 // K pairs there are 2^K modes, and the others are not searched. Coverage needs no check: the two
-// wedges of a pair share only their apex, so every free point lies in some O_q.
+// blades of a pair share only their apex, so every free point lies in some O_q.
 struct HybridValidity {
   bool valid = true;
   std::vector<std::string> reasons;                    // one sentence each

@@ -37,7 +37,7 @@ const Problem& pick(const std::string& map, bool hybrid) {
 }
 
 // A measurement inside the barrier support of the first saddle's obstacle, in a mode where
-// the saddle's wedge is active: the expensive case.
+// the saddle's blade is active: the expensive case.
 Vec nearSaddle(const Problem& p) {
   const auto& s = p.saddles.front();
   return s.saddle + 0.05 * s.boundary->normal(s.saddle);
