@@ -22,39 +22,37 @@ needs them is left out or skipped with a note on stderr.
 Must run on Debian's /usr/bin/python3 (matplotlib 3.6, numpy).
 """
 
-import argparse
-import json
 import math
 import sys
 import textwrap
 from pathlib import Path
 
-import matplotlib
+# The shared helpers live next to this script, whatever the working directory.
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-matplotlib.use("Agg")  # headless: never try to open a display
+import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
+from plot_common import (  # noqa: E402
+    C_COLOUR, C_EDGE, D_COLOUR, D_EDGE, MODES, InputError, check_result_dir,
+    figures_dir, is_num, jump_rows, load_runs, load_sets, load_summary,
+    make_parser, mode_coloured_path, need, read_json, run_styles, save)
 
-import matplotlib.pyplot as plt  # noqa: E402  (must follow use("Agg"))
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.colors import ListedColormap, LogNorm, to_rgba  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
 from matplotlib.ticker import FixedLocator, FuncFormatter  # noqa: E402
 
 PROG = "plot_env.py"
-MODES = (1, 2)
 
 SETS_COLUMNS = ("x1", "x2", "d", "V", "V1", "V2", "hC1", "hC2", "hD1", "hD2")
-ARC_COLUMNS = ("t", "j", "x1", "x2", "q", "y1", "y2", "e1", "e2")
 CP_KINDS = ("minimum", "saddle", "maximum", "degenerate")
 
 OBSTACLE_FACE, OBSTACLE_EDGE = "0.55", "0.2"
 # An obstacle smaller than this fraction of the workspace diagonal also gets
 # an enlarged ring marker (the paper's disk has radius 0.035 in a 5 x 3 box).
 TINY_FRACTION = 0.02
-# Flow / jump sets: blue and orange, so that their overlap reads as brown.
-C_COLOUR, D_COLOUR = "#3b75af", "#ef8a3c"
-C_EDGE, D_EDGE = "#1f4e79", "#b35806"
+# Flow / jump sets: C_COLOUR, D_COLOUR (plot_common), blue and orange.
 SET_ALPHA = 0.28
 # Wedge W_q (the part of the plane excluded from O_q): faint fill, dark edge.
 WEDGE_COLOURS = {1: "#d62728", 2: "#2ca02c"}
@@ -75,85 +73,13 @@ CP_STYLE = {  # kind -> marker kwargs for critical points of V
 }
 
 
-class InputError(Exception):
-    """A required input is missing or malformed; the message names the file."""
-
-
 def note(msg):
-    print(f"{PROG}: note: {msg}", file=sys.stderr)
+    plot_common.note(PROG, msg)
 
 
 # --------------------------------------------------------------------------
-# Input loading and validation
+# Input loading and validation (the generic part is in plot_common)
 # --------------------------------------------------------------------------
-
-def read_header(path):
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    with path.open() as f:
-        header = f.readline().strip()
-    if not header:
-        raise InputError(f"{path}: empty file")
-    return [h.strip() for h in header.split(",")]
-
-
-def read_numeric_csv(path, columns):
-    """All-numeric CSV -> {column: float array}; extra columns are ignored.
-    'inf' / '-inf' / 'nan' are accepted (sets.csv uses them)."""
-    header = read_header(path)
-    missing = [c for c in columns if c not in header]
-    if missing:
-        raise InputError(f"{path}: header lacks column(s) {', '.join(missing)}")
-    try:
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2,
-                          usecols=[header.index(c) for c in columns])
-    except ValueError as exc:
-        raise InputError(f"{path}: malformed numeric data ({exc})") from None
-    if data.shape[0] == 0:
-        raise InputError(f"{path}: no data rows")
-    return {c: data[:, i] for i, c in enumerate(columns)}
-
-
-def read_json(path):
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    try:
-        with path.open() as f:
-            return json.load(f)
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: malformed JSON ({exc})") from None
-
-
-def is_num(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
-
-
-def is_point(v):
-    return (isinstance(v, list) and len(v) == 2 and all(is_num(c) for c in v)
-            and all(math.isfinite(c) for c in v))
-
-
-def need(obj, key, kind, path, where=""):
-    """Fetch obj[key] and check its type, so errors name file and key."""
-    label = f"{where}{key}"
-    if not isinstance(obj, dict) or key not in obj:
-        raise InputError(f"{path}: missing key '{label}'")
-    val = obj[key]
-    ok = {"num": is_num,
-          "str": lambda v: isinstance(v, str),
-          "bool": lambda v: isinstance(v, bool),
-          "dict": lambda v: isinstance(v, dict),
-          "list": lambda v: isinstance(v, list),
-          "point": is_point,
-          "outline": lambda v: (isinstance(v, list) and len(v) >= 3 and
-                                all(is_point(p) for p in v))}[kind](val)
-    if not ok:
-        shown = repr(val)
-        if len(shown) > 60:
-            shown = shown[:57] + "..."
-        raise InputError(f"{path}: key '{label}' has bad value {shown}")
-    return val
-
 
 def load_obstacle(o, path, where):
     kind = need(o, "type", "str", path, where)
@@ -236,58 +162,22 @@ def load_env(path):
     return env
 
 
-def load_sets(path):
-    """sets.csv -> dict of 2-D arrays indexed [x2, x1]."""
-    t = read_numeric_csv(path, SETS_COLUMNS)
-    if not np.all(np.isfinite(t["x1"]) & np.isfinite(t["x2"])):
-        raise InputError(f"{path}: non-finite grid coordinates")
-    x1u, x2u = np.unique(t["x1"]), np.unique(t["x2"])
-    if x1u.size < 2 or x2u.size < 2 or x1u.size * x2u.size != t["x1"].size:
-        raise InputError(f"{path}: rows do not form a full regular grid "
-                         f"({x1u.size} x1 values x {x2u.size} x2 values, "
-                         f"{t['x1'].size} rows)")
-    # Sort instead of trusting the row order (documented as x2 outer, x1
-    # inner); then verify every grid node appears exactly once.
-    order = np.lexsort((t["x1"], t["x2"]))
-    grid = {k: v[order].reshape(x2u.size, x1u.size) for k, v in t.items()}
-    if not (np.all(grid["x1"] == x1u[None, :]) and
-            np.all(grid["x2"] == x2u[:, None])):
-        raise InputError(f"{path}: grid has duplicated or missing nodes")
-    return grid
-
-
 def load_arc(path):
-    arc = read_numeric_csv(path, ARC_COLUMNS)
-    if not np.all(np.isin(arc["q"], MODES)):
-        raise InputError(f"{path}: column q has values outside {{1, 2}}")
-    if np.any(np.diff(arc["j"]) < 0):
-        raise InputError(f"{path}: jump counter j decreases")
+    arc = plot_common.load_arc(path)
     if not np.all(np.isfinite(arc["x1"]) & np.isfinite(arc["x2"])):
         raise InputError(f"{path}: non-finite state x1/x2")
-    arc["q"] = arc["q"].astype(int)
     return arc
 
 
 def load_run(run_dir):
     spath = run_dir / "summary.json"
-    s = read_json(spath)
-    for key in ("name", "controller", "noise", "outcome"):
-        need(s, key, "str", spath)
-    need(s, "eps", "num", spath)
+    s = load_summary(spath)
     hyst = s.get("hysteresis")
     if hyst is not None:
         need(s, "hysteresis", "dict", spath)
         for key in ("mu", "lambda"):
             need(hyst, key, "num", spath, "hysteresis.")
     return {"summary": s, "arc": load_arc(run_dir / "arc.csv")}
-
-
-def load_runs(result_dir):
-    """Every subdirectory of runs/ is one run; an absent runs/ means none."""
-    runs_dir = result_dir / "runs"
-    if not runs_dir.is_dir():
-        return []
-    return [load_run(d) for d in sorted(runs_dir.iterdir()) if d.is_dir()]
 
 
 # --------------------------------------------------------------------------
@@ -389,11 +279,6 @@ def finite(h):
     near[:, :-1] = np.maximum(near[:, :-1], mag[:, 1:])
     near = np.where(near > 0, near, big)
     return np.where(ok, h, np.where(h > 0, near, -near))
-
-
-def jump_rows(arc):
-    """Indices of the post-jump rows (j increases there; x is unchanged)."""
-    return np.flatnonzero(np.diff(arc["j"]) > 0) + 1
 
 
 # --------------------------------------------------------------------------
@@ -531,24 +416,9 @@ def log_levels(values, n=16, lo=None):
     return list(np.geomspace(lo, vmax, n + 1)[:-1])
 
 
-def run_styles(n):
-    """(colour, linestyle) per run; the linestyle changes when the palette
-    wraps so that runs stay distinguishable beyond its length."""
-    dashes = ("-", "--", "-.", ":")
-    k = len(RUN_COLOURS)
-    return [(RUN_COLOURS[i % k], dashes[(i // k) % len(dashes)]) for i in range(n)]
-
-
 def run_label(s):
     noise = s["noise"] if s["noise"] == "zero" else f"{s['noise']}, $\\varepsilon$={s['eps']:g}"
     return f"{s['name']} ({noise}): {s['outcome']}"
-
-
-def save(fig, out_dir, name, dpi):
-    path = out_dir / name
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
-    plt.close(fig)
-    print(f"wrote {path}")
 
 
 # --------------------------------------------------------------------------
@@ -768,7 +638,7 @@ def plot_figure4(env, grid, runs, out_dir, dpi):
         note("figure4.png: sets.csv absent, drawing without level sets of V")
     if not single:
         note("figure4.png: no runs with controller 'single-barrier'")
-    styles = run_styles(len(single))
+    styles = run_styles(len(single), RUN_COLOURS)
     widths = run_widths(len(single))
     fig, ax = workspace_axes(env, width=11.0)
     frame(ax, env)
@@ -871,31 +741,11 @@ def overlaps(a, b):
 
 def shade(ax, grid, h, colour):
     """Fill {h <= 0} (h may be +-inf)."""
-    hf = finite(h)
-    lo = float(hf.min())
-    if lo < 0:
-        ax.contourf(grid["x1"], grid["x2"], hf, levels=[lo - 1.0, 0.0],
-                    colors=[colour], alpha=SET_ALPHA, antialiased=True, zorder=1)
+    plot_common.shade(ax, grid, finite(h), colour, SET_ALPHA, zorder=1)
 
 
 def boundary(ax, grid, h, colour, style, width):
-    hf = finite(h)
-    if hf.min() < 0 < hf.max():
-        ax.contour(grid["x1"], grid["x2"], hf, levels=[0.0], colors=[colour],
-                   linestyles=[style], linewidths=width, zorder=2)
-
-
-def mode_coloured_path(ax, arc, ls="-", width=1.8):
-    """One polyline per stretch of constant q, each running up to the first
-    point of the next stretch, so the coloured pieces join without gaps."""
-    pts = np.column_stack([arc["x1"], arc["x2"]])
-    cuts = np.flatnonzero(np.diff(arc["q"]) != 0) + 1
-    starts = np.concatenate([[0], cuts])
-    stops = np.concatenate([cuts, [len(pts)]])
-    segs = [pts[a:min(b + 1, len(pts))] for a, b in zip(starts, stops)]
-    colours = [MODE_COLOURS[q] for q in arc["q"][starts]]
-    ax.add_collection(LineCollection(segs, colors=colours, linewidths=width,
-                                     linestyles=ls, zorder=6, capstyle="round"))
+    plot_common.boundary(ax, grid, finite(h), colour, style, width, zorder=2)
 
 
 def hysteresis_text(runs):
@@ -956,7 +806,8 @@ def plot_figure5(env, grid, runs, out_dir, dpi):
     for i, run in enumerate(hybrid):
         arc, s = run["arc"], run["summary"]
         ls, mk = dashes[i % len(dashes)], markers[i % len(markers)]
-        mode_coloured_path(ax, arc, ls=ls)
+        mode_coloured_path(ax, arc, MODE_COLOURS, linewidths=1.8, linestyles=ls,
+                           zorder=6, capstyle="round")
         # Starts larger than the jump marker: a jump at t = 0 is common.
         ax.plot(arc["x1"][0], arc["x2"][0], mk, color=MODE_COLOURS[arc["q"][0]],
                 mec="white", ms=max(13 - 2 * i, 8), zorder=7 + i)
@@ -1115,15 +966,13 @@ def plot_map(env, out_dir, dpi):
 # --------------------------------------------------------------------------
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        prog=PROG,
+    p = make_parser(
+        PROG,
         description="Plot Example 5.2's Figures 4 and 5 and a map of the "
                     "environment from a result directory into RESULT_DIR/figures/.",
         epilog="Required: env.json (hybridbench check-env --json). Optional: "
-               "sets.csv (hybridbench sets), runs/<name>/{arc.csv,summary.json}.")
-    p.add_argument("result_dir", metavar="RESULT_DIR", type=Path,
-                   help="directory with env.json (and sets.csv, runs/)")
-    p.add_argument("--dpi", type=int, default=150, help="PNG resolution (default 150)")
+               "sets.csv (hybridbench sets), runs/<name>/{arc.csv,summary.json}.",
+        dir_help="directory with env.json (and sets.csv, runs/)")
     args = p.parse_args(argv)
     if args.dpi <= 0:
         p.error("--dpi must be positive")
@@ -1132,31 +981,23 @@ def parse_args(argv):
 
 def run(args):
     result_dir = args.result_dir
-    if not result_dir.is_dir():
-        raise InputError(f"{result_dir}: not a directory")
+    check_result_dir(result_dir)
     # Load everything before drawing so a malformed input fails fast and
     # leaves no half-written figure set behind.
     env = load_env(result_dir / "env.json")
     sets_path = result_dir / "sets.csv"
-    grid = load_sets(sets_path) if sets_path.exists() else None
+    grid = load_sets(sets_path, SETS_COLUMNS) if sets_path.exists() else None
     if grid is None:
         note(f"{sets_path} absent: no level sets or C/D shading")
-    runs = load_runs(result_dir)
-    out_dir = result_dir / "figures"
-    out_dir.mkdir(exist_ok=True)
+    runs = load_runs(result_dir, load_run)
+    out_dir = figures_dir(result_dir)
     plot_figure4(env, grid, runs, out_dir, args.dpi)
     plot_figure5(env, grid, runs, out_dir, args.dpi)
     plot_map(env, out_dir, args.dpi)
 
 
 def main(argv=None):
-    args = parse_args(argv)
-    try:
-        run(args)
-    except InputError as exc:
-        print(f"{PROG}: error: {exc}", file=sys.stderr)
-        return 1
-    return 0
+    return plot_common.main(PROG, parse_args, run, argv)
 
 
 if __name__ == "__main__":

@@ -16,36 +16,35 @@ optional (the figures that need them are skipped with a note on stderr).
 Must run on Debian's /usr/bin/python3 (matplotlib 3.6, numpy).
 """
 
-import argparse
 import csv
-import json
 import math
 import sys
 import textwrap
 from pathlib import Path
 
-import matplotlib
+# The shared helpers live next to this script, whatever the working directory.
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-matplotlib.use("Agg")  # headless: never try to open a display
+import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
+from plot_common import (  # noqa: E402
+    C_COLOUR, C_EDGE, D_COLOUR, D_EDGE, MODES, InputError, boundary,
+    check_result_dir, figures_dir, jump_rows, load_runs, load_sets,
+    make_parser, mode_coloured_path, need, read_header, read_json,
+    run_styles, save, shade)
 
-import matplotlib.pyplot as plt  # noqa: E402  (must follow use("Agg"))
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
 PROG = "plot_example51.py"
 TARGETS = {1: (-1.0, 0.0), 2: (1.0, 0.0)}  # A_1, A_2 of Example 5.1
-MODES = (1, 2)
 
 SETS_COLUMNS = ("x1", "x2", "V1", "V2", "hC1", "hC2", "hD1", "hD2")
-ARC_COLUMNS = ("t", "j", "x1", "x2", "q", "y1", "y2", "e1", "e2")
 TOL_COLUMNS = ("controller", "noise", "tau", "eps", "trials", "successes")
 
-# Set colours are blue/orange so that their overlap reads as a third (brown)
-# colour; everything drawn on top avoids those two hues.
-C_COLOUR, D_COLOUR = "#3b75af", "#ef8a3c"
-C_EDGE, D_EDGE = "#1f4e79", "#b35806"
+# Set colours (C_COLOUR, D_COLOUR: plot_common) are blue/orange; everything
+# drawn on top avoids those two hues.
 SET_ALPHA = 0.30
 MODE_COLOURS = {1: "#1b9e77", 2: "#7570b3"}
 # Run colours avoid the set hues and the two margin colours (red, green).
@@ -54,90 +53,13 @@ RUN_COLOURS = ("#000000", "#6a1b9a", "#0097a7", "#6d4c41", "#9e9d24",
 EXIST_COLOUR, JUMP_COLOUR = "#d62728", "#2e7d32"
 
 
-class InputError(Exception):
-    """A required input is missing or malformed; the message names the file."""
-
-
 def note(msg):
-    print(f"{PROG}: note: {msg}", file=sys.stderr)
+    plot_common.note(PROG, msg)
 
 
 # --------------------------------------------------------------------------
-# Input loading and validation
+# Input loading and validation (the generic part is in plot_common)
 # --------------------------------------------------------------------------
-
-def read_header(path):
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    with path.open(newline="") as f:
-        header = next(csv.reader(f), None)
-    if not header:
-        raise InputError(f"{path}: empty file")
-    return [h.strip() for h in header]
-
-
-def read_numeric_csv(path, columns):
-    """All-numeric CSV -> {column: float array}; extra columns are ignored."""
-    header = read_header(path)
-    missing = [c for c in columns if c not in header]
-    if missing:
-        raise InputError(f"{path}: header lacks column(s) {', '.join(missing)}")
-    try:
-        # loadtxt (C parser in numpy >= 1.23) because arcs can be long.
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2,
-                          usecols=[header.index(c) for c in columns])
-    except ValueError as exc:
-        raise InputError(f"{path}: malformed numeric data ({exc})") from None
-    if data.shape[0] == 0:
-        raise InputError(f"{path}: no data rows")
-    return {c: data[:, i] for i, c in enumerate(columns)}
-
-
-def read_json(path):
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    try:
-        with path.open() as f:
-            return json.load(f)
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: malformed JSON ({exc})") from None
-
-
-def need(obj, key, kind, path):
-    """Fetch obj[key] and check its type, so errors name file and key."""
-    if not isinstance(obj, dict) or key not in obj:
-        raise InputError(f"{path}: missing key '{key}'")
-    val = obj[key]
-    ok = {"num": lambda v: isinstance(v, (int, float)) and not isinstance(v, bool),
-          "str": lambda v: isinstance(v, str),
-          "dict": lambda v: isinstance(v, dict),
-          "point": lambda v: (isinstance(v, list) and len(v) == 2 and
-                              all(isinstance(c, (int, float)) for c in v)),
-          "mode": lambda v: v in MODES}[kind](val)
-    if not ok:
-        raise InputError(f"{path}: key '{key}' has bad value {val!r}")
-    return val
-
-
-def load_sets(path):
-    """sets.csv -> dict of 2-D arrays indexed [x2, x1]."""
-    t = read_numeric_csv(path, SETS_COLUMNS)
-    if not np.all(np.isfinite(t["x1"]) & np.isfinite(t["x2"])):
-        raise InputError(f"{path}: non-finite grid coordinates")
-    x1u, x2u = np.unique(t["x1"]), np.unique(t["x2"])
-    if x1u.size < 2 or x2u.size < 2 or x1u.size * x2u.size != t["x1"].size:
-        raise InputError(f"{path}: rows do not form a full regular grid "
-                         f"({x1u.size} x1 values x {x2u.size} x2 values, "
-                         f"{t['x1'].size} rows)")
-    # Sort instead of trusting the row order (documented as x2 outer, x1
-    # inner); then verify every grid node appears exactly once.
-    order = np.lexsort((t["x1"], t["x2"]))
-    grid = {k: v[order].reshape(x2u.size, x1u.size) for k, v in t.items()}
-    if not (np.all(grid["x1"] == x1u[None, :]) and
-            np.all(grid["x2"] == x2u[:, None])):
-        raise InputError(f"{path}: grid has duplicated or missing nodes")
-    return grid
-
 
 def load_margins(path):
     m = read_json(path)
@@ -156,38 +78,8 @@ def load_margins(path):
     return m
 
 
-def load_arc(path):
-    arc = read_numeric_csv(path, ARC_COLUMNS)
-    if not np.all(np.isin(arc["q"], MODES)):
-        raise InputError(f"{path}: column q has values outside {{1, 2}}")
-    if np.any(np.diff(arc["j"]) < 0):
-        raise InputError(f"{path}: jump counter j decreases")
-    arc["q"] = arc["q"].astype(int)
-    return arc
-
-
-def load_run(run_dir):
-    spath = run_dir / "summary.json"
-    s = read_json(spath)
-    for key in ("name", "controller", "noise", "outcome"):
-        need(s, key, "str", spath)
-    need(s, "eps", "num", spath)
-    return {"summary": s, "arc": load_arc(run_dir / "arc.csv")}
-
-
-def load_runs(result_dir):
-    """Every subdirectory of runs/ is one run; an absent runs/ means none."""
-    runs_dir = result_dir / "runs"
-    if not runs_dir.is_dir():
-        return []
-    return [load_run(d) for d in sorted(runs_dir.iterdir()) if d.is_dir()]
-
-
 def load_tolerance_csv(path):
-    header = read_header(path)
-    missing = [c for c in TOL_COLUMNS if c not in header]
-    if missing:
-        raise InputError(f"{path}: header lacks column(s) {', '.join(missing)}")
+    read_header(path, TOL_COLUMNS)
     rows = []
     with path.open(newline="") as f:
         for lineno, r in enumerate(csv.DictReader(f), start=2):
@@ -222,29 +114,10 @@ def load_tolerance_json(path):
 # Small drawing helpers
 # --------------------------------------------------------------------------
 
-def jump_rows(arc):
-    """Indices of the post-jump rows (j increases there; x is unchanged)."""
-    return np.flatnonzero(np.diff(arc["j"]) > 0) + 1
-
-
 def in_mode(arc, q):
     """x1, x2 with rows of other modes set to NaN, which breaks the line."""
     mask = arc["q"] == q
     return np.where(mask, arc["x1"], np.nan), np.where(mask, arc["x2"], np.nan)
-
-
-def shade(ax, grid, h, colour):
-    """Fill {h <= 0}; contourf needs a finite lower level."""
-    lo = np.nanmin(h)
-    if lo < 0:
-        ax.contourf(grid["x1"], grid["x2"], h, levels=[lo - 1.0, 0.0],
-                    colors=[colour], alpha=SET_ALPHA, antialiased=True)
-
-
-def boundary(ax, grid, h, colour, style, width):
-    if np.nanmin(h) < 0 < np.nanmax(h):
-        ax.contour(grid["x1"], grid["x2"], h, levels=[0.0], colors=[colour],
-                   linestyles=[style], linewidths=width)
 
 
 def draw_targets(ax, size=9):
@@ -268,22 +141,6 @@ def finite_limits(xs, ys, pad_frac=0.08, min_span=0.2):
     return lims
 
 
-def mode_coloured_path(ax, arc, width=1.6):
-    """Trajectory coloured by mode: one polyline per stretch of constant q
-    (per-point segments would antialias into a washed-out line)."""
-    pts = np.column_stack([arc["x1"], arc["x2"]])
-    cuts = np.flatnonzero(np.diff(arc["q"]) != 0) + 1
-    starts = np.concatenate([[0], cuts])
-    stops = np.concatenate([cuts, [len(pts)]])
-    # Each stretch runs up to the first point of the next one, so the
-    # coloured pieces join without gaps.
-    segs = [pts[a:min(b + 1, len(pts))] for a, b in zip(starts, stops)]
-    colours = [MODE_COLOURS[q] for q in arc["q"][starts]]
-    ax.add_collection(LineCollection(segs, colors=colours, linewidths=width,
-                                     zorder=3, capstyle="round",
-                                     joinstyle="round"))
-
-
 def run_label(s):
     return f"{s['name']} ({s['controller']}): {s['outcome']}"
 
@@ -292,13 +149,6 @@ def layout_below_title(fig):
     """tight_layout (which reserves the suptitle) plus a little slack: with
     equal-aspect panels the reserved space can come out a few points short."""
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.15 / fig.get_figheight()))
-
-
-def save(fig, out_dir, name, dpi):
-    path = out_dir / name
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
-    plt.close(fig)
-    print(f"wrote {path}")
 
 
 # --------------------------------------------------------------------------
@@ -313,8 +163,8 @@ def v_levels(grid):
 
 
 def draw_sets_panel(ax, grid, q, levels):
-    shade(ax, grid, grid[f"hC{q}"], C_COLOUR)
-    shade(ax, grid, grid[f"hD{q}"], D_COLOUR)
+    shade(ax, grid, grid[f"hC{q}"], C_COLOUR, SET_ALPHA)
+    shade(ax, grid, grid[f"hD{q}"], D_COLOUR, SET_ALPHA)
     cs = ax.contour(grid["x1"], grid["x2"], grid[f"V{q}"], levels=levels,
                     colors="0.45", linewidths=0.6, zorder=1)
     return cs
@@ -363,14 +213,6 @@ def zoom_window(margins):
     centre = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
     half = max(0.5 * np.ptp(pts, axis=0).max() * 2.2, 0.15)
     return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
-
-
-def run_styles(n):
-    """(colour, linestyle) per run; the linestyle changes each time the
-    palette wraps so that runs stay distinguishable beyond its length."""
-    dashes = ("-", "--", "-.", ":")
-    k = len(RUN_COLOURS)
-    return [(RUN_COLOURS[i % k], dashes[(i // k) % len(dashes)]) for i in range(n)]
 
 
 def draw_hybrid_runs(ax, runs, q, styles, width=1.5):
@@ -467,7 +309,7 @@ def plot_figure3(grid, margins, runs, out_dir, dpi):
     hybrid = [r for r in runs if r["summary"]["controller"] == "hybrid"]
     if not hybrid:
         note("figure3.png: no hybrid runs, drawing the sets without trajectories")
-    styles = run_styles(len(hybrid))
+    styles = run_styles(len(hybrid), RUN_COLOURS)
     levels = v_levels(grid)
     fig, axes = plt.subplots(1, 2, figsize=(13, 6.8))
     for ax, q in zip(axes, MODES):
@@ -710,7 +552,8 @@ def plot_tolerance(tolerance, margins, out_dir, dpi):
 
 def draw_run_panel(ax, run):
     arc, s = run["arc"], run["summary"]
-    mode_coloured_path(ax, arc)
+    mode_coloured_path(ax, arc, MODE_COLOURS, linewidths=1.6, zorder=3,
+                       capstyle="round", joinstyle="round")
     # Start larger than the jump marker, as a jump at t = 0 is common.
     ax.plot(arc["x1"][0], arc["x2"][0], "o", color="k", ms=8, zorder=5)
     for i in jump_rows(arc):
@@ -766,31 +609,26 @@ def plot_runs(runs, out_dir, dpi):
 # --------------------------------------------------------------------------
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        prog=PROG,
+    return make_parser(
+        PROG,
         description="Plot the Example 5.1 figures (Figure 3, Theorem 2.6 "
                     "comparison, noise tolerance, run overview) from a result "
                     "directory of the C++ main job into RESULT_DIR/figures/.",
         epilog="Required: sets.csv, margins.json. Optional: runs/<name>/"
-               "{arc.csv,summary.json}, tolerance.csv, tolerance.json.")
-    p.add_argument("result_dir", metavar="RESULT_DIR", type=Path,
-                   help="directory written by the C++ main job")
-    p.add_argument("--dpi", type=int, default=150, help="PNG resolution (default 150)")
-    return p.parse_args(argv)
+               "{arc.csv,summary.json}, tolerance.csv, tolerance.json.",
+        dir_help="directory written by the C++ main job").parse_args(argv)
 
 
 def run(args):
     result_dir = args.result_dir
-    if not result_dir.is_dir():
-        raise InputError(f"{result_dir}: not a directory")
+    check_result_dir(result_dir)
     # Load everything before drawing so a malformed input fails fast and
     # leaves no half-written figure set behind.
-    grid = load_sets(result_dir / "sets.csv")
+    grid = load_sets(result_dir / "sets.csv", SETS_COLUMNS)
     margins = load_margins(result_dir / "margins.json")
     runs = load_runs(result_dir)
     tolerance = load_tolerance(result_dir)
-    out_dir = result_dir / "figures"
-    out_dir.mkdir(exist_ok=True)
+    out_dir = figures_dir(result_dir)
     plot_figure3(grid, margins, runs, out_dir, args.dpi)
     plot_theorem26(runs, out_dir, args.dpi)
     plot_tolerance(tolerance, margins, out_dir, args.dpi)
@@ -798,13 +636,7 @@ def run(args):
 
 
 def main(argv=None):
-    args = parse_args(argv)
-    try:
-        run(args)
-    except InputError as exc:
-        print(f"{PROG}: error: {exc}", file=sys.stderr)
-        return 1
-    return 0
+    return plot_common.main(PROG, parse_args, run, argv)
 
 
 if __name__ == "__main__":
