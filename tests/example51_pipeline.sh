@@ -6,6 +6,7 @@ HB=$1
 SRC=$2
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
+trap 'echo "example51_pipeline: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 "$HB" margins --json --out "$OUT/margins.json" >/dev/null
 "$HB" sets --spacing 0.05 --out "$OUT/sets.csv"
 "$HB" simulate --controller switching --noise separatrix --eps 1e-3 --horizon 3 --out "$OUT/runs/switching_separatrix" >/dev/null
@@ -16,8 +17,12 @@ trap 'rm -rf "$OUT"' EXIT
 for f in figure3 theorem26 tolerance runs; do
   test -s "$OUT/figures/$f.png" || { echo "missing $f.png"; exit 1; }
 done
-grep -q '"outcome": "timeout"' "$OUT/runs/switching_separatrix/summary.json"
-grep -q '"outcome": "reached"' "$OUT/runs/hybrid_separatrix/summary.json"
+expect_outcome() {  # run, outcome
+  grep -q "\"outcome\": \"$2\"" "$OUT/runs/$1/summary.json" ||
+    { echo "$1: expected outcome $2, got: $(grep '"outcome"' "$OUT/runs/$1/summary.json")"; exit 1; }
+}
+expect_outcome switching_separatrix timeout
+expect_outcome hybrid_separatrix reached
 # The switching rule tolerates no adversarial noise at all; the hybrid controller does.
 /usr/bin/python3 - "$OUT/tolerance.json" <<'PY'
 import json, sys
