@@ -23,17 +23,20 @@ class CollisionSet final : public TerminalSet {
   std::shared_ptr<const DistanceField> field_;
 };
 
-// value = distance to the box boundary inside (<= 0 outside): the exit is located like any event.
+// value = distance to the box boundary inside, shifted by a rounding margin so that the closed box
+// (its boundary included: maps may start on it) is inside; <= 0 once x is out of it.
 class WorkspaceExit final : public TerminalSet {
  public:
-  WorkspaceExit(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) : lo_(lo), hi_(hi) {}
+  WorkspaceExit(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
+      : lo_(lo), hi_(hi), margin_(1e-9 * (1.0 + (hi - lo).cwiseAbs().maxCoeff())) {}
   double value(const Vec& x) const override {
-    return std::min({x[0] - lo_.x(), hi_.x() - x[0], x[1] - lo_.y(), hi_.y() - x[1]});
+    return std::min({x[0] - lo_.x(), hi_.x() - x[0], x[1] - lo_.y(), hi_.y() - x[1]}) + margin_;
   }
   Outcome outcome() const override { return Outcome::kLeftWorkspace; }
 
  private:
   Eigen::Vector2d lo_, hi_;
+  double margin_;
 };
 
 }  // namespace hb

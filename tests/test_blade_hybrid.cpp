@@ -3,6 +3,8 @@
 // fields), and on a many-obstacle map it flips only the pair whose blade is nearest.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "bench/cli/env_problem.hpp"
 #include "bench/cli/trial.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
@@ -112,6 +114,41 @@ TEST(BladeHybrid, ReachesTheTargetFromTheForestsSaddleStartsUnderTheTheorem26Adv
     singleHeld += runTrial(single, t).sim.outcome != Outcome::kReached;
   }
   EXPECT_GT(singleHeld, 0);  // the single barrier is held at some of them
+}
+
+}  // namespace
+}  // namespace hb
+
+namespace hb {
+namespace {
+
+// Every map shipped in environments/maps/ admits the hybrid construction, and from each of its
+// named starts the hybrid controller reaches the target without noise and without collision.
+TEST(BladeHybrid, RunsOnEveryShippedMap) {
+  int maps = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++maps;
+    const EnvironmentSpec env = loadEnvironment(entry.path().string());
+    const MapFields f = buildMapFields(env);
+    const HybridValidity v = checkHybridConstruction(env, f);
+    EXPECT_TRUE(v.valid) << env.name << ": " << (v.reasons.empty() ? "" : v.reasons.front());
+    ControllerSpec spec;
+    spec.kind = "hybrid";
+    spec.hysteresis = mapHysteresis(env, spec.hysteresis);
+    const Problem p = makeMapProblem(env, f, spec);
+    for (const NamedStart& s : env.starts) {
+      TrialSpec t;
+      t.start = v2(s.position.x(), s.position.y());
+      t.simulation.horizon = 60;
+      t.goalRadius = 0.1;
+      const TrialResult r = runTrial(p, t);
+      EXPECT_EQ(r.sim.outcome, Outcome::kReached) << env.name << " from " << s.name;
+      EXPECT_GT(r.sim.minTerminalValue[1], 0.0) << env.name << " from " << s.name;
+    }
+  }
+  EXPECT_EQ(maps, 5);
 }
 
 }  // namespace

@@ -97,7 +97,9 @@ TEST(Cli, MarginsJson) {
 }
 
 std::string mapFile(const std::string& name) {
-  return std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml";
+  const bool fixture = name == "close_pair" || name == "bad_trap";  // refused maps: test fixtures
+  return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name +
+         ".yaml";
 }
 
 TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {

@@ -20,8 +20,11 @@ using hb::ObstacleKind;
 using hb::Point2;
 using Polygon = std::vector<Point2>;
 
+// Shipped maps live in environments/maps/; the fixtures that the hybrid construction must
+// refuse (close_pair, bad_trap) in tests/maps/.
 std::string mapPath(const std::string& name) {
-  return std::string(HB_SOURCE_DIR) + "/environments/maps/" + name;
+  const bool fixture = name == "close_pair.yaml" || name == "bad_trap.yaml";
+  return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name;
 }
 
 // ---- Geometry used only by the checks ----------------------------------------------------------
