@@ -45,4 +45,16 @@ void BarrierLyapunov::gradient(const Vec& x, Vec& g) const {
   g << grad[0], grad[1];
 }
 
+double BarrierLyapunov::valueAndGradient(const Vec& x, Vec& g) const {
+  const Eigen::Vector2d p(x[0], x[1]);
+  const Clearance c = field_->clearance(p);
+  const double v = 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
+  if (v < std::numeric_limits<double>::infinity()) {
+    const Eigen::Vector2d grad = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
+    g.resize(2);
+    g << grad[0], grad[1];
+  }
+  return v;
+}
+
 }  // namespace hb

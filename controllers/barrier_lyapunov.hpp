@@ -32,6 +32,7 @@ class BarrierLyapunov final : public LyapunovFunction {
                   Barrier barrier);
   double value(const Vec& x) const override;
   void gradient(const Vec& x, Vec& g) const override;
+  double valueAndGradient(const Vec& x, Vec& g) const override;  // one distance query
   const Eigen::Vector2d& target() const { return target_; }
   const DistanceField& field() const { return *field_; }
   const Barrier& barrier() const { return barrier_; }

@@ -13,14 +13,13 @@ GradientController::GradientController(std::string name, std::shared_ptr<const L
 }
 
 void GradientController::control(const Vec& y, int, Vec& u) const {
-  if (!std::isfinite(v_->value(y))) {
+  if (!std::isfinite(v_->valueAndGradient(y, u))) {
     u = Vec::Zero(y.size());
     if (escape_) escape_(y, u);
     const double n = u.norm();
     if (n > 0) u *= (maxSpeed_ > 0 ? maxSpeed_ : 1.0) / n;
     return;
   }
-  v_->gradient(y, u);
   u = -u;
   const double n = u.norm();
   if (maxSpeed_ > 0 && n > maxSpeed_) u *= maxSpeed_ / n;

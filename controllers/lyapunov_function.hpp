@@ -3,6 +3,7 @@
 // and the family {V_q} of the hybrid controller of Section IV.
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "core/vec.hpp"
@@ -15,6 +16,13 @@ class LyapunovFunction {
   virtual double value(const Vec& x) const = 0;
   // Writes grad V(x); only called where value(x) is finite.
   virtual void gradient(const Vec& x, Vec& g) const = 0;
+  // V(x), and grad V(x) when V(x) is finite. Override when both share expensive work (a
+  // distance query) so that a controller pays for it once.
+  virtual double valueAndGradient(const Vec& x, Vec& g) const {
+    const double v = value(x);
+    if (v < std::numeric_limits<double>::infinity()) gradient(x, g);
+    return v;
+  }
 };
 
 // V(x) = scale * |x - center|^2 (Example 5.1: scale 1, centers A_1, A_2).
