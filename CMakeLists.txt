@@ -22,6 +22,11 @@ find_package(GTest REQUIRED)
 # Warnings for the project's own targets only (third-party headers are included as SYSTEM).
 add_library(hb_warnings INTERFACE)
 target_compile_options(hb_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict on plain std::string concatenations ("a" + s + "b") at -O3, a false
+# positive in libstdc++'s inlined memcpy (GCC bug 105329); it is off for GCC 12 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(hb_warnings INTERFACE -Wno-restrict)
+endif()
 if(HB_WERROR)
   target_compile_options(hb_warnings INTERFACE -Werror)
 endif()
@@ -34,7 +39,9 @@ endif()
 add_subdirectory(core)
 add_subdirectory(environments)
 add_subdirectory(controllers)
+add_subdirectory(planners)
 add_subdirectory(bench)
+add_subdirectory(suite)
 
 enable_testing()
 add_subdirectory(tests)

@@ -5,7 +5,8 @@ add_library(hb_environments
   blocking_blade.cpp
   environment_loader.cpp
   multi_target_environment.cpp
-  obstacle_distance.cpp)
-target_link_libraries(hb_environments PUBLIC hb_core PRIVATE yaml-cpp hb_warnings)
+  obstacle_distance.cpp
+  yaml_fields.cpp)
+target_link_libraries(hb_environments PUBLIC hb_core yaml-cpp PRIVATE hb_warnings)
 # FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.
 target_link_libraries(hb_environments PRIVATE fcl)

@@ -14,36 +14,10 @@
 #include <numbers>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
+#include "environments/yaml_fields.hpp"
 
 namespace hb {
 
-// ---- EnvironmentError ---------------------------------------------------------------------------
-
-namespace {
-
-// Messages are one line whatever a name or a yaml-cpp message contains.
-std::string oneLine(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  return s;
-}
-
-std::string formatMessage(const std::string& file, int line, const std::string& field,
-                          const std::string& reason) {
-  std::string head = line > 0 ? file + ":" + std::to_string(line) : file;
-  return oneLine(head + ": " + field + ": " + reason);
-}
-
-}  // namespace
-
-EnvironmentError::EnvironmentError(std::string file, int line, std::string field,
-                                   std::string reason)
-    : std::runtime_error(formatMessage(file, line, field, reason)),
-      file_(std::move(file)),
-      line_(line),
-      field_(oneLine(std::move(field))),
-      reason_(oneLine(std::move(reason))) {}
 
 // ---- Polygon geometry ---------------------------------------------------------------------------
 
@@ -335,72 +309,6 @@ double clippedArea(const std::vector<Point2>& subject, const std::vector<Point2>
 
 namespace {
 
-// A node, the path that names it in messages, and the 1-based line to blame.
-struct Field {
-  YAML::Node node;
-  std::string path;
-  int line = 0;
-};
-
-// A map node's members by key, with the map itself for "missing field" messages.
-struct MapView {
-  Field self;
-  std::map<std::string, Field> members;
-  std::vector<std::string> order;  // keys in file order, for the unknown-key check
-
-  const Field* find(const std::string& key) const {
-    auto it = members.find(key);
-    return it == members.end() ? nullptr : &it->second;
-  }
-};
-
-std::string joinKeys(const std::vector<std::string>& keys) {
-  std::string out;
-  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
-  return out;
-}
-
-std::string childPath(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string indexPath(const std::string& parent, std::size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
-}
-
-// yaml-cpp marks are 0-based; an empty value (`radius:`) is marked at the next token, so a null
-// node is blamed on the line of its key instead.
-int lineOf(const YAML::Node& node, int fallback) {
-  const YAML::Mark mark = node.Mark();
-  if (node.IsNull() || mark.line < 0) return fallback;
-  return mark.line + 1;
-}
-
-bool isQuoted(const YAML::Node& node) {
-  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
-}
-
-// How a node looks, for "(got ...)".
-std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "null";
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) {
-    const std::size_t n = node.size();
-    return "a list of " + std::to_string(n) + (n == 1 ? " item" : " items");
-  }
-  if (isQuoted(node)) return "the string \"" + node.Scalar() + "\"";
-  return node.Scalar();
-}
-
-std::string formatValue(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-std::string formatPoint(const Point2& p) {
-  return "[" + formatValue(p.x()) + ", " + formatValue(p.y()) + "]";
-}
 
 bool inBox(const Point2& p, const Point2& lo, const Point2& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
@@ -418,30 +326,13 @@ const std::vector<std::string> kBoundsKeys = {"lo", "hi"};
 const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma",
                                                   "wedge_half_angle_deg"};
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  using YamlReader::YamlReader;
 
   EnvironmentSpec environment(const YAML::Node& root) const;
 
  private:
-  [[noreturn]] void fail(const Field& f, const std::string& reason) const {
-    throw EnvironmentError(file_, f.line, f.path, reason);
-  }
-
-  // --- generic shapes
-  MapView map(const Field& f) const;
-  void checkKeys(const MapView& view, const std::vector<std::string>& allowed,
-                 const std::string& what) const;
-  Field required(const MapView& view, const std::string& key) const;
-  std::vector<Field> list(const Field& f) const;
-  double number(const Field& f) const;
-  double positive(const Field& f) const;
-  double nonNegative(const Field& f) const;
-  int count(const Field& f) const;
-  std::string text(const Field& f) const;
-  std::string name(const Field& f) const;
-  Point2 point(const Field& f) const;
   std::vector<Point2> ring(const Field& f) const;
 
   // --- the map's parts
@@ -456,110 +347,8 @@ class Reader {
   void controller(const Field& f, MapControllerParameters& out) const;
   void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
 
-  std::string file_;
 };
 
-MapView Reader::map(const Field& f) const {
-  if (!f.node.IsMap()) fail(f, "must be a map (got " + describe(f.node) + ")");
-  MapView view{f, {}, {}};
-  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
-    const int keyLine = lineOf(it->first, f.line);
-    Field keyField{it->first, f.path.empty() ? "(root)" : f.path, keyLine};
-    if (!it->first.IsScalar())
-      fail(keyField, "keys must be plain words (got " + describe(it->first) + ")");
-    const std::string key = it->first.Scalar();
-    Field child{it->second, childPath(f.path, key), lineOf(it->second, keyLine)};
-    // yaml-cpp keeps both copies of a repeated key and lookups see the first; refuse instead.
-    if (view.members.count(key)) {
-      fail(Field{it->first, child.path, keyLine},
-           "duplicate key (first at line " + std::to_string(view.members[key].line) + ")");
-    }
-    view.members.emplace(key, child);
-    view.order.push_back(key);
-  }
-  return view;
-}
-
-void Reader::checkKeys(const MapView& view, const std::vector<std::string>& allowed,
-                       const std::string& what) const {
-  for (const std::string& key : view.order) {
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const Field& f = view.members.at(key);
-    fail(f, "unknown key (allowed" + what + ": " + joinKeys(allowed) + ")");
-  }
-}
-
-Field Reader::required(const MapView& view, const std::string& key) const {
-  if (const Field* f = view.find(key)) return *f;
-  fail(Field{view.self.node, childPath(view.self.path, key), view.self.line},
-       "missing required field");
-}
-
-// A list; an empty value (`obstacles:`) reads as an empty list.
-std::vector<Field> Reader::list(const Field& f) const {
-  if (f.node.IsNull()) return {};
-  if (!f.node.IsSequence()) fail(f, "must be a list (got " + describe(f.node) + ")");
-  std::vector<Field> items;
-  for (std::size_t i = 0; i < f.node.size(); ++i) {
-    items.push_back(Field{f.node[i], indexPath(f.path, i), lineOf(f.node[i], f.line)});
-  }
-  return items;
-}
-
-double Reader::number(const Field& f) const {
-  double v = 0;
-  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<double>::decode(f.node, v)) {
-    fail(f, "must be a number (got " + describe(f.node) + ")");
-  }
-  if (!std::isfinite(v)) fail(f, "must be a finite number (got " + f.node.Scalar() + ")");
-  return v;
-}
-
-double Reader::positive(const Field& f) const {
-  const double v = number(f);
-  if (v <= 0) fail(f, "must be > 0 (got " + f.node.Scalar() + ")");
-  return v;
-}
-
-double Reader::nonNegative(const Field& f) const {
-  const double v = number(f);
-  if (v < 0) fail(f, "must be >= 0 (got " + f.node.Scalar() + ")");
-  return v;
-}
-
-int Reader::count(const Field& f) const {
-  int v = 0;
-  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<int>::decode(f.node, v)) {
-    fail(f, "must be an integer (got " + describe(f.node) + ")");
-  }
-  if (v < 1) fail(f, "must be >= 1 (got " + f.node.Scalar() + ")");
-  return v;
-}
-
-std::string Reader::text(const Field& f) const {
-  if (!f.node.IsScalar()) fail(f, "must be a string (got " + describe(f.node) + ")");
-  return f.node.Scalar();
-}
-
-// Names end up in file names, CSV columns and command-line options, so keep them plain.
-std::string Reader::name(const Field& f) const {
-  const std::string s = text(f);
-  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-  });
-  if (!plain) {
-    fail(f, "must be a non-empty name of letters, digits, '_', '-', '.' (got \"" + s + "\")");
-  }
-  return s;
-}
-
-Point2 Reader::point(const Field& f) const {
-  if (!f.node.IsSequence() || f.node.size() != 2) {
-    fail(f, "must be a point [x, y] (got " + describe(f.node) + ")");
-  }
-  const std::vector<Field> xy = list(f);
-  return Point2(number(xy[0]), number(xy[1]));
-}
 
 // A polygon outline: >= 3 points, simple, made counter-clockwise (vertex numbers in messages are
 // the file's, since the check runs before any reversal).
@@ -784,15 +573,15 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   std::vector<Field> items =
       view.find("obstacles") ? list(*view.find("obstacles")) : std::vector<Field>{};
   for (const Field& item : items) spec.obstacles.push_back(obstacle(item));
-  checkUniqueNames(spec.obstacles, items, file_);
+  checkUniqueNames(spec.obstacles, items, file());
 
   items = view.find("starts") ? list(*view.find("starts")) : std::vector<Field>{};
   for (const Field& item : items) spec.starts.push_back(start(item, spec));
-  checkUniqueNames(spec.starts, items, file_);
+  checkUniqueNames(spec.starts, items, file());
 
   items = view.find("start_regions") ? list(*view.find("start_regions")) : std::vector<Field>{};
   for (const Field& item : items) spec.startRegions.push_back(startRegion(item, spec));
-  checkUniqueNames(spec.startRegions, items, file_);
+  checkUniqueNames(spec.startRegions, items, file());
 
   if (const Field* c = view.find("controller")) controller(*c, spec.controller);
   return spec;
@@ -801,12 +590,7 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
 }  // namespace
 
 EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string& fileName) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yamlText);
-  } catch (const YAML::ParserException& e) {
-    throw EnvironmentError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(syntax)", e.msg);
-  }
+  const YAML::Node root = parseYaml(yamlText, fileName);
   try {
     EnvironmentSpec spec = Reader(fileName).environment(root);
     spec.file = fileName;
@@ -818,13 +602,7 @@ EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string&
 }
 
 EnvironmentSpec loadEnvironment(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw EnvironmentError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw EnvironmentError(path, 0, "(file)", "read error");
-  return parseEnvironment(text.str(), path);
+  return parseEnvironment(readTextFile(path), path);
 }
 
 }  // namespace hb

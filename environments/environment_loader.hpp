@@ -43,26 +43,12 @@
 #include <vector>
 
 #include "environments/environment_spec.hpp"
+#include "environments/yaml_fields.hpp"
 
 namespace hb {
 
-// A file that cannot be read or does not describe a valid map. LINE is 1-based; it is 0 (and left
-// out of what()) only when there is no line to blame, e.g. a file that cannot be opened.
-class EnvironmentError : public std::runtime_error {
- public:
-  EnvironmentError(std::string file, int line, std::string field, std::string reason);
-
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string field_;
-  std::string reason_;
-};
+// A map file that cannot be read or does not describe a valid map (see FileError).
+using EnvironmentError = FileError;
 
 // Reads and validates the map at `path`; spec.file = path. Throws EnvironmentError.
 EnvironmentSpec loadEnvironment(const std::string& path);

@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libfcl-dev libccd-dev libompl-dev
+  libeigen3-dev libfcl-dev libccd-dev libompl-dev ompl-demos
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev

@@ -1,5 +1,5 @@
-#include "bench/cli/commands.hpp"
+#include "suite/suite_commands.hpp"
 
 int main(int argc, char** argv) {
-  return hb::runCli(argc, argv);
+  return hb::runCli(argc, argv, hb::suiteCommands());
 }

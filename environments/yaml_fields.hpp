@@ -1,0 +1,102 @@
+// YAML input files (environment maps, suite files): a reader that walks the tree with a path
+// string ("obstacles[2].radius") and a 1-based line beside every node, so that any refusal names
+// the file, the line, the field and the reason in one line - `FILE:LINE: FIELD: reason`. It checks
+// shapes before converting (a quoted "0.5" is a string, not a number; .nan and .inf are refused;
+// unknown and duplicate keys are refused), so yaml-cpp's own exceptions are not a path in use.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "environments/environment_spec.hpp"
+
+namespace hb {
+
+// A file that cannot be read or does not say something valid. LINE is 1-based; it is 0 (and left
+// out of what()) only when there is no line to blame, e.g. a file that cannot be opened.
+class FileError : public std::runtime_error {
+ public:
+  FileError(std::string file, int line, std::string field, std::string reason);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string reason_;
+};
+
+// A node, the path that names it in messages, and the 1-based line to blame.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  int line = 0;
+};
+
+// A map node's members by key, with the map itself for "missing field" messages.
+struct MapView {
+  Field self;
+  std::map<std::string, Field> members;
+  std::vector<std::string> order;  // keys in file order, for the unknown-key check
+
+  const Field* find(const std::string& key) const {
+    auto it = members.find(key);
+    return it == members.end() ? nullptr : &it->second;
+  }
+};
+
+std::string joinKeys(const std::vector<std::string>& keys);
+std::string childPath(const std::string& parent, const std::string& key);
+std::string indexPath(const std::string& parent, std::size_t i);
+// yaml-cpp marks are 0-based; a null node is blamed on `fallback` (the line of its key).
+int lineOf(const YAML::Node& node, int fallback);
+bool isQuoted(const YAML::Node& node);
+// How a node looks, for "(got ...)".
+std::string describe(const YAML::Node& node);
+std::string formatValue(double v);  // %.10g
+std::string formatPoint(const Point2& p);
+
+// Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message).
+YAML::Node parseYaml(const std::string& text, const std::string& file);
+// Reads a whole file; failure to open or read becomes FileError(path, 0, "(file)", reason).
+std::string readTextFile(const std::string& path);
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const Field& f, const std::string& reason) const {
+    throw FileError(file_, f.line, f.path, reason);
+  }
+  MapView map(const Field& f) const;
+  void checkKeys(const MapView& view, const std::vector<std::string>& allowed,
+                 const std::string& what) const;
+  Field required(const MapView& view, const std::string& key) const;
+  // A list; an empty value (`obstacles:`) reads as an empty list.
+  std::vector<Field> list(const Field& f) const;
+  double number(const Field& f) const;
+  double positive(const Field& f) const;
+  double nonNegative(const Field& f) const;
+  int count(const Field& f) const;     // integer >= 1
+  int integer(const Field& f) const;   // any integer
+  bool boolean(const Field& f) const;  // true | false
+  std::string text(const Field& f) const;
+  // Names end up in file names, CSV columns and command-line options, so keep them plain:
+  // letters, digits, '_', '-', '.'.
+  std::string name(const Field& f) const;
+  Point2 point(const Field& f) const;
+
+ private:
+  std::string file_;
+};
+
+}  // namespace hb

@@ -1,0 +1,422 @@
+// Suite files (see suite_spec.hpp for the format), read with the YAML reader that environment
+// files use, so a refusal looks the same: `FILE:LINE: FIELD: reason`.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "bench/cli/errors.hpp"
+#include "environments/yaml_fields.hpp"
+#include "planners/planner_spec.hpp"
+#include "suite/suite_spec.hpp"
+
+namespace hb {
+
+bool SuiteNoise::random() const { return spec.kind == "uniform" || spec.kind == "gaussian"; }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys = {
+    "name",       "seed",      "description", "environments", "contenders", "start_sets",
+    "noise",      "eps",       "trials",      "horizon",      "goal_radius", "max_jumps",
+    "chattering", "tolerance", "arcs"};
+const std::vector<std::string> kEnvKeys = {"name", "example", "file"};
+const std::vector<std::string> kContenderKeys = {
+    "name",         "controller", "environments", "mu",        "lambda",
+    "gamma",        "max_speed",  "plan_time",    "plan_iterations", "objective",
+    "simplify",     "clearance_margin", "resolution", "replan_period", "lookahead",
+    "tracker_gain", "path_spacing"};
+const std::vector<std::string> kStartKeys = {"name",   "kind",   "names",  "points",
+                                             "radius", "count",  "size",   "margin",
+                                             "environments"};
+const std::vector<std::string> kNoiseKeys = {"kind", "tau", "sigma", "threshold"};
+const std::vector<std::string> kToleranceKeys = {"threshold", "random_threshold", "resolution",
+                                                 "max_steps"};
+
+class SuiteReader : public YamlReader {
+ public:
+  using YamlReader::YamlReader;
+  SuiteSpec suite(const YAML::Node& root) const;
+
+ private:
+  // A number or a list of numbers, each > `above`.
+  std::vector<double> numbers(const Field& f, double above) const;
+  std::vector<std::string> names(const Field& f) const;
+  SuiteEnvironment environment(const Field& f) const;
+  std::vector<SuiteContender> contenders(const Field& f) const;
+  void plannerFields(const MapView& view, ControllerSpec& c) const;
+  SuiteStartSet startSet(const Field& f) const;
+  SuiteNoise noise(const Field& f, double adversaryThreshold, double randomThreshold) const;
+  std::vector<double> epsGrid(const Field& f) const;
+  void limits(const MapView& view, SuiteSpec& s) const;
+  void tolerance(const MapView& view, SuiteSpec& s, double& adversary, double& random) const;
+  void arcs(const Field& f, SuiteSpec& s) const;
+  void crossChecks(const MapView& view, const SuiteSpec& s) const;
+  template <class T>
+  void uniqueNames(const std::vector<T>& items, const std::vector<Field>& fields) const;
+};
+
+std::vector<double> SuiteReader::numbers(const Field& f, double above) const {
+  auto one = [&](const Field& item) {
+    const double v = number(item);
+    if (v <= above)
+      fail(item, "must be > " + formatNumber(above) + " (got " + item.node.Scalar() + ")");
+    return v;
+  };
+  if (!f.node.IsSequence()) return {one(f)};
+  std::vector<double> out;
+  for (const Field& item : list(f)) out.push_back(one(item));
+  if (out.empty()) fail(f, "must not be an empty list");
+  return out;
+}
+
+std::vector<std::string> SuiteReader::names(const Field& f) const {
+  std::vector<std::string> out;
+  for (const Field& item : list(f)) out.push_back(name(item));
+  return out;
+}
+
+template <class T>
+void SuiteReader::uniqueNames(const std::vector<T>& items, const std::vector<Field>& fields) const {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (items[i].name == items[k].name)
+        fail(fields[std::min(i, fields.size() - 1)],
+             "duplicate name '" + items[i].name + "' (first at line " +
+                 std::to_string(items[k].line) + ")");
+}
+
+SuiteEnvironment SuiteReader::environment(const Field& f) const {
+  const MapView view = map(f);
+  checkKeys(view, kEnvKeys, "");
+  SuiteEnvironment e;
+  e.line = f.line;
+  e.name = name(required(view, "name"));
+  const Field* ex = view.find("example");
+  const Field* file = view.find("file");
+  if ((ex != nullptr) == (file != nullptr)) fail(f, "needs exactly one of 'example' and 'file'");
+  if (ex) {
+    e.example = text(*ex);
+    if (e.example != "5.1") fail(*ex, "unknown example '" + e.example + "' (known: 5.1)");
+  } else {
+    const fs::path p = text(*file);
+    e.file = (p.is_absolute() ? p : fs::path(this->file()).parent_path() / p).lexically_normal();
+    if (!fs::is_regular_file(e.file)) fail(*file, "no such file: " + e.file);
+  }
+  return e;
+}
+
+void SuiteReader::plannerFields(const MapView& view, ControllerSpec& c) const {
+  PlannerSpec& p = c.planner;
+  if (const Field* f = view.find("plan_time")) p.timeBudget = positive(*f);
+  if (const Field* f = view.find("plan_iterations")) p.iterationBudget = count(*f);
+  if (const Field* f = view.find("objective")) p.objective = text(*f);
+  if (const Field* f = view.find("simplify")) p.simplify = boolean(*f);
+  if (const Field* f = view.find("clearance_margin")) p.clearanceMargin = nonNegative(*f);
+  if (const Field* f = view.find("resolution")) p.resolution = positive(*f);
+  if (const Field* f = view.find("replan_period")) p.replanPeriod = nonNegative(*f);
+  if (const Field* f = view.find("lookahead")) p.tracker.lookahead = positive(*f);
+  if (const Field* f = view.find("max_speed")) p.tracker.maxSpeed = positive(*f);
+  if (const Field* f = view.find("tracker_gain")) p.tracker.gain = positive(*f);
+  if (const Field* f = view.find("path_spacing")) p.pathSpacing = nonNegative(*f);
+  try {
+    validate(p);
+  } catch (const std::invalid_argument& e) {
+    fail(required(view, "controller"), e.what());
+  }
+}
+
+// One contender entry, or a grid of them when mu, lambda or gamma are lists.
+std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
+  const MapView view = map(f);
+  checkKeys(view, kContenderKeys, "");
+  SuiteContender base;
+  base.line = f.line;
+  base.name = name(required(view, "name"));
+  const Field kindField = required(view, "controller");
+  ControllerSpec& c = base.controller;
+  c.kind = text(kindField);
+  if (const Field* e = view.find("environments")) base.environments = names(*e);
+  std::string planner;
+  const bool ompl = isPlannerKind(c.kind, &planner);
+  const std::vector<std::string> feedback = {"hybrid", "switching", "single-barrier"};
+  if (!ompl && std::find(feedback.begin(), feedback.end(), c.kind) == feedback.end())
+    fail(kindField, "unknown controller '" + c.kind +
+                        "' (known: hybrid, switching, single-barrier, ompl:<planner> with planner "
+                        "one of " + plannerNameList() + ")");
+  if (ompl) {
+    c.planner.name = planner;
+    plannerFields(view, c);
+  } else if (const Field* s = view.find("max_speed")) {
+    c.maxSpeed = nonNegative(*s);
+  }
+  for (const std::string& k : view.order) {
+    const bool plannerKey = std::find(kContenderKeys.begin() + 7, kContenderKeys.end(), k) !=
+                            kContenderKeys.end();
+    if (plannerKey && !ompl) fail(view.members.at(k), "only for ompl:<planner> contenders");
+    if ((k == "mu" || k == "lambda" || k == "gamma") && c.kind != "hybrid")
+      fail(view.members.at(k), "only for hybrid contenders");
+  }
+  std::vector<double> mus{0}, lambdas{0}, gammas{0};  // 0 = the map's (or the default) value
+  if (const Field* m = view.find("mu")) mus = numbers(*m, 1.0);
+  if (const Field* l = view.find("lambda")) lambdas = numbers(*l, 0.0);
+  if (const Field* g = view.find("gamma")) gammas = numbers(*g, 0.0);
+  const bool grid = mus.size() * lambdas.size() * gammas.size() > 1;
+  std::vector<SuiteContender> out;
+  for (double mu : mus)
+    for (double lambda : lambdas)
+      for (double gamma : gammas) {
+        SuiteContender k = base;
+        k.controller.hysteresis.mu = mu;
+        k.controller.hysteresis.lambda = lambda;
+        k.controller.hysteresis.gamma = gamma;
+        if (mu != 0 || lambda != 0 || gamma != 0) {
+          const HysteresisParameters& h = k.controller.hysteresis;
+          const HysteresisParameters check{mu != 0 ? mu : 2.0, lambda != 0 ? lambda : 0.7,
+                                           gamma != 0 ? gamma : 0.5};
+          try {
+            validate(mu != 0 && lambda != 0 && gamma != 0 ? h : check);
+          } catch (const std::invalid_argument& e) {
+            fail(f, e.what());
+          }
+        }
+        if (grid) {
+          std::string tag;
+          auto add = [&](const char* key, double v, std::size_t n) {
+            if (n < 2) return;
+            tag += '_';
+            tag += key;
+            tag += formatNumber(v);
+          };
+          add("mu", mu, mus.size());
+          add("lambda", lambda, lambdas.size());
+          add("gamma", gamma, gammas.size());
+          k.name += tag;
+        }
+        out.push_back(k);
+      }
+  return out;
+}
+
+SuiteStartSet SuiteReader::startSet(const Field& f) const {
+  const MapView view = map(f);
+  checkKeys(view, kStartKeys, "");
+  SuiteStartSet s;
+  s.line = f.line;
+  s.name = name(required(view, "name"));
+  const Field kindField = required(view, "kind");
+  const std::string kind = text(kindField);
+  if (kind == "named") {
+    s.kind = StartSetKind::kNamed;
+    if (const Field* n = view.find("names")) s.names = names(*n);
+  } else if (kind == "points") {
+    s.kind = StartSetKind::kPoints;
+    for (const Field& p : list(required(view, "points"))) s.points.push_back(point(p));
+    if (s.points.empty()) fail(required(view, "points"), "must not be empty");
+  } else if (kind == "saddle") {
+    s.kind = StartSetKind::kSaddle;
+    if (const Field* r = view.find("radius")) s.radius = positive(*r);
+    if (const Field* c = view.find("count")) s.count = count(*c);
+  } else if (kind == "grid") {
+    s.kind = StartSetKind::kGrid;
+    const Field sizeField = required(view, "size");
+    const std::vector<Field> n = list(sizeField);
+    if (n.size() != 2) fail(sizeField, "must be [nx, ny] (got " + describe(sizeField.node) + ")");
+    s.size = {count(n[0]), count(n[1])};
+    if (const Field* m = view.find("margin")) s.margin = nonNegative(*m);
+  } else if (kind == "random") {
+    s.kind = StartSetKind::kRandom;
+    s.count = count(required(view, "count"));
+  } else {
+    fail(kindField, "unknown kind '" + kind + "' (known: named, points, saddle, grid, random)");
+  }
+  if (const Field* e = view.find("environments")) s.environments = names(*e);
+  return s;
+}
+
+SuiteNoise SuiteReader::noise(const Field& f, double adversaryThreshold,
+                              double randomThreshold) const {
+  const MapView view = map(f);
+  checkKeys(view, kNoiseKeys, "");
+  SuiteNoise n;
+  n.line = f.line;
+  const Field kindField = required(view, "kind");
+  n.spec.kind = text(kindField);
+  const auto& kinds = noiseKinds();
+  if (std::find(kinds.begin(), kinds.end(), n.spec.kind) == kinds.end()) {
+    std::string known;
+    for (const std::string& k : kinds) known += (known.empty() ? "" : ", ") + k;
+    fail(kindField, "unknown noise model '" + n.spec.kind + "' (known: " + known + ")");
+  }
+  if (const Field* t = view.find("tau")) n.spec.tau = positive(*t);
+  if (const Field* s = view.find("sigma")) n.spec.sigma = positive(*s);
+  n.threshold = n.random() ? randomThreshold : adversaryThreshold;
+  if (const Field* t = view.find("threshold")) {
+    n.threshold = positive(*t);
+    if (n.threshold > 1) fail(*t, "must be in (0, 1] (got " + t->node.Scalar() + ")");
+  }
+  return n;
+}
+
+std::vector<double> SuiteReader::epsGrid(const Field& f) const {
+  std::vector<double> eps;
+  if (f.node.IsMap()) {
+    const MapView view = map(f);
+    checkKeys(view, {"start", "stop", "step"}, "");
+    const double a = positive(required(view, "start"));
+    const double b = positive(required(view, "stop"));
+    const double h = positive(required(view, "step"));
+    if (b < a) fail(f, "stop must be >= start");
+    const int n = static_cast<int>(std::floor((b - a) / h + 1e-9));
+    if (n > 10000) fail(f, "more than 10000 grid points");
+    for (int i = 0; i <= n; ++i) eps.push_back(std::stod(formatNumber(a + i * h)));
+  } else {
+    for (const Field& item : list(f)) eps.push_back(positive(item));
+  }
+  if (eps.empty()) fail(f, "needs at least one eps > 0");
+  for (std::size_t i = 1; i < eps.size(); ++i)
+    if (eps[i] <= eps[i - 1]) fail(f, "must be strictly increasing");
+  return eps;
+}
+
+void SuiteReader::limits(const MapView& view, SuiteSpec& s) const {
+  SimulationOptions& o = s.simulation;
+  o.recordArc = false;
+  if (const Field* h = view.find("horizon")) o.horizon = positive(*h);
+  if (const Field* m = view.find("max_jumps")) o.maxJumps = count(*m);
+  if (const Field* c = view.find("chattering")) {
+    const MapView cv = map(*c);
+    checkKeys(cv, {"jumps", "window"}, "");
+    if (const Field* j = cv.find("jumps")) o.chattering.jumps = count(*j);
+    if (const Field* w = cv.find("window")) o.chattering.window = positive(*w);
+  }
+  if (const Field* t = view.find("trials")) s.trials = count(*t);
+}
+
+void SuiteReader::tolerance(const MapView& view, SuiteSpec& s, double& adversary,
+                            double& random) const {
+  const Field* t = view.find("tolerance");
+  if (!t) return;
+  const MapView tv = map(*t);
+  checkKeys(tv, kToleranceKeys, "");
+  auto rate = [&](const char* key, double& out) {
+    if (const Field* f = tv.find(key)) {
+      out = positive(*f);
+      if (out > 1) fail(*f, "must be in (0, 1]");
+    }
+  };
+  rate("threshold", adversary);
+  rate("random_threshold", random);
+  if (const Field* r = tv.find("resolution")) s.toleranceResolution = positive(*r);
+  if (const Field* m = tv.find("max_steps")) s.toleranceMaxSteps = integer(*m);
+  if (s.toleranceMaxSteps < 0) fail(*tv.find("max_steps"), "must be >= 0");
+}
+
+void SuiteReader::arcs(const Field& f, SuiteSpec& s) const {
+  const MapView view = map(f);
+  checkKeys(view, {"start_sets", "noise", "eps"}, "");
+  if (const Field* x = view.find("start_sets")) s.arcs.startSets = names(*x);
+  if (const Field* x = view.find("noise")) s.arcs.noise = names(*x);
+  if (const Field* x = view.find("eps")) {
+    const std::string v = text(*x);
+    if (v != "max" && v != "all") fail(*x, "must be 'max' or 'all' (got '" + v + "')");
+    s.arcs.allEps = v == "all";
+  }
+}
+
+// References between sections: names that must exist, the goal radius against the eps grid.
+void SuiteReader::crossChecks(const MapView& view, const SuiteSpec& s) const {
+  auto known = [&](const std::vector<std::string>& refs, const Field& where) {
+    for (const std::string& r : refs)
+      if (std::none_of(s.environments.begin(), s.environments.end(),
+                       [&](const SuiteEnvironment& e) { return e.name == r; }))
+        fail(where, "unknown environment '" + r + "'");
+  };
+  const std::vector<Field> cf = list(required(view, "contenders"));
+  for (std::size_t i = 0; i < cf.size(); ++i)
+    if (const Field* e = map(cf[i]).find("environments")) known(names(*e), *e);
+  const std::vector<Field> sf = list(required(view, "start_sets"));
+  for (std::size_t i = 0; i < sf.size(); ++i)
+    if (const Field* e = map(sf[i]).find("environments")) known(names(*e), *e);
+  if (const Field* a = view.find("arcs"))
+    for (const std::string& n : s.arcs.startSets)
+      if (std::none_of(s.startSets.begin(), s.startSets.end(),
+                       [&](const SuiteStartSet& x) { return x.name == n; }))
+        fail(*a, "unknown start set '" + n + "'");
+  const Field goal = required(view, "goal_radius");
+  if (s.goalRadius <= s.eps.back())
+    fail(goal, "must exceed the largest eps swept (" + formatNumber(s.eps.back()) +
+                   "): noise of size eps moves a gradient law's equilibrium by up to eps, so a "
+                   "smaller goal ball would measure the goal radius, not the controller");
+}
+
+SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
+  const Field rootField{root, "", 1};
+  if (!root.IsMap()) fail(Field{root, "(root)", 1}, "must be a map (got " + describe(root) + ")");
+  const MapView view = map(rootField);
+  checkKeys(view, kTopKeys, "");
+  SuiteSpec s;
+  s.name = name(required(view, "name"));
+  const Field seedField = required(view, "seed");
+  const double seed = nonNegative(seedField);
+  if (seed != std::floor(seed) || seed > 9.007199254740992e15)
+    fail(seedField, "must be an integer in [0, 2^53]");
+  s.seed = static_cast<std::uint64_t>(seed);
+  if (const Field* d = view.find("description")) s.description = text(*d);
+
+  std::vector<Field> items = list(required(view, "environments"));
+  for (const Field& f : items) s.environments.push_back(environment(f));
+  uniqueNames(s.environments, items);
+  items = list(required(view, "contenders"));
+  std::vector<Field> expanded;
+  for (const Field& f : items)
+    for (SuiteContender& c : contenders(f)) {
+      s.contenders.push_back(std::move(c));
+      expanded.push_back(f);
+    }
+  uniqueNames(s.contenders, expanded);
+  items = list(required(view, "start_sets"));
+  for (const Field& f : items) s.startSets.push_back(startSet(f));
+  uniqueNames(s.startSets, items);
+
+  double adversary = 1.0, random = 0.9;
+  tolerance(view, s, adversary, random);
+  items = list(required(view, "noise"));
+  for (const Field& f : items) s.noise.push_back(noise(f, adversary, random));
+  for (std::size_t i = 0; i < s.noise.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.noise[i].spec.kind == s.noise[k].spec.kind)
+        fail(items[i], "noise model '" + s.noise[i].spec.kind + "' listed twice");
+  for (const auto& [what, list] : {std::pair{"environments", s.environments.size()},
+                                   {"contenders", s.contenders.size()},
+                                   {"start_sets", s.startSets.size()},
+                                   {"noise", s.noise.size()}})
+    if (list == 0) fail(required(view, what), "needs at least one entry");
+
+  s.eps = epsGrid(required(view, "eps"));
+  s.goalRadius = positive(required(view, "goal_radius"));
+  limits(view, s);
+  if (const Field* a = view.find("arcs")) arcs(*a, s);
+  crossChecks(view, s);
+  return s;
+}
+
+}  // namespace
+
+SuiteSpec parseSuite(const std::string& text, const std::string& file) {
+  const YAML::Node root = parseYaml(text, file);
+  try {
+    SuiteSpec s = SuiteReader(file).suite(root);
+    s.file = file;
+    s.text = text;
+    return s;
+  } catch (const YAML::Exception& e) {
+    throw FileError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(yaml)", e.msg);
+  }
+}
+
+SuiteSpec loadSuite(const std::string& path) { return parseSuite(readTextFile(path), path); }
+
+}  // namespace hb

@@ -1,0 +1,316 @@
+// Expansion of a suite into trial groups (see suite_plan.hpp).
+#include "suite/suite_plan.hpp"
+
+#include <algorithm>
+
+#include "bench/cli/errors.hpp"
+#include "bench/cli/trial.hpp"
+#include "core/rng.hpp"
+#include "environments/environment_loader.hpp"
+
+namespace hb {
+
+std::uint64_t fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+namespace {
+
+std::string familyOf(const std::string& kind) {
+  return isPlannerKind(kind) ? "ompl" : kind;
+}
+
+bool applies(const std::vector<std::string>& only, const std::string& env) {
+  return only.empty() || std::find(only.begin(), only.end(), env) != only.end();
+}
+
+Vec vec2(double a, double b) {
+  Vec v(2);
+  v << a, b;
+  return v;
+}
+
+[[noreturn]] void failAt(const SuiteSpec& s, int line, const std::string& field,
+                         const std::string& reason) {
+  throw FileError(s.file, line, field, reason);
+}
+
+// A start is usable when it is in free space with `clearance` to spare and outside the goal.
+struct StartFilter {
+  const Problem* problem;
+  double clearance;
+  double goalRadius;
+  bool operator()(const Vec& x) const {
+    if (!problem->environment.region.contains(x)) return false;
+    if (!problem->hazards.empty() && problem->hazards[0]->value(x) <= clearance) return false;
+    for (const Vec& t : problem->environment.targets)
+      if ((x - t).norm() <= goalRadius) return false;
+    return true;
+  }
+};
+
+std::vector<NamedPoint> boundaryStarts(const Problem& p, const SuiteStartSet& s) {
+  // Example 5.1 has no saddle: its decision boundary is the line M = {x1 = 0}; start on it and
+  // across it, at three heights.
+  std::vector<NamedPoint> out;
+  if (!p.boundary) return out;
+  for (int i = 0; i < 3; ++i) {
+    const Vec m = vec2(0.0, 0.5 * i);
+    const std::string base = "m" + std::to_string(i);
+    out.push_back({base, m});
+    const Vec n = p.boundary->normal(m);
+    for (int k = -s.count; k <= s.count; ++k)
+      if (k != 0) out.push_back({base + "_u" + std::to_string(k), m + s.radius * k / s.count * n});
+  }
+  return out;
+}
+
+std::vector<NamedPoint> gridStarts(const Problem& p, const SuiteStartSet& s, const StartFilter& ok) {
+  std::vector<NamedPoint> out;
+  const Vec& lo = p.environment.region.lo;
+  const Vec& hi = p.environment.region.hi;
+  for (int j = 0; j < s.size[1]; ++j)
+    for (int i = 0; i < s.size[0]; ++i) {
+      const double fx = (i + 0.5) / s.size[0], fy = (j + 0.5) / s.size[1];
+      const Vec x = vec2(lo[0] + s.margin + fx * (hi[0] - lo[0] - 2 * s.margin),
+                         lo[1] + s.margin + fy * (hi[1] - lo[1] - 2 * s.margin));
+      if (ok(x)) out.push_back({"g" + std::to_string(i) + "_" + std::to_string(j), x});
+    }
+  return out;
+}
+
+std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironment& env,
+                                     const Problem& p, const SuiteStartSet& s,
+                                     const StartFilter& ok) {
+  Rng rng(deriveSeed(spec.seed, fnv1a64(env.name + "|" + s.name)));
+  std::vector<NamedPoint> out;
+  const Vec& lo = p.environment.region.lo;
+  const Vec& hi = p.environment.region.hi;
+  for (int tries = 0; tries < 1000 * s.count && static_cast<int>(out.size()) < s.count; ++tries) {
+    const double a = rng.uniform(lo[0], hi[0]);
+    const double b = rng.uniform(lo[1], hi[1]);
+    const Vec x = vec2(a, b);
+    if (ok(x)) out.push_back({"r" + std::to_string(out.size()), x});
+  }
+  return out;
+}
+
+std::vector<NamedPoint> namedStarts(const SuiteSpec& spec, const SuiteEnvironmentData& env,
+                                    const SuiteStartSet& s) {
+  std::vector<NamedPoint> out;
+  if (!env.map) return out;
+  for (const NamedStart& n : env.map->starts)
+    if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
+      out.push_back({n.name, vec2(n.position.x(), n.position.y())});
+  for (const std::string& want : s.names)
+    if (std::none_of(out.begin(), out.end(), [&](const NamedPoint& p) { return p.name == want; }))
+      failAt(spec, s.line, "start_sets." + s.name,
+             "map '" + env.spec->name + "' has no start named '" + want + "'");
+  return out;
+}
+
+std::vector<NamedPoint> startsFor(const SuiteSpec& spec, const SuiteEnvironmentData& env,
+                                  const Problem& p, const SuiteStartSet& s, double clearance) {
+  const StartFilter ok{&p, clearance, spec.goalRadius};
+  switch (s.kind) {
+    case StartSetKind::kNamed:
+      return namedStarts(spec, env, s);
+    case StartSetKind::kPoints: {
+      std::vector<NamedPoint> out;
+      for (std::size_t i = 0; i < s.points.size(); ++i)
+        out.push_back({"p" + std::to_string(i), vec2(s.points[i].x(), s.points[i].y())});
+      return out;
+    }
+    case StartSetKind::kSaddle:
+      return p.saddles.empty() ? boundaryStarts(p, s) : saddleStarts(p, s.radius, s.count);
+    case StartSetKind::kGrid:
+      return gridStarts(p, s, ok);
+    case StartSetKind::kRandom:
+      return randomStarts(spec, *env.spec, p, s, ok);
+  }
+  return {};
+}
+
+// Grid and random starts keep clear of obstacles by more than any planner's validity margin, so
+// that every contender can start from every point of a shared start set.
+double startClearance(const SuiteSpec& spec) {
+  double c = 0.0;
+  for (const SuiteContender& k : spec.contenders)
+    if (isPlannerKind(k.controller.kind)) c = std::max(c, k.controller.planner.clearanceMargin);
+  return c + 0.01;
+}
+
+ControllerSpec resolvedController(const SuiteContender& c, const SuiteEnvironmentData& env) {
+  ControllerSpec spec = c.controller;
+  HysteresisParameters defaults;
+  if (env.map) defaults = mapHysteresis(*env.map, defaults);
+  HysteresisParameters& h = spec.hysteresis;
+  if (h.mu == 0) h.mu = defaults.mu;
+  if (h.lambda == 0) h.lambda = defaults.lambda;
+  if (h.gamma == 0) h.gamma = defaults.gamma;
+  return spec;
+}
+
+// The Problem of a contender on an environment, or the reason it does not apply.
+std::shared_ptr<const Problem> buildProblem(const SuiteContender& c, const SuiteEnvironmentData& env,
+                                            std::string& reason) {
+  const ControllerSpec spec = resolvedController(c, env);
+  try {
+    if (!env.map) {
+      if (spec.kind != "hybrid" && spec.kind != "switching") {
+        reason = "Example 5.1 has no obstacle map (only hybrid and switching apply)";
+        return nullptr;
+      }
+      return std::make_shared<Problem>(makeExample51(spec));
+    }
+    if (spec.kind == "switching") {
+      reason = "the switching rule is defined for Example 5.1 only";
+      return nullptr;
+    }
+    return std::make_shared<Problem>(makeMapProblem(*env.map, *env.fields, spec));
+  } catch (const UsageError& e) {
+    reason = e.what();
+    return nullptr;
+  }
+}
+
+std::string noiseReason(const TrialGroup& g) {
+  const std::string& kind = g.noise->spec.kind;
+  if (kind == "mode-aware" && (g.family != "hybrid" || g.problem->system->numModes() < 2))
+    return "the mode-aware adversary attacks a jump set; this contender has none";
+  if ((kind == "separatrix" || (kind == "binary" && g.noise->spec.direction.size() == 0)) &&
+      !g.problem->boundary)
+    return "no decision boundary to attack (the map's single-barrier V has no saddle)";
+  return "";
+}
+
+// Every start of a group must be a valid trial start for its contender (e.g. outside the
+// planner's clearance margin); a bad named start or point is the suite file's error.
+void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
+  for (const NamedPoint& s : g.starts) {
+    for (const auto& h : g.problem->hazards)
+      if (h->value(s.x) <= 0)
+        failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
+               "start '" + s.name + "' (" + formatNumber(s.x[0]) + ", " + formatNumber(s.x[1]) +
+                   ") on '" + g.env->spec->name + "' is " +
+                   (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace"));
+    TrialSpec t;
+    t.start = s.x;
+    t.goalRadius = spec.goalRadius;
+    t.simulation = spec.simulation;
+    t.noise = g.noise->spec;
+    try {
+      validate(*g.problem, t);
+    } catch (const UsageError& e) {
+      failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
+             "start '" + s.name + "' on '" + g.env->spec->name + "' for contender '" +
+                 g.contender->name + "': " + e.what());
+    }
+  }
+}
+
+std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteEnvironment& e) {
+  auto d = std::make_unique<SuiteEnvironmentData>();
+  d->spec = &e;
+  if (e.example.empty()) {
+    d->map = loadEnvironment(e.file);
+    auto fields = std::make_shared<MapFields>(buildMapFields(*d->map));
+    checkFreeSpace(*d->map, *fields);
+    d->fields = fields;
+  }
+  return d;
+}
+
+void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const SuiteContender& c,
+               const std::shared_ptr<const Problem>& problem, SuitePlan& plan) {
+  const double clearance = startClearance(spec);
+  for (const SuiteStartSet& s : spec.startSets) {
+    if (!applies(s.environments, env.spec->name)) continue;
+    const std::vector<NamedPoint> starts = startsFor(spec, env, *problem, s, clearance);
+    for (const SuiteNoise& n : spec.noise) {
+      TrialGroup g;
+      g.env = &env;
+      g.contender = &c;
+      g.startSet = &s;
+      g.noise = &n;
+      g.family = familyOf(c.controller.kind);
+      g.problem = problem;
+      g.starts = starts;
+      std::string reason = starts.empty() ? "the start set is empty on this map" : noiseReason(g);
+      if (!reason.empty()) {
+        plan.skipped.push_back({env.spec->name, c.name, s.name, n.spec.kind, reason});
+        continue;
+      }
+      g.repeats = (n.random() || g.family == "ompl") ? spec.trials : 1;
+      checkStarts(spec, g);
+      g.index = static_cast<int>(plan.groups.size());
+      plan.groups.push_back(std::move(g));
+    }
+  }
+}
+
+}  // namespace
+
+SuitePlan planSuite(const SuiteSpec& spec) {
+  SuitePlan plan;
+  plan.spec = &spec;
+  for (const SuiteEnvironment& e : spec.environments) plan.envs.push_back(loadEnvironmentData(e));
+  for (const auto& env : plan.envs)
+    for (const SuiteContender& c : spec.contenders) {
+      if (!applies(c.environments, env->spec->name)) continue;
+      std::string reason;
+      auto problem = buildProblem(c, *env, reason);
+      if (!problem) {
+        plan.skipped.push_back({env->spec->name, c.name, "*", "*", reason});
+        continue;
+      }
+      addGroups(spec, *env, c, problem, plan);
+    }
+  return plan;
+}
+
+std::string trialKey(const TrialGroup& g, int start, double eps, int index) {
+  std::string k = g.env->spec->name;
+  for (const std::string* part : {&g.contender->name, &g.startSet->name,
+                                  &g.starts[static_cast<std::size_t>(start)].name,
+                                  &g.noise->spec.kind}) {
+    k += '|';
+    k += *part;
+  }
+  k += '|';
+  k += formatNumber(eps);
+  k += '|';
+  k += std::to_string(index);
+  return k;
+}
+
+std::vector<TrialTask> groupTasks(const SuiteSpec& spec, const TrialGroup& g, double eps) {
+  if (g.zeroNoise()) eps = 0.0;
+  const bool arcSet = std::count(spec.arcs.startSets.begin(), spec.arcs.startSets.end(),
+                                 g.startSet->name) > 0;
+  const bool arcNoise = spec.arcs.noise.empty() || std::count(spec.arcs.noise.begin(),
+                                                              spec.arcs.noise.end(),
+                                                              g.noise->spec.kind) > 0;
+  const bool arcEps = spec.arcs.allEps || g.zeroNoise() || eps == spec.eps.back();
+  std::vector<TrialTask> out;
+  for (int s = 0; s < static_cast<int>(g.starts.size()); ++s)
+    for (int i = 0; i < g.repeats; ++i) {
+      TrialTask t;
+      t.group = &g;
+      t.start = s;
+      t.eps = eps;
+      t.index = i;
+      t.key = trialKey(g, s, eps, i);
+      t.seed = deriveSeed(spec.seed, fnv1a64(t.key));
+      t.recordArc = arcSet && arcNoise && arcEps && i == 0;
+      out.push_back(std::move(t));
+    }
+  return out;
+}
+
+}  // namespace hb

@@ -1,0 +1,233 @@
+// The suite runner (see suite_runner.hpp).
+#include "suite/suite_runner.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "bench/cli/errors.hpp"
+#include "bench/cli/result_writer.hpp"
+#include "bench/cli/trial.hpp"
+#include "suite/suite_results.hpp"
+
+namespace hb {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// DIR belongs to one suite (its bytes are kept in DIR/suite.yaml) and one shard.
+void prepareDir(const SuiteSpec& spec, const RunOptions& o) {
+  fs::create_directories(o.out);
+  const fs::path copy = o.out / "suite.yaml";
+  if (fs::exists(copy) && readAll(copy) != spec.text)
+    throw UsageError(o.out.string() + ": holds the results of another suite file (" +
+                     copy.string() + " differs from " + spec.file + "); use a new --out");
+  if (!fs::exists(copy)) writeFileAtomically(copy, spec.text);
+  const fs::path shard = o.out / "shard.txt";
+  const std::string mine = std::to_string(o.shard) + "/" + std::to_string(o.shards) + "\n";
+  if (fs::exists(shard) && readAll(shard) != mine)
+    throw UsageError(o.out.string() + ": holds shard " + readAll(shard).substr(0, 16) +
+                     " of this suite, not --shard " + mine.substr(0, mine.size() - 1));
+  if (!fs::exists(shard)) writeFileAtomically(shard, mine);
+}
+
+std::string arcPath(const TrialTask& t) {
+  const TrialGroup& g = *t.group;
+  std::string name = g.starts[static_cast<std::size_t>(t.start)].name;
+  name += "__";
+  name += g.noise->spec.kind;
+  name += "__";
+  name += formatNumber(t.eps);
+  name += ".csv";
+  return (fs::path("arcs") / g.env->spec->name / g.contender->name / name).string();
+}
+
+TrialRecord runTask(const SuiteSpec& spec, const TrialTask& t, const fs::path& dir) {
+  const TrialGroup& g = *t.group;
+  const NamedPoint& start = g.starts[static_cast<std::size_t>(t.start)];
+  TrialSpec ts;
+  ts.start = start.x;
+  ts.noise = g.noise->spec;
+  ts.noise.eps = t.eps;
+  ts.simulation = spec.simulation;
+  ts.simulation.recordArc = t.recordArc;
+  ts.goalRadius = spec.goalRadius;
+  ts.seed = t.seed;
+  const auto t0 = Clock::now();
+  const TrialResult r = runTrial(*g.problem, ts);
+  TrialRecord rec;
+  rec.wallTime = std::chrono::duration<double>(Clock::now() - t0).count();
+  rec.env = g.env->spec->name, rec.contender = g.contender->name, rec.family = g.family;
+  rec.startSet = g.startSet->name, rec.start = start.name, rec.noise = g.noise->spec.kind;
+  rec.eps = t.eps, rec.index = t.index, rec.seed = t.seed;
+  rec.x0 = start.x[0], rec.y0 = start.x[1];
+  rec.outcome = std::string(toString(r.sim.outcome));
+  rec.success = r.sim.outcome == Outcome::kReached;
+  rec.time = r.sim.t, rec.jumps = r.sim.j, rec.pathLength = r.sim.stats.pathLength;
+  rec.minClearance = r.sim.minTerminalValue.size() > 1 ? r.sim.minTerminalValue[1] : std::nan("");
+  if (r.plan) {
+    rec.planStatus = r.plan->status, rec.planLength = r.plan->pathLength;
+    rec.planStates = r.plan->numStates, rec.replans = r.plan->replans;
+    rec.homotopySwitches = r.plan->homotopySwitches;
+    rec.planningTime = r.plan->planningTime, rec.simplificationTime = r.plan->simplificationTime;
+  }
+  if (t.recordArc) {
+    const fs::path p = dir / arcPath(t);
+    fs::create_directories(p.parent_path());
+    writeFileAtomically(p, arcCsv(r.sim.arc, 2));
+  }
+  return rec;
+}
+
+// Trials done, rate and ETA on stderr: redrawn in place on a terminal, a line every 10 s (and at
+// the end of each phase) otherwise, so logs of batch jobs stay short.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), tty_(::isatty(2) == 1) {}
+  void phase(std::string name, long total) {
+    name_ = std::move(name), total_ = total, done_ = 0, start_ = Clock::now(), last_ = {};
+  }
+  void update(long done, bool final = false) {
+    done_ = done;
+    if (!enabled_ || total_ == 0) return;
+    const auto now = Clock::now();
+    if (!final && now - last_ < (tty_ ? std::chrono::milliseconds(200) : std::chrono::seconds(10)))
+      return;
+    last_ = now;
+    const double secs = std::chrono::duration<double>(now - start_).count();
+    const double rate = secs > 0 ? done_ / secs : 0.0;
+    const long eta = rate > 0 ? std::lround((total_ - done_) / rate) : 0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * done_ / total_);
+    std::fprintf(stderr, "%s%-12s [%s%s] %ld/%ld trials  %.1f/s  ETA %ld:%02ld%s",
+                 tty_ ? "\r" : "", name_.c_str(), std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done_, total_, rate, eta / 60, eta % 60,
+                 tty_ && !final ? "" : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::string name_;
+  long total_ = 0, done_ = 0;
+  Clock::time_point start_, last_;
+};
+
+int threadCount(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// Runs the tasks the journal does not hold on `threads` threads; the calling thread appends
+// finished trials to the journal in batches (at most every 0.25 s) and draws the progress.
+long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJournal& journal,
+              const RunOptions& o, Progress& progress, const std::string& phase) {
+  std::vector<const TrialTask*> todo;
+  for (const TrialTask& t : tasks)
+    if (!journal.contains(t.key)) todo.push_back(&t);
+  if (todo.empty()) return 0;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<TrialRecord> pending;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (std::size_t i; !stop && (i = next++) < todo.size();) {
+      try {
+        TrialRecord r = runTask(spec, *todo[i], o.out);
+        std::lock_guard lock(m);
+        pending.push_back(std::move(r));
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+      cv.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n = std::min<int>(threadCount(o.threads), static_cast<int>(todo.size()));
+  for (int k = 0; k < n; ++k) pool.emplace_back(work);
+  long written = 0;
+  progress.phase(phase, static_cast<long>(todo.size()));
+  while (true) {
+    std::vector<TrialRecord> batch;
+    {
+      std::unique_lock lock(m);
+      cv.wait_for(lock, std::chrono::milliseconds(250));
+      batch.swap(pending);
+    }
+    journal.append(batch);
+    written += static_cast<long>(batch.size());
+    progress.update(written);
+    if (written == static_cast<long>(todo.size()) || stop) break;
+  }
+  for (std::thread& t : pool) t.join();
+  std::vector<TrialRecord> rest;
+  rest.swap(pending);
+  journal.append(rest);
+  written += static_cast<long>(rest.size());
+  progress.update(written, true);
+  if (error) std::rethrow_exception(error);
+  return written;
+}
+
+}  // namespace
+
+RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& o) {
+  const auto t0 = Clock::now();
+  if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
+    throw UsageError("--shard: must be I/N with 0 <= I < N");
+  prepareDir(spec, o);
+  TrialJournal journal(o.out / "journal.csv");
+  RunReport report;
+  report.trialsResumed = static_cast<long>(journal.records().size());
+  std::vector<const TrialGroup*> mine;
+  for (const TrialGroup& g : plan.groups)
+    if (g.index % o.shards == o.shard) mine.push_back(&g);
+  Progress progress(o.progress);
+
+  std::vector<TrialTask> tasks;
+  for (const TrialGroup* g : mine)
+    for (double eps : g->zeroNoise() ? std::vector<double>{0.0} : spec.eps)
+      for (TrialTask& t : groupTasks(spec, *g, eps)) tasks.push_back(std::move(t));
+  report.trialsRun += runTasks(spec, tasks, journal, o, progress, "grid");
+  for (int round = 1;; ++round) {
+    tasks.clear();
+    for (const TrialGroup* g : mine) {
+      if (g->zeroNoise()) continue;
+      const ToleranceSearch s = replayTolerance(spec, *g, journal.records());
+      if (const auto probe = s.nextProbe())
+        for (TrialTask& t : groupTasks(spec, *g, *probe)) tasks.push_back(std::move(t));
+    }
+    if (tasks.empty()) break;
+    report.trialsRun +=
+        runTasks(spec, tasks, journal, o, progress, "bisection " + std::to_string(round));
+  }
+  report.wallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  ResultContext ctx;
+  ctx.wallSeconds = report.wallSeconds;
+  ctx.trialsRun = report.trialsRun;
+  ctx.threads = threadCount(o.threads);
+  ctx.shards = {std::to_string(o.shard) + "/" + std::to_string(o.shards)};
+  report.trialsTotal = writeSuiteResults(plan, mine, journal.records(), o.out, ctx);
+  return report;
+}
+
+}  // namespace hb

@@ -1,0 +1,36 @@
+// SuiteRunner: runs a planned suite into a result directory - every trial of the grid phase,
+// then the bisection probes of the noise-tolerance search, on a pool of threads - skipping the
+// trials its journal already holds, and writes the result files at the end (suite_results.hpp).
+//
+// Determinism: a trial's seed comes from the suite seed and its key, trials do not share state,
+// and result files are sorted, so the files do not depend on the thread count or on how often the
+// run was interrupted. A shard (--shard I/N) runs the groups whose index is I mod N; merging the
+// shards' journals gives the files of the unsharded run.
+#pragma once
+
+#include <filesystem>
+
+#include "suite/suite_plan.hpp"
+
+namespace hb {
+
+struct RunOptions {
+  std::filesystem::path out;
+  int threads = 0;  // 0 = all hardware threads
+  int shard = 0, shards = 1;
+  bool progress = true;  // progress on stderr: a bar on a terminal, periodic lines otherwise
+  long stopAfter = -1;   // testing aid: stop (as if killed) after this many new trials
+};
+
+struct RunReport {
+  long trialsRun = 0;      // by this invocation
+  long trialsResumed = 0;  // found in the journal and not run again
+  long trialsTotal = 0;    // in the result files
+  double wallSeconds = 0.0;
+  bool stoppedEarly = false;
+};
+
+// Throws UsageError when DIR holds another suite's results or another shard's.
+RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& options);
+
+}  // namespace hb

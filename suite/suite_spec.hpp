@@ -1,0 +1,121 @@
+// SuiteSpec: a benchmark suite as read from its YAML file - the product of environments,
+// contenders (a controller or a planner with parameter sets), start sets, noise models, an eps
+// grid and repeats, with the simulation limits, the goal radius and the tolerance rule.
+//
+// File format (lengths in metres, times in seconds; paths relative to the suite file):
+//
+//   name: paper                 # required plain name
+//   seed: 20261216              # required integer >= 0; every trial's seed derives from it
+//   description: "..."          # optional
+//   environments:               # required, >= 1
+//     - {name: ex51, example: "5.1"}                       # a paper example, or
+//     - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml}
+//   contenders:                 # required, >= 1
+//     - {name: hybrid, controller: hybrid, mu: [2, 3], lambda: 0.7}  # lists make a grid
+//     - {name: single-barrier, controller: single-barrier, max_speed: 0}
+//     - {name: switching, controller: switching}          # Example 5.1 only
+//     - {name: rrtc, controller: ompl:RRTConnect, plan_time: 1, plan_iterations: 5000,
+//        objective: length, simplify: true, clearance_margin: 0.01, replan_period: 0,
+//        lookahead: 0.15, max_speed: 1}
+//     # optional on any contender or start set: environments: [names] (default: all)
+//   start_sets:                 # required, >= 1
+//     - {name: named, kind: named}                # the map's starts (or names: [a, b])
+//     - {name: pts, kind: points, points: [[0, 1], [0.5, 0.5]]}
+//     - {name: saddle, kind: saddle, radius: 0.01, count: 2}  # the saddles of the single-barrier
+//                                                             # V (Example 5.1: points on M)
+//     - {name: grid, kind: grid, size: [6, 4], margin: 0.1}   # free-space points of a grid
+//     - {name: random, kind: random, count: 10}               # free-space points, seeded
+//   noise:                      # required, >= 1
+//     - {kind: zero}            # run once, at eps = 0
+//     - {kind: uniform, tau: 0.01, threshold: 0.9}   # threshold: success rate for tolerance
+//     - {kind: gaussian, tau: 0.01, sigma: 0.005}
+//     - {kind: binary, tau: 0.1}
+//     - {kind: separatrix}
+//     - {kind: mode-aware, tau: 0.01}                # only for contenders with a jump set
+//   eps: [0.001, 0.01, 0.05]    # required: a list > 0, or {start: a, stop: b, step: h}
+//   trials: 4                   # repeats per start for random noise and planners (default 1)
+//   horizon: 20                 # default 20
+//   goal_radius: 0.1            # required, > the largest eps
+//   max_jumps: 100000
+//   chattering: {jumps: 50, window: 0.001}
+//   tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001, max_steps: 6}
+//   arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: max}   # which arcs to keep
+//
+// Every refusal is a FileError `FILE:LINE: FIELD: reason` (see environments/yaml_fields.hpp).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/cli/noise_factory.hpp"
+#include "bench/cli/problem.hpp"
+#include "core/simulator.hpp"
+
+namespace hb {
+
+struct SuiteEnvironment {
+  std::string name;
+  std::string example;  // "5.1", or empty for a map file
+  std::string file;     // resolved path of the map file
+  int line = 0;
+};
+
+struct SuiteContender {
+  std::string name;  // unique; a grid point's name carries its parameters: "hybrid_mu3"
+  ControllerSpec controller;
+  std::vector<std::string> environments;  // empty = all
+  int line = 0;
+};
+
+enum class StartSetKind { kNamed, kPoints, kSaddle, kGrid, kRandom };
+
+struct SuiteStartSet {
+  std::string name;
+  StartSetKind kind = StartSetKind::kNamed;
+  std::vector<std::string> names;   // named: empty = all of the map's starts
+  std::vector<Point2> points;       // points
+  double radius = 0.01;             // saddle: offsets up to radius (m)
+  int count = 2;                    // saddle: offsets per side; random: number of points
+  std::array<int, 2> size{5, 5};    // grid
+  double margin = 0.0;              // grid: inset from the bounds (m)
+  std::vector<std::string> environments;
+  int line = 0;
+};
+
+struct SuiteNoise {
+  NoiseSpec spec;          // eps is set per trial
+  double threshold = 1.0;  // success rate at which a trial cell counts as surviving
+  int line = 0;
+  bool random() const;     // draws from an RNG (uniform, gaussian)
+};
+
+struct ArcSelection {
+  std::vector<std::string> startSets;  // empty = none
+  std::vector<std::string> noise;      // noise kinds; empty = all
+  bool allEps = false;                 // false: only zero noise and the largest grid eps
+};
+
+struct SuiteSpec {
+  std::string file;  // as given
+  std::string text;  // the file's bytes (hashed into the manifest, copied into DIR)
+  std::string name, description;
+  std::uint64_t seed = 0;
+  std::vector<SuiteEnvironment> environments;
+  std::vector<SuiteContender> contenders;
+  std::vector<SuiteStartSet> startSets;
+  std::vector<SuiteNoise> noise;
+  std::vector<double> eps;  // ascending, > 0
+  int trials = 1;
+  double goalRadius = 0.1;
+  SimulationOptions simulation;
+  double toleranceResolution = 1e-3;
+  int toleranceMaxSteps = 6;
+  ArcSelection arcs;
+};
+
+// Reads and validates a suite file; map files are not opened here. Throws FileError.
+SuiteSpec loadSuite(const std::string& path);
+SuiteSpec parseSuite(const std::string& text, const std::string& file);
+
+}  // namespace hb

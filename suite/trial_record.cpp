@@ -1,0 +1,179 @@
+// Trial records and the append-only journal (see trial_record.hpp).
+#include "suite/trial_record.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace hb {
+
+namespace {
+
+std::string num(double v, const char* fmt = "%.9g") {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+double parseNum(const std::string& s) {
+  if (s.empty()) return std::nan("");
+  std::size_t used = 0;
+  const double v = std::stod(s, &used);
+  if (used != s.size()) throw std::invalid_argument("not a number: " + s);
+  return v;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// The journal holds the trials.csv columns followed by the timing columns.
+const std::string& journalColumns() {
+  static const std::string c = trialColumns() + ",planning_time,simplification_time,wall_time";
+  return c;
+}
+
+TrialRecord parseRecord(const std::string& line) {
+  const std::vector<std::string> f = split(line);
+  if (f.size() != 25) throw std::invalid_argument("expected 25 fields, got " + std::to_string(f.size()));
+  TrialRecord r;
+  r.env = f[0], r.contender = f[1], r.family = f[2], r.startSet = f[3], r.start = f[4];
+  r.noise = f[5];
+  r.eps = parseNum(f[6]);
+  r.index = std::stoi(f[7]);
+  r.seed = std::stoull(f[8]);
+  r.x0 = parseNum(f[9]), r.y0 = parseNum(f[10]);
+  r.outcome = f[11];
+  r.success = f[12] == "1";
+  r.time = parseNum(f[13]);
+  r.jumps = std::stoi(f[14]);
+  r.pathLength = parseNum(f[15]);
+  r.minClearance = parseNum(f[16]);
+  r.planStatus = f[17];
+  r.planLength = parseNum(f[18]);
+  r.planStates = f[19].empty() ? 0 : std::stoi(f[19]);
+  r.replans = f[20].empty() ? 0 : std::stoi(f[20]);
+  r.homotopySwitches = f[21].empty() ? 0 : std::stoi(f[21]);
+  r.planningTime = parseNum(f[22]);
+  r.simplificationTime = parseNum(f[23]);
+  r.wallTime = parseNum(f[24]);
+  return r;
+}
+
+std::string journalRow(const TrialRecord& r) { return trialRow(r) + "," + timingRow(r) + "\n"; }
+
+}  // namespace
+
+std::string TrialRecord::key() const {
+  return env + "|" + contender + "|" + startSet + "|" + start + "|" + noise + "|" +
+         num(eps, "%.10g") + "|" + std::to_string(index);
+}
+
+const std::string& trialColumns() {
+  static const std::string c =
+      "env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome,success,time,"
+      "jumps,path_length,min_clearance,plan_status,plan_length,plan_states,replans,"
+      "homotopy_switches";
+  return c;
+}
+
+std::string trialRow(const TrialRecord& r) {
+  const bool plan = !r.planStatus.empty();
+  std::string s;
+  for (const std::string* p : {&r.env, &r.contender, &r.family, &r.startSet, &r.start, &r.noise}) {
+    s += *p;
+    s += ',';
+  }
+  s += num(r.eps, "%.10g") + "," + std::to_string(r.index) + "," + std::to_string(r.seed) + ",";
+  s += num(r.x0, "%.10g") + "," + num(r.y0, "%.10g") + "," + r.outcome + ",";
+  s += (r.success ? "1," : "0,") + num(r.time) + "," + std::to_string(r.jumps) + ",";
+  s += num(r.pathLength) + "," + num(r.minClearance) + "," + r.planStatus + ",";
+  s += plan ? num(r.planLength) + "," + std::to_string(r.planStates) + "," +
+                  std::to_string(r.replans) + "," + std::to_string(r.homotopySwitches)
+            : std::string(",,,");
+  return s;
+}
+
+std::string timingRow(const TrialRecord& r) {
+  const bool plan = !r.planStatus.empty();
+  return (plan ? num(r.planningTime) : "") + "," + (plan ? num(r.simplificationTime) : "") + "," +
+         num(r.wallTime);
+}
+
+std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::path& file) {
+  std::map<std::string, TrialRecord> out;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return out;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (in.eof()) break;  // no newline after it: a torn last line
+    if (lineNo == 1) {
+      if (line != journalColumns())
+        throw std::runtime_error(file.string() + ":1: not a hybridbench trial journal");
+      continue;
+    }
+    try {
+      TrialRecord r = parseRecord(line);
+      out.emplace(r.key(), std::move(r));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file.string() + ":" + std::to_string(lineNo) +
+                               ": malformed journal line: " + e.what());
+    }
+  }
+  return out;
+}
+
+TrialJournal::TrialJournal(const std::filesystem::path& file) : file_(file) {
+  records_ = read(file);
+  // Cut a torn tail so the next append starts on a line of its own.
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec)) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    if (keep != text.size()) std::filesystem::resize_file(file, keep);
+  }
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));
+  if (::lseek(fd_, 0, SEEK_END) == 0) append({});  // a new journal starts with its header
+}
+
+TrialJournal::~TrialJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TrialJournal::append(const std::vector<TrialRecord>& batch) {
+  std::string text;
+  if (::lseek(fd_, 0, SEEK_END) == 0) text = journalColumns() + "\n";
+  // Keep what the file holds (numbers rounded to their printed form), so results made from this
+  // run's memory equal results made later from the file (resume, merge).
+  for (const TrialRecord& r : batch) {
+    const std::string row = journalRow(r);
+    if (records_.emplace(r.key(), parseRecord(row.substr(0, row.size() - 1))).second) text += row;
+  }
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error(file_.string() + ": write failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  ::fsync(fd_);
+}
+
+}  // namespace hb

@@ -1,0 +1,68 @@
+// TrialRecord: one finished trial of a suite as it is stored - its key, seed, start, outcome and
+// measurements - and TrialJournal, the append-only file that makes a suite resumable.
+//
+// The journal (DIR/journal.csv) receives whole lines, in completion order, a batch at a time,
+// each batch written with one write() and fsync'ed. A run that dies (Ctrl-C, kill -9, power loss)
+// leaves at most a torn last line, which the next run cuts off before appending; every complete
+// line is a finished trial and is never run again. trials.csv is made from the journal, sorted,
+// so its bytes do not depend on completion order (threads, shards).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hb {
+
+struct TrialRecord {
+  std::string env, contender, family, startSet, start, noise;
+  double eps = 0.0;
+  int index = 0;
+  std::uint64_t seed = 0;
+  double x0 = 0.0, y0 = 0.0;  // start (m)
+  std::string outcome;
+  bool success = false;
+  double time = 0.0;          // s: time to target when reached, else the final time
+  int jumps = 0;
+  double pathLength = 0.0;    // m travelled
+  double minClearance = 0.0;  // m; NaN on maps without obstacles
+  std::string planStatus;     // ompl contenders: exact | approximate | none; else empty
+  double planLength = 0.0, planningTime = 0.0, simplificationTime = 0.0;
+  int planStates = 0, replans = 0, homotopySwitches = 0;
+  double wallTime = 0.0;  // s, the whole trial (planning and simulation)
+
+  std::string key() const;  // as trialKey()
+};
+
+// The deterministic columns of trials.csv (no id) and the row for one record.
+const std::string& trialColumns();
+std::string trialRow(const TrialRecord& r);
+// timings.csv columns after the id: planning_time, simplification_time, wall_time.
+std::string timingRow(const TrialRecord& r);
+
+class TrialJournal {
+ public:
+  // Opens (creating if needed) DIR/journal.csv, cuts a torn last line, reads every record.
+  // Throws std::runtime_error naming the file and line for a malformed complete line.
+  explicit TrialJournal(const std::filesystem::path& file);
+  ~TrialJournal();
+  TrialJournal(const TrialJournal&) = delete;
+  TrialJournal& operator=(const TrialJournal&) = delete;
+
+  const std::map<std::string, TrialRecord>& records() const { return records_; }
+  bool contains(const std::string& key) const { return records_.count(key) > 0; }
+  // Appends the batch with one write() and fsync(); duplicates of recorded keys are dropped.
+  void append(const std::vector<TrialRecord>& batch);
+
+  // Reads a journal without opening it for writing (merge).
+  static std::map<std::string, TrialRecord> read(const std::filesystem::path& file);
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+  std::map<std::string, TrialRecord> records_;
+};
+
+}  // namespace hb
