@@ -2,10 +2,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <thread>
 
 #include "bench/cli/errors.hpp"
 #include "core/rng.hpp"
+#include "core/statistics.hpp"
 
 namespace hb {
 
@@ -65,27 +68,23 @@ ToleranceResult ToleranceSweep::run(const std::string& noiseKind) const {
   r.tau = base_.noise.tau;
   r.gridStep = opt_.epsStep;
   const int steps = static_cast<int>(std::floor(opt_.epsMax / opt_.epsStep + 1e-9));
-  bool passing = true;
-  for (int k = 0; k <= steps; ++k) {
-    const double eps = k * opt_.epsStep;
+  std::vector<double> grid;
+  for (int k = 0; k <= steps; ++k) grid.push_back(k * opt_.epsStep);
+  // Exact midpoints (0 digits) and no step cap: the sweep's committed results bisect so.
+  ToleranceSearch search(std::move(grid), opt_.refine, std::numeric_limits<int>::max(), 0);
+  for (const double eps : search.grid()) {
     r.rows.push_back(evaluate(noiseKind, eps));
-    const bool ok = r.rows.back().successes == r.rows.back().trials;
-    if (passing && ok) r.gridTolerance = eps;
-    if (passing && !ok) {
-      r.firstFailure = eps;
-      passing = false;
-    }
+    search.record(eps, r.rows.back().successes == r.rows.back().trials);
   }
-  r.tolerance = r.gridTolerance;
-  if (r.firstFailure > 0) {
-    double lo = r.gridTolerance, hi = r.firstFailure;
-    while (hi - lo > opt_.refine) {
-      const double mid = 0.5 * (lo + hi);
-      const ToleranceRow row = evaluate(noiseKind, mid);
-      (row.successes == row.trials ? lo : hi) = mid;
-    }
-    r.tolerance = lo;
+  // Bisection probes are not rows: tolerance.csv holds the grid only.
+  while (const std::optional<double> eps = search.nextProbe()) {
+    const ToleranceRow row = evaluate(noiseKind, *eps);
+    search.record(*eps, row.successes == row.trials);
   }
+  const ToleranceEstimate e = search.result();
+  r.tolerance = e.epsStar;
+  r.gridTolerance = e.gridPass;
+  r.firstFailure = e.gridFail.value_or(-1.0);
   return r;
 }
 

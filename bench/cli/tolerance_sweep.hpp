@@ -3,8 +3,9 @@
 // For a list of trials (starts, initial modes, seeds) and one noise model, every trial is run at
 // each eps of a grid 0, step, 2 step, ... up to epsMax. The tolerance is the largest grid eps at
 // which every trial, and every trial at every smaller grid eps, reaches the goal; it is then
-// refined by bisection between that eps and the first failing one, to `refine` (this assumes a
-// single pass/fail change inside that grid interval, which the grid is meant to make likely).
+// refined by bisection (ToleranceSearch, exact midpoints) between that eps and the first failing
+// one, to `refine` (this assumes a single pass/fail change inside that grid interval, which the
+// grid is meant to make likely).
 // Trials run on `threads` threads; results do not depend on the thread count.
 #pragma once
 

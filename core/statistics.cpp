@@ -1,0 +1,148 @@
+#include "core/statistics.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace hb {
+
+Interval wilsonInterval(int successes, int trials, double z) {
+  if (trials < 0 || successes < 0 || successes > trials)
+    throw std::invalid_argument("wilsonInterval: need 0 <= successes <= trials");
+  if (!std::isfinite(z) || z <= 0) throw std::invalid_argument("wilsonInterval: need finite z > 0");
+  if (trials == 0) return {0.0, 1.0};
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  // The ends are exactly 0 and 1 at p = 0 and p = 1; rounding must not move them off.
+  const double lo = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double hi = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return {lo, hi};
+}
+
+bool meetsThreshold(int successes, int trials, double threshold) {
+  // Division is correctly rounded, so s / n equals a threshold written as the same fraction.
+  return trials > 0 && static_cast<double>(successes) / trials >= threshold;
+}
+
+double roundToPrintable(double eps, int significantDigits) {
+  if (!std::isfinite(eps)) return eps;
+  char buf[64];
+  // to_chars/from_chars rather than snprintf/stod: the same digits as "%.10g", in any locale.
+  const auto w = std::to_chars(buf, buf + sizeof buf, eps, std::chars_format::general,
+                               std::clamp(significantDigits, 1, 17));
+  double v = eps;
+  std::from_chars(buf, w.ptr, v);
+  return v;
+}
+
+std::string toString(ToleranceStatus s) {
+  switch (s) {
+    case ToleranceStatus::kBisected:
+      return "bisected";
+    case ToleranceStatus::kAllPass:
+      return "all_pass";
+    case ToleranceStatus::kNonePass:
+      return "none_pass";
+  }
+  return "?";
+}
+
+ToleranceSearch::ToleranceSearch(std::vector<double> grid, double resolution, int maxSteps,
+                                 int probeDigits)
+    : grid_(std::move(grid)),
+      gridResult_(grid_.size(), -1),
+      resolution_(resolution),
+      maxSteps_(maxSteps),
+      probeDigits_(probeDigits) {
+  if (grid_.empty()) throw std::invalid_argument("ToleranceSearch: empty eps grid");
+  if (!(resolution_ > 0) || !std::isfinite(resolution_))
+    throw std::invalid_argument("ToleranceSearch: resolution must be finite and > 0");
+  if (maxSteps_ < 0) throw std::invalid_argument("ToleranceSearch: maxSteps must be >= 0");
+  if (probeDigits_ < 0 || probeDigits_ > 17)
+    throw std::invalid_argument("ToleranceSearch: probeDigits must be in [0, 17]");
+  for (double& eps : grid_) {
+    if (!std::isfinite(eps) || eps < 0)
+      throw std::invalid_argument("ToleranceSearch: grid eps must be finite and >= 0");
+    if (probeDigits_ > 0) eps = roundToPrintable(eps, probeDigits_);
+  }
+  // Checked after rounding: two grid eps printing alike would name the same trials.
+  if (std::adjacent_find(grid_.begin(), grid_.end(), std::greater_equal<>()) != grid_.end())
+    throw std::invalid_argument("ToleranceSearch: grid eps must be strictly ascending");
+}
+
+std::vector<double> ToleranceSearch::pendingGrid() const {
+  std::vector<double> pending;
+  for (std::size_t i = 0; i < grid_.size(); ++i)
+    if (gridResult_[i] < 0) pending.push_back(grid_[i]);
+  return pending;
+}
+
+bool ToleranceSearch::gridComplete() const {
+  return std::find(gridResult_.begin(), gridResult_.end(), -1) == gridResult_.end();
+}
+
+std::optional<double> ToleranceSearch::midpoint() const {
+  if (!bisecting_ || est_.bisectionSteps >= maxSteps_) return std::nullopt;
+  const double lo = est_.epsPass, hi = *est_.epsFail;
+  if (hi - lo <= resolution_) return std::nullopt;
+  double mid = 0.5 * (lo + hi);
+  if (probeDigits_ > 0) mid = roundToPrintable(mid, probeDigits_);
+  // A bracket narrower than the printed digits cannot be split any further.
+  if (!(lo < mid && mid < hi)) return std::nullopt;
+  return mid;
+}
+
+std::optional<double> ToleranceSearch::nextProbe() const {
+  for (std::size_t i = 0; i < grid_.size(); ++i)
+    if (gridResult_[i] < 0) return grid_[i];
+  return midpoint();
+}
+
+void ToleranceSearch::record(double eps, bool pass) {
+  if (probeDigits_ > 0) eps = roundToPrintable(eps, probeDigits_);
+  if (!gridComplete()) {
+    const auto it = std::find(grid_.begin(), grid_.end(), eps);
+    if (it == grid_.end())
+      throw std::invalid_argument("ToleranceSearch: eps is not on the grid, which is incomplete");
+    int& slot = gridResult_[static_cast<std::size_t>(it - grid_.begin())];
+    if (slot >= 0) throw std::invalid_argument("ToleranceSearch: grid eps recorded twice");
+    slot = pass ? 1 : 0;
+    if (gridComplete()) startBisection();
+    return;
+  }
+  const std::optional<double> mid = midpoint();
+  if (!mid || eps != *mid)
+    throw std::invalid_argument("ToleranceSearch: eps is not the pending bisection probe");
+  (pass ? est_.epsPass : *est_.epsFail) = eps;
+  est_.epsStar = est_.epsPass;
+  ++est_.bisectionSteps;
+}
+
+void ToleranceSearch::startBisection() {
+  const auto fail = std::find(gridResult_.begin(), gridResult_.end(), 0);
+  if (fail == gridResult_.end()) {
+    est_.status = ToleranceStatus::kAllPass;
+    est_.epsStar = est_.epsPass = est_.gridPass = grid_.back();
+    return;
+  }
+  const auto f = static_cast<std::size_t>(fail - gridResult_.begin());
+  est_.gridFail = est_.epsFail = grid_[f];
+  if (f == 0) {
+    est_.status = ToleranceStatus::kNonePass;
+    return;  // eps* = 0 and the bracket [0, first grid eps], as initialised
+  }
+  est_.status = ToleranceStatus::kBisected;
+  est_.epsStar = est_.epsPass = est_.gridPass = grid_[f - 1];
+  bisecting_ = true;
+}
+
+ToleranceEstimate ToleranceSearch::result() const {
+  if (!done()) throw std::logic_error("ToleranceSearch: result() before the search is done");
+  return est_;
+}
+
+}  // namespace hb

@@ -1,0 +1,250 @@
+#include "core/statistics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace hb {
+namespace {
+
+// Expected Wilson ends computed independently with /usr/bin/python3 (decimal, 40 digits) from the
+// closed form (2s + z^2 -+ z sqrt(z^2 + 4 s (n - s) / n)) / (2 (n + z^2)), z = 1.959963984540054.
+struct WilsonCase {
+  int s, n;
+  double lo, hi;
+};
+
+class WilsonInterval : public ::testing::TestWithParam<WilsonCase> {};
+
+TEST_P(WilsonInterval, MatchesTheClosedForm) {
+  const WilsonCase c = GetParam();
+  const Interval i = wilsonInterval(c.s, c.n);
+  EXPECT_NEAR(i.lo, c.lo, 1e-15);
+  EXPECT_NEAR(i.hi, c.hi, 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HandComputed, WilsonInterval,
+    ::testing::Values(WilsonCase{0, 10, 0.0, 0.2775327998628892},
+                      WilsonCase{10, 10, 0.72246720013711074, 1.0},
+                      WilsonCase{5, 10, 0.236593090512564, 0.76340690948743595},
+                      WilsonCase{1, 58, 0.003050038446067506, 0.091408580934680128},
+                      WilsonCase{58, 58, 0.93788214421279714, 1.0},
+                      WilsonCase{57, 58, 0.90859141906531982, 0.99694996155393245},
+                      WilsonCase{0, 1, 0.0, 0.79345068562276255}));
+
+TEST(Wilson, EndsAreExactlyZeroAndOneAtTheExtremes) {
+  EXPECT_EQ(wilsonInterval(0, 58).lo, 0.0);
+  EXPECT_EQ(wilsonInterval(58, 58).hi, 1.0);
+}
+
+TEST(Wilson, ZOneThreeOfFourIsHalfToNineTenths) {
+  // z = 1, s = 3, n = 4: sqrt(1 + 4*3*1/4) = 2, so (6 + 1 -+ 2) / (2 * 5) = 0.5 and 0.9.
+  const Interval i = wilsonInterval(3, 4, 1.0);
+  EXPECT_NEAR(i.lo, 0.5, 1e-15);
+  EXPECT_NEAR(i.hi, 0.9, 1e-15);
+}
+
+TEST(Wilson, NoTrialsSaysNothing) {
+  const Interval i = wilsonInterval(0, 0);
+  EXPECT_EQ(i.lo, 0.0);
+  EXPECT_EQ(i.hi, 1.0);
+}
+
+TEST(Wilson, RejectsImpossibleCounts) {
+  EXPECT_THROW(wilsonInterval(-1, 10), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(11, 10), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(0, -1), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(1, 2, 0.0), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(1, 2, std::nan("")), std::invalid_argument);
+}
+
+TEST(Threshold, RateMeetsAThresholdWrittenAsTheSameFraction) {
+  EXPECT_TRUE(meetsThreshold(9, 10, 0.9));
+  EXPECT_FALSE(meetsThreshold(8, 10, 0.9));
+  EXPECT_TRUE(meetsThreshold(58, 58, 1.0));
+  EXPECT_FALSE(meetsThreshold(57, 58, 1.0));
+  EXPECT_FALSE(meetsThreshold(0, 0, 0.0));
+}
+
+TEST(RoundToPrintable, ParsesBackFromTenSignificantDigits) {
+  EXPECT_EQ(roundToPrintable(0.1 + 0.2), 0.3);  // 0.30000000000000004 prints as 0.3
+  EXPECT_EQ(roundToPrintable(1.0 / 3.0), 0.3333333333);
+  EXPECT_EQ(roundToPrintable(0.0654375), 0.0654375);
+  EXPECT_EQ(roundToPrintable(0.0), 0.0);
+  EXPECT_EQ(roundToPrintable(1.0 / 3.0, 3), 0.333);
+}
+
+// Drives a search to the end with a pass predicate, returning the probes in order.
+std::vector<double> drive(ToleranceSearch& s, const std::function<bool(double)>& pass) {
+  std::vector<double> probes;
+  while (const auto eps = s.nextProbe()) {
+    probes.push_back(*eps);
+    s.record(*eps, pass(*eps));
+  }
+  return probes;
+}
+
+std::vector<double> hundredthsGrid() {
+  std::vector<double> g;
+  for (int k = 0; k <= 10; ++k) g.push_back(k * 0.01);
+  return g;
+}
+
+TEST(ToleranceSearch, BisectsToJustBelowAKnownThreshold) {
+  ToleranceSearch s(hundredthsGrid(), 1e-4, 50);
+  const std::vector<double> probes = drive(s, [](double e) { return e < 0.0373; });
+  // Grid: 0..0.03 pass, 0.04 fails. Bisecting [0.03, 0.04] by hand: 0.035 P, 0.0375 F,
+  // 0.03625 P, 0.036875 P, 0.0371875 P, 0.03734375 F, 0.037265625 P; the bracket is then
+  // 0.01 / 2^7 = 7.8125e-5 <= 1e-4. Every midpoint has < 10 digits, so rounding keeps it.
+  const std::vector<double> bisection(probes.begin() + 11, probes.end());
+  EXPECT_EQ(bisection, (std::vector<double>{0.035, 0.0375, 0.03625, 0.036875, 0.0371875, 0.03734375,
+                                            0.037265625}));
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(r.status, ToleranceStatus::kBisected);
+  EXPECT_EQ(toString(r.status), "bisected");
+  EXPECT_EQ(r.epsStar, 0.037265625);
+  EXPECT_EQ(r.epsPass, 0.037265625);
+  EXPECT_EQ(*r.epsFail, 0.03734375);
+  EXPECT_LT(r.epsStar, 0.0373);
+  EXPECT_GT(r.epsStar, 0.0373 - 1e-4);
+  EXPECT_EQ(r.gridPass, 0.03);
+  EXPECT_EQ(*r.gridFail, 0.04);
+  EXPECT_EQ(r.bisectionSteps, 7);
+}
+
+TEST(ToleranceSearch, AllPassGivesTheLargestGridEpsAsALowerBound) {
+  ToleranceSearch s({0.0, 0.5, 1.0}, 1e-3, 50);
+  EXPECT_EQ(drive(s, [](double) { return true; }), (std::vector<double>{0.0, 0.5, 1.0}));
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(toString(r.status), "all_pass");
+  EXPECT_EQ(r.epsStar, 1.0);
+  EXPECT_EQ(r.gridPass, 1.0);
+  EXPECT_FALSE(r.epsFail.has_value());
+  EXPECT_FALSE(r.gridFail.has_value());
+  EXPECT_EQ(r.bisectionSteps, 0);
+}
+
+TEST(ToleranceSearch, NonePassGivesZeroAndTheBracketToTheFirstGridEps) {
+  ToleranceSearch s({0.01, 0.02}, 1e-4, 50);
+  EXPECT_EQ(drive(s, [](double) { return false; }).size(), 2u);  // no bisection below 0.01
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(toString(r.status), "none_pass");
+  EXPECT_EQ(r.epsStar, 0.0);
+  EXPECT_EQ(r.epsPass, 0.0);
+  EXPECT_EQ(*r.epsFail, 0.01);
+  EXPECT_EQ(*r.gridFail, 0.01);
+}
+
+TEST(ToleranceSearch, NonMonotoneGridUsesTheFirstFailure) {
+  // Pass, pass, FAIL, pass, fail: 0.3 passing again must not lift eps* above 0.2.
+  ToleranceSearch s({0.0, 0.1, 0.2, 0.3, 0.4}, 0.03, 50);
+  for (double e : {0.0, 0.1, 0.3}) s.record(e, true);
+  for (double e : {0.2, 0.4}) s.record(e, false);
+  // Bracket [0.1, 0.2]: 0.15 P -> [0.15, 0.2]; 0.175 F -> [0.15, 0.175], width 0.025 <= 0.03.
+  EXPECT_EQ(*s.nextProbe(), 0.15);
+  s.record(0.15, true);
+  EXPECT_EQ(*s.nextProbe(), 0.175);
+  s.record(0.175, false);
+  ASSERT_TRUE(s.done());
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(r.gridPass, 0.1);
+  EXPECT_EQ(*r.gridFail, 0.2);
+  EXPECT_EQ(r.epsStar, 0.15);
+  EXPECT_EQ(*r.epsFail, 0.175);
+}
+
+TEST(ToleranceSearch, GridMayBeRecordedInAnyOrderAndProbesWaitForIt) {
+  ToleranceSearch s({0.0, 0.1, 0.2}, 0.01, 50);
+  EXPECT_EQ(s.pendingGrid(), (std::vector<double>{0.0, 0.1, 0.2}));
+  s.record(0.2, false);
+  EXPECT_EQ(*s.nextProbe(), 0.0);
+  s.record(0.0, true);
+  EXPECT_EQ(s.pendingGrid(), (std::vector<double>{0.1}));
+  EXPECT_EQ(*s.nextProbe(), 0.1);  // no bisection while the grid is incomplete
+  EXPECT_THROW(s.result(), std::logic_error);
+  s.record(0.1, true);
+  EXPECT_TRUE(s.pendingGrid().empty());
+  EXPECT_EQ(*s.nextProbe(), 0.15);
+}
+
+TEST(ToleranceSearch, GridAndRecordedEpsAreMatchedAsPrinted) {
+  // 3 * 0.1 = 0.30000000000000004 prints as 0.3 with %.10g: the grid holds 0.3, and a value
+  // read back from a result file as 0.3 is the same probe.
+  ToleranceSearch s({0.0, 0.1, 3 * 0.1}, 1e-3, 50);
+  EXPECT_EQ(s.grid()[2], 0.3);
+  s.record(0.3, false);
+  s.record(0.1, true);
+  s.record(0.0, true);
+  EXPECT_EQ(*s.nextProbe(), 0.2);
+}
+
+TEST(ToleranceSearch, MidpointsAreRoundedUnlessDigitsIsZero) {
+  ToleranceSearch rounded({0.0, 1.0 / 3.0}, 1e-3, 50);
+  rounded.record(0.0, true);
+  rounded.record(1.0 / 3.0, false);
+  // 0.3333333333 / 2 = 0.16666666665, whose double lies just below the tie: 0.1666666666.
+  EXPECT_EQ(*rounded.nextProbe(), 0.1666666666);
+
+  ToleranceSearch exact({0.0, 1.0 / 3.0}, 1e-3, 50, 0);
+  exact.record(0.0, true);
+  exact.record(1.0 / 3.0, false);
+  EXPECT_EQ(*exact.nextProbe(), 0.5 * (1.0 / 3.0));
+}
+
+TEST(ToleranceSearch, StopsAfterMaxStepsWithAWideBracket) {
+  ToleranceSearch s({0.0, 1.0}, 1e-6, 2);
+  const std::vector<double> probes = drive(s, [](double e) { return e < 0.3; });
+  EXPECT_EQ(probes, (std::vector<double>{0.0, 1.0, 0.5, 0.25}));
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(r.epsStar, 0.25);
+  EXPECT_EQ(*r.epsFail, 0.5);
+  EXPECT_EQ(r.bisectionSteps, 2);
+}
+
+TEST(ToleranceSearch, NoBisectionWhenTheGridStepIsWithinResolution) {
+  ToleranceSearch s({0.0, 1e-5}, 1e-4, 50);
+  EXPECT_EQ(drive(s, [](double e) { return e == 0.0; }).size(), 2u);
+  EXPECT_EQ(s.result().status, ToleranceStatus::kBisected);
+  EXPECT_EQ(s.result().epsStar, 0.0);
+  EXPECT_EQ(s.result().bisectionSteps, 0);
+}
+
+TEST(ToleranceSearch, StopsWhenTheBracketCannotBeSplitInTenDigits) {
+  // [1, 1.000000001]: the midpoint prints as one of the ends, so no probe can narrow it.
+  ToleranceSearch s({1.0, 1.000000001}, 1e-15, 50);
+  s.record(1.0, true);
+  s.record(1.000000001, false);
+  EXPECT_TRUE(s.done());
+  EXPECT_EQ(s.result().epsStar, 1.0);
+}
+
+TEST(ToleranceSearch, RejectsUnexpectedRecords) {
+  ToleranceSearch s({0.0, 0.1}, 1e-3, 50);
+  EXPECT_THROW(s.record(0.05, true), std::invalid_argument);  // not on the incomplete grid
+  s.record(0.0, true);
+  EXPECT_THROW(s.record(0.0, true), std::invalid_argument);  // twice
+  s.record(0.1, false);
+  EXPECT_THROW(s.record(0.07, true), std::invalid_argument);  // not the pending probe 0.05
+  EXPECT_THROW(s.record(0.1, true), std::invalid_argument);   // grid done: only the probe
+  EXPECT_NO_THROW(s.record(0.05, true));
+}
+
+TEST(ToleranceSearch, RejectsBadGridsAndSettings) {
+  EXPECT_THROW(ToleranceSearch({}, 1e-3, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.0, 0.2, 0.1}, 1e-3, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.1, 0.1}, 1e-3, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({-0.1, 0.1}, 1e-3, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.0, INFINITY}, 1e-3, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.0, 0.1}, 0.0, 5), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.0, 0.1}, 1e-3, -1), std::invalid_argument);
+  EXPECT_THROW(ToleranceSearch({0.0, 0.1}, 1e-3, 5, 18), std::invalid_argument);
+  // Distinct doubles that print alike at 10 digits would name the same trials.
+  EXPECT_THROW(ToleranceSearch({0.1, 0.1 + 1e-15}, 1e-3, 5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hb
