@@ -1,5 +1,5 @@
-"""Helpers shared by the plotting scripts in results/ (plot_example51.py and
-plot_env.py); not a script itself.
+"""Helpers shared by the plotting scripts in results/ (plot_example51.py,
+plot_env.py and plot_suite.py); not a script itself.
 
 It holds what the scripts do the same way:
 
@@ -9,6 +9,8 @@ It holds what the scripts do the same way:
     names the file (and key): CSV headers and all-numeric CSVs, JSON files
     and typed keys (need), the grid of sets.csv, the runs/<name>/ directories
     with their arc.csv and summary.json;
+  - CSV rows read as text (read_rows) and cells parsed with errors that
+    name file, line and column (cell_float, cell_int);
   - drawing helpers: the flow / jump set colours, shading and boundaries of
     {h <= 0}, the mode-coloured trajectory, jump rows, run styles, and
     saving a figure.
@@ -62,14 +64,16 @@ def make_parser(prog, description, epilog, dir_help):
     return p
 
 
-def main(prog, parse_args, run, argv=None):
-    """Parse, run, and report an InputError as one line on stderr (exit 1)."""
+def main(prog, parse_args, run, argv=None, status=1, prefix="error: "):
+    """Parse, run, and report an InputError as one line on stderr,
+    "PROG: PREFIX<message>", returning `status` (plot_suite.py uses exit 2
+    and no prefix, so that its line reads "plot_suite: FILE: reason")."""
     args = parse_args(argv)
     try:
         run(args)
     except InputError as exc:
-        print(f"{prog}: error: {exc}", file=sys.stderr)
-        return 1
+        print(f"{prog}: {prefix}{exc}", file=sys.stderr)
+        return status
     return 0
 
 
@@ -163,6 +167,69 @@ def need(obj, key, kind, path, where=""):
         if len(shown) > 60:
             shown = shown[:57] + "..."
         raise InputError(f"{path}: key '{label}' has bad value {shown}")
+    return val
+
+
+def read_rows(path, columns):
+    """CSV with a header containing `columns` -> [(line number, {column:
+    text})], every row checked to have as many fields as the header.  Cells
+    stay text: parse them with cell_float / cell_int, which name the line."""
+    header = read_header(path, columns)
+    rows = []
+    with path.open(newline="") as f:
+        reader = csv.reader(f)
+        next(reader)
+        for lineno, fields in enumerate(reader, start=2):
+            if not fields:
+                continue  # a blank line (e.g. a trailing one) is no row
+            if len(fields) != len(header):
+                raise InputError(f"{path}: line {lineno}: {len(fields)} fields, "
+                                 f"header has {len(header)}")
+            rows.append((lineno, dict(zip(header, fields))))
+    return rows
+
+
+def _cell(row, col, path, lineno, optional):
+    text = row[col].strip()
+    if not text and not optional:
+        raise InputError(f"{path}: line {lineno}: column '{col}' is empty")
+    return text
+
+
+def cell_float(row, col, path, lineno, optional=False, finite=True, minimum=None):
+    """Cell as a float (None when empty and `optional`); InputError naming
+    file, line and column when it is not a number, not finite (if
+    `finite`) or below `minimum`."""
+    text = _cell(row, col, path, lineno, optional)
+    if not text:
+        return None
+    try:
+        val = float(text)
+    except ValueError:
+        raise InputError(f"{path}: line {lineno}: column '{col}': malformed "
+                         f"number {text!r}") from None
+    if finite and not math.isfinite(val):
+        raise InputError(f"{path}: line {lineno}: column '{col}': non-finite "
+                         f"value {text!r}")
+    if minimum is not None and val < minimum:
+        raise InputError(f"{path}: line {lineno}: column '{col}': {text} is "
+                         f"below {minimum:g}")
+    return val
+
+
+def cell_int(row, col, path, lineno, optional=False, minimum=None):
+    """Cell as an int (decimal digits only; None when empty and `optional`)."""
+    text = _cell(row, col, path, lineno, optional)
+    if not text:
+        return None
+    try:
+        val = int(text, 10)
+    except ValueError:
+        raise InputError(f"{path}: line {lineno}: column '{col}': malformed "
+                         f"integer {text!r}") from None
+    if minimum is not None and val < minimum:
+        raise InputError(f"{path}: line {lineno}: column '{col}': {text} is "
+                         f"below {minimum}")
     return val
 
 
@@ -266,8 +333,10 @@ def run_styles(n, colours):
     return [(colours[i % k], dashes[(i // k) % len(dashes)]) for i in range(n)]
 
 
-def save(fig, out_dir, name, dpi):
+def save(fig, out_dir, name, dpi, metadata=None):
+    """Write out_dir/name; metadata={'Software': None} drops the matplotlib
+    version from the PNG, so that the bytes depend on the data alone."""
     path = out_dir / name
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    fig.savefig(path, dpi=dpi, bbox_inches="tight", metadata=metadata)
     plt.close(fig)
     print(f"wrote {path}")

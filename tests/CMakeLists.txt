@@ -18,3 +18,8 @@ add_test(NAME example51_pipeline
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example51_pipeline.sh $<TARGET_FILE:hybridbench>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300)
+
+# The suite plotting script on a tiny hand-written result directory (figures, report, errors).
+add_test(NAME plot_suite_script
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300)

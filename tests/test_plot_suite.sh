@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# results/plot_suite.py on a tiny hand-written suite result directory (no binary needed):
+# every figure and report.md are written, a second run gives the same bytes, and a malformed
+# trials.csv gives one "plot_suite: FILE: reason" line on stderr and exit 2.
+# Usage: test_plot_suite.sh [SOURCE_DIR]  (default: the repository holding this script)
+set -euo pipefail
+SRC=${1:-$(cd "$(dirname "$0")/.." && pwd)}
+PLOT=$SRC/results/plot_suite.py
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+trap 'echo "test_plot_suite: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
+D=$OUT/suite
+mkdir -p "$D/envs" "$D/arcs/tiny/hybrid" "$D/arcs/tiny/ompl:RRTConnect"
+
+cat >"$D/envs/tiny.json" <<'EOF'
+{"name": "tiny", "file": "tiny.yaml", "bounds": {"lo": [-1, -1], "hi": [3, 1]},
+ "target": [2, 0], "vehicle_radius": 0.0, "barrier_width": 0.5,
+ "obstacles": [{"name": "disk", "type": "circle", "center": [1, 0], "radius": 0.1},
+               {"name": "box", "type": "box",
+                "outline": [[1.5, 0.5], [1.8, 0.5], [1.8, 0.8], [1.5, 0.8]]}],
+ "starts": [{"name": "s0", "position": [0, 0]}],
+ "wedges": {"1": [], "2": []},
+ "critical_points": {"single_barrier": [
+     {"kind": "saddle", "position": [0.7, 0], "stable_direction": [1, 0],
+      "unstable_direction": [0, 1], "value": 1.0},
+     {"kind": "minimum", "position": [2, 0], "value": 0.0}], "V_1": [], "V_2": []},
+ "hybrid": {"valid": true, "reasons": []}}
+EOF
+
+H=id,env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome,success,time,jumps,path_length,min_clearance,plan_status,plan_length,plan_states,replans,homotopy_switches
+cat >"$D/trials.csv" <<EOF
+$H
+0,tiny,hybrid,hybrid,saddle,saddle0,zero,0,0,11,0.7,0,reached,1,3.1,1,2.0,0.2,,,,,
+1,tiny,hybrid,hybrid,saddle,saddle0,separatrix,0.01,0,12,0.7,0,reached,1,3.3,2,2.1,0.2,,,,,
+2,tiny,hybrid,hybrid,saddle,saddle0,separatrix,0.1,0,13,0.7,0,chattering,0,0,51,0,0.3,,,,,
+3,tiny,hybrid,hybrid,grid,g0_0,zero,0,0,14,0,-0.5,reached,1,3,0,2.4,0.3,,,,,
+4,tiny,hybrid,hybrid,grid,g0_1,zero,0,0,15,0,0.5,reached,1,3,0,2.4,0.3,,,,,
+5,tiny,hybrid,hybrid,grid,g1_0,zero,0,0,16,0.5,-0.5,reached,1,3,0,2.0,0.3,,,,,
+6,tiny,hybrid,hybrid,grid,g1_1,zero,0,0,17,0.5,0.5,reached,1,3,0,2.0,0.3,,,,,
+7,tiny,ompl:RRTConnect,ompl,saddle,saddle0,zero,0,0,18,0.7,0,reached,1,4,,2.2,0.1,exact,2.1,7,0,0
+8,tiny,ompl:RRTConnect,ompl,saddle,saddle0,separatrix,0.01,0,19,0.7,0,reached,1,4,,2.2,0.1,exact,2.1,7,0,0
+9,tiny,ompl:RRTConnect,ompl,saddle,saddle0,separatrix,0.1,0,20,0.7,0,collision,0,1,,0.5,0,exact,2.1,7,0,0
+10,tiny,ompl:RRTConnect,ompl,grid,g0_0,zero,0,0,21,0,-0.5,reached,1,4,,2.5,0.1,exact,2.4,6,0,0
+11,tiny,ompl:RRTConnect,ompl,grid,g0_1,zero,0,0,22,0,0.5,no_plan,0,0,,0,,none,,,0,0
+12,tiny,ompl:RRTConnect,ompl,grid,g1_0,zero,0,0,23,0.5,-0.5,reached,1,4,,2.1,0.1,exact,2.0,5,0,0
+13,tiny,ompl:RRTConnect,ompl,grid,g1_1,zero,0,0,24,0.5,0.5,reached,1,4,,2.1,0.1,exact,2.0,5,0,0
+EOF
+
+S=env,contender,family,start_set,noise,eps,trials,successes,rate,wilson_lo,wilson_hi,reached,collision,left_workspace,timeout,no_solution,chattering,jump_limit,non_finite,no_plan,mean_time,mean_path_length,mean_min_clearance
+cat >"$D/summary.csv" <<EOF
+$S
+tiny,hybrid,hybrid,grid,zero,0,4,4,1,0.51,1,4,0,0,0,0,0,0,0,0,3,2.2,0.3
+tiny,hybrid,hybrid,saddle,separatrix,0.01,1,1,1,0.21,1,1,0,0,0,0,0,0,0,0,3.3,2.1,0.2
+tiny,hybrid,hybrid,saddle,separatrix,0.1,1,0,0,0,0.79,0,0,0,0,0,1,0,0,0,0,0,0.3
+tiny,hybrid,hybrid,saddle,zero,0,1,1,1,0.21,1,1,0,0,0,0,0,0,0,0,3.1,2,0.2
+tiny,ompl:RRTConnect,ompl,grid,zero,0,4,3,0.75,0.3,0.95,3,0,0,0,0,0,0,0,1,3,1.7,0.1
+tiny,ompl:RRTConnect,ompl,saddle,separatrix,0.01,1,1,1,0.21,1,1,0,0,0,0,0,0,0,0,4,2.2,0.1
+tiny,ompl:RRTConnect,ompl,saddle,separatrix,0.1,1,0,0,0,0.79,0,1,0,0,0,0,0,0,0,1,0.5,0
+tiny,ompl:RRTConnect,ompl,saddle,zero,0,1,1,1,0.21,1,1,0,0,0,0,0,0,0,0,4,2.2,0.1
+EOF
+
+cat >"$D/tolerance.csv" <<'EOF'
+env,contender,family,start_set,noise,threshold,eps_star,status,eps_pass,eps_fail,trials_per_eps
+tiny,hybrid,hybrid,saddle,separatrix,1,0.04,bisected,0.04,0.05,1
+tiny,ompl:RRTConnect,ompl,saddle,separatrix,1,0,none_pass,,0.01,1
+tiny,hybrid,hybrid,grid,zero,1,0,all_pass,0,,4
+EOF
+
+cat >"$D/manifest.json" <<'EOF'
+{"suite": "tiny", "seed": 7, "commit": "abc123", "wall_time": 1.5, "trials_per_second": 9.3}
+EOF
+
+for c in hybrid ompl:RRTConnect; do
+  for n in zero__0 separatrix__0.1; do
+    cat >"$D/arcs/tiny/$c/saddle0__$n.csv" <<'EOF'
+t,j,x1,x2,q,y1,y2,e1,e2
+0,0,0.7,0,1,0.7,0,0,0
+1,0,1.0,0.3,1,1.0,0.3,0,0
+2,1,1.5,0.2,2,1.5,0.2,0,0
+3,1,2.0,0.0,2,2.0,0.0,0,0
+EOF
+  done
+done
+
+/usr/bin/python3 "$PLOT" "$D" --dpi 40 >/dev/null 2>"$OUT/notes"
+for f in success_tiny trajectories_tiny successmap_tiny tolerance; do
+  test -s "$D/figures/$f.png" || { echo "missing $f.png"; exit 1; }
+done
+test -s "$D/report.md" || { echo "missing report.md"; exit 1; }
+for want in "# hybridbench suite report: tiny" "figures/tolerance.png" "| tiny | hybrid |" \
+    "abc123" "≥ 0" "0 (none pass)"; do
+  grep -qF -- "$want" "$D/report.md" || { echo "report.md lacks '$want'"; exit 1; }
+done
+
+# Same inputs, same bytes.
+md5sum "$D/report.md" "$D"/figures/*.png >"$OUT/first"
+/usr/bin/python3 "$PLOT" "$D" --dpi 40 >/dev/null 2>&1
+md5sum "$D/report.md" "$D"/figures/*.png | cmp -s - "$OUT/first" ||
+  { echo "second run gave different bytes"; exit 1; }
+
+# A malformed number in trials.csv: exit 2 and one line naming the file.
+sed -i '3s/,0.01,0,12,/,0.0x1,0,12,/' "$D/trials.csv"
+rc=0
+/usr/bin/python3 "$PLOT" "$D" >/dev/null 2>"$OUT/err" || rc=$?
+test "$rc" -eq 2 || { echo "malformed trials.csv: exit $rc, expected 2"; exit 1; }
+test "$(wc -l <"$OUT/err")" -eq 1 || { echo "expected one stderr line:"; cat "$OUT/err"; exit 1; }
+grep -q "^plot_suite: .*trials.csv: line 3: column 'eps': malformed number" "$OUT/err" ||
+  { echo "unexpected message:"; cat "$OUT/err"; exit 1; }
+
+# A missing column: exit 2 as well.
+cut -d, -f1-13 "$D/summary.csv" >"$OUT/s" && mv "$OUT/s" "$D/summary.csv"
+sed -i '3s/,0.0x1,0,12,/,0.01,0,12,/' "$D/trials.csv"
+rc=0
+/usr/bin/python3 "$PLOT" "$D" >/dev/null 2>"$OUT/err" || rc=$?
+test "$rc" -eq 2 || { echo "summary.csv without columns: exit $rc, expected 2"; exit 1; }
+grep -q "^plot_suite: .*summary.csv: header lacks column" "$OUT/err" ||
+  { echo "unexpected message:"; cat "$OUT/err"; exit 1; }
+echo "plot_suite ok"
