@@ -28,9 +28,9 @@ const std::vector<std::string> kContenderKeys = {
     "gamma",        "max_speed",  "plan_time",    "plan_iterations", "objective",
     "simplify",     "clearance_margin", "resolution", "replan_period", "lookahead",
     "tracker_gain", "path_spacing"};
-const std::vector<std::string> kStartKeys = {"name",   "kind",   "names",  "points",
-                                             "radius", "count",  "size",   "margin",
-                                             "environments"};
+const std::vector<std::string> kStartKeys = {"name",  "kind",   "names",   "points",
+                                             "radius", "count", "saddles", "size",
+                                             "margin", "environments"};
 const std::vector<std::string> kNoiseKeys = {"kind", "tau", "sigma", "threshold"};
 const std::vector<std::string> kToleranceKeys = {"threshold", "random_threshold", "resolution",
                                                  "max_steps"};
@@ -219,6 +219,7 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
     s.kind = StartSetKind::kSaddle;
     if (const Field* r = view.find("radius")) s.radius = positive(*r);
     if (const Field* c = view.find("count")) s.count = count(*c);
+    if (const Field* n = view.find("saddles")) s.saddles = count(*n);
   } else if (kind == "grid") {
     s.kind = StartSetKind::kGrid;
     const Field sizeField = required(view, "size");
@@ -316,12 +317,22 @@ void SuiteReader::tolerance(const MapView& view, SuiteSpec& s, double& adversary
 
 void SuiteReader::arcs(const Field& f, SuiteSpec& s) const {
   const MapView view = map(f);
-  checkKeys(view, {"start_sets", "noise", "eps"}, "");
+  checkKeys(view, {"start_sets", "noise", "eps", "every"}, "");
   if (const Field* x = view.find("start_sets")) s.arcs.startSets = names(*x);
   if (const Field* x = view.find("noise")) s.arcs.noise = names(*x);
+  if (const Field* x = view.find("every")) s.arcs.every = count(*x);
   if (const Field* x = view.find("eps")) {
+    if (x->node.IsSequence()) {
+      for (const Field& e : list(*x)) {
+        const double v = positive(e);
+        if (std::find(s.eps.begin(), s.eps.end(), v) == s.eps.end())
+          fail(e, "is not in the eps grid");
+        s.arcs.eps.push_back(v);
+      }
+      return;
+    }
     const std::string v = text(*x);
-    if (v != "max" && v != "all") fail(*x, "must be 'max' or 'all' (got '" + v + "')");
+    if (v != "max" && v != "all") fail(*x, "must be 'max', 'all' or a list of eps (got '" + v + "')");
     s.arcs.allEps = v == "all";
   }
 }

@@ -126,8 +126,15 @@ std::vector<NamedPoint> startsFor(const SuiteSpec& spec, const SuiteEnvironmentD
         out.push_back({"p" + std::to_string(i), vec2(s.points[i].x(), s.points[i].y())});
       return out;
     }
-    case StartSetKind::kSaddle:
-      return p.saddles.empty() ? boundaryStarts(p, s) : saddleStarts(p, s.radius, s.count);
+    case StartSetKind::kSaddle: {
+      if (p.saddles.empty()) return boundaryStarts(p, s);
+      std::vector<NamedPoint> all = saddleStarts(p, s.radius, s.count);
+      if (s.saddles > 0) {
+        const std::size_t perSaddle = all.size() / p.saddles.size();
+        all.resize(std::min(all.size(), perSaddle * static_cast<std::size_t>(s.saddles)));
+      }
+      return all;
+    }
     case StartSetKind::kGrid:
       return gridStarts(p, s, ok);
     case StartSetKind::kRandom:
@@ -296,7 +303,10 @@ std::vector<TrialTask> groupTasks(const SuiteSpec& spec, const TrialGroup& g, do
   const bool arcNoise = spec.arcs.noise.empty() || std::count(spec.arcs.noise.begin(),
                                                               spec.arcs.noise.end(),
                                                               g.noise->spec.kind) > 0;
-  const bool arcEps = spec.arcs.allEps || g.zeroNoise() || eps == spec.eps.back();
+  const std::vector<double>& keep = spec.arcs.eps;
+  const bool arcEps = spec.arcs.allEps || g.zeroNoise() ||
+                      (keep.empty() ? eps == spec.eps.back()
+                                    : std::find(keep.begin(), keep.end(), eps) != keep.end());
   std::vector<TrialTask> out;
   for (int s = 0; s < static_cast<int>(g.starts.size()); ++s)
     for (int i = 0; i < g.repeats; ++i) {

@@ -66,6 +66,7 @@ TrialRecord runTask(const SuiteSpec& spec, const TrialTask& t, const fs::path& d
   ts.noise.eps = t.eps;
   ts.simulation = spec.simulation;
   ts.simulation.recordArc = t.recordArc;
+  ts.simulation.recordEvery = spec.arcs.every;
   ts.goalRadius = spec.goalRadius;
   ts.seed = t.seed;
   const auto t0 = Clock::now();

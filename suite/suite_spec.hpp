@@ -22,7 +22,8 @@
 //     - {name: named, kind: named}                # the map's starts (or names: [a, b])
 //     - {name: pts, kind: points, points: [[0, 1], [0.5, 0.5]]}
 //     - {name: saddle, kind: saddle, radius: 0.01, count: 2}  # the saddles of the single-barrier
-//                                                             # V (Example 5.1: points on M)
+//                                                             # V (Example 5.1: points on M);
+//                                                             # saddles: N keeps the first N
 //     - {name: grid, kind: grid, size: [6, 4], margin: 0.1}   # free-space points of a grid
 //     - {name: random, kind: random, count: 10}               # free-space points, seeded
 //   noise:                      # required, >= 1
@@ -39,7 +40,8 @@
 //   max_jumps: 100000
 //   chattering: {jumps: 50, window: 0.001}
 //   tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001, max_steps: 6}
-//   arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: max}   # which arcs to keep
+//   arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: [0.01, 0.05], every: 10}
+//     # which arcs to keep (repeat 0 only): eps is max | all | a list of grid eps
 //
 // Every refusal is a FileError `FILE:LINE: FIELD: reason` (see environments/yaml_fields.hpp).
 #pragma once
@@ -77,6 +79,8 @@ struct SuiteStartSet {
   std::vector<Point2> points;       // points
   double radius = 0.01;             // saddle: offsets up to radius (m)
   int count = 2;                    // saddle: offsets per side; random: number of points
+  int saddles = 0;                  // saddle: at most this many saddles (0 = all), in the
+                                    // order `hybridbench saddles` lists them
   std::array<int, 2> size{5, 5};    // grid
   double margin = 0.0;              // grid: inset from the bounds (m)
   std::vector<std::string> environments;
@@ -93,7 +97,10 @@ struct SuiteNoise {
 struct ArcSelection {
   std::vector<std::string> startSets;  // empty = none
   std::vector<std::string> noise;      // noise kinds; empty = all
-  bool allEps = false;                 // false: only zero noise and the largest grid eps
+  bool allEps = false;                 // every eps run, bisection probes included
+  std::vector<double> eps;             // else these eps (empty: the largest grid eps); zero
+                                       // noise is always kept
+  int every = 1;                       // keep every k-th integration step (jumps always)
 };
 
 struct SuiteSpec {

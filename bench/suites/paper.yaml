@@ -1,0 +1,45 @@
+# The default suite ("paper"): Examples 5.1 and 5.2 of Sanfelice et al. and the other shipped
+# maps; the three contender families (the hybrid controller with the map's parameters and with a
+# wider hysteresis, the single-barrier gradient flow, OMPL plan-and-track with RRTConnect, RRT*
+# and RRTConnect replanning every 0.5 s); zero, uniform, binary and both adversarial noise models
+# over an eps grid; the saddle starts and a start grid. The README's main command runs it.
+name: paper
+seed: 20261216
+description: "Examples 5.1 and 5.2 and the shipped maps: hybrid vs single barrier vs OMPL plan-and-track under measurement noise."
+environments:
+  - {name: ex51, example: "5.1"}
+  - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml}
+  - {name: sphere_world, file: ../../environments/maps/sphere_world.yaml}
+  - {name: forest20, file: ../../environments/maps/forest20.yaml}
+  - {name: clutter, file: ../../environments/maps/clutter.yaml}
+contenders:
+  - {name: hybrid, controller: hybrid}
+  # The map paper_ex52 carries the paper's Figure 5 parameters (mu 1.1, lambda 0.09); the other
+  # maps use mu 2, lambda 0.7. hybrid-wide runs paper_ex52 with the wider hysteresis, and the
+  # hysteresis grid shows how Example 5.1's tolerance follows its margins.
+  - {name: hybrid-wide, controller: hybrid, mu: 2, lambda: 0.7, gamma: 0.5,
+     environments: [paper_ex52]}
+  - {name: hyst, controller: hybrid, mu: [1.5, 3], lambda: 0.4, gamma: 0.5, environments: [ex51]}
+  - {name: switching, controller: switching}
+  - {name: single-barrier, controller: single-barrier}
+  - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
+     lookahead: 0.1, max_speed: 1}
+  - {name: rrtstar, controller: "ompl:RRTstar", plan_time: 2, plan_iterations: 1500,
+     lookahead: 0.1, max_speed: 1, environments: [paper_ex52]}
+  - {name: rrtconnect-replan, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
+     lookahead: 0.1, max_speed: 1, replan_period: 0.5, environments: [paper_ex52]}
+start_sets:
+  - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 4}
+  - {name: grid, kind: grid, size: [5, 4], margin: 0.1}
+noise:
+  - {kind: zero}
+  - {kind: uniform, tau: 0.01}
+  - {kind: binary, tau: 0.1}
+  - {kind: separatrix}
+  - {kind: mode-aware, tau: 0.01}
+eps: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2]
+trials: 2
+horizon: 20
+goal_radius: 0.25
+tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001, max_steps: 5}
+arcs: {start_sets: [saddle], noise: [zero, separatrix, mode-aware], eps: [0.005, 0.05], every: 5}
