@@ -47,11 +47,13 @@ class EventWindow {
 class SolutionBuilder {
  public:
   SolutionBuilder(const SimulationOptions& opt, const HybridSystem& sys, NoiseModel& noise,
-                  const std::vector<const TerminalSet*>& terminals, std::uint64_t seed)
+                  const std::vector<const TerminalSet*>& terminals, std::uint64_t seed,
+                  Supervisor* supervisor)
       : opt_(opt),
         sys_(sys),
         noise_(noise),
         terminals_(terminals),
+        supervisor_(supervisor),
         rng_(deriveSeed(seed, 1)),
         integrator_(opt.integrator),
         jumpWindow_(opt.chattering),
@@ -69,6 +71,11 @@ class SolutionBuilder {
   }
   void applyDueNoiseEvents();
   bool checkTerminals();
+  bool applyDueSupervisorEvents();  // true when the supervisor ended the solution
+  void advanceTo(const Vec& xNew) {
+    res_.stats.pathLength += (xNew - x_).norm();
+    x_ = xNew;
+  }
   bool node();  // one decision at the current point; true when the solution has ended
   bool jump();
   bool flow();
@@ -84,6 +91,7 @@ class SolutionBuilder {
   const HybridSystem& sys_;
   NoiseModel& noise_;
   const std::vector<const TerminalSet*>& terminals_;
+  Supervisor* supervisor_;
   Rng rng_;
   Integrator integrator_;
   EventWindow jumpWindow_, restartWindow_;
@@ -143,9 +151,26 @@ bool SolutionBuilder::checkTerminals() {
   return false;
 }
 
+bool SolutionBuilder::applyDueSupervisorEvents() {
+  // Several events due at once (a supervisor that schedules at t itself) are bounded.
+  for (int guard = 0; guard < 4 && supervisor_->nextEventTime() <= t_; ++guard) {
+    ++res_.stats.supervisorEvents;
+    const Supervisor::Action a = supervisor_->onEvent(t_, x_, x_ + noise_.value(), q_);
+    if (a.kind == Supervisor::Action::Kind::kStop) return end(a.outcome);
+    if (a.kind == Supervisor::Action::Kind::kSetMode) {
+      if (a.mode < 0 || a.mode >= sys_.numModes())
+        throw std::logic_error("supervisor: mode out of range");
+      q_ = a.mode;
+      record();
+    }
+  }
+  return false;
+}
+
 bool SolutionBuilder::node() {
   applyDueNoiseEvents();
   if (checkTerminals()) return true;
+  if (supervisor_ && applyDueSupervisorEvents()) return true;
   const Vec y = x_ + noise_.value();
   const bool inD = sys_.jumpSetValue(y, q_) <= 0.0;
   const bool inC = sys_.flowSetValue(y, q_) <= 0.0;
@@ -269,13 +294,14 @@ bool SolutionBuilder::flow() {
   std::array<Watch, kMaxWatches> watches;
   const int nw = collectWatches(watches, inD);
   const FlowField f(sys_, q_, e);
-  const double tEnd = std::min(opt_.horizon, noise_.nextChangeTime());
+  double tEnd = std::min(opt_.horizon, noise_.nextChangeTime());
+  if (supervisor_) tEnd = std::min(tEnd, std::max(supervisor_->nextEventTime(), t_));
   Vec xNew(x_.size());
   while (t_ < tEnd) {
     const double hTaken = integrator_.advance(f, x_, tEnd - t_, xNew);
     ++res_.stats.steps;
     if (!xNew.allFinite()) {
-      x_ = xNew;
+      x_ = xNew;  // not an accepted step: the path length stays finite
       t_ += hTaken;
       break;
     }
@@ -291,7 +317,7 @@ bool SolutionBuilder::flow() {
     }
     if (first >= 0) {
       integrator_.step(f, x_, tauFirst, xNew);
-      x_ = xNew;
+      advanceTo(xNew);
       t_ += tauFirst;
       ++res_.stats.eventsLocated;
       trackMinima();
@@ -303,7 +329,7 @@ bool SolutionBuilder::flow() {
       }
       return false;
     }
-    x_ = xNew;
+    advanceTo(xNew);
     t_ = (tEnd - t_ <= hTaken) ? tEnd : t_ + hTaken;
     trackMinima();
     if (++steps_ % std::max(opt_.recordEvery, 1) == 0 || t_ == tEnd) record();
@@ -321,8 +347,8 @@ void SolutionBuilder::trackMinima() {
 
 SimulationResult Simulator::run(const HybridSystem& system, NoiseModel& noise, const Vec& x0,
                                 int q0, const std::vector<const TerminalSet*>& terminals,
-                                std::uint64_t seed) const {
-  SolutionBuilder builder(opt_, system, noise, terminals, seed);
+                                std::uint64_t seed, Supervisor* supervisor) const {
+  SolutionBuilder builder(opt_, system, noise, terminals, seed, supervisor);
   return builder.run(x0, q0, seed);
 }
 

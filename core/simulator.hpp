@@ -55,6 +55,8 @@ struct SimulationStats {
   long eventsLocated = 0;
   long restarts = 0;  // flow-map discontinuity crossings
   long noiseSwitches = 0;
+  double pathLength = 0.0;  // distance travelled by x: sum of |x_{k+1} - x_k| over accepted steps
+  long supervisorEvents = 0;
 };
 
 struct SimulationResult {
@@ -68,12 +70,33 @@ struct SimulationResult {
   SimulationStats stats;
 };
 
+// A sampled supervisor: an outer loop that acts on the solution at times of its own choosing
+// (a planner that plans from y(0) and replans every T seconds). Its events are time events like
+// the noise model's: every flow interval ends at the next one, and at an event the supervisor
+// sees (t, x, y, q) and may let the solution continue, stop it with an Outcome (a planner that
+// found no path: Outcome::kNoPlan), or reset the mode q (a tracker restarting on a new path). It
+// may change the controller it supervises (a new path) between flow intervals, never during one.
+class Supervisor {
+ public:
+  struct Action {
+    enum class Kind { kContinue, kStop, kSetMode };
+    Kind kind = Kind::kContinue;
+    Outcome outcome = Outcome::kNoPlan;  // kStop
+    int mode = 0;                        // kSetMode
+  };
+  virtual ~Supervisor() = default;
+  // Time of the next event (seconds); +infinity when there are none. The first may be t = 0.
+  virtual double nextEventTime() const = 0;
+  virtual Action onEvent(double t, const Vec& x, const Vec& y, int q) = 0;
+};
+
 class Simulator {
  public:
   explicit Simulator(SimulationOptions options) : opt_(std::move(options)) {}
 
   SimulationResult run(const HybridSystem& system, NoiseModel& noise, const Vec& x0, int q0,
-                       const std::vector<const TerminalSet*>& terminals, std::uint64_t seed) const;
+                       const std::vector<const TerminalSet*>& terminals, std::uint64_t seed,
+                       Supervisor* supervisor = nullptr) const;
 
   const SimulationOptions& options() const { return opt_; }
 

@@ -18,7 +18,6 @@
 
 namespace hb {
 
-
 // ---- Polygon geometry ---------------------------------------------------------------------------
 
 namespace {
@@ -309,7 +308,6 @@ double clippedArea(const std::vector<Point2>& subject, const std::vector<Point2>
 
 namespace {
 
-
 bool inBox(const Point2& p, const Point2& lo, const Point2& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
@@ -346,9 +344,7 @@ class Reader : public YamlReader {
   StartRegion startRegion(const Field& f, const EnvironmentSpec& spec) const;
   void controller(const Field& f, MapControllerParameters& out) const;
   void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
-
 };
-
 
 // A polygon outline: >= 3 points, simple, made counter-clockwise (vertex numbers in messages are
 // the file's, since the check runs before any reversal).

@@ -31,8 +31,7 @@ std::string formatMessage(const std::string& file, int line, const std::string& 
 
 }  // namespace
 
-FileError::FileError(std::string file, int line, std::string field,
-                                   std::string reason)
+FileError::FileError(std::string file, int line, std::string field, std::string reason)
     : std::runtime_error(formatMessage(file, line, field, reason)),
       file_(std::move(file)),
       line_(line),
@@ -158,7 +157,7 @@ MapView YamlReader::map(const Field& f) const {
 }
 
 void YamlReader::checkKeys(const MapView& view, const std::vector<std::string>& allowed,
-                       const std::string& what) const {
+                           const std::string& what) const {
   for (const std::string& key : view.order) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const Field& f = view.members.at(key);

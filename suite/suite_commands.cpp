@@ -66,7 +66,8 @@ Command addRun(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("suite", o->suite, "Suite file (YAML)")->required();
-  cmd->add_option("--out", o->out, "Result directory (created; resumed when it exists)")->required();
+  cmd->add_option("--out", o->out, "Result directory (created; resumed when it exists)")
+      ->required();
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
   cmd->add_option("--shard", o->shard, "Run slice I of N (groups with index mod N = I)");
   cmd->add_flag("--no-progress", o->noProgress, "No progress output");
@@ -80,7 +81,8 @@ Command addRun(CLI::App& app) {
     r.out = o->out, r.threads = o->threads, r.shard = shard, r.shards = shards;
     r.progress = !o->noProgress;
     fs::create_directories(r.out);
-    writeFileAtomically(r.out / "source.txt", fs::absolute(o->suite).lexically_normal().string() + "\n");
+    writeFileAtomically(r.out / "source.txt",
+                        fs::absolute(o->suite).lexically_normal().string() + "\n");
     const RunReport rep = runSuite(spec, plan, r);
     std::printf("%s: %ld trials (%ld run now, %ld resumed) in %.1f s, %.1f trials/s -> %s\n",
                 spec.name.c_str(), rep.trialsTotal, rep.trialsRun, rep.trialsResumed,
@@ -115,10 +117,12 @@ Command addMerge(CLI::App& app) {
       std::string shardText = readAll(fs::path(d) / "shard.txt");
       shardText = shardText.substr(0, shardText.find('\n'));
       const auto [i, n] = parseShard(shardText);
-      if (count >= 0 && n != count) throw UsageError(d + ": a shard of " + std::to_string(n) +
-                                                     ", not of " + std::to_string(count));
+      if (count >= 0 && n != count)
+        throw UsageError(d + ": a shard of " + std::to_string(n) + ", not of " +
+                         std::to_string(count));
       count = n;
-      if (!seen.insert(i).second) throw UsageError(d + ": shard " + std::to_string(i) + " given twice");
+      if (!seen.insert(i).second)
+        throw UsageError(d + ": shard " + std::to_string(i) + " given twice");
       for (auto& [k, r] : TrialJournal::read(fs::path(d) / "journal.csv")) records.emplace(k, r);
       if (fs::exists(fs::path(d) / "arcs"))
         fs::copy(fs::path(d) / "arcs", fs::path(o->out) / "arcs",
@@ -143,7 +147,8 @@ Command addMerge(CLI::App& app) {
     std::vector<const TrialGroup*> groups;
     for (const TrialGroup& g : plan.groups) groups.push_back(&g);
     ResultContext ctx;
-    for (int i = 0; i < count; ++i) ctx.shards.push_back(std::to_string(i) + "/" + std::to_string(count));
+    for (int i = 0; i < count; ++i)
+      ctx.shards.push_back(std::to_string(i) + "/" + std::to_string(count));
     const long n = writeSuiteResults(plan, groups, records, out, ctx);
     std::printf("merged %d shards: %ld trials -> %s\n", count, n, out.c_str());
     return 0;

@@ -12,25 +12,27 @@
 
 namespace hb {
 
-bool SuiteNoise::random() const { return spec.kind == "uniform" || spec.kind == "gaussian"; }
+bool SuiteNoise::random() const {
+  return spec.kind == "uniform" || spec.kind == "gaussian";
+}
 
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {
-    "name",       "seed",      "description", "environments", "contenders", "start_sets",
-    "noise",      "eps",       "trials",      "horizon",      "goal_radius", "max_jumps",
-    "chattering", "tolerance", "arcs"};
+    "name",   "seed",    "description", "environments", "contenders", "start_sets", "noise", "eps",
+    "trials", "horizon", "goal_radius", "max_jumps",    "chattering", "tolerance",  "arcs"};
 const std::vector<std::string> kEnvKeys = {"name", "example", "file"};
 const std::vector<std::string> kContenderKeys = {
-    "name",         "controller", "environments", "mu",        "lambda",
-    "gamma",        "max_speed",  "plan_time",    "plan_iterations", "objective",
-    "simplify",     "clearance_margin", "resolution", "replan_period", "lookahead",
+    "name",         "controller",    "environments",
+    "mu",           "lambda",        "gamma",
+    "max_speed",    "plan_time",     "plan_iterations",
+    "objective",    "simplify",      "clearance_margin",
+    "resolution",   "replan_period", "lookahead",
     "tracker_gain", "path_spacing"};
-const std::vector<std::string> kStartKeys = {"name",  "kind",   "names",   "points",
-                                             "radius", "count", "saddles", "size",
-                                             "margin", "environments"};
+const std::vector<std::string> kStartKeys = {"name",  "kind",    "names", "points", "radius",
+                                             "count", "saddles", "size",  "margin", "environments"};
 const std::vector<std::string> kNoiseKeys = {"kind", "tau", "sigma", "threshold"};
 const std::vector<std::string> kToleranceKeys = {"threshold", "random_threshold", "resolution",
                                                  "max_steps"};
@@ -83,9 +85,9 @@ void SuiteReader::uniqueNames(const std::vector<T>& items, const std::vector<Fie
   for (std::size_t i = 0; i < items.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (items[i].name == items[k].name)
-        fail(fields[std::min(i, fields.size() - 1)],
-             "duplicate name '" + items[i].name + "' (first at line " +
-                 std::to_string(items[k].line) + ")");
+        fail(fields[std::min(i, fields.size() - 1)], "duplicate name '" + items[i].name +
+                                                         "' (first at line " +
+                                                         std::to_string(items[k].line) + ")");
 }
 
 SuiteEnvironment SuiteReader::environment(const Field& f) const {
@@ -145,7 +147,8 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
   if (!ompl && std::find(feedback.begin(), feedback.end(), c.kind) == feedback.end())
     fail(kindField, "unknown controller '" + c.kind +
                         "' (known: hybrid, switching, single-barrier, ompl:<planner> with planner "
-                        "one of " + plannerNameList() + ")");
+                        "one of " +
+                        plannerNameList() + ")");
   if (ompl) {
     c.planner.name = planner;
     plannerFields(view, c);
@@ -153,8 +156,8 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
     c.maxSpeed = nonNegative(*s);
   }
   for (const std::string& k : view.order) {
-    const bool plannerKey = std::find(kContenderKeys.begin() + 7, kContenderKeys.end(), k) !=
-                            kContenderKeys.end();
+    const bool plannerKey =
+        std::find(kContenderKeys.begin() + 7, kContenderKeys.end(), k) != kContenderKeys.end();
     if (plannerKey && !ompl) fail(view.members.at(k), "only for ompl:<planner> contenders");
     if ((k == "mu" || k == "lambda" || k == "gamma") && c.kind != "hybrid")
       fail(view.members.at(k), "only for hybrid contenders");
@@ -332,7 +335,8 @@ void SuiteReader::arcs(const Field& f, SuiteSpec& s) const {
       return;
     }
     const std::string v = text(*x);
-    if (v != "max" && v != "all") fail(*x, "must be 'max', 'all' or a list of eps (got '" + v + "')");
+    if (v != "max" && v != "all")
+      fail(*x, "must be 'max', 'all' or a list of eps (got '" + v + "')");
     s.arcs.allEps = v == "all";
   }
 }
@@ -428,6 +432,8 @@ SuiteSpec parseSuite(const std::string& text, const std::string& file) {
   }
 }
 
-SuiteSpec loadSuite(const std::string& path) { return parseSuite(readTextFile(path), path); }
+SuiteSpec loadSuite(const std::string& path) {
+  return parseSuite(readTextFile(path), path);
+}
 
 }  // namespace hb

@@ -70,7 +70,8 @@ std::vector<NamedPoint> boundaryStarts(const Problem& p, const SuiteStartSet& s)
   return out;
 }
 
-std::vector<NamedPoint> gridStarts(const Problem& p, const SuiteStartSet& s, const StartFilter& ok) {
+std::vector<NamedPoint> gridStarts(const Problem& p, const SuiteStartSet& s,
+                                   const StartFilter& ok) {
   std::vector<NamedPoint> out;
   const Vec& lo = p.environment.region.lo;
   const Vec& hi = p.environment.region.hi;
@@ -164,8 +165,8 @@ ControllerSpec resolvedController(const SuiteContender& c, const SuiteEnvironmen
 }
 
 // The Problem of a contender on an environment, or the reason it does not apply.
-std::shared_ptr<const Problem> buildProblem(const SuiteContender& c, const SuiteEnvironmentData& env,
-                                            std::string& reason) {
+std::shared_ptr<const Problem> buildProblem(const SuiteContender& c,
+                                            const SuiteEnvironmentData& env, std::string& reason) {
   const ControllerSpec spec = resolvedController(c, env);
   try {
     if (!env.map) {
@@ -205,7 +206,8 @@ void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
         failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
                "start '" + s.name + "' (" + formatNumber(s.x[0]) + ", " + formatNumber(s.x[1]) +
                    ") on '" + g.env->spec->name + "' is " +
-                   (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace"));
+                   (h->outcome() == Outcome::kCollision ? "inside an obstacle"
+                                                        : "outside the workspace"));
     TrialSpec t;
     t.start = s.x;
     t.goalRadius = spec.goalRadius;
@@ -283,9 +285,9 @@ SuitePlan planSuite(const SuiteSpec& spec) {
 
 std::string trialKey(const TrialGroup& g, int start, double eps, int index) {
   std::string k = g.env->spec->name;
-  for (const std::string* part : {&g.contender->name, &g.startSet->name,
-                                  &g.starts[static_cast<std::size_t>(start)].name,
-                                  &g.noise->spec.kind}) {
+  for (const std::string* part :
+       {&g.contender->name, &g.startSet->name, &g.starts[static_cast<std::size_t>(start)].name,
+        &g.noise->spec.kind}) {
     k += '|';
     k += *part;
   }
@@ -298,11 +300,11 @@ std::string trialKey(const TrialGroup& g, int start, double eps, int index) {
 
 std::vector<TrialTask> groupTasks(const SuiteSpec& spec, const TrialGroup& g, double eps) {
   if (g.zeroNoise()) eps = 0.0;
-  const bool arcSet = std::count(spec.arcs.startSets.begin(), spec.arcs.startSets.end(),
-                                 g.startSet->name) > 0;
-  const bool arcNoise = spec.arcs.noise.empty() || std::count(spec.arcs.noise.begin(),
-                                                              spec.arcs.noise.end(),
-                                                              g.noise->spec.kind) > 0;
+  const bool arcSet =
+      std::count(spec.arcs.startSets.begin(), spec.arcs.startSets.end(), g.startSet->name) > 0;
+  const bool arcNoise =
+      spec.arcs.noise.empty() ||
+      std::count(spec.arcs.noise.begin(), spec.arcs.noise.end(), g.noise->spec.kind) > 0;
   const std::vector<double>& keep = spec.arcs.eps;
   const bool arcEps = spec.arcs.allEps || g.zeroNoise() ||
                       (keep.empty() ? eps == spec.eps.back()

@@ -1,6 +1,7 @@
 // Result files of a suite run (see suite_results.hpp).
 #include "suite/suite_results.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
@@ -14,8 +15,8 @@
 #include <thread>
 
 #include <fcl/config.h>
-#include <nlohmann/json.hpp>
 #include <ompl/config.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/cli/env_report.hpp"
 #include "bench/cli/errors.hpp"
@@ -65,7 +66,8 @@ std::vector<GroupRows> collect(const SuiteSpec& spec, const std::vector<const Tr
     GroupRows rows{g, {}};
     for (double eps : epsOf[identity(*g)])
       for (const TrialTask& t : groupTasks(spec, *g, eps))
-        if (auto it = records.find(t.key); it != records.end()) rows.byEps[eps].push_back(&it->second);
+        if (auto it = records.find(t.key); it != records.end())
+          rows.byEps[eps].push_back(&it->second);
     out.push_back(std::move(rows));
   }
   return out;
@@ -115,7 +117,8 @@ long writeTrials(const std::vector<GroupRows>& all, const fs::path& dir) {
 }
 
 void writeSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
-  std::string s = "env,contender,family,start_set,noise,eps,trials,successes,rate,wilson_lo,wilson_hi";
+  std::string s =
+      "env,contender,family,start_set,noise,eps,trials,successes,rate,wilson_lo,wilson_hi";
   for (Outcome o : kAllOutcomes) s += "," + std::string(toString(o));
   s += ",mean_time,mean_path_length,mean_min_clearance\n";
   for (const GroupRows& g : all)
@@ -175,7 +178,8 @@ void writeTolerance(const std::vector<ToleranceRow>& rows, const fs::path& dir) 
 std::string toleranceText(const ToleranceRow& r) {
   if (r.status == "incomplete") return "incomplete";
   if (r.est.status == ToleranceStatus::kAllPass) return ">= " + num(r.est.epsStar, "%.4g");
-  if (r.est.status == ToleranceStatus::kNonePass) return "0 (fails at " + num(*r.est.epsFail, "%.4g") + ")";
+  if (r.est.status == ToleranceStatus::kNonePass)
+    return "0 (fails at " + num(*r.est.epsFail, "%.4g") + ")";
   return num(r.est.epsStar, "%.4g");
 }
 
@@ -184,19 +188,23 @@ void writeMarkdown(const SuitePlan& plan, const std::vector<GroupRows>& all,
   const SuiteSpec& spec = *plan.spec;
   std::string md = "# Suite `" + spec.name + "`: summary\n\n";
   if (!spec.description.empty()) md += spec.description + "\n\n";
-  md += "Seed " + std::to_string(spec.seed) + "; goal radius " + num(spec.goalRadius) +
-        " m; horizon " + num(spec.simulation.horizon) + " s. A trial succeeds when it enters the "
-        "goal ball. Noise tolerance eps* = the largest eps at which a group's success rate stays at "
-        "or above its threshold, bisected between grid points.\n\n";
-  md += "## Noise tolerance eps*\n\n| env | contender | start set | noise | threshold | eps* | "
-        "trials per eps |\n|---|---|---|---|---|---|---|\n";
+  md +=
+      "Seed " + std::to_string(spec.seed) + "; goal radius " + num(spec.goalRadius) +
+      " m; horizon " + num(spec.simulation.horizon) +
+      " s. A trial succeeds when it enters the "
+      "goal ball. Noise tolerance eps* = the largest eps at which a group's success rate stays at "
+      "or above its threshold, bisected between grid points.\n\n";
+  md +=
+      "## Noise tolerance eps*\n\n| env | contender | start set | noise | threshold | eps* | "
+      "trials per eps |\n|---|---|---|---|---|---|---|\n";
   for (const ToleranceRow& r : tol)
     md += "| " + r.group->env->spec->name + " | " + r.group->contender->name + " | " +
           r.group->startSet->name + " | " + r.group->noise->spec.kind + " | " +
           num(r.group->noise->threshold, "%.3g") + " | " + toleranceText(r) + " | " +
           std::to_string(r.perEps) + " |\n";
-  md += "\n## Success per cell (95 % Wilson interval)\n\n| env | contender | start set | noise | "
-        "eps | successes / trials | interval | failures |\n|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Success per cell (95 % Wilson interval)\n\n| env | contender | start set | noise | "
+      "eps | successes / trials | interval | failures |\n|---|---|---|---|---|---|---|---|\n";
   for (const GroupRows& g : all)
     for (const auto& [eps, rows] : g.byEps) {
       const Cell c = cellOf(rows);
@@ -207,14 +215,14 @@ void writeMarkdown(const SuitePlan& plan, const std::vector<GroupRows>& all,
           fails += (fails.empty() ? "" : ", ") + std::string(toString(kAllOutcomes[k])) + " " +
                    std::to_string(c.counts[k]);
       md += "| " + g.group->env->spec->name + " | " + g.group->contender->name + " | " +
-            g.group->startSet->name + " | " + g.group->noise->spec.kind + " | " +
-            num(eps, "%.4g") + " | " + std::to_string(c.successes) + " / " +
-            std::to_string(c.trials) + " | [" + num(w.lo, "%.3f") + ", " + num(w.hi, "%.3f") +
-            "] | " + fails + " |\n";
+            g.group->startSet->name + " | " + g.group->noise->spec.kind + " | " + num(eps, "%.4g") +
+            " | " + std::to_string(c.successes) + " / " + std::to_string(c.trials) + " | [" +
+            num(w.lo, "%.3f") + ", " + num(w.hi, "%.3f") + "] | " + fails + " |\n";
     }
   if (!plan.skipped.empty()) {
-    md += "\n## Skipped combinations\n\n| env | contender | start set | noise | reason |\n"
-          "|---|---|---|---|---|\n";
+    md +=
+        "\n## Skipped combinations\n\n| env | contender | start set | noise | reason |\n"
+        "|---|---|---|---|---|\n";
     for (const SkippedCombination& s : plan.skipped)
       md += "| " + s.env + " | " + s.contender + " | " + s.startSet + " | " + s.noise + " | " +
             s.reason + " |\n";
@@ -244,6 +252,12 @@ std::string cpuModel() {
   return "unknown";
 }
 
+double peakRssMegabytes() {
+  struct rusage u {};
+  ::getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
 std::string utcNow() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -258,12 +272,20 @@ void writeOmplLogs(const SuitePlan& plan, const std::vector<GroupRows>& all, con
   OmplLogEnum outcomes{"outcome", {}}, noises{"noise", {}};
   for (Outcome o : kAllOutcomes) outcomes.values.emplace_back(toString(o));
   for (const SuiteNoise& n : spec.noise) noises.values.push_back(n.spec.kind);
-  const std::vector<OmplLogProperty> props = {
-      {"solved", "BOOLEAN"},        {"outcome", "ENUM"},        {"time", "REAL"},
-      {"time to target", "REAL"},   {"planning time", "REAL"},  {"path length", "REAL"},
-      {"min clearance", "REAL"},    {"jumps", "INTEGER"},       {"noise", "ENUM"},
-      {"eps", "REAL"},              {"start set", "STRING"},    {"start", "STRING"},
-      {"x0", "REAL"},               {"y0", "REAL"}};
+  const std::vector<OmplLogProperty> props = {{"solved", "BOOLEAN"},
+                                              {"outcome", "ENUM"},
+                                              {"time", "REAL"},
+                                              {"time to target", "REAL"},
+                                              {"planning time", "REAL"},
+                                              {"path length", "REAL"},
+                                              {"min clearance", "REAL"},
+                                              {"jumps", "INTEGER"},
+                                              {"noise", "ENUM"},
+                                              {"eps", "REAL"},
+                                              {"start set", "STRING"},
+                                              {"start", "STRING"},
+                                              {"x0", "REAL"},
+                                              {"y0", "REAL"}};
   for (const auto& env : plan.envs) {
     OmplLogExperiment e;
     e.name = spec.name + "." + env->spec->name;
@@ -287,7 +309,8 @@ void writeOmplLogs(const SuitePlan& plan, const std::vector<GroupRows>& all, con
         order.push_back(name);
         OmplLogPlanner& p = byContender[name];
         p.name = name;
-        p.common = {{"controller", g.group->contender->controller.kind}, {"family", g.group->family}};
+        p.common = {{"controller", g.group->contender->controller.kind},
+                    {"family", g.group->family}};
         p.runProperties = props;
       }
       for (const auto& [eps, rows] : g.byEps)
@@ -304,7 +327,8 @@ void writeOmplLogs(const SuitePlan& plan, const std::vector<GroupRows>& all, con
     }
     if (order.empty()) continue;
     for (const std::string& n : order) {
-      e.runsPerPlanner = std::max<int>(e.runsPerPlanner, static_cast<int>(byContender[n].runs.size()));
+      e.runsPerPlanner =
+          std::max<int>(e.runsPerPlanner, static_cast<int>(byContender[n].runs.size()));
       e.planners.push_back(byContender[n]);
     }
     fs::create_directories(dir / "ompl");
@@ -319,7 +343,8 @@ nlohmann::json exampleJson(const SuiteEnvironment& e) {
   for (const Vec& t : m.targets) targets.push_back({t[0], t[1]});
   return {{"name", e.name},
           {"example", e.example},
-          {"bounds", {{"lo", {m.region.lo[0], m.region.lo[1]}}, {"hi", {m.region.hi[0], m.region.hi[1]}}}},
+          {"bounds",
+           {{"lo", {m.region.lo[0], m.region.lo[1]}}, {"hi", {m.region.hi[0], m.region.hi[1]}}}},
           {"target", targets[0]},
           {"targets", targets},
           {"obstacles", nlohmann::json::array()},
@@ -349,8 +374,11 @@ void writeManifest(const SuitePlan& plan, long trials, const fs::path& dir,
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(spec.text)));
   nlohmann::json skipped = nlohmann::json::array();
   for (const SkippedCombination& s : plan.skipped)
-    skipped.push_back({{"env", s.env}, {"contender", s.contender}, {"start_set", s.startSet},
-                       {"noise", s.noise}, {"reason", s.reason}});
+    skipped.push_back({{"env", s.env},
+                       {"contender", s.contender},
+                       {"start_set", s.startSet},
+                       {"noise", s.noise},
+                       {"reason", s.reason}});
   nlohmann::json m = {
       {"suite", spec.name},
       {"suite_file", spec.file},
@@ -363,8 +391,10 @@ void writeManifest(const SuitePlan& plan, long trials, const fs::path& dir,
         {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
                       "." + std::to_string(EIGEN_MINOR_VERSION)},
         {"compiler", __VERSION__}}},
-      {"machine", {{"host", hostName()}, {"cpu", cpuModel()},
-                   {"hardware_threads", std::thread::hardware_concurrency()}}},
+      {"machine",
+       {{"host", hostName()},
+        {"cpu", cpuModel()},
+        {"hardware_threads", std::thread::hardware_concurrency()}}},
       {"threads", ctx.threads},
       {"shards", ctx.shards},
       {"finished", utcNow()},
@@ -373,6 +403,7 @@ void writeManifest(const SuitePlan& plan, long trials, const fs::path& dir,
       {"trials_run", ctx.trialsRun},
       {"trials_per_second", ctx.wallSeconds > 0 ? ctx.trialsRun / ctx.wallSeconds : 0.0},
       {"groups", plan.groups.size()},
+      {"peak_rss_mb", peakRssMegabytes()},
       {"skipped", skipped}};
   writeFileAtomically(dir / "manifest.json", m.dump(2) + "\n");
 }

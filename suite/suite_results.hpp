@@ -39,9 +39,10 @@ struct ResultContext {
   std::vector<std::string> shards;  // "I/N" of each shard the records come from
 };
 
-// Writes every result file of `groups` (all of the plan, or one shard's) into DIR. Returns the number of trials written.
+// Writes every result file of `groups` (all of the plan, or one shard's) into DIR. Returns the
+// number of trials written.
 long writeSuiteResults(const SuitePlan& plan, const std::vector<const TrialGroup*>& groups,
-                       const RecordMap& records,
-                       const std::filesystem::path& dir, const ResultContext& context);
+                       const RecordMap& records, const std::filesystem::path& dir,
+                       const ResultContext& context);
 
 }  // namespace hb

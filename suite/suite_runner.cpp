@@ -57,7 +57,9 @@ std::string arcPath(const TrialTask& t) {
   return (fs::path("arcs") / g.env->spec->name / g.contender->name / name).string();
 }
 
-TrialRecord runTask(const SuiteSpec& spec, const TrialTask& t, const fs::path& dir) {
+}  // namespace
+
+TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::path& dir) {
   const TrialGroup& g = *t.group;
   const NamedPoint& start = g.starts[static_cast<std::size_t>(t.start)];
   TrialSpec ts;
@@ -95,6 +97,8 @@ TrialRecord runTask(const SuiteSpec& spec, const TrialTask& t, const fs::path& d
   return rec;
 }
 
+namespace {
+
 // Trials done, rate and ETA on stderr: redrawn in place on a terminal, a line every 10 s (and at
 // the end of each phase) otherwise, so logs of batch jobs stay short.
 class Progress {
@@ -115,8 +119,8 @@ class Progress {
     const long eta = rate > 0 ? std::lround((total_ - done_) / rate) : 0;
     const int width = 30;
     const int filled = static_cast<int>(width * done_ / total_);
-    std::fprintf(stderr, "%s%-12s [%s%s] %ld/%ld trials  %.1f/s  ETA %ld:%02ld%s",
-                 tty_ ? "\r" : "", name_.c_str(), std::string(filled, '#').c_str(),
+    std::fprintf(stderr, "%s%-12s [%s%s] %ld/%ld trials  %.1f/s  ETA %ld:%02ld%s", tty_ ? "\r" : "",
+                 name_.c_str(), std::string(filled, '#').c_str(),
                  std::string(width - filled, '.').c_str(), done_, total_, rate, eta / 60, eta % 60,
                  tty_ && !final ? "" : "\n");
     std::fflush(stderr);
@@ -151,7 +155,7 @@ long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJ
   auto work = [&] {
     for (std::size_t i; !stop && (i = next++) < todo.size();) {
       try {
-        TrialRecord r = runTask(spec, *todo[i], o.out);
+        TrialRecord r = runSuiteTrial(spec, *todo[i], o.out);
         std::lock_guard lock(m);
         pending.push_back(std::move(r));
       } catch (...) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "suite/suite_plan.hpp"
+#include "suite/trial_record.hpp"
 
 namespace hb {
 
@@ -29,6 +30,10 @@ struct RunReport {
   double wallSeconds = 0.0;
   bool stoppedEarly = false;
 };
+
+// One trial of a task, as the runner records it (its arc written under DIR when selected).
+TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& task,
+                          const std::filesystem::path& dir);
 
 // Throws UsageError when DIR holds another suite's results or another shard's.
 RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& options);

@@ -75,14 +75,14 @@ enum class StartSetKind { kNamed, kPoints, kSaddle, kGrid, kRandom };
 struct SuiteStartSet {
   std::string name;
   StartSetKind kind = StartSetKind::kNamed;
-  std::vector<std::string> names;   // named: empty = all of the map's starts
-  std::vector<Point2> points;       // points
-  double radius = 0.01;             // saddle: offsets up to radius (m)
-  int count = 2;                    // saddle: offsets per side; random: number of points
-  int saddles = 0;                  // saddle: at most this many saddles (0 = all), in the
-                                    // order `hybridbench saddles` lists them
-  std::array<int, 2> size{5, 5};    // grid
-  double margin = 0.0;              // grid: inset from the bounds (m)
+  std::vector<std::string> names;  // named: empty = all of the map's starts
+  std::vector<Point2> points;      // points
+  double radius = 0.01;            // saddle: offsets up to radius (m)
+  int count = 2;                   // saddle: offsets per side; random: number of points
+  int saddles = 0;                 // saddle: at most this many saddles (0 = all), in the
+                                   // order `hybridbench saddles` lists them
+  std::array<int, 2> size{5, 5};   // grid
+  double margin = 0.0;             // grid: inset from the bounds (m)
   std::vector<std::string> environments;
   int line = 0;
 };
@@ -91,7 +91,7 @@ struct SuiteNoise {
   NoiseSpec spec;          // eps is set per trial
   double threshold = 1.0;  // success rate at which a trial cell counts as surviving
   int line = 0;
-  bool random() const;     // draws from an RNG (uniform, gaussian)
+  bool random() const;  // draws from an RNG (uniform, gaussian)
 };
 
 struct ArcSelection {

@@ -48,7 +48,8 @@ const std::string& journalColumns() {
 
 TrialRecord parseRecord(const std::string& line) {
   const std::vector<std::string> f = split(line);
-  if (f.size() != 25) throw std::invalid_argument("expected 25 fields, got " + std::to_string(f.size()));
+  if (f.size() != 25)
+    throw std::invalid_argument("expected 25 fields, got " + std::to_string(f.size()));
   TrialRecord r;
   r.env = f[0], r.contender = f[1], r.family = f[2], r.startSet = f[3], r.start = f[4];
   r.noise = f[5];
@@ -73,7 +74,9 @@ TrialRecord parseRecord(const std::string& line) {
   return r;
 }
 
-std::string journalRow(const TrialRecord& r) { return trialRow(r) + "," + timingRow(r) + "\n"; }
+std::string journalRow(const TrialRecord& r) {
+  return trialRow(r) + "," + timingRow(r) + "\n";
+}
 
 }  // namespace
 

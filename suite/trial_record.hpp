@@ -24,7 +24,7 @@ struct TrialRecord {
   double x0 = 0.0, y0 = 0.0;  // start (m)
   std::string outcome;
   bool success = false;
-  double time = 0.0;          // s: time to target when reached, else the final time
+  double time = 0.0;  // s: time to target when reached, else the final time
   int jumps = 0;
   double pathLength = 0.0;    // m travelled
   double minClearance = 0.0;  // m; NaN on maps without obstacles

@@ -16,8 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "suite/suite_spec.hpp"
 #include "environments/yaml_fields.hpp"
+#include "suite/suite_spec.hpp"
 
 extern char** environ;
 
@@ -36,7 +36,8 @@ std::string readFile(const fs::path& p) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hb_test_suite_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("hb_test_suite_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
@@ -117,8 +118,7 @@ TEST(SuiteFile, ErrorsNameTheFileLineFieldAndReason) {
        "bad.yaml:12: goal_radius: must exceed the largest eps swept (0.02)"},
       {replaced("controller: hybrid}", "controller: pid}"),
        "bad.yaml:6: contenders[0].controller: unknown controller 'pid'"},
-      {replaced("controller: hybrid}", "controller: \"ompl:Dijkstra\"}"),
-       "unknown planner"},
+      {replaced("controller: hybrid}", "controller: \"ompl:Dijkstra\"}"), "unknown planner"},
       {replaced("controller: hybrid}", "controller: hybrid, mu: 0.9, lambda: 0.5, gamma: 1}"),
        "bad.yaml:6: contenders[0].mu: must be > 1 (got 0.9)"},
       {replaced("controller: hybrid}", "controller: hybrid, mu: 2, lambda: 1.5, gamma: 1}"),
@@ -128,7 +128,8 @@ TEST(SuiteFile, ErrorsNameTheFileLineFieldAndReason) {
       {replaced("{kind: separatrix}", "{kind: pink}"), "bad.yaml:10: noise[0].kind: unknown noise"},
       {replaced("eps: [0.01, 0.02]", "eps: [0.02, 0.01]"), "bad.yaml:11: eps: must be strictly"},
       {replaced("eps: [0.01, 0.02]", "eps: [0.01, .nan]"), "eps[1]: must be a finite number"},
-      {replaced("points: [[0, 1]]", "points: [[0, 1, 2]]"), "start_sets[0].points[0]: must be a point"},
+      {replaced("points: [[0, 1]]", "points: [[0, 1, 2]]"),
+       "start_sets[0].points[0]: must be a point"},
       {replaced("example: \"5.1\"", "file: nowhere.yaml"), "environments[0].file: no such file"},
       {replaced("{name: hybrid, controller: hybrid}",
                 "{name: hybrid, controller: hybrid, environments: [mars]}"),
@@ -209,22 +210,26 @@ TEST_F(SmokeSuite, EveryContenderFamilyAndNoiseModelRan) {
 
 TEST_F(SmokeSuite, OneThreadGivesTheSameFiles) {
   const fs::path dir = tempDir("one_thread");
-  const RunResult r = runBinary("run " + kSmoke + " --out " + dir.string() + " --threads 1 --no-progress");
+  const RunResult r =
+      runBinary("run " + kSmoke + " --out " + dir.string() + " --threads 1 --no-progress");
   ASSERT_EQ(r.code, 0) << r.err;
   expectSameResults(dir);
 }
 
 TEST_F(SmokeSuite, TwoShardsMergedGiveTheSameFiles) {
   const fs::path a = tempDir("shard0"), b = tempDir("shard1"), m = tempDir("merged");
-  ASSERT_EQ(runBinary("run " + kSmoke + " --out " + a.string() + " --shard 0/2 --no-progress").code, 0);
-  ASSERT_EQ(runBinary("run " + kSmoke + " --out " + b.string() + " --shard 1/2 --no-progress").code, 0);
+  ASSERT_EQ(runBinary("run " + kSmoke + " --out " + a.string() + " --shard 0/2 --no-progress").code,
+            0);
+  ASSERT_EQ(runBinary("run " + kSmoke + " --out " + b.string() + " --shard 1/2 --no-progress").code,
+            0);
   // Each shard alone holds only part of the trials.
   EXPECT_LT(readFile(a / "trials.csv").size(), readFile(*reference_ / "trials.csv").size());
   const RunResult r = runBinary("merge " + a.string() + " " + b.string() + " --out " + m.string());
   ASSERT_EQ(r.code, 0) << r.err;
   expectSameResults(m);
   // A shard's directory refuses another shard's run.
-  EXPECT_EQ(runBinary("run " + kSmoke + " --out " + a.string() + " --shard 1/2 --no-progress").code, 2);
+  EXPECT_EQ(runBinary("run " + kSmoke + " --out " + a.string() + " --shard 1/2 --no-progress").code,
+            2);
 }
 
 long journalLines(const fs::path& f) {
@@ -235,8 +240,8 @@ long journalLines(const fs::path& f) {
 TEST_F(SmokeSuite, AKilledRunResumesWithoutLosingOrDuplicatingTrials) {
   const fs::path dir = tempDir("killed");
   const std::string out = dir.string();
-  std::vector<std::string> args = {HB_BINARY, "run", kSmoke, "--out", out, "--threads", "1",
-                                   "--no-progress"};
+  std::vector<std::string> args = {HB_BINARY, "run",       kSmoke, "--out",
+                                   out,       "--threads", "1",    "--no-progress"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -282,10 +287,9 @@ TEST_F(SmokeSuite, TheOmplLogBecomesADatabaseWithOneRowPerTrial) {
                           " -d " + db.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const fs::path out = db.string() + ".txt";
-  const std::string q = "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" +
-                        db.string() +
-                        "'); print(c.execute('select count(*) from runs').fetchone()[0])\" > " +
-                        out.string();
+  const std::string q =
+      "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+      "'); print(c.execute('select count(*) from runs').fetchone()[0])\" > " + out.string();
   ASSERT_EQ(std::system(q.c_str()), 0);
   const std::string trials = readFile(*reference_ / "trials.csv");
   long expected = 0;
@@ -299,9 +303,9 @@ TEST_F(SmokeSuite, ThePlotStepDrawsItsFiguresAndReport) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   const RunResult r = runBinary("plot " + reference_->string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"figures/tolerance.png", "figures/success_paper_ex52.png",
-                        "figures/trajectories_paper_ex52.png", "figures/successmap_paper_ex52.png",
-                        "report.md"})
+  for (const char* f :
+       {"figures/tolerance.png", "figures/success_paper_ex52.png",
+        "figures/trajectories_paper_ex52.png", "figures/successmap_paper_ex52.png", "report.md"})
     EXPECT_GT(fs::file_size(*reference_ / f), 1000u) << f;
 }
 

@@ -1,4 +1,5 @@
 #include "bench/cli/commands.hpp"
+#include "bench/cli/env_report.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/robustness_margins.hpp"
 #include "environments/environment_loader.hpp"
+#include "planners/ompl_benchmark.hpp"
 
 #include <Eigen/Geometry>
 
@@ -44,6 +46,8 @@ std::vector<std::string> splitList(const std::string& s) {
   if (!item.empty()) out.push_back(item);
   return out;
 }
+
+EnvironmentSpec loadEnvOrThrow(const std::string& path);
 
 MarginOptions marginOptionsFor(const Problem& p, double resolution) {
   MarginOptions m;
@@ -111,6 +115,78 @@ Command addSimulate(CLI::App& app) {
     std::printf("%s: outcome=%s t=%.6g jumps=%d final=%s q=%d (%.3g ms)\n", dir.string().c_str(),
                 std::string(toString(r.sim.outcome)).c_str(), r.sim.t, r.sim.j,
                 vecJson(r.sim.x).dump().c_str(), r.sim.q + 1, 1e3 * wall);
+    return 0;
+  };
+}
+
+Command addPlanBench(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "plan-bench", "Pure planning benchmark with OMPL's ompl::tools::Benchmark (DIR/<map>.log)");
+  auto envs = std::make_shared<std::string>();
+  auto planners = std::make_shared<std::string>("RRTConnect,RRTstar,PRMstar,BITstar");
+  auto runs = std::make_shared<int>(10);
+  auto start = std::make_shared<std::string>();
+  auto seed = std::make_shared<std::uint64_t>(1);
+  auto out = std::make_shared<std::string>();
+  auto spec = std::make_shared<PlannerSpec>();
+  cmd->add_option("--env", *envs, "Comma-separated environment files")->required();
+  cmd->add_option("--planners", *planners, "Comma-separated planner names")->capture_default_str();
+  cmd->add_option("--runs", *runs, "Runs per planner")->capture_default_str();
+  cmd->add_option("--time", spec->timeBudget, "Time limit per run (s)")->capture_default_str();
+  cmd->add_option("--start", *start, "Start X1,X2 or a start name (default: the map's first)");
+  cmd->add_option("--seed", *seed, "Seed of the planners' RNGs")->capture_default_str();
+  cmd->add_option("--objective", spec->objective, "length | clearance")->capture_default_str();
+  cmd->add_option("--clearance-margin", spec->clearanceMargin, "Clearance beyond the radius (m)")
+      ->capture_default_str();
+  cmd->add_option("--plan-resolution", spec->resolution, "Motion-check resolution (fraction)")
+      ->capture_default_str();
+  cmd->add_flag("--simplify,!--no-simplify", spec->simplify, "Simplify solutions")
+      ->capture_default_str();
+  cmd->add_option("--out", *out, "Output directory")->required();
+  return [envs, planners, runs, start, seed, out, spec] {
+    if (*runs < 1) throw UsageError("--runs: must be >= 1");
+    std::vector<std::string> names;
+    for (std::string n : splitList(*planners)) {
+      isPlannerKind(n, &n);
+      PlannerSpec check = *spec;
+      check.name = n;
+      try {
+        validate(check);
+      } catch (const std::invalid_argument& e) {
+        std::string m = e.what();
+        if (m.rfind("--controller", 0) == 0) m.replace(0, 12, "--planners");
+        throw UsageError(m);
+      }
+      names.push_back(n);
+    }
+    if (names.empty()) throw UsageError("--planners: empty list");
+    std::vector<BenchmarkProblem> problems;
+    for (const std::string& file : splitList(*envs)) {
+      const EnvironmentSpec env = loadEnvOrThrow(file);
+      const MapFields fields = buildMapFields(env);
+      checkFreeSpace(env, fields);
+      BenchmarkProblem b{env.name, makePlanningContext(env, fields.obstacles), Point2::Zero()};
+      if (start->empty() && env.starts.empty())
+        throw UsageError(file + ": no starts in the map; give --start");
+      if (start->empty()) {
+        b.start = env.starts.front().position;
+      } else {
+        LoadedProblem lp;
+        lp.env = env;
+        const Vec v = resolveStart(lp, *start);
+        b.start = Point2(v[0], v[1]);
+      }
+      if (!isValidPoint(b.context, *spec, b.start) || !isValidPoint(b.context, *spec, env.target))
+        throw UsageError(file + ": start or target in collision for --clearance-margin");
+      problems.push_back(std::move(b));
+    }
+    prepareOutputDir(*out);
+    for (const BenchmarkProblem& b : problems) {
+      const fs::path log = fs::path(*out) / (b.name + ".log");
+      runOmplBenchmark(b, names, *spec, *runs, *seed, log.string());
+      std::printf("%s: %zu planner(s) x %d run(s) -> %s\n", b.name.c_str(), names.size(), *runs,
+                  log.string().c_str());
+    }
     return 0;
   };
 }
@@ -309,16 +385,6 @@ Command addTolerance(CLI::App& app) {
 
 namespace {
 
-nlohmann::json criticalJson(const CriticalPoint& c) {
-  return {{"kind", toString(c.kind)},
-          {"position", {c.position.x(), c.position.y()}},
-          {"value", c.value},
-          {"eigenvalues", {c.eigenvalues.x(), c.eigenvalues.y()}},
-          {"stable_direction", {c.stableDirection.x(), c.stableDirection.y()}},
-          {"unstable_direction", {c.unstableDirection.x(), c.unstableDirection.y()}},
-          {"gradient_norm", c.gradientNorm}};
-}
-
 void printCritical(const char* label, const std::vector<CriticalPoint>& points) {
   std::printf("%s: %zu critical point(s)\n", label, points.size());
   for (const CriticalPoint& c : points)
@@ -378,78 +444,6 @@ Command addSaddles(CLI::App& app) {
 
 namespace {
 
-const char* kindName(ObstacleKind k) {
-  switch (k) {
-    case ObstacleKind::kCircle:
-      return "circle";
-    case ObstacleKind::kBox:
-      return "box";
-    case ObstacleKind::kPolygon:
-      return "polygon";
-  }
-  return "?";
-}
-
-nlohmann::json pointJson(const Point2& p) {
-  return {p.x(), p.y()};
-}
-
-// The outline of a box or polygon (counter-clockwise), for plots.
-std::vector<Point2> outline(const ObstacleSpec& o) {
-  if (o.kind == ObstacleKind::kPolygon) return o.vertices;
-  std::vector<Point2> v;
-  const Eigen::Rotation2Dd r(o.angle);
-  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-    v.push_back(o.center + r * Point2(s.x() * o.halfExtents.x(), s.y() * o.halfExtents.y()));
-  if (o.kind == ObstacleKind::kCircle) v.clear();
-  return v;
-}
-
-nlohmann::json obstacleJson(const ObstacleSpec& o) {
-  nlohmann::json j = {{"name", o.name}, {"type", kindName(o.kind)}, {"line", o.line}};
-  if (o.kind == ObstacleKind::kCircle) {
-    j["center"] = pointJson(o.center);
-    j["radius"] = o.radius;
-  } else {
-    nlohmann::json v = nlohmann::json::array();
-    for (const Point2& p : outline(o)) v.push_back(pointJson(p));
-    j["outline"] = v;
-  }
-  return j;
-}
-
-nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
-  nlohmann::json j = {
-      {"name", env.name},
-      {"file", env.file},
-      {"bounds", {{"lo", pointJson(env.boundsLo)}, {"hi", pointJson(env.boundsHi)}}},
-      {"target", pointJson(env.target)},
-      {"vehicle_radius", env.vehicleRadius},
-      {"barrier_width", f.barrier.width()}};
-  j["obstacles"] = nlohmann::json::array();
-  for (const ObstacleSpec& o : env.obstacles) j["obstacles"].push_back(obstacleJson(o));
-  j["starts"] = nlohmann::json::array();
-  for (const NamedStart& s : env.starts)
-    j["starts"].push_back({{"name", s.name}, {"position", pointJson(s.position)}});
-  for (int q = 0; q < 2; ++q) {
-    nlohmann::json w = nlohmann::json::array();
-    for (const ObstacleSpec& o : f.wedges[static_cast<std::size_t>(q)])
-      w.push_back(obstacleJson(o));
-    j["wedges"][std::to_string(q + 1)] = w;
-  }
-  nlohmann::json single = nlohmann::json::array();
-  for (const CriticalPoint& c : f.singleBarrierCritical) single.push_back(criticalJson(c));
-  j["critical_points"]["single_barrier"] = single;
-  for (int q = 0; q < 2; ++q) {
-    nlohmann::json m = nlohmann::json::array();
-    for (const CriticalPoint& c : h.critical[static_cast<std::size_t>(q)])
-      m.push_back(criticalJson(c));
-    j["critical_points"]["V_" + std::to_string(q + 1)] = m;
-  }
-  j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};
-  return j;
-}
-
 void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
   std::printf("%s (%s)\n", env.name.c_str(), env.file.c_str());
   std::printf(
@@ -497,15 +491,17 @@ Command addCheckEnv(CLI::App& app) {
   };
 }
 
-int runCli(int argc, char** argv) {
+int runCli(int argc, char** argv, const ExtraCommands& extra) {
   CLI::App app{
       "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
       "(reproduces Sanfelice, Messina, Tuna, Teel: robust hybrid controllers)"};
   app.require_subcommand(1);
-  const std::vector<std::pair<std::string, Command>> commands = {
-      {"simulate", addSimulate(app)}, {"margins", addMargins(app)},
-      {"sets", addSets(app)},         {"tolerance", addTolerance(app)},
-      {"saddles", addSaddles(app)},   {"check-env", addCheckEnv(app)}};
+  std::vector<std::pair<std::string, Command>> commands = {
+      {"simulate", addSimulate(app)},   {"margins", addMargins(app)},
+      {"sets", addSets(app)},           {"tolerance", addTolerance(app)},
+      {"saddles", addSaddles(app)},     {"check-env", addCheckEnv(app)},
+      {"plan-bench", addPlanBench(app)}};
+  for (const auto& [n, add] : extra) commands.emplace_back(n, add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

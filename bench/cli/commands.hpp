@@ -4,6 +4,9 @@
 #pragma once
 
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,8 +20,12 @@ Command addSets(CLI::App& app);
 Command addTolerance(CLI::App& app);
 Command addSaddles(CLI::App& app);
 Command addCheckEnv(CLI::App& app);
+Command addPlanBench(CLI::App& app);
+
+// Subcommands that live above hb_app (the suite runner), added by the executable.
+using ExtraCommands = std::vector<std::pair<std::string, std::function<Command(CLI::App&)>>>;
 
 // Parses and runs; prints one-line errors; returns the process exit code.
-int runCli(int argc, char** argv);
+int runCli(int argc, char** argv, const ExtraCommands& extra = {});
 
 }  // namespace hb

@@ -13,6 +13,7 @@
 #include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
+#include "planners/path_tracker.hpp"
 
 namespace hb {
 namespace {
@@ -175,6 +176,37 @@ void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields) {
                        env.starts[i].name + "' inside obstacle '" + o + "'");
 }
 
+namespace {
+
+// Plan-and-track: the planning context and a template tracker (see Problem::planning).
+void makePlannerContender(const EnvironmentSpec& env, const MapFields& fields,
+                          const ControllerSpec& spec, const std::string& planner, Problem& p) {
+  PlannerSpec ps = spec.planner;
+  ps.name = planner;
+  try {
+    validate(ps);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  auto ctx = std::make_shared<PlanningContext>(makePlanningContext(env, fields.obstacles));
+  const double d = ctx->obstacles->clearance(ctx->goal).distance;
+  if (d <= ps.clearanceMargin) {
+    std::string m = "--clearance-margin: the target of ";
+    m += env.file.empty() ? env.name : env.file;
+    m += " is in collision for the planner (clearance ";
+    m += formatNumber(d);
+    m += " <= margin ";
+    m += formatNumber(ps.clearanceMargin);
+    m += ")";
+    throw UsageError(m);
+  }
+  p.planning = ctx;
+  p.plannerSpec = ps;
+  p.controller = std::make_shared<PathTracker>(ps.tracker, TrackedPath({ctx->goal}));
+}
+
+}  // namespace
+
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec) {
   Problem p;
@@ -203,9 +235,15 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--") + e.what());
     }
+  } else if (std::string planner; isPlannerKind(spec.kind, &planner)) {
+    makePlannerContender(env, fields, spec, planner, p);
   } else {
-    throw UsageError("--controller: unknown controller '" + spec.kind +
-                     "' for an environment file (known: single-barrier, hybrid)");
+    std::string m = "--controller: unknown controller '";
+    m += spec.kind;
+    m += "' for an environment file (known: single-barrier, hybrid, ompl:<planner> with planner ";
+    m += plannerNameList();
+    m += ")";
+    throw UsageError(m);
   }
   p.system = std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(2), p.controller);
   for (const CriticalPoint& c : fields.singleBarrierCritical) {

@@ -7,18 +7,6 @@ namespace hb {
 
 namespace {
 
-const char* kindName(ObstacleKind k) {
-  switch (k) {
-    case ObstacleKind::kCircle:
-      return "circle";
-    case ObstacleKind::kBox:
-      return "box";
-    case ObstacleKind::kPolygon:
-      return "polygon";
-  }
-  return "?";
-}
-
 nlohmann::json pointJson(const Point2& p) {
   return {p.x(), p.y()};
 }
@@ -35,6 +23,18 @@ std::vector<Point2> outline(const ObstacleSpec& o) {
 }
 
 }  // namespace
+
+const char* kindName(ObstacleKind k) {
+  switch (k) {
+    case ObstacleKind::kCircle:
+      return "circle";
+    case ObstacleKind::kBox:
+      return "box";
+    case ObstacleKind::kPolygon:
+      return "polygon";
+  }
+  return "?";
+}
 
 nlohmann::json obstacleJson(const ObstacleSpec& o) {
   nlohmann::json j = {{"name", o.name}, {"type", kindName(o.kind)}, {"line", o.line}};

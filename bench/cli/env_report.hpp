@@ -10,6 +10,7 @@
 
 namespace hb {
 
+const char* kindName(ObstacleKind k);  // circle | box | polygon
 nlohmann::json criticalJson(const CriticalPoint& c);
 nlohmann::json obstacleJson(const ObstacleSpec& o);
 nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h);

@@ -20,11 +20,42 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--max-speed", o.controller.maxSpeed,
                  "Single barrier: saturate |u| (m/s); 0 = none")
       ->capture_default_str();
+  addPlannerOptions(app, o.controller.planner);
+}
+
+void addPlannerOptions(CLI::App& app, PlannerSpec& p) {
+  app.add_option("--plan-time", p.timeBudget, "ompl:*: wall-clock cap of one plan (s) > 0")
+      ->capture_default_str();
+  app.add_option("--plan-iterations", p.iterationBudget,
+                 "ompl:*: stop planning after N iterations (0 = time only)")
+      ->capture_default_str();
+  app.add_option("--objective", p.objective, "ompl:*: length | clearance")->capture_default_str();
+  app.add_flag("--simplify,!--no-simplify", p.simplify, "ompl:*: simplify the planned path")
+      ->capture_default_str();
+  app.add_option("--clearance-margin", p.clearanceMargin,
+                 "ompl:*: clearance (m) beyond the vehicle radius for valid states")
+      ->capture_default_str();
+  app.add_option("--plan-resolution", p.resolution,
+                 "ompl:*: motion-check resolution, fraction of the space extent")
+      ->capture_default_str();
+  app.add_option("--path-spacing", p.pathSpacing,
+                 "ompl:*: largest gap between tracked path states (m); 0 = 1% of the extent")
+      ->capture_default_str();
+  app.add_option("--replan-period", p.replanPeriod, "ompl:*: replan every T s (0 = plan once)")
+      ->capture_default_str();
+  app.add_option("--lookahead", p.tracker.lookahead, "ompl:*: tracker carrot distance (m)")
+      ->capture_default_str();
+  app.add_option("--track-speed", p.tracker.maxSpeed, "ompl:*: tracker speed limit (m/s)")
+      ->capture_default_str();
+  app.add_option("--track-gain", p.tracker.gain, "ompl:*: tracker gain (1/s)")
+      ->capture_default_str();
 }
 
 void addTrialOptions(CLI::App& app, CommonOptions& o) {
   SimulationOptions& s = o.trial.simulation;
-  app.add_option("--controller", o.controller.kind, "hybrid | switching")->capture_default_str();
+  app.add_option("--controller", o.controller.kind,
+                 "hybrid | switching | single-barrier | ompl:<Planner> (maps)")
+      ->capture_default_str();
   app.add_option("--noise", o.noise.kind, "zero|uniform|gaussian|binary|separatrix|mode-aware")
       ->capture_default_str();
   app.add_option("--eps", o.noise.eps, "Noise bound |e| <= eps")->capture_default_str();

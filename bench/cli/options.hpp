@@ -31,6 +31,9 @@ struct CommonOptions {
 
 void addProblemOptions(CLI::App& app, CommonOptions& o);
 void addTrialOptions(CLI::App& app, CommonOptions& o);
+// --plan-time, --plan-iterations, --objective, --[no-]simplify, --clearance-margin,
+// --plan-resolution, --path-spacing, --replan-period, --lookahead, --track-speed, --track-gain.
+void addPlannerOptions(CLI::App& app, PlannerSpec& p);
 
 // Vector from "a,b,..."; throws UsageError naming `option` when malformed or not finite.
 Vec parseVector(const std::string& option, const std::string& text);

@@ -12,6 +12,12 @@ const std::vector<std::string>& controllerKinds() {
   return kinds;
 }
 
+bool isPlannerKind(const std::string& kind, std::string* name) {
+  if (kind.rfind("ompl:", 0) != 0) return false;
+  if (name) *name = kind.substr(5);
+  return true;
+}
+
 Problem makeExample51(const ControllerSpec& spec) {
   Problem p;
   p.environment = example51();

@@ -12,14 +12,20 @@
 #include "core/noise_model.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/multi_target_environment.hpp"
+#include "planners/ompl_planner.hpp"
+#include "planners/planner_spec.hpp"
 
 namespace hb {
 
 struct ControllerSpec {
-  std::string kind = "hybrid";  // hybrid | switching | single-barrier
+  std::string kind = "hybrid";  // hybrid | switching | single-barrier | ompl:<Planner>
   HysteresisParameters hysteresis;
   double maxSpeed = 0.0;  // single barrier: saturation |u| <= maxSpeed (m/s); 0 = none
+  PlannerSpec planner;    // ompl:<Planner> (planner.name is set from the kind)
 };
+
+// "ompl:RRTConnect" -> true, and the planner's name in *name.
+bool isPlannerKind(const std::string& kind, std::string* name = nullptr);
 
 struct Problem {
   MultiTargetEnvironment environment;
@@ -36,6 +42,11 @@ struct Problem {
     std::shared_ptr<const DecisionBoundary> boundary;
   };
   std::vector<SaddleBoundary> saddles;
+  // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it and the
+  // planner spec. `controller` and `system` are then a template (a tracker of the one-point path
+  // at the target) for validation; runTrial builds a fresh tracker, closed loop and plan.
+  std::shared_ptr<const PlanningContext> planning;
+  PlannerSpec plannerSpec;
 
   // The decision boundary a trial from `start` is attacked at.
   std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;

@@ -95,6 +95,41 @@ nlohmann::json summaryJson(const std::string& name, const std::string& controlle
   j["rhs_evaluations"] = s.stats.rhsEvaluations;
   j["events_located"] = s.stats.eventsLocated;
   j["restarts"] = s.stats.restarts;
+  if (r.plan) {
+    j["path_length"] = s.stats.pathLength;
+    j["plan"] = planJson(*r.plan);
+  }
+  return j;
+}
+
+nlohmann::json planJson(const PlanRecord& p) {
+  nlohmann::json j = {{"status", p.status},
+                      {"failure", p.failure},
+                      {"planning_time", p.planningTime},
+                      {"simplification_time", p.simplificationTime},
+                      {"path_length", p.pathLength},
+                      {"min_clearance", p.minClearance},
+                      {"num_states", p.numStates},
+                      {"replans", p.replans},
+                      {"failed_replans", p.failedReplans},
+                      {"homotopy_switches", p.homotopySwitches},
+                      {"time_cap_hit", p.timeCapHit},
+                      {"seed", p.seed}};
+  nlohmann::json plans = nlohmann::json::array();
+  for (const PlanSummary& s : p.plans) {
+    nlohmann::json path = nlohmann::json::array();
+    for (const Point2& q : s.result.path) path.push_back({q.x(), q.y()});
+    plans.push_back({{"time", s.time},
+                     {"start", {s.start.x(), s.start.y()}},
+                     {"status", toString(s.result.status)},
+                     {"path_length", s.result.pathLength},
+                     {"min_clearance", s.result.minClearance},
+                     {"num_states", s.result.numStates},
+                     {"switched", s.switched},
+                     {"seed", s.result.seed},
+                     {"path", path}});
+  }
+  j["plans"] = plans;
   return j;
 }
 

@@ -19,8 +19,15 @@ std::string arcCsv(const HybridArc& arc, int dimension);
 
 nlohmann::json vecJson(const Vec& v);
 
-// outcome, time, jumps, final_state, final_mode, seed and the trial's inputs.
+// outcome, time, jumps, final_state, final_mode, seed and the trial's inputs; for planner
+// contenders also path_length (travelled by x) and "plan" (planJson).
 nlohmann::json summaryJson(const std::string& name, const std::string& controller,
                            const TrialSpec& spec, const TrialResult& result);
+
+// The plan record: status, failure, planning_time, simplification_time, path_length,
+// min_clearance, num_states (first plan), replans, failed_replans, homotopy_switches,
+// time_cap_hit, seed, and "plans" (one object per plan, with its tracked path). Times are wall
+// clock.
+nlohmann::json planJson(const PlanRecord& plan);
 
 }  // namespace hb

@@ -28,9 +28,48 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (s.chattering.jumps < 1) throw UsageError("--chatter-jumps: must be >= 1");
   if (s.maxJumps < 0) throw UsageError("--max-jumps: must be >= 0");
   if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
+  if (problem.planning) {
+    const Point2 p(spec.start[0], spec.start[1]);
+    const PlanningContext& c = *problem.planning;
+    if ((p.array() < c.lo.array()).any() || (p.array() > c.hi.array()).any())
+      throw UsageError("--start: outside the map's bounds");
+    const double d = c.obstacles->clearance(p).distance;
+    if (d <= problem.plannerSpec.clearanceMargin) {
+      std::string m = "--start: in collision for the planner (clearance ";
+      m += formatNumber(d);
+      m += " <= clearance margin ";
+      m += formatNumber(problem.plannerSpec.clearanceMargin);
+      m += " beyond the vehicle radius)";
+      throw UsageError(m);
+    }
+  }
 }
 
+namespace {
+
+TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
+  TrialResult r;
+  r.goalRadius = spec.goalRadius;
+  r.initialMode = 0;
+  const GoalBalls goal(problem.environment.targets, spec.goalRadius);
+  std::vector<const TerminalSet*> terminals{&goal};
+  for (const auto& h : problem.hazards) terminals.push_back(h.get());
+  // A tracker per trial: the supervisor gives it its path at t = 0.
+  auto tracker = std::make_shared<PathTracker>(problem.plannerSpec.tracker,
+                                               TrackedPath({problem.planning->goal}));
+  const ClosedLoop loop(std::make_shared<SingleIntegrator>(2), tracker);
+  PlanSupervisor supervisor(problem.planning, problem.plannerSpec, *tracker, spec.seed);
+  auto noise = makeNoise(spec.noise, problem.boundaryFor(spec.start), spec.start);
+  const Simulator sim(spec.simulation);
+  r.sim = sim.run(loop, *noise, spec.start, 0, terminals, spec.seed, &supervisor);
+  r.plan = supervisor.record();
+  return r;
+}
+
+}  // namespace
+
 TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
+  if (problem.planning) return runPlannerTrial(problem, spec);
   TrialResult r;
   r.goalRadius = spec.goalRadius;
   r.initialMode = spec.mode >= 0 ? spec.mode : problem.controller->initialMode(spec.start);

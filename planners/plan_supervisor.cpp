@@ -1,0 +1,65 @@
+#include "planners/plan_supervisor.hpp"
+
+#include <limits>
+
+#include "core/rng.hpp"
+#include "planners/homotopy.hpp"
+
+namespace hb {
+
+std::uint64_t PlanSupervisor::planSeed(std::uint64_t trialSeed, int k) {
+  return deriveSeed(trialSeed, 100 + static_cast<std::uint64_t>(k));
+}
+
+PlanSupervisor::PlanSupervisor(std::shared_ptr<const PlanningContext> context, PlannerSpec spec,
+                               PathTracker& tracker, std::uint64_t trialSeed)
+    : ctx_(std::move(context)), spec_(std::move(spec)), tracker_(tracker), trialSeed_(trialSeed) {}
+
+std::vector<Point2> remainingPath(const PathTracker& tracker, const Point2& y, int q) {
+  const TrackedPath& p = tracker.path();
+  const int k = std::min(q, p.segments() - 1);
+  std::vector<Point2> rest{y, p.at(tracker.projection(y, k), k)};
+  rest.insert(rest.end(), p.points().begin() + k + 1, p.points().end());
+  return rest;
+}
+
+Supervisor::Action PlanSupervisor::onEvent(double t, const Vec& /*x*/, const Vec& y, int q) {
+  const int k = static_cast<int>(record_.plans.size());
+  const Point2 start(y[0], y[1]);
+  PlanSummary s{t, start, plan(*ctx_, spec_, start, planSeed(trialSeed_, k)), false};
+  const PlanResult& r = s.result;
+  record_.planningTime += r.planningTime;
+  record_.simplificationTime += r.simplificationTime;
+  record_.timeCapHit = record_.timeCapHit || r.timeCapHit;
+  next_ = spec_.replanPeriod > 0 ? t + spec_.replanPeriod : std::numeric_limits<double>::infinity();
+  const bool exact = r.status == PlanStatus::kExact;
+  if (k == 0) {
+    record_.status = toString(r.status);
+    record_.failure = r.failure;
+    record_.pathLength = r.pathLength;
+    record_.minClearance = r.minClearance;
+    record_.numStates = r.numStates;
+    record_.seed = r.seed;
+  } else {
+    ++record_.replans;
+    if (!exact) ++record_.failedReplans;
+  }
+  if (exact && k > 0) {
+    s.switched =
+        !sameHomotopyClass(remainingPath(tracker_, start, q), r.path, ctx_->obstaclePoints);
+    if (s.switched) ++record_.homotopySwitches;
+  }
+  Action a;
+  if (exact) {
+    tracker_.setPath(TrackedPath(r.path));
+    a.kind = Action::Kind::kSetMode;
+    a.mode = 0;
+  } else if (k == 0) {
+    a.kind = Action::Kind::kStop;
+    a.outcome = Outcome::kNoPlan;
+  }
+  record_.plans.push_back(std::move(s));
+  return a;
+}
+
+}  // namespace hb

@@ -1,0 +1,72 @@
+#include "planners/planner_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hb {
+namespace {
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void require(bool ok, const char* option, const std::string& reason) {
+  if (ok) return;
+  std::string m = option;
+  m += ": ";
+  m += reason;
+  throw std::invalid_argument(m);
+}
+
+void requirePositive(const char* option, double v) {
+  require(std::isfinite(v) && v > 0, option, "must be > 0 (got " + number(v) + ")");
+}
+
+}  // namespace
+
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names = {"RRTConnect", "RRT", "RRTstar", "InformedRRTstar",
+                                                 "BITstar",    "FMT", "PRM",     "PRMstar",
+                                                 "LazyPRMstar"};
+  return names;
+}
+
+std::string plannerNameList() {
+  std::string s;
+  for (const std::string& n : plannerNames()) {
+    if (!s.empty()) s += ", ";
+    s += n;
+  }
+  return s;
+}
+
+void validate(const PlannerSpec& spec) {
+  const auto& names = plannerNames();
+  std::string known = "unknown planner '";
+  known += spec.name;
+  known += "' (known: ";
+  known += plannerNameList();
+  known += ")";
+  require(std::find(names.begin(), names.end(), spec.name) != names.end(), "--controller", known);
+  requirePositive("--plan-time", spec.timeBudget);
+  require(spec.iterationBudget >= 0, "--plan-iterations",
+          "must be >= 0 (got " + std::to_string(spec.iterationBudget) + ")");
+  require(spec.objective == "length" || spec.objective == "clearance", "--objective",
+          "unknown '" + spec.objective + "' (known: length, clearance)");
+  require(std::isfinite(spec.clearanceMargin) && spec.clearanceMargin >= 0, "--clearance-margin",
+          "must be >= 0 (got " + number(spec.clearanceMargin) + ")");
+  require(std::isfinite(spec.resolution) && spec.resolution > 0 && spec.resolution < 1,
+          "--plan-resolution", "must be in (0, 1) (got " + number(spec.resolution) + ")");
+  require(std::isfinite(spec.pathSpacing) && spec.pathSpacing >= 0, "--path-spacing",
+          "must be >= 0 (got " + number(spec.pathSpacing) + ")");
+  require(std::isfinite(spec.replanPeriod) && spec.replanPeriod >= 0, "--replan-period",
+          "must be >= 0 (got " + number(spec.replanPeriod) + ")");
+  requirePositive("--lookahead", spec.tracker.lookahead);
+  requirePositive("--track-speed", spec.tracker.maxSpeed);
+  requirePositive("--track-gain", spec.tracker.gain);
+}
+
+}  // namespace hb

@@ -1,0 +1,427 @@
+// OMPL planning on the shipped maps: validity of the planned paths (re-checked with FCL at a
+// resolution 10x finer than the planner's), determinism per seed (sequential and concurrent),
+// bad input and plans that do not exist (outcome no_plan).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/cli/env_problem.hpp"
+#include "bench/cli/errors.hpp"
+#include "bench/cli/trial.hpp"
+#include "environments/environment_loader.hpp"
+#include "planners/ompl_planner.hpp"
+
+namespace fs = std::filesystem;
+using namespace hb;
+
+namespace {
+
+struct Map {
+  EnvironmentSpec env;
+  MapFields fields;
+  PlanningContext ctx;
+};
+
+Map loadMap(const std::string& file) {
+  Map m;
+  m.env = loadEnvironment(file);
+  m.fields = buildMapFields(m.env);
+  m.ctx = makePlanningContext(m.env, m.fields.obstacles);
+  return m;
+}
+
+std::string mapPath(const std::string& name) {
+  return std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml";
+}
+
+std::vector<std::string> shippedMaps() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps"))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+PlannerSpec specFor(const std::string& name, long iterations = 3000) {
+  PlannerSpec s;
+  s.name = name;
+  s.iterationBudget = iterations;
+  s.timeBudget = 30.0;  // a cap far above what the iteration budgets need
+  return s;
+}
+
+// The least FCL clearance along the path, sampled every `step` metres (the test's own sampling).
+double recheck(const DistanceField& f, const std::vector<Point2>& path, double step) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Point2 a = path[i], b = path[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 0; k <= n; ++k)
+      best = std::min(best, f.clearance(a + (b - a) * (double(k) / n)).distance);
+  }
+  return best;
+}
+
+void expectValidPlan(const Map& m, const PlannerSpec& spec, const PlanResult& r,
+                     const Point2& start, const std::string& what) {
+  ASSERT_EQ(r.status, PlanStatus::kExact) << what << ": " << r.failure;
+  ASSERT_GE(r.path.size(), 2u) << what;
+  EXPECT_EQ(r.path.front(), start) << what;
+  EXPECT_LT((r.path.back() - m.env.target).norm(), 1e-6) << what;
+  const double step = 0.1 * spec.resolution * m.ctx.extent();
+  const double c = recheck(*m.ctx.obstacles, r.path, step);
+  EXPECT_GT(c, 0.0) << what << ": the path enters an obstacle";
+  EXPECT_NEAR(r.minClearance, c, 1e-9) << what;
+  for (const Point2& p : r.path) {
+    EXPECT_TRUE((p.array() >= m.ctx.lo.array()).all() && (p.array() <= m.ctx.hi.array()).all())
+        << what;
+  }
+  EXPECT_NEAR(r.pathLength, polylineLength(r.path), 1e-12);
+  EXPECT_GE(r.pathLength, (m.env.target - start).norm() - 1e-9);
+}
+
+}  // namespace
+
+TEST(PlannerSpec, UnknownPlannerListsTheKnownOnes) {
+  PlannerSpec s;
+  s.name = "RRTsharp";
+  try {
+    validate(s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    for (const char* n :
+         {"RRTConnect", "RRTstar", "PRMstar", "BITstar", "InformedRRTstar", "FMT", "LazyPRMstar"})
+      EXPECT_NE(m.find(n), std::string::npos) << m;
+    EXPECT_NE(m.find("RRTsharp"), std::string::npos);
+  }
+}
+
+TEST(PlannerSpec, RejectsNonPositiveTimeAndBadValues) {
+  for (double t : {0.0, -1.0, std::nan("")}) {
+    PlannerSpec s;
+    s.timeBudget = t;
+    EXPECT_THROW(validate(s), std::invalid_argument) << t;
+  }
+  PlannerSpec s;
+  s.objective = "speed";
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  s = PlannerSpec();
+  s.resolution = 0;
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  s = PlannerSpec();
+  s.iterationBudget = -1;
+  EXPECT_THROW(validate(s), std::invalid_argument);
+}
+
+// RRTConnect from every named start of every shipped map: exact, collision-free at a 10x finer
+// resolution than the planner's, and minClearance is what that re-check finds.
+TEST(PlannerPaths, RRTConnectPathsAreCollisionFreeOnEveryMap) {
+  for (const std::string& file : shippedMaps()) {
+    const Map m = loadMap(file);
+    const PlannerSpec spec = specFor("RRTConnect");
+    int planned = 0;
+    for (const NamedStart& s : m.env.starts) {
+      if (!isValidPoint(m.ctx, spec, s.position)) continue;
+      const PlanResult r = plan(m.ctx, spec, s.position, 11);
+      expectValidPlan(m, spec, r, s.position, file + " " + s.name);
+      ++planned;
+    }
+    EXPECT_GT(planned, 0) << file;
+  }
+}
+
+TEST(PlannerPaths, EveryPlannerGivesValidPathsOnPaperAndForest) {
+  for (const char* map : {"paper_ex52", "forest20"}) {
+    const Map m = loadMap(mapPath(map));
+    const Point2 start = m.env.starts.front().position;
+    for (const std::string& name : plannerNames()) {
+      for (bool simplify : {true, false}) {
+        PlannerSpec spec = specFor(name);
+        spec.simplify = simplify;
+        const PlanResult r = plan(m.ctx, spec, start, 5);
+        expectValidPlan(m, spec, r, start, std::string(map) + " " + name);
+        if (!simplify) {
+          EXPECT_EQ(r.simplificationTime, 0.0);
+        }
+        EXPECT_GT(r.numStates, 1);
+      }
+    }
+  }
+}
+
+TEST(PlannerPaths, ClearanceObjectiveGivesValidPaths) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  PlannerSpec spec = specFor("RRTstar", 1000);
+  spec.objective = "clearance";
+  const PlanResult r = plan(m.ctx, spec, Point2(0, 0.01), 3);
+  expectValidPlan(m, spec, r, Point2(0, 0.01), "clearance objective");
+}
+
+namespace {
+
+// The planners whose plans depend only on the seed under an iteration budget. PRM and PRMstar
+// are printed but not asserted: OMPL's PRM::solve runs a solution-checking thread that also
+// evaluates the termination condition (stealing iterations at times set by a 1 ms sleep) and
+// alternates roadmap growth and expansion on a timer (see planners/README.md).
+const std::vector<std::string> kReproducible = {
+    "RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "BITstar", "FMT", "LazyPRMstar"};
+
+}  // namespace
+
+TEST(PlannerDeterminism, SameSeedSamePathSequentialAndConcurrent) {
+  const Map m = loadMap(mapPath("forest20"));
+  const Point2 start = m.env.starts[1].position;
+  for (const std::string& name : plannerNames()) {
+    const PlannerSpec spec = specFor(name, 4000);
+    const PlanResult a = plan(m.ctx, spec, start, 42);
+    EXPECT_EQ(a.status, PlanStatus::kExact) << name;
+    const PlanResult b = plan(m.ctx, spec, start, 42);
+    std::array<PlanResult, 3> c;
+    {
+      std::vector<std::thread> threads;
+      for (auto& r : c) threads.emplace_back([&] { r = plan(m.ctx, spec, start, 42); });
+      for (auto& t : threads) t.join();
+    }
+    const bool same =
+        a.path == b.path && a.path == c[0].path && a.path == c[1].path && a.path == c[2].path;
+    const bool expected =
+        std::find(kReproducible.begin(), kReproducible.end(), name) != kReproducible.end();
+    std::printf("%-16s reproducible=%d (time cap hit %d) length %.6f\n", name.c_str(), same,
+                a.timeCapHit, a.pathLength);
+    if (expected) {
+      EXPECT_TRUE(same) << name;
+      EXPECT_FALSE(a.timeCapHit) << name;
+    }
+    // A different seed gives another path (sampling planners).
+    if (expected && name != "FMT") {
+      const PlanResult d = plan(m.ctx, spec, start, 43);
+      EXPECT_NE(a.path, d.path) << name;
+    }
+  }
+}
+
+TEST(PlannerDeterminism, TimeCapIsRecorded) {
+  const Map m = loadMap(mapPath("forest20"));
+  PlannerSpec spec;
+  spec.name = "RRTstar";
+  spec.iterationBudget = 0;  // time only: an anytime planner runs into its cap
+  spec.timeBudget = 0.05;
+  const PlanResult r = plan(m.ctx, spec, m.env.starts.front().position, 1);
+  EXPECT_TRUE(r.timeCapHit);
+  EXPECT_GE(r.planningTime, 0.05);
+}
+
+TEST(PlannerNoPlan, InvalidStartOrGoalGiveNoPlanNotACrash) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  const PlannerSpec spec = specFor("RRTConnect");
+  const PlanResult r = plan(m.ctx, spec, Point2(1.0, 0.0), 1);  // the disk's centre
+  EXPECT_EQ(r.status, PlanStatus::kNone);
+  EXPECT_EQ(r.failure, "start_invalid");
+  const PlanResult out = plan(m.ctx, spec, Point2(10.0, 0.0), 1);  // outside the bounds
+  EXPECT_EQ(out.failure, "start_invalid");
+}
+
+TEST(PlannerNoPlan, EnclosedGoalGivesNoPlan) {
+  const fs::path file = fs::temp_directory_path() / "hb_planner_enclosed.yaml";
+  std::ofstream(file) << "name: enclosed\n"
+                         "bounds: {lo: [-1, -1.5], hi: [4, 1.5]}\n"
+                         "target: [3, 0]\n"
+                         "obstacles:\n"
+                         "  - {name: top, type: box, center: [3, 0.5], size: [1.2, 0.1]}\n"
+                         "  - {name: bottom, type: box, center: [3, -0.5], size: [1.2, 0.1]}\n"
+                         "  - {name: left, type: box, center: [2.5, 0], size: [0.1, 1.2]}\n"
+                         "  - {name: right, type: box, center: [3.5, 0], size: [0.1, 1.2]}\n"
+                         "starts:\n"
+                         "  - {name: s, position: [0, 0]}\n";
+  const EnvironmentSpec env = loadEnvironment(file.string());
+  const MapFields fields = buildMapFields(env);
+  for (const char* name : {"RRTConnect", "RRTstar", "BITstar", "FMT", "LazyPRMstar"}) {
+    PlannerSpec spec = specFor(name, 300);
+    spec.timeBudget = 2.0;
+    const PlanResult r = plan(makePlanningContext(env, fields.obstacles), spec, Point2(0, 0), 1);
+    EXPECT_NE(r.status, PlanStatus::kExact) << name;
+    ControllerSpec cs;
+    cs.kind = std::string("ompl:") + name;
+    cs.planner = spec;
+    const Problem p = makeMapProblem(env, fields, cs);
+    TrialSpec t;
+    t.start = Vec(2);
+    t.start << 0, 0;
+    t.simulation.recordArc = false;
+    validate(p, t);
+    const TrialResult tr = runTrial(p, t);
+    EXPECT_EQ(tr.sim.outcome, Outcome::kNoPlan) << name;
+    ASSERT_TRUE(tr.plan) << name;
+    EXPECT_NE(tr.plan->status, "exact") << name;
+    EXPECT_EQ(tr.sim.t, 0.0);
+  }
+}
+
+TEST(PlannerNoPlan, ImpossibleBudgetOnTheForestGivesNoPlan) {
+  const Map m = loadMap(mapPath("forest20"));
+  for (const char* name : {"RRTstar", "InformedRRTstar", "BITstar", "RRTConnect"}) {
+    ControllerSpec cs;
+    cs.kind = std::string("ompl:") + name;
+    cs.planner = specFor(name, 1);
+    const Problem p = makeMapProblem(m.env, m.fields, cs);
+    TrialSpec t;
+    t.start = Vec(2);
+    t.start << 0, 0;
+    t.seed = 3;
+    const TrialResult tr = runTrial(p, t);
+    EXPECT_EQ(tr.sim.outcome, Outcome::kNoPlan) << name;
+    EXPECT_NE(tr.plan->status, "exact") << name;
+  }
+}
+
+TEST(PlannerBadInput, UnknownPlannerStartAndGoalInCollision) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  ControllerSpec cs;
+  cs.kind = "ompl:Nope";
+  try {
+    makeMapProblem(m.env, m.fields, cs);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("RRTConnect"), std::string::npos);
+  }
+  cs.kind = "ompl:RRTConnect";
+  cs.planner.timeBudget = 0;
+  EXPECT_THROW(makeMapProblem(m.env, m.fields, cs), UsageError);
+  cs.planner.timeBudget = 1;
+  cs.planner.clearanceMargin = 2.5;  // the target is 1.96 m from the disk
+  EXPECT_THROW(makeMapProblem(m.env, m.fields, cs), UsageError);
+  cs.planner.clearanceMargin = 0.05;
+  const Problem p = makeMapProblem(m.env, m.fields, cs);
+  TrialSpec t;
+  t.start = Vec(2);
+  t.start << 1.0, 0.07;  // 0.035 from the disk: inside the margin
+  EXPECT_THROW(validate(p, t), UsageError);
+  t.start << 1.0, 0.2;
+  EXPECT_NO_THROW(validate(p, t));
+}
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+long lines(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
+}  // namespace
+
+TEST(PlannerCli, BadInputIsOneLineAndExitCode2) {
+  const fs::path d = fs::temp_directory_path() / "hb_planner_cli_bad";
+  fs::remove_all(d);
+  const std::string base = "simulate --env " + mapPath("paper_ex52") + " --out " + d.string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {" --controller ompl:Nope --start x0_0", "RRTConnect"},
+      {" --controller ompl:RRTConnect --plan-time 0 --start x0_0", "--plan-time"},
+      {" --controller ompl:RRTConnect --plan-time -1 --start x0_0", "--plan-time"},
+      {" --controller ompl:RRTConnect --start 1,0.06", "--start"},
+      {" --controller ompl:RRTConnect --start x0_0 --clearance-margin 3", "--clearance-margin"},
+      {" --controller ompl:RRTConnect --start x0_0 --objective speed", "--objective"}};
+  for (const auto& [args, needle] : cases) {
+    const CliRun r = run(base + args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_EQ(lines(r.out), 1) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << args << ": " << r.out;
+  }
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  // Planner contenders are for maps only.
+  const CliRun ex = run("simulate --example 5.1 --controller ompl:RRTConnect --out " + d.string());
+  EXPECT_EQ(ex.code, 2) << ex.out;
+}
+
+TEST(PlannerCli, SimulateWritesPlanFields) {
+  const fs::path d = fs::temp_directory_path() / "hb_planner_cli_sim";
+  fs::remove_all(d);
+  const CliRun r = run("simulate --env " + mapPath("paper_ex52") +
+                       " --controller ompl:RRTstar --plan-iterations 500 --start saddle0 "
+                       "--noise uniform --eps 1e-3 --seed 9 --no-simplify --out " +
+                       d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(s["outcome"], "reached");
+  EXPECT_EQ(s["controller"], "ompl:RRTstar");
+  const auto& p = s["plan"];
+  EXPECT_EQ(p["status"], "exact");
+  for (const char* k : {"planning_time", "simplification_time", "path_length", "min_clearance",
+                        "num_states", "replans", "homotopy_switches", "time_cap_hit", "seed"})
+    EXPECT_TRUE(p.contains(k)) << k;
+  EXPECT_EQ(p["simplification_time"], 0.0);
+  EXPECT_GT(p["min_clearance"].get<double>(), 0.0);
+  EXPECT_GT(s["path_length"].get<double>(), 2.0);
+  const std::string arc = slurp(d / "arc.csv");
+  EXPECT_EQ(arc.substr(0, arc.find('\n')), "t,j,x1,x2,q,y1,y2,e1,e2");
+  // The plan starts from the measured y(0), which the uniform noise moved off x0.
+  const auto& first = p["plans"][0]["start"];
+  const auto& x0 = s["start"];
+  const double dx = first[0].get<double>() - x0[0].get<double>();
+  const double dy = first[1].get<double>() - x0[1].get<double>();
+  EXPECT_GT(std::hypot(dx, dy), 0.0);
+  EXPECT_LE(std::hypot(dx, dy), 1e-3 + 1e-12);
+}
+
+TEST(PlannerCli, PlanBenchWritesOmplLogsWithNRunsPerPlanner) {
+  const fs::path d = fs::temp_directory_path() / "hb_planner_plan_bench";
+  fs::remove_all(d);
+  const CliRun r =
+      run("plan-bench --env " + mapPath("paper_ex52") + "," + mapPath("forest20") +
+          " --planners RRTConnect,ompl:RRTstar,BITstar --runs 3 --time 0.05 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* map : {"paper_ex52", "forest20"}) {
+    const fs::path log = d / (std::string(map) + ".log");
+    const fs::path db = d / (std::string(map) + ".db");
+    ASSERT_TRUE(fs::exists(log)) << log;
+    const std::string stats = "/usr/bin/python3 /usr/bin/ompl_benchmark_statistics " +
+                              log.string() + " -d " + db.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(stats.c_str()), 0) << stats;
+    const fs::path csv = d / (std::string(map) + ".counts");
+    const std::string query =
+        "/usr/bin/python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
+        "print('\\n'.join('%s %d' % r for r in c.execute('select plannerConfigs.name, count(*) "
+        "from runs join plannerConfigs on runs.plannerid = plannerConfigs.id group by "
+        "plannerConfigs.name order by plannerConfigs.name')))\" " +
+        db.string() + " > " + csv.string();
+    ASSERT_EQ(std::system(query.c_str()), 0) << query;
+    const std::string counts = slurp(csv);
+    EXPECT_EQ(lines(counts), 3) << counts;
+    std::istringstream in(counts);
+    std::string name;
+    int n = 0;
+    while (in >> name >> n) EXPECT_EQ(n, 3) << name;
+  }
+  const CliRun bad =
+      run("plan-bench --env " + mapPath("paper_ex52") + " --planners Nope --out " + d.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.out), 1) << bad.out;
+}

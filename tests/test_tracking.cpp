@@ -1,0 +1,161 @@
+// The path-tracking controller: the carrot law, the segment-advance jump set, the O(log n) cost
+// of one evaluation, and closed-loop plan-and-track on every shipped map (zero noise) and from
+// the saddle-point starts of Example 5.2 under eps = 1e-3 noise.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "bench/cli/env_problem.hpp"
+#include "bench/cli/problem_loader.hpp"
+#include "bench/cli/trial.hpp"
+#include "environments/environment_loader.hpp"
+#include "planners/path_tracker.hpp"
+
+namespace fs = std::filesystem;
+using namespace hb;
+
+namespace {
+
+Vec vec2(double a, double b) {
+  Vec v(2);
+  v << a, b;
+  return v;
+}
+
+TrackedPath straight(int n) {
+  std::vector<Point2> p;
+  for (int i = 0; i <= n; ++i) p.emplace_back(0.1 * i, 0.0);
+  return TrackedPath(p);
+}
+
+}  // namespace
+
+TEST(PathTracker, CarrotIsLookaheadAlongThePathAndSpeedIsLimited) {
+  TrackerGains g;
+  g.lookahead = 0.25;
+  g.maxSpeed = 1.0;
+  g.gain = 2.0;
+  const PathTracker t(g, straight(10));
+  const Point2 c = t.carrot(Point2(0.33, 0.1), 3);
+  EXPECT_NEAR(c.x(), 0.58, 1e-12);
+  EXPECT_NEAR(c.y(), 0.0, 1e-12);
+  Vec u(2);
+  t.control(vec2(0.33, 0.1), 3, u);
+  const double d = std::hypot(0.25, 0.1);
+  EXPECT_NEAR(u.norm(), std::min(1.0, 2.0 * d), 1e-12);
+  EXPECT_NEAR(u[0] / u.norm(), 0.25 / d, 1e-12);
+  // Near the end the carrot is the goal, and the law is proportional.
+  EXPECT_EQ(t.carrot(Point2(0.95, 0.0), 9), Point2(1.0, 0.0));
+  t.control(vec2(0.98, 0.0), 9, u);
+  EXPECT_NEAR(u[0], 2.0 * 0.02, 1e-12);
+  t.control(vec2(1.0, 0.0), 9, u);
+  EXPECT_EQ(u.norm(), 0.0);
+}
+
+TEST(PathTracker, JumpSetIsPassingTheSegmentEndAndModesOnlyAdvance) {
+  const PathTracker t(TrackerGains{}, straight(4));
+  EXPECT_GT(t.jumpSetValue(vec2(0.05, 0.3), 0), 0.0);
+  EXPECT_LE(t.jumpSetValue(vec2(0.1, 0.3), 0), 0.0);
+  EXPECT_LE(t.jumpSetValue(vec2(0.25, -0.3), 0), 0.0);
+  EXPECT_EQ(t.jumpSetValue(vec2(5.0, 0.0), 3), std::numeric_limits<double>::infinity());
+  ModeCandidates m;
+  t.jumpModes(vec2(0.1, 0.0), 1, m);
+  ASSERT_EQ(m.size(), 1);
+  EXPECT_EQ(m[0].q, 2);
+}
+
+// One evaluation costs O(log n): the binary search's probes grow like log2 of the path's size,
+// wherever the vehicle is on the path.
+TEST(PathTracker, CarrotSearchIsLogarithmic) {
+  for (int n : {100, 1000, 100000}) {
+    const PathTracker t(TrackerGains{}, straight(n));
+    long worst = 0;
+    for (int q = 0; q < n; q += std::max(1, n / 50)) {
+      long probes = 0;
+      t.carrot(Point2(0.1 * q + 0.01, 0.02), q, &probes);
+      worst = std::max(worst, probes);
+    }
+    EXPECT_LE(worst, static_cast<long>(std::ceil(std::log2(n))) + 1) << n;
+  }
+}
+
+namespace {
+
+struct MapProblem {
+  EnvironmentSpec env;
+  Problem problem;
+};
+
+MapProblem plannerProblem(const std::string& file, const std::string& planner,
+                          const PlannerSpec& spec) {
+  MapProblem m;
+  m.env = loadEnvironment(file);
+  const MapFields fields = buildMapFields(m.env);
+  ControllerSpec cs;
+  cs.kind = "ompl:" + planner;
+  cs.planner = spec;
+  m.problem = makeMapProblem(m.env, fields, cs);
+  return m;
+}
+
+PlannerSpec budget(long iterations) {
+  PlannerSpec s;
+  s.iterationBudget = iterations;
+  s.timeBudget = 30.0;
+  return s;
+}
+
+TrialSpec trialFrom(const Vec& start, const std::string& noise, double eps, std::uint64_t seed) {
+  TrialSpec t;
+  t.start = start;
+  t.noise.kind = noise;
+  t.noise.eps = eps;
+  t.seed = seed;
+  t.simulation.horizon = 40.0;
+  t.simulation.recordArc = false;
+  return t;
+}
+
+}  // namespace
+
+TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
+  for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+    if (e.path().extension() != ".yaml") continue;
+    const MapProblem m = plannerProblem(e.path().string(), "RRTConnect", budget(5000));
+    for (const NamedStart& s : m.env.starts) {
+      const TrialSpec t = trialFrom(vec2(s.position.x(), s.position.y()), "zero", 0.0, 1);
+      if (!isValidPoint(*m.problem.planning, m.problem.plannerSpec, s.position)) continue;
+      validate(m.problem, t);
+      const TrialResult r = runTrial(m.problem, t);
+      ASSERT_TRUE(r.plan);
+      if (r.plan->status != "exact") continue;  // "where a plan exists"
+      EXPECT_EQ(r.sim.outcome, Outcome::kReached) << e.path() << " " << s.name;
+      EXPECT_GT(r.sim.minTerminalValue[1], 0.0) << e.path() << " " << s.name;
+      // The path travelled is about the plan's length (the carrot cuts corners a little).
+      EXPECT_LT(r.sim.stats.pathLength, r.plan->pathLength + 1e-6) << e.path() << " " << s.name;
+      EXPECT_GT(r.sim.stats.pathLength, r.plan->pathLength - 0.2) << e.path() << " " << s.name;
+      EXPECT_EQ(r.plan->replans, 0);
+    }
+  }
+}
+
+// From every saddle-point start of Example 5.2 (the saddle and +-5, +-10 mm along and across
+// its stable manifold), plan-and-track reaches the target at eps = 1e-3 under uniform noise
+// and the Theorem 2.6 adversary attacking the saddle.
+TEST(PlanAndTrack, SaddleStartsReachUnderNoise) {
+  const std::string file = std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
+  for (const char* planner : {"RRTConnect", "RRTstar", "BITstar"}) {
+    const MapProblem m = plannerProblem(file, planner, budget(1000));
+    const auto starts = saddleStarts(m.problem);
+    ASSERT_EQ(starts.size(), 9u);
+    for (const NamedPoint& s : starts)
+      for (const char* noise : {"uniform", "separatrix"}) {
+        const TrialSpec t = trialFrom(s.x, noise, 1e-3, 7);
+        validate(m.problem, t);
+        const TrialResult r = runTrial(m.problem, t);
+        EXPECT_EQ(r.sim.outcome, Outcome::kReached) << planner << " " << s.name << " " << noise;
+        EXPECT_GT(r.sim.minTerminalValue[1], 0.0);
+        EXPECT_EQ(r.plan->status, "exact");
+      }
+  }
+}
