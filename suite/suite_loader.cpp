@@ -350,11 +350,15 @@ void SuiteReader::crossChecks(const MapView& view, const SuiteSpec& s) const {
         fail(where, "unknown environment '" + r + "'");
   };
   const std::vector<Field> cf = list(required(view, "contenders"));
-  for (std::size_t i = 0; i < cf.size(); ++i)
-    if (const Field* e = map(cf[i]).find("environments")) known(names(*e), *e);
+  for (const Field& c : cf) {
+    const MapView v = map(c);  // the view owns the fields that find() points into
+    if (const Field* e = v.find("environments")) known(names(*e), *e);
+  }
   const std::vector<Field> sf = list(required(view, "start_sets"));
-  for (std::size_t i = 0; i < sf.size(); ++i)
-    if (const Field* e = map(sf[i]).find("environments")) known(names(*e), *e);
+  for (const Field& f : sf) {
+    const MapView v = map(f);
+    if (const Field* e = v.find("environments")) known(names(*e), *e);
+  }
   if (const Field* a = view.find("arcs"))
     for (const std::string& n : s.arcs.startSets)
       if (std::none_of(s.startSets.begin(), s.startSets.end(),

@@ -273,6 +273,7 @@ void writeOmplLogs(const SuitePlan& plan, const std::vector<GroupRows>& all, con
   for (Outcome o : kAllOutcomes) outcomes.values.emplace_back(toString(o));
   for (const SuiteNoise& n : spec.noise) noises.values.push_back(n.spec.kind);
   const std::vector<OmplLogProperty> props = {{"solved", "BOOLEAN"},
+                                              {"success", "BOOLEAN"},
                                               {"outcome", "ENUM"},
                                               {"time", "REAL"},
                                               {"time to target", "REAL"},
@@ -317,8 +318,8 @@ void writeOmplLogs(const SuitePlan& plan, const std::vector<GroupRows>& all, con
         for (const TrialRecord* r : rows) {
           const bool plan = !r->planStatus.empty();
           byContender[name].runs.push_back(
-              {r->success ? "1" : "0", r->outcome, formatOmplReal(r->wallTime),
-               r->success ? formatOmplReal(r->time) : "",
+              {r->success ? "1" : "0", r->success ? "1" : "0", r->outcome,
+               formatOmplReal(r->wallTime), r->success ? formatOmplReal(r->time) : "",
                plan ? formatOmplReal(r->planningTime) : "", formatOmplReal(r->pathLength),
                formatOmplReal(r->minClearance), std::to_string(r->jumps), r->noise,
                formatOmplReal(r->eps), r->startSet, r->start, formatOmplReal(r->x0),
