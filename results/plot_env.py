@@ -124,6 +124,8 @@ def load_env(path):
            "file": e.get("file") if isinstance(e.get("file"), str) else "",
            "lo": lo, "hi": hi,
            "target": need(e, "target", "point", path),
+           "targets": [need({"t": t}, "t", "point", path, "targets.")
+                       for t in (e.get("targets") or [])],
            "vehicle_radius": float(e.get("vehicle_radius") or 0.0)
            if is_num(e.get("vehicle_radius", 0.0)) else 0.0}
     env["obstacles"] = [load_obstacle(o, path, f"obstacles[{i}].")
@@ -351,7 +353,9 @@ def annotate_tiny_obstacles(ax, env):
 
 
 def draw_target(ax, env, size=11):
-    ax.plot(*env["target"], "x", color="k", ms=size, mew=2.5, zorder=8)
+    # A paper example (Example 5.1) has several targets; a map has one.
+    for t in env.get("targets") or [env["target"]]:
+        ax.plot(*t, "x", color="k", ms=size, mew=2.5, zorder=8)
 
 
 def target_handle():
