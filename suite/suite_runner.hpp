@@ -20,7 +20,6 @@ struct RunOptions {
   int threads = 0;  // 0 = all hardware threads
   int shard = 0, shards = 1;
   bool progress = true;  // progress on stderr: a bar on a terminal, periodic lines otherwise
-  long stopAfter = -1;   // testing aid: stop (as if killed) after this many new trials
 };
 
 struct RunReport {
@@ -28,7 +27,6 @@ struct RunReport {
   long trialsResumed = 0;  // found in the journal and not run again
   long trialsTotal = 0;    // in the result files
   double wallSeconds = 0.0;
-  bool stoppedEarly = false;
 };
 
 // One trial of a task, as the runner records it (its arc written under DIR when selected).
