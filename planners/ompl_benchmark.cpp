@@ -27,8 +27,10 @@ void runOmplBenchmark(const BenchmarkProblem& problem, const std::vector<std::st
   ss.setOptimizationObjective(o.pdef->getOptimizationObjective());
   ss.setup();
   ompl::tools::Benchmark b(ss, problem.name);
+  // Without progress properties: OMPL's Benchmark reads them from another thread during solve(),
+  // a data race that crashed BIT* (in NearestNeighborsGNATNoThreadSafety) about one run in ten.
   for (std::size_t i = 0; i < planners.size(); ++i)
-    b.addPlanner(makePlanner(planners[i], o.si, deriveSeed(seed, 500 + i)));
+    b.addPlanner(makePlanner(planners[i], o.si, deriveSeed(seed, 500 + i), false));
   ompl::tools::Benchmark::Request req(spec.timeBudget, 4096.0, static_cast<unsigned>(runs), 0.05,
                                       false, false, spec.simplify);
   b.benchmark(req);

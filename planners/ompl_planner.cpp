@@ -164,12 +164,15 @@ class SeededLengthObjective final : public ob::PathLengthOptimizationObjective {
   mutable std::atomic<std::uint64_t> count_{0};
 };
 
-// A planner whose protected RNG is seeded.
-template <class P>
+// A planner whose protected RNG is seeded (kSeeded: planners that have one), optionally without
+// progress properties: OMPL's Benchmark samples those from a second thread while the planner
+// runs, which BIT* (whose vertex count walks a non-thread-safe GNAT) does not survive.
+template <class P, bool kSeeded = true>
 class Seeded final : public P {
  public:
-  Seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) : P(si) {
-    this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+  Seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed, bool progress = true) : P(si) {
+    if constexpr (kSeeded) this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+    if (!progress) this->plannerProgressProperties_.clear();
   }
 };
 
@@ -333,18 +336,19 @@ ob::SpaceInformationPtr makeSpaceInformation(const PlanningContext& ctx, const P
 }
 
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, bool progressProperties) {
   const std::uint64_t s = deriveSeed(seed, kPlannerStream);
-  if (name == "RRTConnect") return std::make_shared<Seeded<og::RRTConnect>>(si, s);
-  if (name == "RRT") return std::make_shared<Seeded<og::RRT>>(si, s);
-  if (name == "RRTstar") return std::make_shared<Seeded<og::RRTstar>>(si, s);
-  if (name == "InformedRRTstar") return std::make_shared<Seeded<og::InformedRRTstar>>(si, s);
-  if (name == "PRM") return std::make_shared<Seeded<og::PRM>>(si, s);
-  if (name == "PRMstar") return std::make_shared<Seeded<og::PRMstar>>(si, s);
+  const bool pp = progressProperties;
+  if (name == "RRTConnect") return std::make_shared<Seeded<og::RRTConnect>>(si, s, pp);
+  if (name == "RRT") return std::make_shared<Seeded<og::RRT>>(si, s, pp);
+  if (name == "RRTstar") return std::make_shared<Seeded<og::RRTstar>>(si, s, pp);
+  if (name == "InformedRRTstar") return std::make_shared<Seeded<og::InformedRRTstar>>(si, s, pp);
+  if (name == "PRM") return std::make_shared<Seeded<og::PRM>>(si, s, pp);
+  if (name == "PRMstar") return std::make_shared<Seeded<og::PRMstar>>(si, s, pp);
   // No RNG member of their own (BIT*'s is private in its ImplicitGraph): samplers only.
-  if (name == "LazyPRMstar") return std::make_shared<og::LazyPRMstar>(si);
-  if (name == "BITstar") return std::make_shared<og::BITstar>(si);
-  if (name == "FMT") return std::make_shared<og::FMT>(si);
+  if (name == "LazyPRMstar") return std::make_shared<Seeded<og::LazyPRMstar, false>>(si, s, pp);
+  if (name == "BITstar") return std::make_shared<Seeded<og::BITstar, false>>(si, s, pp);
+  if (name == "FMT") return std::make_shared<Seeded<og::FMT, false>>(si, s, pp);
   std::string m = "--controller: unknown planner '";
   m += name;
   m += "' (known: ";

@@ -83,9 +83,10 @@ struct OmplSetup {
 std::shared_ptr<ompl::base::SpaceInformation> makeSpaceInformation(const PlanningContext& ctx,
                                                                    const PlannerSpec& spec,
                                                                    std::uint64_t seed);
+// progressProperties = false drops the planner's progress properties (see ompl_benchmark.cpp).
 std::shared_ptr<ompl::base::Planner> makePlanner(
     const std::string& name, const std::shared_ptr<ompl::base::SpaceInformation>& si,
-    std::uint64_t seed);
+    std::uint64_t seed, bool progressProperties = true);
 OmplSetup makeOmplSetup(const PlanningContext& ctx, const PlannerSpec& spec, const Point2& start,
                         std::uint64_t seed);
 

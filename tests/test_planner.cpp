@@ -170,9 +170,11 @@ namespace {
 // The planners whose plans depend only on the seed under an iteration budget. PRM and PRMstar
 // are printed but not asserted: OMPL's PRM::solve runs a solution-checking thread that also
 // evaluates the termination condition (stealing iterations at times set by a 1 ms sleep) and
-// alternates roadmap growth and expansion on a timer (see planners/README.md).
-const std::vector<std::string> kReproducible = {
-    "RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "BITstar", "FMT", "LazyPRMstar"};
+// alternates roadmap growth and expansion on a timer. BIT* neither: its ImplicitGraph draws from
+// a private RNG seeded by OMPL's process-wide seed sequence, so concurrent plans can swap seeds
+// (seen in CI under load; see planners/README.md).
+const std::vector<std::string> kReproducible = {"RRTConnect",      "RRT", "RRTstar",
+                                                "InformedRRTstar", "FMT", "LazyPRMstar"};
 
 }  // namespace
 

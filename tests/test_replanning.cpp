@@ -193,12 +193,13 @@ TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
 }
 
 // A whole replanning trial depends only on its seed: the same trial run twice and twice more
-// concurrently (sharing one const Problem) gives the same arc, outcome and plans.
+// concurrently (sharing one const Problem) gives the same arc, outcome and plans (for planners
+// that are reproducible: not BIT*, PRM, PRM*; see planners/README.md).
 TEST(Replanning, TrialsAreDeterministicAcrossThreads) {
   const EnvironmentSpec env =
       loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
   const MapFields fields = buildMapFields(env);
-  for (const char* planner : {"RRTConnect", "BITstar"}) {
+  for (const char* planner : {"RRTConnect", "RRTstar"}) {
     ControllerSpec cs;
     cs.kind = std::string("ompl:") + planner;
     cs.planner.iterationBudget = 400;
