@@ -62,8 +62,10 @@ void validate(const PlannerSpec& spec) {
           "--plan-resolution", "must be in (0, 1) (got " + number(spec.resolution) + ")");
   require(std::isfinite(spec.pathSpacing) && spec.pathSpacing >= 0, "--path-spacing",
           "must be >= 0 (got " + number(spec.pathSpacing) + ")");
-  require(std::isfinite(spec.replanPeriod) && spec.replanPeriod >= 0, "--replan-period",
-          "must be >= 0 (got " + number(spec.replanPeriod) + ")");
+  // A period so short that t + T rounds to t would replan forever without time moving.
+  require(std::isfinite(spec.replanPeriod) && (spec.replanPeriod == 0 || spec.replanPeriod >= 1e-3),
+          "--replan-period",
+          "must be 0 (plan once) or >= 0.001 s (got " + number(spec.replanPeriod) + ")");
   requirePositive("--lookahead", spec.tracker.lookahead);
   requirePositive("--track-speed", spec.tracker.maxSpeed);
   requirePositive("--track-gain", spec.tracker.gain);

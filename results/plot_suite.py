@@ -222,7 +222,7 @@ def load_arcs(result_dir, envs, contenders, trials):
     (from the trials.csv row of that cell with the smallest index)."""
     first = {}
     for t in trials:
-        key = (t["env"], t["contender"], t["start"], t["noise"], t["eps"])
+        key = (t["env"], t["contender"], t["start_set"], t["start"], t["noise"], t["eps"])
         if key not in first or t["index"] < first[key]["index"]:
             first[key] = t
     out = {}
@@ -233,9 +233,11 @@ def load_arcs(result_dir, envs, contenders, trials):
             continue
         for cdir in sorted(d for d in env_dir.iterdir() if d.is_dir()):
             contender = contender_of(cdir.name, contenders)
-            for path in sorted(cdir.glob("*.csv")):
+            # arcs/<env>/<contender>/<start set>/<start>__<noise>__<eps>.csv
+            for path in sorted(cdir.glob("*/*.csv")):
+                start_set = path.parent.name
                 start, noise, eps = arc_key(path)
-                row = match_trial(first, env, contender, start, noise, eps)
+                row = match_trial(first, env, contender, start_set, start, noise, eps)
                 arc = load_arc(path)
                 arc.update(contender=contender, start=start, noise=noise, eps=eps,
                            outcome=row["outcome"] if row else "unknown")
@@ -243,12 +245,12 @@ def load_arcs(result_dir, envs, contenders, trials):
     return out
 
 
-def match_trial(first, env, contender, start, noise, eps):
-    row = first.get((env, contender, start, noise, eps))
+def match_trial(first, env, contender, start_set, start, noise, eps):
+    row = first.get((env, contender, start_set, start, noise, eps))
     if row is not None:
         return row
-    for (e, c, s, n, x), t in first.items():  # eps printed with fewer digits
-        if (e, c, s, n) == (env, contender, start, noise) and \
+    for (e, c, ss, s, n, x), t in first.items():  # eps printed with fewer digits
+        if (e, c, ss, s, n) == (env, contender, start_set, start, noise) and \
                 math.isclose(x, eps, rel_tol=1e-9, abs_tol=1e-15):
             return t
     return None

@@ -80,9 +80,6 @@ Command addRun(CLI::App& app) {
     RunOptions r;
     r.out = o->out, r.threads = o->threads, r.shard = shard, r.shards = shards;
     r.progress = !o->noProgress;
-    fs::create_directories(r.out);
-    writeFileAtomically(r.out / "source.txt",
-                        fs::absolute(o->suite).lexically_normal().string() + "\n");
     const RunReport rep = runSuite(spec, plan, r);
     std::printf("%s: %ld trials (%ld run now, %ld resumed) in %.1f s, %.1f trials/s -> %s\n",
                 spec.name.c_str(), rep.trialsTotal, rep.trialsRun, rep.trialsResumed,
@@ -150,6 +147,14 @@ Command addMerge(CLI::App& app) {
     for (int i = 0; i < count; ++i)
       ctx.shards.push_back(std::to_string(i) + "/" + std::to_string(count));
     const long n = writeSuiteResults(plan, groups, records, out, ctx);
+    long unfinished = 0;  // shards that were interrupted: their groups' tolerance is incomplete
+    for (const TrialGroup* g : groups)
+      if (!g->zeroNoise() && !replayTolerance(spec, *g, records).done()) ++unfinished;
+    if (unfinished > 0)
+      std::fprintf(stderr,
+                   "warning: %ld trial group(s) are incomplete (a shard did not finish): resume "
+                   "it with the same run command, then merge again\n",
+                   unfinished);
     std::printf("merged %d shards: %ld trials -> %s\n", count, n, out.c_str());
     return 0;
   };

@@ -150,8 +150,18 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
                         "one of " +
                         plannerNameList() + ")");
   if (ompl) {
+    // Suite results must not depend on the machine: no planner that ignores its seed, and no
+    // plan ended by the wall clock rather than by its iteration budget.
+    if (planner == "PRM" || planner == "PRMstar" || planner == "BITstar")
+      fail(kindField, "planner " + planner +
+                          " is not reproducible under a seed (see planners/README.md); suites "
+                          "need reproducible trials");
     c.planner.name = planner;
     plannerFields(view, c);
+    if (!view.find("plan_iterations"))
+      fail(f,
+           "plan_iterations: required for planner contenders (a plan stopped by its "
+           "wall-clock budget depends on the machine's load)");
   } else if (const Field* s = view.find("max_speed")) {
     c.maxSpeed = nonNegative(*s);
   }

@@ -368,7 +368,7 @@ void writeEnvironments(const SuitePlan& plan, const fs::path& dir) {
   }
 }
 
-void writeManifest(const SuitePlan& plan, long trials, const fs::path& dir,
+void writeManifest(const SuitePlan& plan, long trials, long capped, const fs::path& dir,
                    const ResultContext& ctx) {
   const SuiteSpec& spec = *plan.spec;
   char hash[32];
@@ -402,6 +402,7 @@ void writeManifest(const SuitePlan& plan, long trials, const fs::path& dir,
       {"wall_time", ctx.wallSeconds},
       {"trials", trials},
       {"trials_run", ctx.trialsRun},
+      {"trials_plan_capped", capped},
       {"trials_per_second", ctx.wallSeconds > 0 ? ctx.trialsRun / ctx.wallSeconds : 0.0},
       {"groups", plan.groups.size()},
       {"peak_rss_mb", peakRssMegabytes()},
@@ -445,7 +446,16 @@ long writeSuiteResults(const SuitePlan& plan, const std::vector<const TrialGroup
   writeMarkdown(plan, all, tol, dir);
   writeOmplLogs(plan, all, dir, ctx);
   writeEnvironments(plan, dir);
-  writeManifest(plan, n, dir, ctx);
+  long capped = 0;
+  for (const GroupRows& g : all)
+    for (const auto& [eps, rows] : g.byEps)
+      for (const TrialRecord* r : rows) capped += r->planCapped ? 1 : 0;
+  if (capped > 0)
+    std::fprintf(stderr,
+                 "warning: %ld trial(s) had a plan stopped by its wall-clock cap: their rows "
+                 "(plan_capped = 1) may differ in another run; raise plan_time\n",
+                 capped);
+  writeManifest(plan, n, capped, dir, ctx);
   return n;
 }
 

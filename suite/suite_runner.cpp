@@ -11,6 +11,7 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "bench/cli/errors.hpp"
@@ -40,10 +41,17 @@ void prepareDir(const SuiteSpec& spec, const RunOptions& o) {
   if (!fs::exists(copy)) writeFileAtomically(copy, spec.text);
   const fs::path shard = o.out / "shard.txt";
   const std::string mine = std::to_string(o.shard) + "/" + std::to_string(o.shards) + "\n";
-  if (fs::exists(shard) && readAll(shard) != mine)
-    throw UsageError(o.out.string() + ": holds shard " + readAll(shard).substr(0, 16) +
-                     " of this suite, not --shard " + mine.substr(0, mine.size() - 1));
+  if (fs::exists(shard) && readAll(shard) != mine) {
+    std::string theirs = readAll(shard);
+    theirs = theirs.substr(0, theirs.find('\n'));
+    throw UsageError(o.out.string() + ": holds shard " + theirs + " of this suite, not --shard " +
+                     mine.substr(0, mine.size() - 1));
+  }
   if (!fs::exists(shard)) writeFileAtomically(shard, mine);
+  // merge resolves the suite's relative map paths from here.
+  if (!fs::exists(o.out / "source.txt"))
+    writeFileAtomically(o.out / "source.txt",
+                        fs::absolute(spec.file).lexically_normal().string() + "\n");
 }
 
 std::string arcPath(const TrialTask& t) {
@@ -54,7 +62,8 @@ std::string arcPath(const TrialTask& t) {
   name += "__";
   name += formatNumber(t.eps);
   name += ".csv";
-  return (fs::path("arcs") / g.env->spec->name / g.contender->name / name).string();
+  return (fs::path("arcs") / g.env->spec->name / g.contender->name / g.startSet->name / name)
+      .string();
 }
 
 }  // namespace
@@ -87,6 +96,7 @@ TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::p
     rec.planStatus = r.plan->status, rec.planLength = r.plan->pathLength;
     rec.planStates = r.plan->numStates, rec.replans = r.plan->replans;
     rec.homotopySwitches = r.plan->homotopySwitches;
+    rec.planCapped = r.plan->timeCapHit;
     rec.planningTime = r.plan->planningTime, rec.simplificationTime = r.plan->simplificationTime;
   }
   if (t.recordArc) {
@@ -139,7 +149,8 @@ int threadCount(int requested) {
 }
 
 // Runs the tasks the journal does not hold on `threads` threads; the calling thread appends
-// finished trials to the journal in batches (at most every 0.25 s) and draws the progress.
+// finished trials to the journal in batches (whatever finished since the last append, waking
+// at least every 0.25 s) and draws the progress.
 long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJournal& journal,
               const RunOptions& o, Progress& progress, const std::string& phase) {
   std::vector<const TrialTask*> todo;
@@ -158,9 +169,10 @@ long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJ
         TrialRecord r = runSuiteTrial(spec, *todo[i], o.out);
         std::lock_guard lock(m);
         pending.push_back(std::move(r));
-      } catch (...) {
-        std::lock_guard lock(m);
-        if (!error) error = std::current_exception();
+      } catch (const std::exception& e) {
+        std::lock_guard lock(m);  // name the trial: the message is all the user gets
+        if (!error)
+          error = std::make_exception_ptr(std::runtime_error(todo[i]->key + ": " + e.what()));
         stop = true;
       }
       cv.notify_one();
@@ -171,17 +183,23 @@ long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJ
   for (int k = 0; k < n; ++k) pool.emplace_back(work);
   long written = 0;
   progress.phase(phase, static_cast<long>(todo.size()));
-  while (true) {
-    std::vector<TrialRecord> batch;
-    {
-      std::unique_lock lock(m);
-      cv.wait_for(lock, std::chrono::milliseconds(250));
-      batch.swap(pending);
+  try {
+    while (true) {
+      std::vector<TrialRecord> batch;
+      {
+        std::unique_lock lock(m);
+        cv.wait_for(lock, std::chrono::milliseconds(250));
+        batch.swap(pending);
+      }
+      journal.append(batch);
+      written += static_cast<long>(batch.size());
+      progress.update(written);
+      if (written == static_cast<long>(todo.size()) || stop) break;
     }
-    journal.append(batch);
-    written += static_cast<long>(batch.size());
-    progress.update(written);
-    if (written == static_cast<long>(todo.size()) || stop) break;
+  } catch (...) {  // a failed append (disk full): stop the workers before reporting it
+    stop = true;
+    for (std::thread& t : pool) t.join();
+    throw;
   }
   for (std::thread& t : pool) t.join();
   std::vector<TrialRecord> rest;

@@ -2,6 +2,7 @@
 #include "suite/trial_record.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -48,8 +49,8 @@ const std::string& journalColumns() {
 
 TrialRecord parseRecord(const std::string& line) {
   const std::vector<std::string> f = split(line);
-  if (f.size() != 25)
-    throw std::invalid_argument("expected 25 fields, got " + std::to_string(f.size()));
+  if (f.size() != 26)
+    throw std::invalid_argument("expected 26 fields, got " + std::to_string(f.size()));
   TrialRecord r;
   r.env = f[0], r.contender = f[1], r.family = f[2], r.startSet = f[3], r.start = f[4];
   r.noise = f[5];
@@ -68,9 +69,10 @@ TrialRecord parseRecord(const std::string& line) {
   r.planStates = f[19].empty() ? 0 : std::stoi(f[19]);
   r.replans = f[20].empty() ? 0 : std::stoi(f[20]);
   r.homotopySwitches = f[21].empty() ? 0 : std::stoi(f[21]);
-  r.planningTime = parseNum(f[22]);
-  r.simplificationTime = parseNum(f[23]);
-  r.wallTime = parseNum(f[24]);
+  r.planCapped = f[22] == "1";
+  r.planningTime = parseNum(f[23]);
+  r.simplificationTime = parseNum(f[24]);
+  r.wallTime = parseNum(f[25]);
   return r;
 }
 
@@ -89,7 +91,7 @@ const std::string& trialColumns() {
   static const std::string c =
       "env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome,success,time,"
       "jumps,path_length,min_clearance,plan_status,plan_length,plan_states,replans,"
-      "homotopy_switches";
+      "homotopy_switches,plan_capped";
   return c;
 }
 
@@ -105,8 +107,9 @@ std::string trialRow(const TrialRecord& r) {
   s += (r.success ? "1," : "0,") + num(r.time) + "," + std::to_string(r.jumps) + ",";
   s += num(r.pathLength) + "," + num(r.minClearance) + "," + r.planStatus + ",";
   s += plan ? num(r.planLength) + "," + std::to_string(r.planStates) + "," +
-                  std::to_string(r.replans) + "," + std::to_string(r.homotopySwitches)
-            : std::string(",,,");
+                  std::to_string(r.replans) + "," + std::to_string(r.homotopySwitches) + "," +
+                  (r.planCapped ? "1" : "0")
+            : std::string(",,,,");
   return s;
 }
 
@@ -142,17 +145,21 @@ std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::pat
 }
 
 TrialJournal::TrialJournal(const std::filesystem::path& file) : file_(file) {
-  records_ = read(file);
-  // Cut a torn tail so the next append starts on a line of its own.
-  std::error_code ec;
-  if (std::filesystem::exists(file, ec)) {
-    std::ifstream in(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-    if (keep != text.size()) std::filesystem::resize_file(file, keep);
-  }
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));
+  // One writer per directory, locked before anything is read or cut: a second run on it would
+  // repeat trials and could cut the first one's append as a torn tail.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error(file.string() + ": another hybridbench run is writing this directory");
+  }
+  records_ = read(file);
+  // Cut a torn tail so the next append starts on a line of its own.
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (keep != text.size()) std::filesystem::resize_file(file, keep);
   if (::lseek(fd_, 0, SEEK_END) == 0) append({});  // a new journal starts with its header
 }
 
@@ -176,7 +183,8 @@ void TrialJournal::append(const std::vector<TrialRecord>& batch) {
     if (n < 0) throw std::runtime_error(file_.string() + ": write failed: " + std::strerror(errno));
     done += static_cast<std::size_t>(n);
   }
-  ::fsync(fd_);
+  if (::fsync(fd_) != 0)
+    throw std::runtime_error(file_.string() + ": fsync failed: " + std::strerror(errno));
 }
 
 }  // namespace hb

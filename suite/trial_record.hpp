@@ -31,7 +31,8 @@ struct TrialRecord {
   std::string planStatus;     // ompl contenders: exact | approximate | none; else empty
   double planLength = 0.0, planningTime = 0.0, simplificationTime = 0.0;
   int planStates = 0, replans = 0, homotopySwitches = 0;
-  double wallTime = 0.0;  // s, the whole trial (planning and simulation)
+  bool planCapped = false;  // a plan hit its wall-clock cap: this trial is not reproducible
+  double wallTime = 0.0;    // s, the whole trial (planning and simulation)
 
   std::string key() const;  // as trialKey()
 };

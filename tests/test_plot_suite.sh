@@ -10,7 +10,7 @@ OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 trap 'echo "test_plot_suite: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 D=$OUT/suite
-mkdir -p "$D/envs" "$D/arcs/tiny/hybrid" "$D/arcs/tiny/ompl:RRTConnect"
+mkdir -p "$D/envs" "$D/arcs/tiny/hybrid/saddle" "$D/arcs/tiny/ompl:RRTConnect/saddle"
 
 cat >"$D/envs/tiny.json" <<'EOF'
 {"name": "tiny", "file": "tiny.yaml", "bounds": {"lo": [-1, -1], "hi": [3, 1]},
@@ -72,7 +72,7 @@ EOF
 
 for c in hybrid ompl:RRTConnect; do
   for n in zero__0 separatrix__0.1; do
-    cat >"$D/arcs/tiny/$c/saddle0__$n.csv" <<'EOF'
+    cat >"$D/arcs/tiny/$c/saddle/saddle0__$n.csv" <<'EOF'
 t,j,x1,x2,q,y1,y2,e1,e2
 0,0,0.7,0,1,0.7,0,0,0
 1,0,1.0,0.3,1,1.0,0.3,0,0

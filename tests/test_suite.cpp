@@ -138,6 +138,10 @@ TEST(SuiteFile, ErrorsNameTheFileLineFieldAndReason) {
                 "{name: hybrid, controller: hybrid}\n  - {name: hybrid, controller: switching}"),
        "duplicate name 'hybrid'"},
       {"name: [unclosed\n", "bad.yaml:"},
+      {replaced("controller: hybrid}", "controller: \"ompl:RRTConnect\"}"),
+       "bad.yaml:6: contenders[0]: plan_iterations: required for planner contenders"},
+      {replaced("controller: hybrid}", "controller: \"ompl:PRMstar\", plan_iterations: 100}"),
+       "contenders[0].controller: planner PRMstar is not reproducible"},
   };
   for (const Case& c : cases) {
     const std::string e = errorOf(c.text);
@@ -237,19 +241,41 @@ long journalLines(const fs::path& f) {
   return std::count(s.begin(), s.end(), '\n');
 }
 
-TEST_F(SmokeSuite, AKilledRunResumesWithoutLosingOrDuplicatingTrials) {
-  const fs::path dir = tempDir("killed");
-  const std::string out = dir.string();
-  std::vector<std::string> args = {HB_BINARY, "run",       kSmoke, "--out",
-                                   out,       "--threads", "1",    "--no-progress"};
+// Starts `hybridbench run SMOKE --out DIR --threads 1` and returns once its journal holds
+// `lines` lines (or after 5 minutes).
+pid_t startRunUntil(const fs::path& dir, long lines) {
+  std::vector<std::string> args = {HB_BINARY,    "run",       kSmoke, "--out",
+                                   dir.string(), "--threads", "1",    "--no-progress"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  ASSERT_EQ(::posix_spawn(&pid, HB_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  if (::posix_spawn(&pid, HB_BINARY, nullptr, nullptr, argv.data(), environ) != 0) return -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  while (journalLines(dir / "journal.csv") < 100 && std::chrono::steady_clock::now() < deadline)
+  while (journalLines(dir / "journal.csv") < lines && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return pid;
+}
+
+TEST_F(SmokeSuite, ASecondRunOnTheSameDirectoryIsRefusedWhileTheFirstRuns) {
+  const fs::path dir = tempDir("two_runs");
+  const pid_t pid = startRunUntil(dir, 20);
+  ASSERT_GT(pid, 0);
+  const RunResult second = runBinary("run " + kSmoke + " --out " + dir.string() + " --no-progress");
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the first run finished before the second started";
+  EXPECT_NE(second.code, 0);
+  EXPECT_NE(second.err.find("another hybridbench run is writing this directory"), std::string::npos)
+      << second.err;
+}
+
+TEST_F(SmokeSuite, AKilledRunResumesWithoutLosingOrDuplicatingTrials) {
+  const fs::path dir = tempDir("killed");
+  const std::string out = dir.string();
+  const pid_t pid = startRunUntil(dir, 100);
+  ASSERT_GT(pid, 0);
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
