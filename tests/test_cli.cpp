@@ -10,31 +10,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;  // stdout and stderr
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using hb::testing::CliRun;
+using hb::testing::run;
+using hb::testing::slurp;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("hb_cli_test_" + name);

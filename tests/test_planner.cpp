@@ -17,6 +17,7 @@
 #include "bench/cli/trial.hpp"
 #include "environments/environment_loader.hpp"
 #include "planners/ompl_planner.hpp"
+#include "tests/cli_run.hpp"
 
 namespace fs = std::filesystem;
 using namespace hb;
@@ -312,27 +313,9 @@ TEST(PlannerBadInput, UnknownPlannerStartAndGoalInCollision) {
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using hb::testing::CliRun;
+using hb::testing::run;
+using hb::testing::slurp;
 
 long lines(const std::string& s) {
   return std::count(s.begin(), s.end(), '\n');

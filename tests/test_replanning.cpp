@@ -15,16 +15,13 @@
 #include "core/simulator.hpp"
 #include "environments/environment_loader.hpp"
 #include "planners/homotopy.hpp"
+#include "tests/test_systems.hpp"
 
 using namespace hb;
 
 namespace {
 
-Vec vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using hb::testing::vec2;
 
 // u = (1, 0) in mode 0, (0, 1) in mode 1.
 class TwoDirections final : public Controller {

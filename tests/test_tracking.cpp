@@ -10,17 +10,14 @@
 #include "bench/cli/trial.hpp"
 #include "environments/environment_loader.hpp"
 #include "planners/path_tracker.hpp"
+#include "tests/test_systems.hpp"
 
 namespace fs = std::filesystem;
 using namespace hb;
 
 namespace {
 
-Vec vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using hb::testing::vec2;
 
 TrackedPath straight(int n) {
   std::vector<Point2> p;
