@@ -1,20 +1,28 @@
 // `hybridbench run | merge | plot` (see suite_commands.hpp).
 #include "suite/suite_commands.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <set>
+#include <tuple>
 
 #include "bench/cli/errors.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
+#include "suite/input_identity.hpp"
 #include "suite/suite_results.hpp"
 #include "suite/suite_runner.hpp"
 
 #ifndef HB_SOURCE_DIR
 #define HB_SOURCE_DIR "."
 #endif
+
+extern char** environ;
 
 namespace hb {
 
@@ -47,12 +55,47 @@ std::pair<int, int> parseShard(const std::string& s) {
   return {i, n};
 }
 
+// Runs results/plot_suite.py on DIR as an argument vector (fork + exec, no shell): a directory
+// name is data, never a command. Returns the script's exit code (127: it could not start).
 int plot(const fs::path& dir, int dpi) {
   const std::string script = std::string(HB_SOURCE_DIR) + "/results/plot_suite.py";
-  std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir.string() + "'";
-  if (dpi > 0) cmd += " --dpi " + std::to_string(dpi);
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+  std::vector<std::string> args = {"/usr/bin/python3", script, dir.string()};
+  if (dpi > 0) args.insert(args.end(), {"--dpi", std::to_string(dpi)});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  pid_t pid = 0;
+  if (::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    std::fprintf(stderr, "plot: cannot start %s\n", argv[0]);
+    return 127;
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The shard directories of a merge, checked before anything is written: each one a finished or
+// interrupted run directory of the same suite, on the same inputs.
+struct ShardDir {
+  fs::path dir;
+  int index = 0, count = 0;
+  InputIdentity inputs;
+};
+
+ShardDir readShardDir(const std::string& d) {
+  ShardDir s;
+  s.dir = d;
+  for (const char* f : {"suite.yaml", "source.txt", "shard.txt", "inputs.json", "journal.csv"})
+    if (!fs::is_regular_file(s.dir / f))
+      throw UsageError(d + ": not a suite result directory (no " + f + ")");
+  std::string shardText = readAll(s.dir / "shard.txt");
+  shardText = shardText.substr(0, shardText.find('\n'));
+  std::tie(s.index, s.count) = parseShard(shardText);
+  s.inputs =
+      InputIdentity::fromJson(readAll(s.dir / "inputs.json"), (s.dir / "inputs.json").string());
+  return s;
 }
 
 }  // namespace
@@ -62,6 +105,7 @@ Command addRun(CLI::App& app) {
   struct Opts {
     std::string suite, out, shard = "0/1";
     int threads = 0;
+    std::string onChange = "refuse";
     bool noProgress = false, plot = false;
   };
   auto o = std::make_shared<Opts>();
@@ -72,14 +116,20 @@ Command addRun(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "Run slice I of N (groups with index mod N = I)");
   cmd->add_flag("--no-progress", o->noProgress, "No progress output");
   cmd->add_flag("--plot", o->plot, "Draw figures and report.md afterwards (hybridbench plot)");
+  cmd->add_option("--on-change", o->onChange,
+                  "When --out holds trials of other inputs (suite, maps, program): refuse | "
+                  "restart (discard them)");
   return [o] {
     if (o->threads < 0) throw UsageError("--threads: must be >= 0");
+    if (o->onChange != "refuse" && o->onChange != "restart")
+      throw UsageError("--on-change: must be refuse or restart (got '" + o->onChange + "')");
     const auto [shard, shards] = parseShard(o->shard);
     const SuiteSpec spec = asUsage([&] { return loadSuite(o->suite); });
     const SuitePlan plan = asUsage([&] { return planSuite(spec); });
     RunOptions r;
     r.out = o->out, r.threads = o->threads, r.shard = shard, r.shards = shards;
     r.progress = !o->noProgress;
+    r.restartOnChange = o->onChange == "restart";
     const RunReport rep = runSuite(spec, plan, r);
     std::printf("%s: %ld trials (%ld run now, %ld resumed) in %.1f s, %.1f trials/s -> %s\n",
                 spec.name.c_str(), rep.trialsTotal, rep.trialsRun, rep.trialsResumed,
@@ -99,42 +149,64 @@ Command addMerge(CLI::App& app) {
   cmd->add_option("dirs", o->dirs, "Shard result directories")->required();
   cmd->add_option("--out", o->out, "Merged result directory")->required();
   return [o] {
-    std::string text, source;
+    std::vector<ShardDir> shards;
     std::set<int> seen;
-    int count = -1;
-    RecordMap records;
-    fs::create_directories(o->out);
     for (const std::string& d : o->dirs) {
-      const std::string t = readAll(fs::path(d) / "suite.yaml");
-      if (!text.empty() && t != text)
+      shards.push_back(readShardDir(d));
+      const ShardDir& s = shards.back();
+      const ShardDir& first = shards.front();
+      if (readAll(s.dir / "suite.yaml") != readAll(first.dir / "suite.yaml"))
         throw UsageError(d + ": holds another suite's results than " + o->dirs.front());
-      text = t;
-      source = readAll(fs::path(d) / "source.txt");
-      source = source.substr(0, source.find('\n'));
-      std::string shardText = readAll(fs::path(d) / "shard.txt");
-      shardText = shardText.substr(0, shardText.find('\n'));
-      const auto [i, n] = parseShard(shardText);
-      if (count >= 0 && n != count)
-        throw UsageError(d + ": a shard of " + std::to_string(n) + ", not of " +
-                         std::to_string(count));
-      count = n;
-      if (!seen.insert(i).second)
-        throw UsageError(d + ": shard " + std::to_string(i) + " given twice");
-      for (auto& [k, r] : TrialJournal::read(fs::path(d) / "journal.csv")) records.emplace(k, r);
-      if (fs::exists(fs::path(d) / "arcs"))
-        fs::copy(fs::path(d) / "arcs", fs::path(o->out) / "arcs",
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      if (s.count != first.count)
+        throw UsageError(d + ": a shard of " + std::to_string(s.count) + ", not of " +
+                         std::to_string(first.count));
+      if (const auto diff = first.inputs.differenceTo(s.inputs))
+        throw UsageError(d + ": ran on other inputs than " + o->dirs.front() + ": " + *diff);
+      if (!seen.insert(s.index).second)
+        throw UsageError(d + ": shard " + std::to_string(s.index) + " given twice");
     }
+    const int count = shards.front().count;
     if (static_cast<int>(seen.size()) != count)
       throw UsageError("merge: got " + std::to_string(seen.size()) + " of " +
                        std::to_string(count) + " shards");
+    const std::string text = readAll(shards.front().dir / "suite.yaml");
+    std::string source = readAll(shards.front().dir / "source.txt");
+    source = source.substr(0, source.find('\n'));
     const SuiteSpec spec = asUsage([&] { return parseSuite(text, source); });
     const SuitePlan plan = asUsage([&] { return planSuite(spec); });
+    // The merged files are computed from the maps on disk now: they must be the shards' maps.
+    const InputIdentity now = identifyInputs(spec);
+    if (const auto diff = shards.front().inputs.differenceTo(now))
+      throw UsageError("merge: " + *diff + " since the shards ran");
+    RecordMap records;
+    for (const ShardDir& s : shards)
+      for (auto& [k, r] : TrialJournal::read(s.dir / "journal.csv")) records.emplace(k, r);
     const fs::path out = o->out;
-    fs::create_directories(out);
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw UsageError("--out: " + out.string() + " exists and is not a directory");
+    if (fs::exists(out / "journal.csv")) {  // a merge again: only onto the same inputs
+      if (!fs::is_regular_file(out / "inputs.json"))
+        throw UsageError("--out: " + out.string() +
+                         " holds trials of unknown inputs; use a new --out");
+      const InputIdentity was =
+          InputIdentity::fromJson(readAll(out / "inputs.json"), (out / "inputs.json").string());
+      if (const auto diff = was.differenceTo(now))
+        throw UsageError("--out: " + out.string() + " holds results of other inputs: " + *diff);
+    }
+    try {
+      fs::create_directories(out);
+    } catch (const fs::filesystem_error& e) {
+      throw UsageError("--out: cannot create " + out.string() + ": " + e.code().message());
+    }
+    for (const ShardDir& s : shards)
+      if (fs::exists(s.dir / "arcs"))
+        fs::copy(s.dir / "arcs", out / "arcs",
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     writeFileAtomically(out / "suite.yaml", text);
     writeFileAtomically(out / "source.txt", source + "\n");
     writeFileAtomically(out / "shard.txt", "0/1\n");
+    writeFileAtomically(out / "inputs.json", now.toJson());
     {
       TrialJournal journal(out / "journal.csv");
       std::vector<TrialRecord> all;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "bench/cli/errors.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/trial.hpp"
+#include "suite/input_identity.hpp"
 #include "suite/suite_results.hpp"
 
 namespace hb {
@@ -31,27 +33,75 @@ std::string readAll(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// DIR belongs to one suite (its bytes are kept in DIR/suite.yaml) and one shard.
-void prepareDir(const SuiteSpec& spec, const RunOptions& o) {
-  fs::create_directories(o.out);
-  const fs::path copy = o.out / "suite.yaml";
+// --out must be a directory we can create or use; say so with the option's name, not as a raw
+// filesystem error, before anything is written.
+void checkOutDir(const fs::path& out) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw UsageError("--out: " + out.string() + " exists and is not a directory");
+  if (fs::exists(st)) return;
+  fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  while (!fs::exists(parent, ec) && parent.has_parent_path() && parent != parent.parent_path())
+    parent = parent.parent_path();
+  if (fs::exists(parent, ec) && !fs::is_directory(parent, ec))
+    throw UsageError("--out: " + parent.string() + " is not a directory");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    throw UsageError("--out: cannot create " + out.string() + " (" + parent.string() +
+                     " is not writable)");
+}
+
+// What makes an existing DIR unusable for this run (empty: nothing); read-only.
+std::string changedInputs(const SuiteSpec& spec, const RunOptions& o, const InputIdentity& now) {
+  const fs::path copy = o.out / "suite.yaml", inputs = o.out / "inputs.json";
   if (fs::exists(copy) && readAll(copy) != spec.text)
-    throw UsageError(o.out.string() + ": holds the results of another suite file (" +
-                     copy.string() + " differs from " + spec.file + "); use a new --out");
-  if (!fs::exists(copy)) writeFileAtomically(copy, spec.text);
+    return "the suite file changed (" + copy.string() + " differs from " + spec.file + ")";
+  if (fs::exists(inputs)) {
+    const InputIdentity was = InputIdentity::fromJson(readAll(inputs), inputs.string());
+    if (const auto d = was.differenceTo(now)) return *d + " since this run started";
+  } else if (fs::exists(o.out / "journal.csv") && fs::file_size(o.out / "journal.csv") > 0) {
+    return "it holds trials without an inputs.json (an older hybridbench): they cannot be checked";
+  }
+  return {};
+}
+
+// DIR belongs to one suite with one set of inputs (suite.yaml, inputs.json) and one shard. A
+// change of inputs refuses the run, or with --on-change restart discards the old trials (under
+// the journal's lock, so a run still writing the directory is never cut).
+std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions& o) {
+  checkOutDir(o.out);
+  const InputIdentity now = identifyInputs(spec, o.program);
+  const std::string changed = changedInputs(spec, o, now);
+  if (!changed.empty() && !o.restartOnChange)
+    throw UsageError(o.out.string() + ": " + changed +
+                     "; resume with the same inputs, use a new --out, or --on-change restart");
   const fs::path shard = o.out / "shard.txt";
   const std::string mine = std::to_string(o.shard) + "/" + std::to_string(o.shards) + "\n";
-  if (fs::exists(shard) && readAll(shard) != mine) {
+  if (changed.empty() && fs::exists(shard) && readAll(shard) != mine) {
     std::string theirs = readAll(shard);
     theirs = theirs.substr(0, theirs.find('\n'));
     throw UsageError(o.out.string() + ": holds shard " + theirs + " of this suite, not --shard " +
                      mine.substr(0, mine.size() - 1));
   }
-  if (!fs::exists(shard)) writeFileAtomically(shard, mine);
+  try {
+    fs::create_directories(o.out);
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError("--out: cannot create " + o.out.string() + ": " + e.code().message());
+  }
+  auto journal = std::make_unique<TrialJournal>(o.out / "journal.csv");
+  if (!changed.empty()) {
+    std::fprintf(stderr, "%s: %s: starting over (--on-change restart)\n", o.out.c_str(),
+                 changed.c_str());
+    journal->clear();
+    fs::remove_all(o.out / "arcs");
+  }
+  writeFileAtomically(o.out / "suite.yaml", spec.text);
+  writeFileAtomically(o.out / "inputs.json", now.toJson());
+  writeFileAtomically(shard, mine);
   // merge resolves the suite's relative map paths from here.
-  if (!fs::exists(o.out / "source.txt"))
-    writeFileAtomically(o.out / "source.txt",
-                        fs::absolute(spec.file).lexically_normal().string() + "\n");
+  writeFileAtomically(o.out / "source.txt",
+                      fs::absolute(spec.file).lexically_normal().string() + "\n");
+  return journal;
 }
 
 std::string arcPath(const TrialTask& t) {
@@ -217,8 +267,8 @@ RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOption
   const auto t0 = Clock::now();
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     throw UsageError("--shard: must be I/N with 0 <= I < N");
-  prepareDir(spec, o);
-  TrialJournal journal(o.out / "journal.csv");
+  const std::unique_ptr<TrialJournal> journalFile = prepareDir(spec, o);
+  TrialJournal& journal = *journalFile;
   RunReport report;
   report.trialsResumed = static_cast<long>(journal.records().size());
   std::vector<const TrialGroup*> mine;

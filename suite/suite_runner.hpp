@@ -20,6 +20,11 @@ struct RunOptions {
   int threads = 0;  // 0 = all hardware threads
   int shard = 0, shards = 1;
   bool progress = true;  // progress on stderr: a bar on a terminal, periodic lines otherwise
+  // When DIR holds trials of other inputs (suite, maps, program: see input_identity.hpp): false
+  // refuses the run (UsageError naming what changed), true discards them and starts over.
+  bool restartOnChange = false;
+  std::filesystem::path program;  // the executable whose bytes identify the program (default:
+                                  // this process's own)
 };
 
 struct RunReport {
@@ -33,7 +38,8 @@ struct RunReport {
 TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& task,
                           const std::filesystem::path& dir);
 
-// Throws UsageError when DIR holds another suite's results or another shard's.
+// Throws UsageError when DIR holds another shard's results, or results of other inputs (unless
+// restartOnChange), or --out cannot be a directory.
 RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& options);
 
 }  // namespace hb

@@ -167,6 +167,13 @@ TrialJournal::~TrialJournal() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+void TrialJournal::clear() {
+  if (::ftruncate(fd_, 0) != 0)
+    throw std::runtime_error(file_.string() + ": cannot truncate: " + std::strerror(errno));
+  records_.clear();
+  append({});
+}
+
 void TrialJournal::append(const std::vector<TrialRecord>& batch) {
   std::string text;
   if (::lseek(fd_, 0, SEEK_END) == 0) text = journalColumns() + "\n";

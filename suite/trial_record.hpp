@@ -56,6 +56,8 @@ class TrialJournal {
   bool contains(const std::string& key) const { return records_.count(key) > 0; }
   // Appends the batch with one write() and fsync(); duplicates of recorded keys are dropped.
   void append(const std::vector<TrialRecord>& batch);
+  // Discards every record (the file keeps its lock and restarts with its header).
+  void clear();
 
   // Reads a journal without opening it for writing (merge).
   static std::map<std::string, TrialRecord> read(const std::filesystem::path& file);

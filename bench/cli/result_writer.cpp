@@ -1,26 +1,67 @@
+// Result files (see result_writer.hpp).
 #include "bench/cli/result_writer.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
 namespace hb {
 
+namespace {
+
+// write(2) all of `content` to fd, retrying short writes and EINTR; false on an error (errno).
+bool writeAll(int fd, const std::string& content) {
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// fsync of a directory, so a rename in it survives a power loss, not only a kill.
+void syncDirectory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // best effort: some file systems do not open directories
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+// The temporary file is written, fsync'ed, renamed over `path` and the directory fsync'ed: a
+// reader sees the old file or the new one, after a kill or a power loss alike. On any failure the
+// temporary is removed and the error names `path`.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& content) {
   std::string tmpName = ".";
   tmpName += path.filename().string();
   tmpName += ".tmp.";
   tmpName += std::to_string(::getpid());
   const std::filesystem::path tmp = path.parent_path() / tmpName;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  const auto fail = [&](const std::string& what, int err) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path.string() + ": " + what + ": " + std::strerror(err));
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail("cannot write", EISDIR);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
+  if (!writeAll(fd, content) || ::fsync(fd) != 0) {
+    const int err = errno;
+    ::close(fd);
+    fail("cannot write", err);
   }
-  std::filesystem::rename(tmp, path);
+  if (::close(fd) != 0) fail("cannot write", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot replace", errno);
+  syncDirectory(path.parent_path());
 }
 
 namespace {
