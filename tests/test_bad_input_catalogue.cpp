@@ -1,0 +1,337 @@
+// The catalogue of bad inputs: command lines, map files and suite files that must each be refused
+// the same way - exit code 2, exactly one line of output under 200 characters that names the
+// option (or the file and field), and nothing written (no file or directory appears in the
+// working directory the command ran in). Every entry of the issue tracker's reports of odd input
+// is here, with the common mistakes a new user makes.
+//
+// Each case runs `hybridbench` in a fresh directory holding only the case's files, as an argument
+// vector (fork + exec: no shell), so arguments with quotes, control bytes or binary garbage reach
+// the program exactly.
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace hb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  std::string name;                          // the test's name
+  std::vector<std::string> args;             // after the program name
+  std::map<std::string, std::string> files;  // written into the case's directory first
+  std::string mentions;                      // the message must contain this (option or field)
+};
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result runIn(const fs::path& dir, const std::vector<std::string>& args) {
+  int pipefd[2];
+  if (::pipe(pipefd) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipefd[1], 1);
+    ::dup2(pipefd[1], 2);
+    ::close(pipefd[0]);
+    ::close(pipefd[1]);
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    ::dup2(devnull, 0);
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    // A refusal is immediate: a case still running after a minute, or growing past 2 GB, has
+    // been accepted (SIGALRM and the limit survive exec). Sanitizer builds reserve terabytes of
+    // address space for their shadow memory, so they run without the memory limit.
+    ::alarm(60);
+#if !defined(__SANITIZE_ADDRESS__)
+    const rlimit mem{2UL << 30, 2UL << 30};
+    ::setrlimit(RLIMIT_AS, &mem);
+#endif
+    std::vector<std::string> all = {HB_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(HB_BINARY, argv.data());
+    ::_exit(127);
+  }
+  ::close(pipefd[1]);
+  Result r;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(pipefd[0], buf, sizeof buf)) > 0;)
+    r.out.append(buf, static_cast<std::size_t>(n));
+  ::close(pipefd[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::set<std::string> listing(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    names.insert(fs::relative(e.path(), dir).string());
+  return names;
+}
+
+// ---- the inputs ------------------------------------------------------------------------------
+
+const std::string kMap = R"(name: m
+bounds: {lo: [-1, -1.5], hi: [4, 1.5]}
+target: [3, 0]
+obstacles:
+  - {name: d, type: circle, center: [1, 0], radius: 0.1}
+starts:
+  - {name: s, position: [0, 0.2]}
+)";
+
+// kMap with `from` replaced by `to`.
+std::string map(const std::string& from, const std::string& to) {
+  std::string s = kMap;
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos) return "kMap has no " + from;
+  return s.replace(at, from.size(), to);
+}
+
+const std::string kSuite = R"(name: s
+seed: 1
+environments:
+  - {name: m, file: map.yaml}
+contenders:
+  - {name: single, controller: single-barrier}
+start_sets:
+  - {name: pts, kind: points, points: [[0, 0.3]]}
+noise:
+  - {kind: separatrix}
+eps: [0.01, 0.02]
+goal_radius: 0.05
+)";
+
+std::string suite(const std::string& from, const std::string& to) {
+  std::string s = kSuite;
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos) return "kSuite has no " + from;
+  return s.replace(at, from.size(), to);
+}
+
+// A case that runs `check-env map.yaml` on kMap edited.
+BadInput badMap(const std::string& name, const std::string& from, const std::string& to,
+                const std::string& mentions) {
+  return {name, {"check-env", "map.yaml"}, {{"map.yaml", map(from, to)}}, mentions};
+}
+BadInput badMapText(const std::string& name, const std::string& text, const std::string& mentions) {
+  return {name, {"check-env", "map.yaml"}, {{"map.yaml", text}}, mentions};
+}
+// A case that runs the suite (kSuite edited) on kMap into out/.
+BadInput badSuite(const std::string& name, const std::string& from, const std::string& to,
+                  const std::string& mentions) {
+  return {name,
+          {"run", "suite.yaml", "--out", "out", "--no-progress"},
+          {{"suite.yaml", suite(from, to)}, {"map.yaml", kMap}},
+          mentions};
+}
+// simulate on Example 5.1 with extra options.
+BadInput badSimulate(const std::string& name, std::vector<std::string> extra,
+                     const std::string& mentions) {
+  std::vector<std::string> args = {"simulate", "--example", "5.1", "--out", "out"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return {name, args, {}, mentions};
+}
+
+std::vector<BadInput> catalogue() {
+  std::vector<BadInput> c = {
+      // ---- the command line ----
+      {"UnknownSubcommand", {"rnu", "suite.yaml"}, {}, "rnu"},
+      {"UnknownOption", {"margins", "--bogus", "3"}, {}, "--bogus"},
+      badSimulate("HorizonTooLong", {"--horizon", "1e9"}, "--horizon"),
+      badSimulate("HoldTimeTiny", {"--noise", "uniform", "--eps", "0.01", "--tau", "1e-9"},
+                  "--tau"),
+      badSimulate("HoldTimeDenormal", {"--noise", "uniform", "--eps", "0.01", "--tau", "5e-324"},
+                  "--tau"),
+      badSimulate("StepTiny", {"--step", "1e-300"}, "--step"),
+      badSimulate("HorizonNaN", {"--horizon", "nan"}, "--horizon"),
+      badSimulate("HorizonNegative", {"--horizon", "-1"}, "--horizon"),
+      badSimulate("SeedNegative", {"--seed", "-1"}, "--seed"),
+      badSimulate("SeedTooLarge", {"--seed", "99999999999999999999999"}, "--seed"),
+      badSimulate("SigmaNegative", {"--noise", "gaussian", "--eps", "0.01", "--sigma", "-1"},
+                  "--sigma"),
+      badSimulate("EpsNegative", {"--noise", "uniform", "--eps", "-0.1"}, "--eps"),
+      badSimulate("EpsInfinite", {"--noise", "uniform", "--eps", "inf"}, "--eps"),
+      badSimulate("GoalRadiusNotAboveEps",
+                  {"--noise", "uniform", "--eps", "0.1", "--goal-radius", "0.05"},
+                  "--goal-radius"),
+      badSimulate("MuNotAboveOne", {"--mu", "1"}, "--mu"),
+      badSimulate("LambdaZero", {"--lambda", "0"}, "--lambda"),
+      badSimulate("MuMinusLambdaNotAboveOne", {"--mu", "1.5", "--lambda", "0.6"}, "lambda"),
+      badSimulate("GammaNaN", {"--gamma", "nan"}, "--gamma"),
+      badSimulate("StartOneComponent", {"--start", "1"}, "--start"),
+      badSimulate("StartNotANumber", {"--start", "a,b"}, "--start"),
+      badSimulate("StartNaN", {"--start", "nan,0"}, "--start"),
+      badSimulate("UnknownController", {"--controller", "nope"}, "--controller"),
+      badSimulate("UnknownNoise", {"--noise", "nope"}, "--noise"),
+      badSimulate("UnknownIntegrator", {"--integrator", "euler"}, "--integrator"),
+      badSimulate("ModeOutOfRange", {"--mode", "7"}, "--mode"),
+      badSimulate("RecordEveryZero", {"--record-every", "0"}, "--record-every"),
+      badSimulate("ControlBytesInAnOption", {"--controller", "a\x1b[2J\x07z"}, "--controller"),
+      badSimulate("BinaryGarbage", {"--noise", std::string(3000, '\xff')}, "--noise"),
+      {"SetsSpacingTiny",
+       {"sets", "--example", "5.1", "--spacing", "1e-6", "--out", "sets.csv"},
+       {},
+       "--spacing"},
+      {"SetsOutIsADirectory",
+       {"sets", "--example", "5.1", "--out", "adir"},
+       {{"adir/keep", "x"}},
+       "--out"},
+      {"MarginsNoFlag", {"margins", "--example", "9.9"}, {}, "--example"},
+      {"PlanBenchNegativeTime",
+       {"plan-bench", "--env", "map.yaml", "--planners", "RRTConnect", "--runs", "1", "--time",
+        "-1", "--out", "out"},
+       {{"map.yaml", kMap}},
+       "--time"},
+      {"CheckEnvMissingFile", {"check-env", "missing.yaml"}, {}, "missing.yaml"},
+      {"RunOutIsAFile",
+       {"run", "suite.yaml", "--out", "afile", "--no-progress"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}, {"afile", "x"}},
+       "--out"},
+      {"RunThreadsNegative",
+       {"run", "suite.yaml", "--out", "out", "--threads", "-1"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--threads"},
+      {"RunShardOutOfRange",
+       {"run", "suite.yaml", "--out", "out", "--shard", "3/2"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--shard"},
+      {"RunOnChangeUnknown",
+       {"run", "suite.yaml", "--out", "out", "--on-change", "maybe"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--on-change"},
+      {"RunSuiteMissing", {"run", "nope.yaml", "--out", "out"}, {}, "nope.yaml"},
+      {"MergeMissingShards", {"merge", "a", "b", "--out", "merged"}, {}, "a: not a suite result"},
+      {"PlotNotAResultDirectory", {"plot", "."}, {}, "trials.csv"},
+
+      // ---- map files ----
+      badMap("MapHugeCoordinate", "center: [1, 0]", "center: [1e200, 0]", "center"),
+      badMap("MapObstacleOutsideTheWorkspace", "center: [1, 0]", "center: [100, 0]", "d"),
+      badMapText("MapPolygonNear1e200",
+                 map("{name: d, type: circle, center: [1, 0], radius: 0.1}",
+                     "{name: p, type: polygon, vertices: [[1e200, 0], [1.0000001e200, 0], "
+                     "[1e200, 1e200]]}"),
+                 "map.yaml:"),
+      badMap("MapNegativeRadius", "radius: 0.1", "radius: -0.1", "radius"),
+      badMap("MapRadiusNaN", "radius: 0.1", "radius: .nan", "radius"),
+      badMap("MapRadiusTiny", "radius: 0.1", "radius: 1e-300", "radius"),
+      badMap("MapUnknownKey", "target: [3, 0]", "target: [3, 0]\ntargte: [3, 0]", "targte"),
+      badMap("MapTargetInsideObstacle", "target: [3, 0]", "target: [1, 0]", "target"),
+      badMap("MapStartInsideObstacle", "position: [0, 0.2]", "position: [1, 0.05]", "s"),
+      badMap("MapEmptyBounds", "hi: [4, 1.5]", "hi: [-1, 1.5]", "bounds"),
+      badMap("MapHugeBarrierWidth", "starts:", "controller: {barrier_width: 4294967296}\nstarts:",
+             "barrier_width"),
+      badMap("MapMuNotAboveOne", "starts:", "controller: {mu: 0.5}\nstarts:", "mu"),
+      badMap("MapNameDotDot", "name: m", "name: ..", "name"),
+      badMap("MapNameWithSlash", "name: m", "name: a/b", "name"),
+      badMap("MapObstacleNameDotDot", "{name: d,", "{name: ..,", "name"),
+      badMapText("MapSelfIntersectingPolygon",
+                 map("{name: d, type: circle, center: [1, 0], radius: 0.1}",
+                     "{name: p, type: polygon, vertices: [[0, 0], [1, 1], [1, 0], [0, 1]]}"),
+                 "vertices"),
+      badMapText("MapPolygonTwoVertices",
+                 map("{name: d, type: circle, center: [1, 0], radius: 0.1}",
+                     "{name: p, type: polygon, vertices: [[0, 0], [1, 1]]}"),
+                 "vertices"),
+      badMap("MapUnknownObstacleType", "type: circle", "type: blob", "type"),
+      badMap("MapCenterThreeComponents", "center: [1, 0]", "center: [1, 0, 0]", "center"),
+      badMap("MapTargetNotANumber", "target: [3, 0]", "target: [x, 0]", "target"),
+      badMapText("MapNotYaml", "{{{{ [[[ :::", "map.yaml"),
+      badMapText("MapEmpty", "", "map.yaml"),
+      badMapText("MapBinaryGarbage", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) +
+                                         std::string(500, '\x90'),
+                 "map.yaml"),
+
+      // ---- suite files ----
+      badSuite("SuiteRandomCountOverflow", "{name: pts, kind: points, points: [[0, 0.3]]}",
+               "{name: pts, kind: random, count: 3000000}", "count"),
+      badSuite("SuiteTrialsHuge", "goal_radius: 0.05", "goal_radius: 0.05\ntrials: 2000000000",
+               "trials"),
+      badSuite("SuiteGridHuge", "{name: pts, kind: points, points: [[0, 0.3]]}",
+               "{name: pts, kind: grid, size: [100000, 100000]}", "size"),
+      badSuite("SuiteHorizonHuge", "goal_radius: 0.05", "goal_radius: 0.05\nhorizon: 2147483647",
+               "horizon"),
+      badSuite("SuiteEpsRangeTinyStep", "eps: [0.01, 0.02]",
+               "eps: {start: 0.001, stop: 0.02, step: 1e-12}", "eps"),
+      badSuite("SuiteContenderNameDotDot", "{name: single,", "{name: ..,", "name"),
+      badSuite("SuiteStartSetNameWithSlash", "{name: pts,", "{name: ../x,", "name"),
+      badSuite("SuiteGoalRadiusNotAboveEps", "goal_radius: 0.05", "goal_radius: 0.01",
+               "goal_radius"),
+      badSuite("SuiteEpsEmpty", "eps: [0.01, 0.02]", "eps: []", "eps"),
+      badSuite("SuiteEpsNegative", "eps: [0.01, 0.02]", "eps: [-0.01, 0.02]", "eps"),
+      badSuite("SuiteSeedNegative", "seed: 1", "seed: -1", "seed"),
+      badSuite("SuiteUnknownKey", "seed: 1", "seed: 1\nsed: 2", "sed"),
+      badSuite("SuiteMapMissing", "file: map.yaml", "file: nope.yaml", "nope.yaml"),
+      badSuite("SuiteNameMissing", "name: s\n", "", "name"),
+      badSuite("SuiteDuplicateContender", "  - {name: single, controller: single-barrier}",
+               "  - {name: single, controller: single-barrier}\n"
+               "  - {name: single, controller: single-barrier}",
+               "single"),
+      badSuite("SuiteUnknownController", "controller: single-barrier", "controller: nope",
+               "controller"),
+      badSuite("SuiteUnknownNoise", "kind: separatrix", "kind: nope", "kind"),
+      badSuite("SuitePlannerWithoutIterations", "controller: single-barrier",
+               "controller: \"ompl:RRTConnect\"", "plan_iterations"),
+      badSuite("SuiteRepeatedEps", "eps: [0.01, 0.02]", "eps: [0.02, 0.01, 0.02]", "eps"),
+      {"SuiteOnABadMap",
+       {"run", "suite.yaml", "--out", "out", "--no-progress"},
+       {{"suite.yaml", kSuite}, {"map.yaml", map("center: [1, 0]", "center: [1e200, 0]")}},
+       "center"},
+  };
+  return c;
+}
+
+class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
+  const BadInput& in = GetParam();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("hb_catalogue_" + std::to_string(::getpid())) / in.name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& [name, text] : in.files) {
+    fs::create_directories((dir / name).parent_path());
+    std::ofstream(dir / name, std::ios::binary) << text;
+  }
+  const std::set<std::string> before = listing(dir);
+  const Result r = runIn(dir, in.args);
+  EXPECT_EQ(r.code, 2) << r.out;
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "not one line: " << r.out;
+  EXPECT_LT(r.out.size(), 200u) << r.out;
+  for (unsigned char ch : r.out.substr(0, r.out.size() - 1))
+    EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "unprintable byte " << int(ch) << " in " << r.out;
+  EXPECT_NE(r.out.find(in.mentions), std::string::npos) << "does not name " << in.mentions << ": "
+                                                        << r.out;
+  EXPECT_EQ(listing(dir), before) << "something was written";
+  for (const auto& [name, text] : in.files) {
+    std::ifstream f(dir / name, std::ios::binary);
+    const std::string now((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(now, text) << name << " was changed";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(BadInputCatalogueSize, HoldsAtLeastSixtyCases) { EXPECT_GE(catalogue().size(), 60u); }
+
+INSTANTIATE_TEST_SUITE_P(All, BadInputCatalogue, ::testing::ValuesIn(catalogue()),
+                         [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+
+}  // namespace
+}  // namespace hb
