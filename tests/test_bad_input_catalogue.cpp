@@ -33,6 +33,9 @@ struct BadInput {
   std::string mentions;                      // the message must contain this (option or field)
 };
 
+// gtest prints a failing case by its name, not as bytes.
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
 struct Result {
   int code = -1;
   std::string out;  // stdout and stderr together
