@@ -14,6 +14,9 @@
 #include <numbers>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
+#include "environments/map_limits.hpp"
 #include "environments/yaml_fields.hpp"
 
 namespace hb {
@@ -308,8 +311,40 @@ double clippedArea(const std::vector<Point2>& subject, const std::vector<Point2>
 
 namespace {
 
+namespace lim = map_limits;
+
 bool inBox(const Point2& p, const Point2& lo, const Point2& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+// The outline of a box or polygon obstacle (a box's four corners, counter-clockwise).
+std::vector<Point2> outlineOf(const ObstacleSpec& ob) {
+  if (ob.kind == ObstacleKind::kPolygon) return ob.vertices;
+  const Eigen::Rotation2Dd r(ob.angle);
+  std::vector<Point2> out;
+  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
+    out.push_back(ob.center + r * s.cwiseProduct(ob.halfExtents));
+  return out;
+}
+
+// Whether the obstacle and the closed workspace box share a point (touching counts).
+bool overlapsBox(const ObstacleSpec& ob, const Point2& lo, const Point2& hi) {
+  if (ob.kind == ObstacleKind::kCircle) {
+    const Point2 nearest = ob.center.cwiseMax(lo).cwiseMin(hi);
+    return (ob.center - nearest).norm() <= ob.radius;
+  }
+  const std::vector<Point2> outline = outlineOf(ob);
+  const std::vector<Point2> box = {lo, Point2(hi.x(), lo.y()), hi, Point2(lo.x(), hi.y())};
+  for (const Point2& v : outline)
+    if (inBox(v, lo, hi)) return true;
+  for (const Point2& c : box)
+    if (pointInPolygon(c, outline)) return true;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    for (std::size_t k = 0; k < box.size(); ++k)
+      if (segmentsIntersect(outline[i], outline[(i + 1) % outline.size()], box[k],
+                            box[(k + 1) % box.size()]))
+        return true;
+  return false;
 }
 
 const std::vector<std::string> kTopKeys = {"name",   "description",    "bounds",
@@ -331,26 +366,76 @@ class Reader : public YamlReader {
   EnvironmentSpec environment(const YAML::Node& root) const;
 
  private:
+  // Numbers with the documented ranges of map_limits.hpp.
+  Point2 position(const Field& f) const;  // a point with |x|, |y| <= kMaxCoordinate
+  double size(const Field& f) const;      // a length in [kMinSize, kMaxSize]
+  double inRange(const Field& f, double lo, double hi, const std::string& what) const;
+  std::vector<Field> boundedList(const Field& f, std::size_t max, const std::string& what) const;
   std::vector<Point2> ring(const Field& f) const;
 
   // --- the map's parts
   void bounds(const Field& f, EnvironmentSpec& spec) const;
-  ObstacleSpec obstacle(const Field& f) const;
+  ObstacleSpec obstacle(const Field& f, const EnvironmentSpec& spec) const;
   void circle(const MapView& view, ObstacleSpec& ob) const;
   void box(const MapView& view, ObstacleSpec& ob) const;
   void polygon(const MapView& view, ObstacleSpec& ob) const;
   std::vector<std::vector<Point2>> parts(const Field& f, const std::vector<Point2>& outline) const;
   NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
   StartRegion startRegion(const Field& f, const EnvironmentSpec& spec) const;
-  void controller(const Field& f, MapControllerParameters& out) const;
+  void controller(const Field& f, const EnvironmentSpec& spec, MapControllerParameters& out) const;
+  void barrierWidth(const Field& f, const EnvironmentSpec& spec,
+                    MapControllerParameters& out) const;
   void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
+
+  mutable std::size_t totalVertices_ = 0;  // over all polygons and parts so far
 };
+
+Point2 Reader::position(const Field& f) const {
+  const Point2 p = point(f);
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(p[k]) <= lim::kMaxCoordinate) continue;
+    fail(list(f)[static_cast<std::size_t>(k)],
+         "coordinates must lie in [-" + formatValue(lim::kMaxCoordinate) + ", " +
+             formatValue(lim::kMaxCoordinate) + "] m (got " + formatValue(p[k]) + ")");
+  }
+  return p;
+}
+
+double Reader::inRange(const Field& f, double lo, double hi, const std::string& what) const {
+  const double v = number(f);
+  if (v < lo || v > hi) {
+    fail(f, "must be in [" + formatValue(lo) + ", " + formatValue(hi) + "]" + what + " (got " +
+                formatValue(v) + ")");
+  }
+  return v;
+}
+
+double Reader::size(const Field& f) const {
+  positive(f);  // the plain "must be > 0" first: the common mistake gets the plain message
+  return inRange(f, lim::kMinSize, lim::kMaxSize, " m");
+}
+
+// A list of at most `max` items, refused by its length before any item is read.
+std::vector<Field> Reader::boundedList(const Field& f, std::size_t max,
+                                       const std::string& what) const {
+  if (f.node.IsSequence() && f.node.size() > max) {
+    fail(f, "at most " + std::to_string(max) + " " + what + " (got " +
+                std::to_string(f.node.size()) + ")");
+  }
+  return list(f);
+}
 
 // A polygon outline: >= 3 points, simple, made counter-clockwise (vertex numbers in messages are
 // the file's, since the check runs before any reversal).
 std::vector<Point2> Reader::ring(const Field& f) const {
+  const std::vector<Field> items = boundedList(f, lim::kMaxPolygonVertices, "vertices");
+  totalVertices_ += items.size();
+  if (totalVertices_ > lim::kMaxTotalVertices) {
+    fail(f, "the map's polygons and parts have more than " +
+                std::to_string(lim::kMaxTotalVertices) + " vertices in all");
+  }
   std::vector<Point2> pts;
-  for (const Field& item : list(f)) pts.push_back(point(item));
+  for (const Field& item : items) pts.push_back(position(item));
   if (pts.size() < 3) {
     fail(f, "a polygon needs at least 3 vertices (got " + std::to_string(pts.size()) + ")");
   }
@@ -366,6 +451,23 @@ std::vector<Point2> Reader::ring(const Field& f) const {
     }
     fail(f, "polygon is not simple: " + edge(bad->first) + " and " + edge(bad->second) + " meet");
   }
+  // Simple at the loader's relative tolerance, but also of a size the distance queries resolve
+  // and not a needle of (nearly) collinear vertices.
+  Point2 lo = pts.front(), hi = pts.front();
+  for (const Point2& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  if (extent < lim::kMinSize) {
+    fail(f, "polygon is too small: extent " + formatValue(extent) + " m < " +
+                formatValue(lim::kMinSize) + " m");
+  }
+  const double area = std::abs(polygonSignedArea(pts));
+  if (!(area >= lim::kMinRelativeArea * extent * extent)) {
+    fail(f, "polygon is degenerate: area " + formatValue(area) + " < " +
+                formatValue(lim::kMinRelativeArea) + " x extent^2 (collinear vertices?)");
+  }
   makeCounterClockwise(pts);
   return pts;
 }
@@ -373,10 +475,15 @@ std::vector<Point2> Reader::ring(const Field& f) const {
 void Reader::bounds(const Field& f, EnvironmentSpec& spec) const {
   const MapView view = map(f);
   checkKeys(view, kBoundsKeys, "");
-  spec.boundsLo = point(required(view, "lo"));
-  spec.boundsHi = point(required(view, "hi"));
+  spec.boundsLo = position(required(view, "lo"));
+  spec.boundsHi = position(required(view, "hi"));
   for (int k = 0; k < 2; ++k) {
-    if (spec.boundsLo[k] < spec.boundsHi[k]) continue;
+    if (spec.boundsLo[k] < spec.boundsHi[k]) {
+      if (spec.boundsHi[k] - spec.boundsLo[k] >= lim::kMinExtent) continue;
+      fail(f, "hi[" + std::to_string(k) + "] - lo[" + std::to_string(k) +
+                  "] = " + formatValue(spec.boundsHi[k] - spec.boundsLo[k]) +
+                  " must be >= " + formatValue(lim::kMinExtent) + " m");
+    }
     fail(f, "lo[" + std::to_string(k) + "] = " + formatValue(spec.boundsLo[k]) + " must be < hi[" +
                 std::to_string(k) + "] = " + formatValue(spec.boundsHi[k]));
   }
@@ -388,7 +495,7 @@ void Reader::requireInBounds(const Field& f, const Point2& p, const EnvironmentS
               formatPoint(spec.boundsHi));
 }
 
-ObstacleSpec Reader::obstacle(const Field& f) const {
+ObstacleSpec Reader::obstacle(const Field& f, const EnvironmentSpec& spec) const {
   const MapView view = map(f);
   ObstacleSpec ob;
   ob.line = f.line;
@@ -411,24 +518,31 @@ ObstacleSpec Reader::obstacle(const Field& f) const {
   if (ob.kind == ObstacleKind::kCircle) circle(view, ob);
   if (ob.kind == ObstacleKind::kBox) box(view, ob);
   if (ob.kind == ObstacleKind::kPolygon) polygon(view, ob);
+  // Far outside it would only mislead: no effect on any trial, but a nearest obstacle for the
+  // critical-point search and a broadphase tree spanning astronomical distances.
+  if (!overlapsBox(ob, spec.boundsLo, spec.boundsHi)) {
+    fail(f, "obstacle '" + ob.name + "' lies wholly outside bounds " + formatPoint(spec.boundsLo) +
+                " - " + formatPoint(spec.boundsHi));
+  }
   return ob;
 }
 
 void Reader::circle(const MapView& view, ObstacleSpec& ob) const {
-  ob.center = point(required(view, "center"));
-  ob.radius = positive(required(view, "radius"));
+  ob.center = position(required(view, "center"));
+  ob.radius = size(required(view, "radius"));
 }
 
 void Reader::box(const MapView& view, ObstacleSpec& ob) const {
-  ob.center = point(required(view, "center"));
+  ob.center = position(required(view, "center"));
   const Field sizeField = required(view, "size");
   if (!sizeField.node.IsSequence() || sizeField.node.size() != 2) {
     fail(sizeField, "must be full sizes [width, height] (got " + describe(sizeField.node) + ")");
   }
   const std::vector<Field> wh = list(sizeField);
-  ob.halfExtents = Point2(positive(wh[0]), positive(wh[1])) / 2;
+  ob.halfExtents = Point2(size(wh[0]), size(wh[1])) / 2;
   if (const Field* angle = view.find("angle_deg")) {
-    ob.angle = number(*angle) * std::numbers::pi / 180;
+    ob.angle =
+        inRange(*angle, -lim::kMaxAngleDeg, lim::kMaxAngleDeg, " degrees") * std::numbers::pi / 180;
   }
 }
 
@@ -453,7 +567,7 @@ std::vector<std::vector<Point2>> Reader::parts(const Field& f,
   const double area = polygonSignedArea(outline);
   const double tol = 1e-9 * area;
   std::vector<std::vector<Point2>> out;
-  const std::vector<Field> items = list(f);
+  const std::vector<Field> items = boundedList(f, lim::kMaxPolygonVertices, "parts");
   if (items.empty()) fail(f, "must list at least one convex part");
   for (const Field& item : items) {
     std::vector<Point2> part = ring(item);
@@ -488,7 +602,7 @@ NamedStart Reader::start(const Field& f, const EnvironmentSpec& spec) const {
   s.line = f.line;
   s.name = name(required(view, "name"));
   const Field pos = required(view, "position");
-  s.position = point(pos);
+  s.position = position(pos);
   requireInBounds(pos, s.position, spec);
   return s;
 }
@@ -499,9 +613,15 @@ StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) con
   StartRegion r;
   r.line = f.line;
   r.name = name(required(view, "name"));
-  r.lo = point(required(view, "lo"));
-  r.hi = point(required(view, "hi"));
-  if (const Field* c = view.find("count")) r.count = count(*c);
+  r.lo = position(required(view, "lo"));
+  r.hi = position(required(view, "hi"));
+  if (const Field* c = view.find("count")) {
+    r.count = count(*c);
+    if (r.count > lim::kMaxRegionCount) {
+      fail(*c, "must be <= " + std::to_string(lim::kMaxRegionCount) + " (got " +
+                   std::to_string(r.count) + ")");
+    }
+  }
   for (int k = 0; k < 2; ++k) {
     if (r.lo[k] < r.hi[k]) continue;
     fail(f, "lo[" + std::to_string(k) + "] = " + formatValue(r.lo[k]) + " must be < hi[" +
@@ -514,23 +634,60 @@ StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) con
   return r;
 }
 
-// The paper's constraints: mu > 1, lambda > 0, gamma > 0 (Assumption 4.2).
-void Reader::controller(const Field& f, MapControllerParameters& out) const {
+// The paper's constraints: mu > 1, lambda > 0, gamma > 0 (Assumption 4.2), mu - lambda > 1 (the
+// hybrid controller's, checked here when the map gives both), with the upper ends of
+// map_limits.hpp.
+void Reader::controller(const Field& f, const EnvironmentSpec& spec,
+                        MapControllerParameters& out) const {
   if (f.node.IsNull()) return;
   const MapView view = map(f);
   checkKeys(view, kControllerKeys, "");
-  if (const Field* w = view.find("barrier_width")) out.barrierWidth = positive(*w);
+  barrierWidth(f, spec, out);
   if (const Field* m = view.find("mu")) {
     out.mu = number(*m);
     if (*out.mu <= 1) fail(*m, "must be > 1 (got " + m->node.Scalar() + ")");
+    inRange(*m, 1, lim::kMaxMu, "");
   }
-  if (const Field* l = view.find("lambda")) out.lambda = positive(*l);
-  if (const Field* g = view.find("gamma")) out.gamma = positive(*g);
+  if (const Field* l = view.find("lambda")) {
+    out.lambda = positive(*l);
+    inRange(*l, 0, lim::kMaxMu, "");
+    if (out.mu && *out.mu - *out.lambda <= 1) {
+      fail(*l, "mu - lambda must be > 1 (mu " + formatValue(*out.mu) + ", lambda " +
+                   formatValue(*out.lambda) + ")");
+    }
+  }
+  if (const Field* g = view.find("gamma")) {
+    out.gamma = positive(*g);
+    inRange(*g, 0, lim::kMaxGamma, "");
+  }
   if (const Field* a = view.find("wedge_half_angle_deg")) {
     const double deg = number(*a);
     if (deg <= 0 || deg > 45) fail(*a, "must be in (0, 45] degrees (got " + a->node.Scalar() + ")");
     out.wedgeHalfAngle = deg * std::numbers::pi / 180;
   }
+}
+
+// The barrier width, given or defaulted, must suit the workspace (see map_limits.hpp): `f` is
+// the controller map, or the root when the map has none.
+void Reader::barrierWidth(const Field& f, const EnvironmentSpec& spec,
+                          MapControllerParameters& out) const {
+  const double diag = (spec.boundsHi - spec.boundsLo).norm();
+  const double lo = lim::kMinBarrierFraction * diag, hi = lim::kMaxBarrierFraction * diag;
+  const std::string range = "[" + formatValue(lo) + ", " + formatValue(hi) + "] (" +
+                            formatValue(lim::kMinBarrierFraction) + " - " +
+                            formatValue(lim::kMaxBarrierFraction) + " x the workspace diagonal " +
+                            formatValue(diag) + ")";
+  const MapView view = f.node.IsMap() ? map(f) : MapView{f, {}, {}};
+  if (const Field* w = view.find("barrier_width")) {
+    out.barrierWidth = positive(*w);
+    if (*out.barrierWidth < lo || *out.barrierWidth > hi)
+      fail(*w, "must be in " + range + " (got " + formatValue(*out.barrierWidth) + ")");
+    return;
+  }
+  if (lim::kDefaultBarrierWidth >= lo && lim::kDefaultBarrierWidth <= hi) return;
+  fail(Field{f.node, "controller.barrier_width", f.line},
+       "missing, and the default " + formatValue(lim::kDefaultBarrierWidth) + " is outside " +
+           range + ": give one");
 }
 
 // Names must be unique within a list, so later messages and result rows can use them as keys.
@@ -564,22 +721,33 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   spec.target = point(targetField);
   spec.targetLine = targetField.line;
   requireInBounds(targetField, spec.target, spec);
-  if (const Field* v = view.find("vehicle_radius")) spec.vehicleRadius = nonNegative(*v);
+  if (const Field* v = view.find("vehicle_radius")) {
+    spec.vehicleRadius = nonNegative(*v);
+    inRange(*v, 0, (spec.boundsHi - spec.boundsLo).norm(), " (up to the workspace diagonal)");
+  }
 
-  std::vector<Field> items =
-      view.find("obstacles") ? list(*view.find("obstacles")) : std::vector<Field>{};
-  for (const Field& item : items) spec.obstacles.push_back(obstacle(item));
-  checkUniqueNames(spec.obstacles, items, file());
+  const auto items = [&](const char* key, std::size_t max, const char* what) {
+    const Field* f = view.find(key);
+    return f ? boundedList(*f, max, what) : std::vector<Field>{};
+  };
+  std::vector<Field> fields = items("obstacles", lim::kMaxObstacles, "obstacles");
+  for (const Field& item : fields) spec.obstacles.push_back(obstacle(item, spec));
+  checkUniqueNames(spec.obstacles, fields, file());
 
-  items = view.find("starts") ? list(*view.find("starts")) : std::vector<Field>{};
-  for (const Field& item : items) spec.starts.push_back(start(item, spec));
-  checkUniqueNames(spec.starts, items, file());
+  fields = items("starts", lim::kMaxStarts, "starts");
+  for (const Field& item : fields) spec.starts.push_back(start(item, spec));
+  checkUniqueNames(spec.starts, fields, file());
 
-  items = view.find("start_regions") ? list(*view.find("start_regions")) : std::vector<Field>{};
-  for (const Field& item : items) spec.startRegions.push_back(startRegion(item, spec));
-  checkUniqueNames(spec.startRegions, items, file());
+  fields = items("start_regions", lim::kMaxStartRegions, "start regions");
+  for (const Field& item : fields) spec.startRegions.push_back(startRegion(item, spec));
+  checkUniqueNames(spec.startRegions, fields, file());
 
-  if (const Field* c = view.find("controller")) controller(*c, spec.controller);
+  const Field* c = view.find("controller");
+  if (c && !c->node.IsNull()) {
+    controller(*c, spec, spec.controller);
+  } else {
+    barrierWidth(c ? *c : rootField, spec, spec.controller);  // the default must suit the map
+  }
   return spec;
 }
 

@@ -16,11 +16,24 @@ namespace hb {
 
 namespace {
 
-// Messages are one line whatever a name or a yaml-cpp message contains.
-std::string oneLine(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  std::replace(s.begin(), s.end(), '\r', ' ');
-  return s;
+// Messages are one line of printable text whatever a name or a yaml-cpp message contains:
+// newlines become spaces, other control bytes and DEL are written as \xNN.
+std::string oneLine(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
 }
 
 std::string formatMessage(const std::string& file, int line, const std::string& field,
@@ -35,8 +48,8 @@ FileError::FileError(std::string file, int line, std::string field, std::string 
     : std::runtime_error(formatMessage(file, line, field, reason)),
       file_(std::move(file)),
       line_(line),
-      field_(oneLine(std::move(field))),
-      reason_(oneLine(std::move(reason))) {}
+      field_(oneLine(field)),
+      reason_(oneLine(reason)) {}
 
 std::string joinKeys(const std::vector<std::string>& keys) {
   std::string out;
@@ -75,6 +88,11 @@ bool isQuoted(const YAML::Node& node) {
   return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
 }
 
+std::string clipped(const std::string& s) {
+  constexpr std::size_t kMax = 40;
+  return s.size() <= kMax ? s : s.substr(0, kMax) + "...";
+}
+
 // How a node looks, for "(got ...)".
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "null";
@@ -83,8 +101,8 @@ std::string describe(const YAML::Node& node) {
     const std::size_t n = node.size();
     return "a list of " + std::to_string(n) + (n == 1 ? " item" : " items");
   }
-  if (isQuoted(node)) return "the string \"" + node.Scalar() + "\"";
-  return node.Scalar();
+  if (isQuoted(node)) return "the string \"" + clipped(node.Scalar()) + "\"";
+  return clipped(node.Scalar());
 }
 
 std::string formatValue(double v) {
@@ -110,13 +128,23 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   }
 }
 
-std::string readTextFile(const std::string& path) {
+std::string readTextFile(const std::string& path, std::size_t maxBytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in chunks and stop past the limit, so a huge (or endless, e.g. /dev/zero) input is
+  // refused without holding it.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > maxBytes) {
+      throw FileError(
+          path, 0, "(file)",
+          "larger than " + std::to_string(maxBytes) + " bytes (the limit for this file)");
+    }
+  }
   if (in.bad()) throw FileError(path, 0, "(file)", "read error");
-  return text.str();
+  return text;
 }
 
 int YamlReader::integer(const Field& f) const {
@@ -144,7 +172,8 @@ MapView YamlReader::map(const Field& f) const {
     if (!it->first.IsScalar())
       fail(keyField, "keys must be plain words (got " + describe(it->first) + ")");
     const std::string key = it->first.Scalar();
-    Field child{it->second, childPath(f.path, key), lineOf(it->second, keyLine)};
+    // The key goes into messages: clipped, so a binary key cannot make a 2 KB "one line".
+    Field child{it->second, childPath(f.path, clipped(key)), lineOf(it->second, keyLine)};
     // yaml-cpp keeps both copies of a repeated key and lookups see the first; refuse instead.
     if (view.members.count(key)) {
       fail(Field{it->first, child.path, keyLine},
@@ -217,14 +246,18 @@ std::string YamlReader::text(const Field& f) const {
   return f.node.Scalar();
 }
 
-// Names end up in file names, CSV columns and command-line options, so keep them plain.
+// Names end up in file and directory names, CSV columns and command-line options, so keep them
+// plain: no '/', no "." or "..", nothing hidden, nothing longer than a file name should be.
 std::string YamlReader::name(const Field& f) const {
   const std::string s = text(f);
-  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-  });
+  const bool plain = !s.empty() && s.size() <= kMaxNameLength && s.front() != '.' &&
+                     std::all_of(s.begin(), s.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+                     });
   if (!plain) {
-    fail(f, "must be a non-empty name of letters, digits, '_', '-', '.' (got \"" + s + "\")");
+    fail(f, "must be a name of 1-" + std::to_string(kMaxNameLength) +
+                " letters, digits, '_', '-', '.', not starting with '.' (got \"" + clipped(s) +
+                "\")");
   }
   return s;
 }

@@ -16,6 +16,12 @@
 
 namespace hb {
 
+// Input files (maps, suites) larger than this are refused unread: yaml-cpp holds a tree many
+// times the text's size.
+inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+// Longest name (map, obstacle, start, contender, ...): names become file names.
+inline constexpr std::size_t kMaxNameLength = 64;
+
 // A file that cannot be read or does not say something valid. LINE is 1-based; it is 0 (and left
 // out of what()) only when there is no line to blame, e.g. a file that cannot be opened.
 class FileError : public std::runtime_error {
@@ -66,8 +72,11 @@ std::string formatPoint(const Point2& p);
 
 // Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message).
 YAML::Node parseYaml(const std::string& text, const std::string& file);
-// Reads a whole file; failure to open or read becomes FileError(path, 0, "(file)", reason).
-std::string readTextFile(const std::string& path);
+// Reads a whole file; failure to open or read, or a file longer than maxBytes, becomes
+// FileError(path, 0, "(file)", reason).
+std::string readTextFile(const std::string& path, std::size_t maxBytes = kMaxFileBytes);
+// At most 40 characters of s ("..." appended when cut), for echoing input in messages.
+std::string clipped(const std::string& s);
 
 class YamlReader {
  public:
@@ -91,7 +100,8 @@ class YamlReader {
   bool boolean(const Field& f) const;  // true | false
   std::string text(const Field& f) const;
   // Names end up in file names, CSV columns and command-line options, so keep them plain:
-  // letters, digits, '_', '-', '.'.
+  // 1..kMaxNameLength letters, digits, '_', '-', '.', not starting with '.' (so never "." or
+  // "..", never a hidden file, never a path).
   std::string name(const Field& f) const;
   Point2 point(const Field& f) const;
 
