@@ -42,6 +42,14 @@ std::vector<ObstacleSpec> cutAlongLength(const ObstacleSpec& box, double piece) 
   return parts;
 }
 
+// The mode is a bit per pair in an int. Checked before the blades are cut into pieces, since a
+// map with many saddles would otherwise build millions of pieces before being refused.
+const std::vector<std::array<ObstacleSpec, 2>>& checkedPairs(
+    const std::vector<std::array<ObstacleSpec, 2>>& pairs) {
+  if (pairs.size() > 30) throw std::invalid_argument("hybrid: more than 30 wedge pairs (saddles)");
+  return pairs;
+}
+
 }  // namespace
 
 BladeHybridController::Parts BladeHybridController::layout(
@@ -72,7 +80,7 @@ BladeHybridController::BladeHybridController(
     const std::vector<ObstacleSpec>& obstacles,
     const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs, double vehicleRadius,
     const Point2& target, Barrier barrier, HysteresisParameters parameters)
-    : parts_(layout(obstacles, wedgePairs, barrier.width())),
+    : parts_(layout(obstacles, checkedPairs(wedgePairs), barrier.width())),
       field_(parts_.specs, vehicleRadius),
       obstacles_(static_cast<int>(obstacles.size())),
       pairs_(static_cast<int>(wedgePairs.size())),
@@ -80,7 +88,6 @@ BladeHybridController::BladeHybridController(
       barrier_(barrier),
       p_(parameters) {
   validate(p_);
-  if (pairs_ > 30) throw std::invalid_argument("hybrid: more than 30 wedge pairs (saddles)");
 }
 
 Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {

@@ -44,6 +44,13 @@ double tinyDistance(const Point2& x) {
   return 1e-13 * (1.0 + x.cwiseAbs().maxCoeff());
 }
 
+fcl::Transform3d liftedPose(const Point2& center, double angle) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tf.translation() << center.x(), center.y(), kLift + 0.5 * kHeight;
+  return tf;
+}
+
 // One obstacle as the queries see it: the 2-D data for inside tests and normals, and its FCL
 // object (whose user data points back here).
 struct Entry {
@@ -56,7 +63,31 @@ struct Entry {
   std::vector<Point2> ring;            // polygon, counter-clockwise, no repeated vertices
   std::vector<Point2> outwardNormals;  // polygon, one per edge ring[i] -> ring[i + 1]
   std::unique_ptr<fcl::CollisionObjectd> object;
+  // Broadphase stand-ins for a long box (see ObstacleField's constructor): consecutive pieces
+  // along its length whose union is the box; the tree holds them instead of `object`, and the
+  // narrow phase still runs on `object`.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> proxies;
 };
+
+// The most pieces a long box is cut into for the broadphase.
+constexpr int kMaxProxies = 4096;
+
+// Cuts a box entry's long axis into pieces of about `piece` for the broadphase (nothing if it is
+// not longer than two pieces).
+void addProxies(Entry& e, const ObstacleSpec& spec, double piece) {
+  const int axis = spec.halfExtents.x() >= spec.halfExtents.y() ? 0 : 1;
+  const double length = 2 * spec.halfExtents[axis];
+  if (!(piece > 0) || length <= 2 * piece) return;
+  const int n = static_cast<int>(std::min(std::ceil(length / piece), double{kMaxProxies}));
+  Point2 size = 2 * spec.halfExtents;
+  size[axis] = length / n;
+  const auto shape = std::make_shared<fcl::Boxd>(size.x(), size.y(), kHeight);
+  const Point2 along = e.rotation.col(axis);
+  for (int i = 0; i < n; ++i) {
+    const Point2 c = spec.center + along * (-0.5 * length + (i + 0.5) * length / n);
+    e.proxies.push_back(std::make_unique<fcl::CollisionObjectd>(shape, liftedPose(c, spec.angle)));
+  }
+}
 
 struct Candidate {
   double signedDistance = kInf;  // sd_O(x), vehicle radius not yet subtracted
@@ -64,13 +95,6 @@ struct Candidate {
   Point2 gradient = Point2::Zero();
   int obstacle = -1;
 };
-
-fcl::Transform3d liftedPose(const Point2& center, double angle) {
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  tf.translation() << center.x(), center.y(), kLift + 0.5 * kHeight;
-  return tf;
-}
 
 void requireFinite(const Point2& p, const std::string& what) {
   if (!p.allFinite()) throw std::invalid_argument(what + ": non-finite coordinate");
@@ -347,6 +371,7 @@ struct BroadphaseData {
   const fcl::CollisionObjectd* probe = nullptr;
   ObstacleFilter filter;
   Candidate best;
+  int lastEvaluated = -1;  // pieces of one long box come in runs: evaluate the box once per run
 };
 
 bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
@@ -358,8 +383,12 @@ bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
     minDistance = pruneBound(q.best.signedDistance);
     return false;
   }
-  const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
-  if (c.signedDistance < q.best.signedDistance) q.best = c;
+  if (entry.index != q.lastEvaluated) {
+    // A second evaluation of the same box (through another of its pieces) could not change best.
+    q.lastEvaluated = entry.index;
+    const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
+    if (c.signedDistance < q.best.signedDistance) q.best = c;
+  }
   minDistance = pruneBound(q.best.signedDistance);
   return false;  // never stop early: another obstacle may still be nearer
 }
@@ -417,7 +446,8 @@ struct ObstacleField::Impl {
   }
 };
 
-ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius)
+ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
+                             double broadphasePiece)
     : impl_(std::make_unique<Impl>()) {
   if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius)) {
     throw std::invalid_argument("ObstacleField: vehicle radius must be finite and >= 0");
@@ -429,9 +459,15 @@ ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicle
   for (std::size_t i = 0; i < impl_->specs.size(); ++i) {
     impl_->entries.push_back(makeEntry(impl_->specs[i], static_cast<int>(i)));
   }
-  for (Entry& e : impl_->entries) {
+  for (std::size_t i = 0; i < impl_->entries.size(); ++i) {
+    Entry& e = impl_->entries[i];
     e.object->setUserData(&e);
-    objects.push_back(e.object.get());
+    if (e.kind == ObstacleKind::kBox) addProxies(e, impl_->specs[i], broadphasePiece);
+    for (auto& proxy : e.proxies) {
+      proxy->setUserData(&e);
+      objects.push_back(proxy.get());
+    }
+    if (e.proxies.empty()) objects.push_back(e.object.get());
   }
   impl_->broadphase.registerObjects(objects);
   impl_->broadphase.setup();

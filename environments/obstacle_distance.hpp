@@ -70,7 +70,15 @@ class ObstacleField {
   // positive radius, a box without positive half extents, or a polygon with fewer than three
   // distinct vertices. Polygons use their outline (`vertices`, either orientation, must be
   // simple); `convexParts` is not needed.
-  ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius);
+  //
+  // broadphasePiece > 0: a box longer than two pieces enters the broadphase tree as consecutive
+  // pieces of about that length (at most 4096), each pointing back to the whole box, on which
+  // the narrow phase runs. A long thin box (a blocking blade across the map) has a bounding box
+  // covering most of the map, so without pieces every query evaluates it; with them only queries
+  // near one of its pieces do. The answers are the same minimum over the same narrow-phase
+  // results (only which of two exactly equally near obstacles is named may differ).
+  ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
+                double broadphasePiece = 0.0);
   // Convenience for region complements and other derived sets: one polygon obstacle per outline.
   static ObstacleField fromPolygons(const std::vector<std::vector<Point2>>& polygons,
                                     double vehicleRadius = 0.0);

@@ -346,6 +346,32 @@ TEST(ObstacleDistance, BroadphaseOnAManyObstacleMap) {
   EXPECT_LT(maxErr, kTol);
 }
 
+TEST(ObstacleDistance, LongBoxesCutForTheBroadphaseGiveTheSameAnswers) {
+  // Blades across a 60 m map (as check-env's region complements hold them) among disks: with
+  // broadphase pieces the answers are bit-identical to the uncut tree's and to brute force,
+  // inside the blades and near their ends included.
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> u(-30, 30), ur(0.2, 0.35), ua(-kPi, kPi);
+  std::vector<ObstacleSpec> specs;
+  for (int i = 0; i < 60; ++i) specs.push_back(circle({u(rng), u(rng)}, ur(rng)));
+  for (int i = 0; i < 40; ++i) specs.push_back(box({u(rng), u(rng)}, {40, 0.03}, ua(rng)));
+  specs.push_back(box({0, 0}, {0.01, 25}, 0.0));  // long along its y axis
+  const ObstacleField plain(specs, 0.05), cut(specs, 0.05, 1.5);
+  for (int i = 0; i < 5000; ++i) {
+    Point2 x(u(rng), u(rng));
+    if (i % 2) {  // half of the points near a blade's boundary (both sides)
+      const BoundarySample bs = sampleBoundary(specs[60 + (i / 2) % 41], rng);
+      x = bs.p + (i % 4 == 1 ? 1e-4 : -1e-4) * bs.n;
+    }
+    const ClearanceQuery a = plain.query(x), b = cut.query(x), c = cut.queryBruteForce(x);
+    ASSERT_EQ(a.distance, b.distance) << x.transpose();
+    EXPECT_EQ(a.obstacle, b.obstacle) << x.transpose();
+    EXPECT_EQ(a.nearest, b.nearest) << x.transpose();
+    EXPECT_EQ(a.gradient, b.gradient) << x.transpose();
+    EXPECT_EQ(b.distance, c.distance) << x.transpose();
+  }
+}
+
 TEST(ObstacleDistance, OverlappingObstaclesReportTheDeeper) {
   // Inside both boxes the answer is the deeper penetration, found by the broadphase too.
   const ObstacleField f({box({0, 0}, {1, 1}, 0), box({0.5, 0}, {0.1, 0.1}, 0)}, 0.0);

@@ -13,6 +13,7 @@
 #include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
+#include "environments/support_pairs.hpp"
 #include "planners/path_tracker.hpp"
 
 namespace hb {
@@ -20,8 +21,11 @@ namespace {
 
 constexpr double kDefaultWedgeHalfAngle = 37.5 * M_PI / 180.0;
 
-std::shared_ptr<const DistanceField> makeField(std::vector<ObstacleSpec> obstacles, double r) {
-  return std::make_shared<ObstacleDistanceField>(ObstacleField(std::move(obstacles), r));
+// broadphasePiece: see ObstacleField (cuts the long blades for the broadphase only).
+std::shared_ptr<const DistanceField> makeField(std::vector<ObstacleSpec> obstacles, double r,
+                                               double broadphasePiece = 0.0) {
+  return std::make_shared<ObstacleDistanceField>(
+      ObstacleField(std::move(obstacles), r, broadphasePiece));
 }
 
 Vec toVec(const Point2& p) {
@@ -38,13 +42,13 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
   f.singleBarrierCritical = criticalPoints(env, f);
   const double diag = (env.boundsHi - env.boundsLo).norm();
   const double h = env.controller.wedgeHalfAngle.value_or(kDefaultWedgeHalfAngle);
+  // Long enough to leave the workspace grown by the barrier width from anywhere inside it.
+  const double length = 1.2 * diag + 3 * width;
   for (const CriticalPoint& c : f.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Clearance near = f.obstacles->clearance(c.position);
     const Point2 b = (c.position - near.nearest).normalized();
     const ObstacleSpec& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
-    // Long enough to leave the workspace grown by the barrier width from anywhere inside it.
-    const double length = 1.2 * diag + 3 * width;
     const auto w = blockingBlades(o.name, o.line, near.nearest, b, h, length, 1e-3 * diag);
     for (int q = 0; q < 2; ++q)
       f.wedges[static_cast<std::size_t>(q)].push_back(w[static_cast<std::size_t>(q)]);
@@ -52,8 +56,10 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
   for (int q = 0; q < 2; ++q) {
     std::vector<ObstacleSpec> complement = env.obstacles;
     for (const ObstacleSpec& w : f.wedges[static_cast<std::size_t>(q)]) complement.push_back(w);
+    // Every blade crosses the map: in the broadphase as pieces, or each query would evaluate all
+    // of them (the O(saddles) per query that made check-env on 1000 disks take minutes).
     f.regionComplement[static_cast<std::size_t>(q)] =
-        makeField(std::move(complement), env.vehicleRadius);
+        makeField(std::move(complement), env.vehicleRadius, std::max(width, length / 64));
   }
   return f;
 }
@@ -86,53 +92,22 @@ std::string pointText(const Point2& p) {
 
 }  // namespace
 
-namespace {
-
-// Points on the boundary of an obstacle, about `step` apart.
-std::vector<Point2> boundarySamples(const ObstacleSpec& o, double step) {
-  std::vector<Point2> ring;
-  if (o.kind == ObstacleKind::kCircle) {
-    const int n = std::max(64, static_cast<int>(2 * M_PI * o.radius / step));
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      ring.push_back(o.center + o.radius * Point2(std::cos(a), std::sin(a)));
-    }
-    return ring;
-  }
-  std::vector<Point2> corners = o.vertices;
-  if (o.kind == ObstacleKind::kBox) {
-    const Eigen::Rotation2Dd r(o.angle);
-    corners.clear();
-    for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-      corners.push_back(o.center + r * s.cwiseProduct(o.halfExtents));
-  }
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    const Point2 a = corners[i], b = corners[(i + 1) % corners.size()];
-    const int n = std::max(1, static_cast<int>((b - a).norm() / step));
-    for (int k = 0; k < n; ++k) ring.push_back(a + (b - a) * (static_cast<double>(k) / n));
-  }
-  return ring;
-}
-
-}  // namespace
-
 std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double width) {
+  // A pile of overlapping obstacles has ~n^2/2 meeting pairs: list the first few.
+  constexpr std::size_t kMaxListed = 20;
   std::vector<std::string> reasons;
-  const std::size_t n = env.obstacles.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::vector<Point2> ring = boundarySamples(env.obstacles[i], width / 50);
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const ObstacleField other({env.obstacles[j]}, env.vehicleRadius);
-      double gap = std::numeric_limits<double>::infinity();
-      for (const Point2& p : ring) gap = std::min(gap, other.query(p).distance);
-      gap -= env.vehicleRadius;  // the vehicle must fit: both sides are inflated
-      if (gap >= 2 * width) continue;
-      reasons.push_back(
-          "the barrier supports of '" + env.obstacles[i].name + "' and '" + env.obstacles[j].name +
-          "' meet (gap " + formatNumber(std::round(gap * 1e4) / 1e4) + " < 2 x barrier width " +
-          formatNumber(width) + "): B(min d) has a kink there whose valley can hold the vehicle");
-    }
+  bool more = false;
+  for (const SupportMeeting& m : meetingSupportPairs(env, width, kMaxListed, &more)) {
+    const std::string& a = env.obstacles[static_cast<std::size_t>(m.first)].name;
+    const std::string& b = env.obstacles[static_cast<std::size_t>(m.second)].name;
+    reasons.push_back("the barrier supports of '" + a + "' and '" + b + "' meet (gap " +
+                      formatNumber(std::round(m.gap * 1e4) / 1e4) + " < 2 x barrier width " +
+                      formatNumber(width) +
+                      "): B(min d) has a kink there whose valley can hold the vehicle");
   }
+  if (more)
+    reasons.push_back("more barrier supports meet (the check stops after " +
+                      std::to_string(kMaxListed) + " pairs)");
   return reasons;
 }
 
