@@ -6,7 +6,7 @@
 //
 // File format (YAML 1.1 as read by yaml-cpp 0.7; coordinates in metres, angles in degrees):
 //
-//   name: paper_ex52            # required; letters, digits, '_', '-', '.'
+//   name: paper_ex52            # required; 1-64 of letters, digits, '_', '-', '.'; no leading '.'
 //   description: "..."          # optional string
 //   bounds: {lo: [-1, -2], hi: [4, 2]}   # required workspace box, lo < hi in each coordinate
 //   target: [3, 0]              # required, inside bounds (the closed box)
@@ -32,7 +32,9 @@
 //
 // Numbers are plain YAML numbers (no expressions; a quoted "0.5" is a string and refused); .nan
 // and .inf are refused. Unknown keys, duplicate keys, wrong types and missing required fields
-// are refused. Every refusal throws EnvironmentError with a one-line message
+// are refused, and so is anything outside the ranges of map_limits.hpp (coordinates, sizes,
+// parameters, counts; an obstacle wholly outside the workspace). Every refusal throws
+// EnvironmentError with a one-line message
 // `FILE:LINE: FIELD: reason`, e.g. `maps/x.yaml:12: obstacles[2].radius: must be > 0 (got -1)`.
 #pragma once
 

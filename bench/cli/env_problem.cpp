@@ -12,6 +12,7 @@
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
+#include "environments/map_limits.hpp"
 #include "environments/obstacle_distance_field.hpp"
 #include "environments/support_pairs.hpp"
 #include "planners/path_tracker.hpp"
@@ -37,7 +38,7 @@ Vec toVec(const Point2& p) {
 }  // namespace
 
 MapFields buildMapFields(const EnvironmentSpec& env) {
-  const double width = env.controller.barrierWidth.value_or(1.0);
+  const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);
   MapFields f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}};
   f.singleBarrierCritical = criticalPoints(env, f);
   const double diag = (env.boundsHi - env.boundsLo).norm();
