@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
+#include "bench/cli/trial.hpp"
 #include "environments/yaml_fields.hpp"
 #include "planners/planner_spec.hpp"
 #include "suite/suite_spec.hpp"
@@ -46,6 +49,12 @@ class SuiteReader : public YamlReader {
   // A number or a list of numbers, each > `above`.
   std::vector<double> numbers(const Field& f, double above) const;
   std::vector<std::string> names(const Field& f) const;
+  // A name that becomes part of file names: see limits::nameProblem.
+  std::string plainName(const Field& f) const;
+  // An integer in [1, max].
+  int countAtMost(const Field& f, int max) const;
+  // A number in (0, max].
+  double positiveAtMost(const Field& f, double max) const;
   SuiteEnvironment environment(const Field& f) const;
   std::vector<SuiteContender> contenders(const Field& f) const;
   void plannerFields(const MapView& view, ControllerSpec& c) const;
@@ -56,6 +65,7 @@ class SuiteReader : public YamlReader {
   void tolerance(const MapView& view, SuiteSpec& s, double& adversary, double& random) const;
   void arcs(const Field& f, SuiteSpec& s) const;
   void crossChecks(const MapView& view, const SuiteSpec& s) const;
+  void workChecks(const MapView& view, const SuiteSpec& s) const;
   template <class T>
   void uniqueNames(const std::vector<T>& items, const std::vector<Field>& fields) const;
 };
@@ -74,6 +84,25 @@ std::vector<double> SuiteReader::numbers(const Field& f, double above) const {
   return out;
 }
 
+std::string SuiteReader::plainName(const Field& f) const {
+  const std::string n = name(f);
+  const std::string problem = limits::nameProblem(n);
+  if (!problem.empty()) fail(f, "name '" + n + "' " + problem);
+  return n;
+}
+
+int SuiteReader::countAtMost(const Field& f, int max) const {
+  const int v = count(f);
+  if (v > max) fail(f, "must be <= " + std::to_string(max) + " (got " + f.node.Scalar() + ")");
+  return v;
+}
+
+double SuiteReader::positiveAtMost(const Field& f, double max) const {
+  const double v = positive(f);
+  if (v > max) fail(f, "must be <= " + limits::text(max) + " (got " + f.node.Scalar() + ")");
+  return v;
+}
+
 std::vector<std::string> SuiteReader::names(const Field& f) const {
   std::vector<std::string> out;
   for (const Field& item : list(f)) out.push_back(name(item));
@@ -82,12 +111,14 @@ std::vector<std::string> SuiteReader::names(const Field& f) const {
 
 template <class T>
 void SuiteReader::uniqueNames(const std::vector<T>& items, const std::vector<Field>& fields) const {
-  for (std::size_t i = 0; i < items.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (items[i].name == items[k].name)
-        fail(fields[std::min(i, fields.size() - 1)], "duplicate name '" + items[i].name +
-                                                         "' (first at line " +
-                                                         std::to_string(items[k].line) + ")");
+  std::map<std::string, int> first;  // name -> line; a map keeps this O(n log n)
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto [it, added] = first.emplace(items[i].name, items[i].line);
+    if (!added)
+      fail(fields[std::min(i, fields.size() - 1)], "duplicate name '" + items[i].name +
+                                                       "' (first at line " +
+                                                       std::to_string(it->second) + ")");
+  }
 }
 
 SuiteEnvironment SuiteReader::environment(const Field& f) const {
@@ -95,7 +126,7 @@ SuiteEnvironment SuiteReader::environment(const Field& f) const {
   checkKeys(view, kEnvKeys, "");
   SuiteEnvironment e;
   e.line = f.line;
-  e.name = name(required(view, "name"));
+  e.name = plainName(required(view, "name"));
   const Field* ex = view.find("example");
   const Field* file = view.find("file");
   if ((ex != nullptr) == (file != nullptr)) fail(f, "needs exactly one of 'example' and 'file'");
@@ -112,12 +143,19 @@ SuiteEnvironment SuiteReader::environment(const Field& f) const {
 
 void SuiteReader::plannerFields(const MapView& view, ControllerSpec& c) const {
   PlannerSpec& p = c.planner;
-  if (const Field* f = view.find("plan_time")) p.timeBudget = positive(*f);
-  if (const Field* f = view.find("plan_iterations")) p.iterationBudget = count(*f);
+  if (const Field* f = view.find("plan_time"))
+    p.timeBudget = positiveAtMost(*f, limits::kMaxPlanTime);
+  if (const Field* f = view.find("plan_iterations"))
+    p.iterationBudget = countAtMost(*f, limits::kMaxPlanIterations);
   if (const Field* f = view.find("objective")) p.objective = text(*f);
   if (const Field* f = view.find("simplify")) p.simplify = boolean(*f);
   if (const Field* f = view.find("clearance_margin")) p.clearanceMargin = nonNegative(*f);
-  if (const Field* f = view.find("resolution")) p.resolution = positive(*f);
+  if (const Field* f = view.find("resolution")) {
+    p.resolution = positive(*f);
+    if (p.resolution < limits::kMinPlanResolution)
+      fail(*f, "must be >= " + limits::text(limits::kMinPlanResolution) + " (got " +
+                   f->node.Scalar() + ")");
+  }
   if (const Field* f = view.find("replan_period")) p.replanPeriod = nonNegative(*f);
   if (const Field* f = view.find("lookahead")) p.tracker.lookahead = positive(*f);
   if (const Field* f = view.find("max_speed")) p.tracker.maxSpeed = positive(*f);
@@ -136,7 +174,7 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
   checkKeys(view, kContenderKeys, "");
   SuiteContender base;
   base.line = f.line;
-  base.name = name(required(view, "name"));
+  base.name = plainName(required(view, "name"));
   const Field kindField = required(view, "controller");
   ControllerSpec& c = base.controller;
   c.kind = text(kindField);
@@ -176,7 +214,11 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
   if (const Field* m = view.find("mu")) mus = numbers(*m, 1.0);
   if (const Field* l = view.find("lambda")) lambdas = numbers(*l, 0.0);
   if (const Field* g = view.find("gamma")) gammas = numbers(*g, 0.0);
-  const bool grid = mus.size() * lambdas.size() * gammas.size() > 1;
+  const std::size_t combinations = mus.size() * lambdas.size() * gammas.size();
+  if (combinations > static_cast<std::size_t>(limits::kMaxContenderGrid))
+    fail(f, "mu x lambda x gamma make " + std::to_string(combinations) +
+                " contenders, more than the limit " + std::to_string(limits::kMaxContenderGrid));
+  const bool grid = combinations > 1;
   std::vector<SuiteContender> out;
   for (double mu : mus)
     for (double lambda : lambdas)
@@ -218,7 +260,7 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
   checkKeys(view, kStartKeys, "");
   SuiteStartSet s;
   s.line = f.line;
-  s.name = name(required(view, "name"));
+  s.name = plainName(required(view, "name"));
   const Field kindField = required(view, "kind");
   const std::string kind = text(kindField);
   if (kind == "named") {
@@ -231,18 +273,21 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
   } else if (kind == "saddle") {
     s.kind = StartSetKind::kSaddle;
     if (const Field* r = view.find("radius")) s.radius = positive(*r);
-    if (const Field* c = view.find("count")) s.count = count(*c);
+    if (const Field* c = view.find("count")) s.count = countAtMost(*c, limits::kMaxSaddleOffsets);
     if (const Field* n = view.find("saddles")) s.saddles = count(*n);
   } else if (kind == "grid") {
     s.kind = StartSetKind::kGrid;
     const Field sizeField = required(view, "size");
     const std::vector<Field> n = list(sizeField);
     if (n.size() != 2) fail(sizeField, "must be [nx, ny] (got " + describe(sizeField.node) + ")");
-    s.size = {count(n[0]), count(n[1])};
+    s.size = {countAtMost(n[0], limits::kMaxGridStarts), countAtMost(n[1], limits::kMaxGridStarts)};
+    if (static_cast<double>(s.size[0]) * s.size[1] > limits::kMaxGridStarts)
+      fail(sizeField, "nx x ny = " + limits::text(static_cast<double>(s.size[0]) * s.size[1]) +
+                          " points, more than the limit " + limits::text(limits::kMaxGridStarts));
     if (const Field* m = view.find("margin")) s.margin = nonNegative(*m);
   } else if (kind == "random") {
     s.kind = StartSetKind::kRandom;
-    s.count = count(required(view, "count"));
+    s.count = countAtMost(required(view, "count"), limits::kMaxRandomStartsPerSet);
   } else {
     fail(kindField, "unknown kind '" + kind + "' (known: named, points, saddle, grid, random)");
   }
@@ -265,7 +310,7 @@ SuiteNoise SuiteReader::noise(const Field& f, double adversaryThreshold,
     fail(kindField, "unknown noise model '" + n.spec.kind + "' (known: " + known + ")");
   }
   if (const Field* t = view.find("tau")) n.spec.tau = positive(*t);
-  if (const Field* s = view.find("sigma")) n.spec.sigma = positive(*s);
+  if (const Field* s = view.find("sigma")) n.spec.sigma = positiveAtMost(*s, kMaxSigma);
   n.threshold = n.random() ? randomThreshold : adversaryThreshold;
   if (const Field* t = view.find("threshold")) {
     n.threshold = positive(*t);
@@ -283,11 +328,19 @@ std::vector<double> SuiteReader::epsGrid(const Field& f) const {
     const double b = positive(required(view, "stop"));
     const double h = positive(required(view, "step"));
     if (b < a) fail(f, "stop must be >= start");
-    const int n = static_cast<int>(std::floor((b - a) / h + 1e-9));
-    if (n > 10000) fail(f, "more than 10000 grid points");
+    // Counted in floating point: (b - a) / h may be far beyond any int.
+    const double points = std::floor((b - a) / h + 1e-9) + 1;
+    if (points > limits::kMaxSuiteEps)
+      fail(f, limits::text(points) + " grid points, more than the limit " +
+                  std::to_string(limits::kMaxSuiteEps));
+    const int n = static_cast<int>(points) - 1;
     for (int i = 0; i <= n; ++i) eps.push_back(std::stod(formatNumber(a + i * h)));
   } else {
-    for (const Field& item : list(f)) eps.push_back(positive(item));
+    const std::vector<Field> items = list(f);
+    if (items.size() > static_cast<std::size_t>(limits::kMaxSuiteEps))
+      fail(f, std::to_string(items.size()) + " values, more than the limit " +
+                  std::to_string(limits::kMaxSuiteEps));
+    for (const Field& item : items) eps.push_back(positive(item));
   }
   if (eps.empty()) fail(f, "needs at least one eps > 0");
   for (std::size_t i = 1; i < eps.size(); ++i)
@@ -299,14 +352,15 @@ void SuiteReader::limits(const MapView& view, SuiteSpec& s) const {
   SimulationOptions& o = s.simulation;
   o.recordArc = false;
   if (const Field* h = view.find("horizon")) o.horizon = positive(*h);
-  if (const Field* m = view.find("max_jumps")) o.maxJumps = count(*m);
+  if (const Field* m = view.find("max_jumps")) o.maxJumps = countAtMost(*m, limits::kMaxJumps);
   if (const Field* c = view.find("chattering")) {
     const MapView cv = map(*c);
     checkKeys(cv, {"jumps", "window"}, "");
-    if (const Field* j = cv.find("jumps")) o.chattering.jumps = count(*j);
+    if (const Field* j = cv.find("jumps"))
+      o.chattering.jumps = countAtMost(*j, limits::kMaxChatterJumps);
     if (const Field* w = cv.find("window")) o.chattering.window = positive(*w);
   }
-  if (const Field* t = view.find("trials")) s.trials = count(*t);
+  if (const Field* t = view.find("trials")) s.trials = countAtMost(*t, limits::kMaxSuiteRepeats);
 }
 
 void SuiteReader::tolerance(const MapView& view, SuiteSpec& s, double& adversary,
@@ -324,8 +378,12 @@ void SuiteReader::tolerance(const MapView& view, SuiteSpec& s, double& adversary
   rate("threshold", adversary);
   rate("random_threshold", random);
   if (const Field* r = tv.find("resolution")) s.toleranceResolution = positive(*r);
-  if (const Field* m = tv.find("max_steps")) s.toleranceMaxSteps = integer(*m);
-  if (s.toleranceMaxSteps < 0) fail(*tv.find("max_steps"), "must be >= 0");
+  if (const Field* m = tv.find("max_steps")) {
+    s.toleranceMaxSteps = integer(*m);
+    if (s.toleranceMaxSteps < 0 || s.toleranceMaxSteps > limits::kMaxBisectionSteps)
+      fail(*m, "must be in [0, " + std::to_string(limits::kMaxBisectionSteps) + "] (got " +
+                   m->node.Scalar() + ")");
+  }
 }
 
 void SuiteReader::arcs(const Field& f, SuiteSpec& s) const {
@@ -381,13 +439,55 @@ void SuiteReader::crossChecks(const MapView& view, const SuiteSpec& s) const {
                    "smaller goal ball would measure the goal radius, not the controller");
 }
 
+// The work of one trial (see bench/cli/limits.hpp): steps, noise switches, replans, arc samples.
+void SuiteReader::workChecks(const MapView& view, const SuiteSpec& s) const {
+  const SimulationOptions& o = s.simulation;
+  const Field* horizon = view.find("horizon");
+  const Field at = horizon ? *horizon : Field{view.self.node, "horizon", view.self.line};
+  auto over = [](double v, double limit) {
+    return limits::text(v) + ", more than the limit " + limits::text(limit);
+  };
+  if (stepBound(o) > limits::kMaxStepsPerTrial)
+    fail(at, "horizon / step (" + formatNumber(o.integrator.step) + " s) = " +
+                 over(stepBound(o), limits::kMaxStepsPerTrial) + " integration steps per trial");
+  const std::vector<Field> noise = list(required(view, "noise"));
+  for (std::size_t i = 0; i < s.noise.size(); ++i) {
+    const NoiseSpec& n = s.noise[i].spec;
+    if (!holdsNoise(n) || o.horizon / n.tau <= limits::kMaxNoiseSwitches) continue;
+    const MapView nv = map(noise[i]);
+    const Field* tau = nv.find("tau");
+    fail(tau ? *tau : noise[i],
+         "horizon / tau = " + over(o.horizon / n.tau, limits::kMaxNoiseSwitches) +
+             " noise switches per trial");
+  }
+  const std::vector<Field> contenders = list(required(view, "contenders"));
+  for (const Field& c : contenders) {
+    const MapView cv = map(c);
+    const Field* period = cv.find("replan_period");
+    if (!period) continue;
+    const double t = number(*period);
+    if (t > 0 && o.horizon / t > limits::kMaxReplans)
+      fail(*period, "horizon / replan_period = " + over(o.horizon / t, limits::kMaxReplans) +
+                        " plans per trial");
+  }
+  if (const Field* a = view.find("arcs"); a && !s.arcs.startSets.empty()) {
+    SimulationOptions recorded = o;
+    recorded.recordEvery = s.arcs.every;
+    for (const SuiteNoise& n : s.noise)
+      if (arcSampleBound(recorded, n.spec) > limits::kMaxArcSamples)
+        fail(*a, "an arc (noise " + n.spec.kind + ") may hold " +
+                     over(arcSampleBound(recorded, n.spec), limits::kMaxArcSamples) +
+                     " samples (horizon / step / every + 2 jumps + 2 noise switches); raise every");
+  }
+}
+
 SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
   const Field rootField{root, "", 1};
   if (!root.IsMap()) fail(Field{root, "(root)", 1}, "must be a map (got " + describe(root) + ")");
   const MapView view = map(rootField);
   checkKeys(view, kTopKeys, "");
   SuiteSpec s;
-  s.name = name(required(view, "name"));
+  s.name = plainName(required(view, "name"));
   const Field seedField = required(view, "seed");
   const double seed = nonNegative(seedField);
   if (seed != std::floor(seed) || seed > 9.007199254740992e15)
@@ -405,6 +505,10 @@ SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
       s.contenders.push_back(std::move(c));
       expanded.push_back(f);
     }
+  if (s.contenders.size() > static_cast<std::size_t>(limits::kMaxContenders))
+    fail(required(view, "contenders"), std::to_string(s.contenders.size()) +
+                                           " contenders, more than the limit " +
+                                           std::to_string(limits::kMaxContenders));
   uniqueNames(s.contenders, expanded);
   items = list(required(view, "start_sets"));
   for (const Field& f : items) s.startSets.push_back(startSet(f));
@@ -429,6 +533,7 @@ SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
   limits(view, s);
   if (const Field* a = view.find("arcs")) arcs(*a, s);
   crossChecks(view, s);
+  workChecks(view, s);
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "bench/cli/trial.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
@@ -92,7 +93,10 @@ std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironme
   std::vector<NamedPoint> out;
   const Vec& lo = p.environment.region.lo;
   const Vec& hi = p.environment.region.hi;
-  for (int tries = 0; tries < 1000 * s.count && static_cast<int>(out.size()) < s.count; ++tries) {
+  // At most 1000 draws per wanted point; 64-bit, as count may be up to
+  // limits::kMaxRandomStartsPerSet (a signed int product overflowed here before).
+  const long long maxTries = 1000LL * s.count;
+  for (long long tries = 0; tries < maxTries && static_cast<int>(out.size()) < s.count; ++tries) {
     const double a = rng.uniform(lo[0], hi[0]);
     const double b = rng.uniform(lo[1], hi[1]);
     const Vec x = vec2(a, b);
@@ -223,6 +227,22 @@ void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
   }
 }
 
+// A planner's limits that depend on the map (path_spacing against its extent) are the suite
+// file's error, not a reason to skip the contender.
+void checkPlannerWork(const SuiteSpec& spec, const SuiteContender& c,
+                      const SuiteEnvironmentData& env) {
+  if (!isPlannerKind(c.controller.kind) || !env.map) return;
+  const double extent = (env.map->boundsHi - env.map->boundsLo).maxCoeff();
+  try {
+    checkPlannerLimits(c.controller.planner, extent);
+  } catch (const UsageError& e) {
+    std::string m = e.what();
+    if (m.rfind("--path-spacing: ", 0) == 0) m.erase(0, 16);
+    failAt(spec, c.line, "contenders." + c.name + ".path_spacing",
+           m + " on '" + env.spec->name + "'");
+  }
+}
+
 std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteEnvironment& e) {
   auto d = std::make_unique<SuiteEnvironmentData>();
   d->spec = &e;
@@ -235,8 +255,16 @@ std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteEnvironment
   return d;
 }
 
+// Trials a group may run: every start and repeat at every grid eps and at every bisection probe
+// (zero noise: once).
+double plannedTrials(const SuiteSpec& spec, const TrialGroup& g) {
+  const double perEps = static_cast<double>(g.starts.size()) * g.repeats;
+  if (g.zeroNoise()) return perEps;
+  return perEps * (static_cast<double>(spec.eps.size()) + spec.toleranceMaxSteps);
+}
+
 void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const SuiteContender& c,
-               const std::shared_ptr<const Problem>& problem, SuitePlan& plan) {
+               const std::shared_ptr<const Problem>& problem, SuitePlan& plan, double& trials) {
   const double clearance = startClearance(spec);
   for (const SuiteStartSet& s : spec.startSets) {
     if (!applies(s.environments, env.spec->name)) continue;
@@ -256,6 +284,11 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
         continue;
       }
       g.repeats = (n.random() || g.family == "ompl") ? spec.trials : 1;
+      trials += plannedTrials(spec, g);
+      if (trials > limits::kMaxSuiteTrials)
+        failAt(spec, s.line, "start_sets." + s.name,
+               "the suite plans more than " + limits::text(limits::kMaxSuiteTrials) +
+                   " trials (envs x contenders x starts x noise x (eps + max_steps) x trials)");
       checkStarts(spec, g);
       g.index = static_cast<int>(plan.groups.size());
       plan.groups.push_back(std::move(g));
@@ -269,16 +302,18 @@ SuitePlan planSuite(const SuiteSpec& spec) {
   SuitePlan plan;
   plan.spec = &spec;
   for (const SuiteEnvironment& e : spec.environments) plan.envs.push_back(loadEnvironmentData(e));
+  double trials = 0;
   for (const auto& env : plan.envs)
     for (const SuiteContender& c : spec.contenders) {
       if (!applies(c.environments, env->spec->name)) continue;
+      checkPlannerWork(spec, c, *env);
       std::string reason;
       auto problem = buildProblem(c, *env, reason);
       if (!problem) {
         plan.skipped.push_back({env->spec->name, c.name, "*", "*", reason});
         continue;
       }
-      addGroups(spec, *env, c, problem, plan);
+      addGroups(spec, *env, c, problem, plan, trials);
     }
   return plan;
 }

@@ -43,6 +43,23 @@
 //   arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: [0.01, 0.05], every: 10}
 //     # which arcs to keep (repeat 0 only): eps is max | all | a list of grid eps
 //
+// Names (of the suite, environments, contenders, start sets) become file names: they start with
+// a letter or digit, hold only letters, digits, '_', '-', '.', and have at most 64 characters.
+//
+// Limits (bench/cli/limits.hpp; past one the file is refused, naming the field and the limit):
+//   trials <= 10000; max_jumps <= 1e7; chattering.jumps <= 100000; tolerance.max_steps <= 60;
+//   eps: at most 10000 values (list or range); sigma <= 1e100;
+//   grid: nx x ny <= 100000 points; random: count <= 10000 (each point up to 1000 draws);
+//   saddle: count <= 1000 offsets per side;
+//   a contender's mu x lambda x gamma <= 1000 combinations, and at most 10000 contenders in all;
+//   plan_time <= 3600 s, plan_iterations <= 1e6, resolution >= 1e-6,
+//   path_spacing 0 or >= the map's extent / 1e6;
+//   per trial: horizon / 0.01 s (the RK4 step) <= 1e7 integration steps (horizon <= 1e5 s),
+//   horizon / tau <= 1e7 noise switches, horizon / replan_period <= 1e5 plans, and a kept arc
+//   at most 1e6 samples (horizon / 0.01 / every + 2 jumps + 2 noise switches);
+//   the whole suite at most 1e6 planned trials: every group counts starts x repeats x (number
+//   of eps + tolerance.max_steps), a zero-noise group starts x repeats.
+//
 // Every refusal is a FileError `FILE:LINE: FIELD: reason` (see environments/yaml_fields.hpp).
 #pragma once
 

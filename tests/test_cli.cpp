@@ -231,4 +231,246 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"tolerance --eps-max 0.3 --goal-radius 0.2", "--goal-radius"},
         BadInput{"tolerance --noise zero,loud", "--noise"}));
 
+// ---- Issue 13: limits on work, the promised error form for every option ------------------------
+
+// Runs the binary with stdout discarded; returns the exit code and what it wrote to stderr.
+CliRun runStderr(const std::string& args) {
+  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1 >/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string err;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) err.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), err};
+}
+
+// One printable line under 200 characters that names `mentions`.
+void expectOneLine(const CliRun& r, const std::string& mentions) {
+  EXPECT_EQ(r.code, 2) << r.out;
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.back(), '\n') << r.out;
+  EXPECT_LT(r.out.size() - 1, 200u) << r.out;  // without the newline
+  for (char c : r.out.substr(0, r.out.size() - 1))
+    EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "byte " << static_cast<int>(c) << " in " << r.out;
+  EXPECT_NE(r.out.find(mentions), std::string::npos) << r.out;
+}
+
+std::string paperMap() {
+  return std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
+}
+
+struct LimitCase {
+  std::string args;      // "@OUT" stands for a path that must not exist afterwards
+  std::string mentions;  // the option the one line must name
+};
+
+class CliLimits : public ::testing::TestWithParam<LimitCase> {};
+
+TEST_P(CliLimits, OneLineNamingTheOptionExitTwoNothingWritten) {
+  const fs::path out = tempDir("limits");
+  std::string args = GetParam().args;
+  for (std::size_t at; (at = args.find("@OUT")) != std::string::npos;)
+    args.replace(at, 4, out.string());
+  for (std::size_t at; (at = args.find("@MAP")) != std::string::npos;)
+    args.replace(at, 4, paperMap());
+  expectOneLine(runStderr(args), GetParam().mentions);
+  EXPECT_FALSE(fs::exists(out)) << args;
+}
+
+const std::vector<LimitCase>& limitCases() {
+  static const std::vector<LimitCase> cases = {
+      // Work that grows without bound (issue 13, item 5).
+      {"simulate --horizon 1e9 --out @OUT", "--horizon"},
+      {"simulate --horizon 2147483647 --out @OUT", "--horizon"},
+      {"simulate --noise uniform --eps 0.01 --tau 1e-9 --out @OUT", "--tau"},
+      {"simulate --noise uniform --eps 0.01 --tau 5e-324 --out @OUT", "--tau"},
+      {"simulate --step 1e-300 --out @OUT", "--step"},
+      {"simulate --integrator dopri5 --max-step 1e-9 --out @OUT", "--max-step"},
+      {"simulate --integrator dopri5 --rtol 1e-300 --out @OUT", "--rtol"},
+      {"simulate --integrator dopri5 --atol 1e-300 --out @OUT", "--atol"},
+      {"simulate --max-jumps 2000000000 --out @OUT", "--max-jumps"},
+      {"simulate --chatter-jumps 2000000000 --out @OUT", "--chatter-jumps"},
+      {"simulate --horizon 50000 --out @OUT", "--record-every"},  // 5e6 arc samples
+      {"simulate --env @MAP --controller ompl:RRTConnect --plan-time 1e9 --out @OUT",
+       "--plan-time"},
+      {"simulate --plan-iterations 2000000000 --out @OUT", "--plan-iterations"},
+      {"simulate --plan-resolution 1e-300 --out @OUT", "--plan-resolution"},
+      {"simulate --env @MAP --controller ompl:RRTConnect --path-spacing 1e-12 --out @OUT",
+       "--path-spacing"},
+      {"simulate --env @MAP --controller ompl:RRTConnect --replan-period 0.001 --horizon 1000 "
+       "--out @OUT",
+       "--replan-period"},
+      {"sets --spacing 1e-6 --out @OUT/sets.csv", "--spacing"},
+      {"sets --spacing 1e-300 --out @OUT/sets.csv", "--spacing"},
+      {"margins --resolution 1e-9 --out @OUT/m.json", "--resolution"},
+      {"tolerance --eps-step 1e-9 --out @OUT", "--eps-step"},
+      {"tolerance --eps-step 1e-300 --out @OUT", "--eps-step"},
+      {"tolerance --seeds-per-start 2000000000 --out @OUT", "--seeds-per-start"},
+      {"tolerance --seeds-per-start 1000 --eps-step 0.0001 --goal-radius 0.25 --out @OUT",
+       "--seeds-per-start"},  // 1e9 trials in all
+      {"tolerance --random-starts 2000000000 --out @OUT", "--random-starts"},
+      {"tolerance --threads 100000 --out @OUT", "--threads"},
+      {"plan-bench --env @MAP --runs 1000000 --out @OUT", "--runs"},
+      {"plan-bench --env @MAP --time 1e9 --out @OUT", "--time"},
+      // Values that were accepted silently or named the wrong option (item 6).
+      {"simulate --seed -1 --out @OUT", "--seed"},
+      {"simulate --seed 99999999999999999999999 --out @OUT", "--seed"},
+      {"simulate --seed 18446744073709551616 --out @OUT", "--seed"},
+      {"simulate --seed 1e3 --out @OUT", "--seed"},
+      {"simulate --seed +5 --out @OUT", "--seed"},
+      {"tolerance --seed -1 --out @OUT", "--seed"},
+      {"plan-bench --env @MAP --seed -1 --out @OUT", "--seed"},
+      {"simulate --noise gaussian --eps 0.01 --sigma -1 --out @OUT", "--sigma"},
+      {"simulate --noise gaussian --eps 0.01 --sigma 0 --out @OUT", "--sigma"},
+      {"simulate --noise gaussian --eps 0.01 --sigma nan --out @OUT", "--sigma"},
+      {"simulate --noise gaussian --eps 0.01 --sigma 1e300 --out @OUT", "--sigma"},
+      {"plan-bench --env @MAP --time -1 --out @OUT", "--time:"},
+      {"plan-bench --env @MAP --runs 0 --out @OUT", "--runs"},
+      {"plan-bench --env @MAP --plan-resolution 1e-300 --out @OUT", "--plan-resolution"},
+      // Every numeric option: NaN, infinity, negative.
+      {"simulate --horizon nan --out @OUT", "--horizon"},
+      {"simulate --horizon inf --out @OUT", "--horizon"},
+      {"simulate --horizon -1 --out @OUT", "--horizon"},
+      {"simulate --step nan --out @OUT", "--step"},
+      {"simulate --step -1 --out @OUT", "--step"},
+      {"simulate --goal-radius inf --out @OUT", "--goal-radius"},
+      {"simulate --goal-radius -1 --out @OUT", "--goal-radius"},
+      {"simulate --event-tol nan --out @OUT", "--event-tol"},
+      {"simulate --event-tol -1 --out @OUT", "--event-tol"},
+      {"simulate --chatter-window inf --out @OUT", "--chatter-window"},
+      {"simulate --chatter-window -1 --out @OUT", "--chatter-window"},
+      {"simulate --chatter-jumps -1 --out @OUT", "--chatter-jumps"},
+      {"simulate --max-jumps -1 --out @OUT", "--max-jumps"},
+      {"simulate --record-every -1 --out @OUT", "--record-every"},
+      {"simulate --mode -1 --out @OUT", "--mode"},
+      {"simulate --max-step nan --out @OUT", "--max-step"},
+      {"simulate --rtol -1 --out @OUT", "--rtol"},
+      {"simulate --atol inf --out @OUT", "--atol"},
+      {"simulate --tau nan --out @OUT", "--tau"},
+      {"simulate --eps nan --out @OUT", "--eps"},
+      {"simulate --lambda inf --out @OUT", "--lambda"},
+      {"simulate --gamma -1 --out @OUT", "--gamma"},
+      {"simulate --max-speed -1 --out @OUT", "--max-speed"},
+      {"simulate --max-speed nan --out @OUT", "--max-speed"},
+      {"simulate --plan-time -1 --out @OUT", "--plan-time"},
+      {"simulate --plan-iterations -1 --out @OUT", "--plan-iterations"},
+      {"simulate --clearance-margin -1 --out @OUT", "--clearance-margin"},
+      {"simulate --path-spacing nan --out @OUT", "--path-spacing"},
+      {"simulate --replan-period nan --out @OUT", "--replan-period"},
+      {"simulate --lookahead -1 --out @OUT", "--lookahead"},
+      {"simulate --track-speed inf --out @OUT", "--track-speed"},
+      {"simulate --track-gain -1 --out @OUT", "--track-gain"},
+      {"simulate --direction 1,nan --noise binary --eps 0.01 --out @OUT", "--direction"},
+      {"sets --spacing nan --out @OUT/sets.csv", "--spacing"},
+      {"sets --spacing -1 --out @OUT/sets.csv", "--spacing"},
+      {"sets --mu nan --out @OUT/sets.csv", "--mu"},
+      {"margins --resolution nan --out @OUT/m.json", "--resolution"},
+      {"margins --resolution -1 --out @OUT/m.json", "--resolution"},
+      {"margins --env @MAP --out @OUT/m.json", "--env"},
+      {"tolerance --eps-max nan --out @OUT", "--eps-max"},
+      {"tolerance --eps-step -1 --out @OUT", "--eps-step"},
+      {"tolerance --refine nan --out @OUT", "--refine"},
+      {"tolerance --threads 0 --out @OUT", "--threads"},
+      {"tolerance --random-starts -1 --out @OUT", "--random-starts"},
+      {"tolerance --seeds-per-start 0 --out @OUT", "--seeds-per-start"},
+      {"tolerance --tau -1 --out @OUT", "--tau"},
+      {"plan-bench --env @MAP --time nan --out @OUT", "--time"},
+      {"plan-bench --env @MAP --clearance-margin -1 --out @OUT", "--clearance-margin"},
+      {"plan-bench --env @MAP --runs -5 --out @OUT", "--runs"},
+  };
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Issue13, CliLimits, ::testing::ValuesIn(limitCases()));
+
+TEST(CliErrors, PlanBenchNamesItsOwnTimeOption) {
+  const CliRun r = runStderr("plan-bench --env " + paperMap() + " --time -1 --out " +
+                             tempDir("pb_time").string());
+  expectOneLine(r, "--time:");
+  EXPECT_EQ(r.out.find("--plan-time"), std::string::npos) << r.out;
+}
+
+TEST(CliErrors, LimitsSayTheLimit) {
+  const CliRun r = runStderr("simulate --horizon 1e9 --out " + tempDir("say").string());
+  expectOneLine(r, "1e+07");
+}
+
+TEST(CliErrors, AWithinLimitsRunStillWorks) {
+  // The bounds refuse absurd inputs, not long honest ones: up to 1e6 steps of 2e-5 s, the
+  // recorded arc thinned by --record-every.
+  const fs::path d = tempDir("within");
+  const CliRun r = run("simulate --horizon 20 --step 2e-5 --record-every 100 --out " + d.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "arc.csv"));
+}
+
+TEST(CliErrors, UnknownCommandIsNamedWithTheValidOnes) {
+  const CliRun r = runStderr("rnu smoke.yaml");
+  expectOneLine(r, "unknown command 'rnu'");
+  for (const char* c : {"run", "merge", "simulate", "plan-bench"})
+    EXPECT_NE(r.out.find(c), std::string::npos) << c;
+  expectOneLine(runStderr(""), "a command is required; commands: ");
+}
+
+TEST(CliErrors, SetsOutExistingDirectoryIsRefusedBeforeComputing) {
+  const fs::path d = tempDir("sets_dir");
+  fs::create_directories(d);
+  expectOneLine(runStderr("sets --out " + d.string()), "--out");
+  EXPECT_TRUE(fs::is_empty(d));  // no .sets.tmp.PID left behind
+  const fs::path file = d / "f";
+  std::ofstream(file) << "x";
+  expectOneLine(runStderr("simulate --out " + file.string()), "--out");
+  expectOneLine(runStderr("sets --out " + (file / "s.csv").string()), "--out");
+  expectOneLine(runStderr("margins --out " + d.string()), "--out");
+  expectOneLine(runStderr("tolerance --out " + file.string()), "--out");
+  EXPECT_EQ(slurp(file), "x");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(CliErrors, ControlBytesAreEscapedAndLongMessagesCut) {
+  const fs::path d = tempDir("ctl");
+  // ESC [ 3 1 m, a newline and a bell inside an option value.
+  CliRun r =
+      runStderr("simulate --controller \"$(printf 'x\\033[31m\\ny\\a')\" --out " + d.string());
+  expectOneLine(r, "--controller");
+  EXPECT_NE(r.out.find("\\x1b[31m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\\x07"), std::string::npos) << r.out;
+  // A 3000-byte value of binary garbage (every byte but NUL) still gives one short line.
+  const fs::path garbage = tempDir("ctl_value");
+  fs::create_directories(garbage);
+  {
+    std::ofstream f(garbage / "v", std::ios::binary);
+    f.put('z');
+    for (int i = 0; i < 3000; ++i) f.put(static_cast<char>(1 + (i * 37) % 255));
+  }
+  r = runStderr("simulate --noise \"$(cat " + (garbage / "v").string() + ")\" --out " + d.string());
+  expectOneLine(r, "--noise");
+  EXPECT_EQ(r.out.substr(r.out.size() - 4), "...\n") << r.out;
+  EXPECT_FALSE(fs::exists(d));
+}
+
+TEST(CliErrors, BinaryGarbageAsAMapFileIsOneLine) {
+  const fs::path d = tempDir("garbage");
+  fs::create_directories(d);
+  {
+    std::ofstream f(d / "g.yaml", std::ios::binary);
+    for (int i = 0; i < 2048; ++i) f.put(static_cast<char>((i * 131 + 7) % 256));
+  }
+  const CliRun r = runStderr("check-env " + (d / "g.yaml").string());
+  expectOneLine(r, (d / "g.yaml").string());
+}
+
+TEST(CliErrors, SeedsAreDecimalIntegersUpTo2To64Minus1) {
+  const fs::path d = tempDir("seed_max");
+  const CliRun r =
+      run("simulate --noise uniform --eps 0.01 --horizon 0.1 --seed "
+          "18446744073709551615 --out " +
+          d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_EQ(s["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+}
+
 }  // namespace

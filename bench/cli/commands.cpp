@@ -1,7 +1,10 @@
 #include "bench/cli/commands.hpp"
 #include "bench/cli/env_report.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,7 +12,9 @@
 #include <thread>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "bench/cli/options.hpp"
+#include "bench/cli/output_path.hpp"
 #include "bench/cli/problem_loader.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/tolerance_sweep.hpp"
@@ -24,13 +29,6 @@ namespace hb {
 namespace fs = std::filesystem;
 
 namespace {
-
-void prepareOutputDir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
-}
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -82,6 +80,7 @@ Command addSimulate(CLI::App& app) {
   cmd->add_option("--out", *out, "Output directory")->required();
   return [cmd, o, out, name] {
     o->modeGiven = cmd->count("--mode") > 0;
+    checkProblemOptions(*o);
     const LoadedProblem lp = loadProblem(*cmd, *o);
     const Problem& problem = lp.problem;
     o->resolvedStart = resolveStart(lp, o->start);
@@ -92,7 +91,8 @@ Command addSimulate(CLI::App& app) {
             "--start: " + vecJson(o->trial.start).dump() + " is " +
             (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace") +
             " (value " + formatNumber(h->value(o->trial.start)) + ")");
-    prepareOutputDir(*out);
+    checkOutputDir(*out);
+    createOutputDir(*out);
     const auto t0 = std::chrono::steady_clock::now();
     const TrialResult r = runTrial(problem, o->trial);
     const double wall =
@@ -126,15 +126,17 @@ Command addPlanBench(CLI::App& app) {
   auto planners = std::make_shared<std::string>("RRTConnect,RRTstar,PRMstar,BITstar");
   auto runs = std::make_shared<int>(10);
   auto start = std::make_shared<std::string>();
-  auto seed = std::make_shared<std::uint64_t>(1);
+  auto seed = std::make_shared<std::string>("1");
   auto out = std::make_shared<std::string>();
   auto spec = std::make_shared<PlannerSpec>();
   cmd->add_option("--env", *envs, "Comma-separated environment files")->required();
   cmd->add_option("--planners", *planners, "Comma-separated planner names")->capture_default_str();
-  cmd->add_option("--runs", *runs, "Runs per planner")->capture_default_str();
-  cmd->add_option("--time", spec->timeBudget, "Time limit per run (s)")->capture_default_str();
+  cmd->add_option("--runs", *runs, "Runs per planner (1..10000)")->capture_default_str();
+  cmd->add_option("--time", spec->timeBudget, "Time limit per run (s), at most 3600")
+      ->capture_default_str();
   cmd->add_option("--start", *start, "Start X1,X2 or a start name (default: the map's first)");
-  cmd->add_option("--seed", *seed, "Seed of the planners' RNGs")->capture_default_str();
+  cmd->add_option("--seed", *seed, "Seed of the planners' RNGs, an integer in [0, 2^64-1]")
+      ->capture_default_str();
   cmd->add_option("--objective", spec->objective, "length | clearance")->capture_default_str();
   cmd->add_option("--clearance-margin", spec->clearanceMargin, "Clearance beyond the radius (m)")
       ->capture_default_str();
@@ -144,7 +146,18 @@ Command addPlanBench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", *out, "Output directory")->required();
   return [envs, planners, runs, start, seed, out, spec] {
-    if (*runs < 1) throw UsageError("--runs: must be >= 1");
+    if (*runs < 1 || *runs > limits::kMaxBenchRuns)
+      throw UsageError("--runs: must be in [1, " + std::to_string(limits::kMaxBenchRuns) +
+                       "] (got " + std::to_string(*runs) + ")");
+    const std::uint64_t seedValue = parseSeed("--seed", *seed);
+    // plan-bench calls the plan's time budget --time and the planner list --planners.
+    auto renamed = [](std::string m) {
+      for (const auto& [from, to] :
+           {std::pair<std::string, std::string>{"--controller", "--planners"},
+            {"--plan-time", "--time"}})
+        if (m.rfind(from, 0) == 0) m.replace(0, from.size(), to);
+      return m;
+    };
     std::vector<std::string> names;
     for (std::string n : splitList(*planners)) {
       isPlannerKind(n, &n);
@@ -152,14 +165,20 @@ Command addPlanBench(CLI::App& app) {
       check.name = n;
       try {
         validate(check);
+        checkPlannerLimits(check, 0.0);
       } catch (const std::invalid_argument& e) {
-        std::string m = e.what();
-        if (m.rfind("--controller", 0) == 0) m.replace(0, 12, "--planners");
-        throw UsageError(m);
+        throw UsageError(renamed(e.what()));
+      } catch (const UsageError& e) {
+        throw UsageError(renamed(e.what()));
       }
       names.push_back(n);
     }
     if (names.empty()) throw UsageError("--planners: empty list");
+    const double worst = static_cast<double>(*runs) * static_cast<double>(names.size()) *
+                         static_cast<double>(splitList(*envs).size()) * spec->timeBudget;
+    if (worst > limits::kMaxBenchSeconds)
+      throw UsageError("--runs / --time: runs x planners x maps x time = " + formatNumber(worst) +
+                       " s, more than the limit " + limits::text(limits::kMaxBenchSeconds) + " s");
     std::vector<BenchmarkProblem> problems;
     for (const std::string& file : splitList(*envs)) {
       const EnvironmentSpec env = loadEnvOrThrow(file);
@@ -180,10 +199,11 @@ Command addPlanBench(CLI::App& app) {
         throw UsageError(file + ": start or target in collision for --clearance-margin");
       problems.push_back(std::move(b));
     }
-    prepareOutputDir(*out);
+    checkOutputDir(*out);
+    createOutputDir(*out);
     for (const BenchmarkProblem& b : problems) {
       const fs::path log = fs::path(*out) / (b.name + ".log");
-      runOmplBenchmark(b, names, *spec, *runs, *seed, log.string());
+      runOmplBenchmark(b, names, *spec, *runs, seedValue, log.string());
       std::printf("%s: %zu planner(s) x %d run(s) -> %s\n", b.name.c_str(), names.size(), *runs,
                   log.string().c_str());
     }
@@ -201,10 +221,22 @@ Command addMargins(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print JSON");
   cmd->add_option("--resolution", *resolution, "Contour grid spacing")->capture_default_str();
   cmd->add_option("--out", *out, "Also write the JSON to this file");
-  return [o, json, resolution, out] {
+  return [cmd, o, json, resolution, out] {
     requirePositive("--resolution", *resolution);
+    checkProblemOptions(*o);
+    if (cmd->count("--env") > 0)
+      throw UsageError("--env: margins computes the paper examples' margins only (--example)");
     o->controller.kind = "hybrid";
     const Problem problem = makeExample(o->example, o->controller);
+    const Box& region = problem.environment.region;
+    double nodes = 1;
+    for (int i = 0; i < region.lo.size(); ++i)
+      nodes *= std::ceil((region.hi[i] - region.lo[i]) / *resolution) + 1;
+    if (nodes > limits::kMaxMarginNodes)
+      throw UsageError("--resolution: " + formatNumber(nodes) +
+                       " contour grid nodes, more than the limit " +
+                       limits::text(limits::kMaxMarginNodes));
+    if (!out->empty()) checkOutputFile(*out);
     const RobustnessMargins m =
         computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
     const HysteresisParameters& h = o->controller.hysteresis;
@@ -234,12 +266,22 @@ Command addSets(CLI::App& app) {
   auto spacing = std::make_shared<double>(0.02);
   auto out = std::make_shared<std::string>();
   addProblemOptions(*cmd, *o);
-  cmd->add_option("--spacing", *spacing, "Grid spacing")->capture_default_str();
+  cmd->add_option("--spacing", *spacing, "Grid spacing (at most 1e6 grid points)")
+      ->capture_default_str();
   cmd->add_option("--out", *out, "Output CSV file")->required();
   return [cmd, o, spacing, out] {
     requirePositive("--spacing", *spacing);
+    checkProblemOptions(*o);
+    checkOutputFile(*out);
     o->controller.kind = "hybrid";
     const LoadedProblem lp = loadProblem(*cmd, *o);
+    const Box& b = lp.problem.environment.region;
+    // Grid points per axis, counted in floating point: the cast to int comes after the check.
+    const double c1 = std::round((b.hi[0] - b.lo[0]) / *spacing);
+    const double c2 = std::round((b.hi[1] - b.lo[1]) / *spacing);
+    if ((c1 + 1) * (c2 + 1) > limits::kMaxSetsCells)
+      throw UsageError("--spacing: " + formatNumber((c1 + 1) * (c2 + 1)) +
+                       " grid points, more than the limit " + limits::text(limits::kMaxSetsCells));
     const Controller& c = *lp.problem.controller;
     // V_q by controller type; on maps with K blade pairs, columns 1 and 2 are the two extreme
     // modes (every pair excluding its first blade, and every pair its second).
@@ -259,13 +301,12 @@ Command addSets(CLI::App& app) {
       clearance = fields.obstacles;
       single = std::make_shared<BarrierLyapunov>(lp.env->target, fields.obstacles, fields.barrier);
     }
-    const Box& b = lp.problem.environment.region;
     std::string s = single ? "x1,x2,d,V" : "x1,x2";
     for (const char* col : {"V", "hC", "hD"})
       for (int q = 1; q <= 2; ++q) s += "," + std::string(col) + std::to_string(q);
     s += "\n";
-    const int n1 = static_cast<int>(std::round((b.hi[0] - b.lo[0]) / *spacing));
-    const int n2 = static_cast<int>(std::round((b.hi[1] - b.lo[1]) / *spacing));
+    const int n1 = static_cast<int>(c1);
+    const int n2 = static_cast<int>(c2);
     char buf[64];
     Vec y(2);
     auto put = [&](double v) {
@@ -287,7 +328,7 @@ Command addSets(CLI::App& app) {
         s += "\n";
       }
     const fs::path path(*out);
-    if (path.has_parent_path()) prepareOutputDir(path.parent_path());
+    if (path.has_parent_path()) createOutputDir(path.parent_path());
     writeFileAtomically(path, s);
     return 0;
   };
@@ -305,6 +346,7 @@ Command addTolerance(CLI::App& app) {
   addProblemOptions(*cmd, *o);
   addTrialOptions(*cmd, *o);
   o->trial.goalRadius = 0.25;
+  o->trial.simulation.recordArc = false;  // the sweep keeps outcomes only
   sweep->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cmd->get_option("--goal-radius")->default_val(0.25);
   cmd->get_option("--controller")->description("Comma-separated list: hybrid,switching");
@@ -319,12 +361,17 @@ Command addTolerance(CLI::App& app) {
   cmd->add_option("--refine", sweep->refine, "Bisection accuracy")->capture_default_str();
   cmd->add_option("--seeds-per-start", sweep->seedsPerStart, "Trials per start")
       ->capture_default_str();
-  cmd->add_option("--random-starts", *randomStarts, "Random starts in [-2,2]^2")
+  cmd->add_option("--random-starts", *randomStarts, "Random starts in [-2,2]^2 (at most 100000)")
       ->capture_default_str();
   cmd->add_option("--threads", sweep->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--out", *out, "Output directory (tolerance.csv, tolerance.json)")->required();
   return [o, controllers, noises, sweep, randomStarts, out] {
-    if (*randomStarts < 0) throw UsageError("--random-starts: must be >= 0");
+    if (*randomStarts < 0 || *randomStarts > limits::kMaxRandomStarts)
+      throw UsageError("--random-starts: must be in [0, " +
+                       std::to_string(limits::kMaxRandomStarts) + "] (got " +
+                       std::to_string(*randomStarts) + ")");
+    o->trial.seed = parseSeed("--seed", o->seed);
+    checkProblemOptions(*o);
     validate(*sweep, o->trial.goalRadius);
     const auto controllerList = splitList(*controllers);
     const auto noiseList = splitList(*noises);
@@ -343,7 +390,18 @@ Command addTolerance(CLI::App& app) {
         finishTrialOptions(check, problems.back());
       }
     }
-    prepareOutputDir(*out);
+    // Every start in both modes, every seed, every grid eps and at most 60 bisection probes.
+    const double trials = static_cast<double>(controllerList.size() * noiseList.size()) *
+                          (21.0 * 2 + *randomStarts) * sweep->seedsPerStart *
+                          (toleranceGridPoints(*sweep) + 60);
+    if (trials > limits::kMaxSweepTrials)
+      throw UsageError(
+          "--eps-max / --eps-step / --seeds-per-start / --random-starts: the sweep "
+          "may run " +
+          formatNumber(trials) + " trials, more than the limit " +
+          limits::text(limits::kMaxSweepTrials));
+    checkOutputDir(*out);
+    createOutputDir(*out);
     std::string csv = toleranceCsvHeader();
     nlohmann::json list = nlohmann::json::array();
     for (const Problem& p : problems) {
@@ -491,6 +549,31 @@ Command addCheckEnv(CLI::App& app) {
   };
 }
 
+namespace {
+
+// Prints one error line (see printableLine) to stderr.
+void printError(const std::string& command, const std::string& message) {
+  const std::string head =
+      command.empty() ? "hybridbench: error: " : "hybridbench " + command + ": error: ";
+  std::fprintf(stderr, "%s\n", printableLine(head + message).c_str());
+}
+
+// CLI11 would say "A subcommand is required" for a typo'd command: name it and list the valid
+// ones instead. Returns the message, or "" when argv names a known command (or only options).
+std::string commandProblem(int argc, char** argv,
+                           const std::vector<std::pair<std::string, Command>>& commands) {
+  std::string list;
+  for (const auto& [n, run] : commands) list += (list.empty() ? "" : ", ") + n;
+  if (argc < 2) return "a command is required; commands: " + list;
+  const std::string first = argv[1];
+  if (!first.empty() && first[0] == '-') return "";
+  for (const auto& [n, run] : commands)
+    if (n == first) return "";
+  return "unknown command '" + first + "'; commands: " + list;
+}
+
+}  // namespace
+
 int runCli(int argc, char** argv, const ExtraCommands& extra) {
   CLI::App app{
       "hybridbench: obstacle avoidance and multi-target regulation under measurement noise\n"
@@ -502,6 +585,10 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
       {"saddles", addSaddles(app)},     {"check-env", addCheckEnv(app)},
       {"plan-bench", addPlanBench(app)}};
   for (const auto& [n, add] : extra) commands.emplace_back(n, add(app));
+  if (const std::string problem = commandProblem(argc, argv, commands); !problem.empty()) {
+    printError("", problem);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -509,9 +596,7 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::string msg = e.what();
-    std::replace(msg.begin(), msg.end(), '\n', ' ');
-    std::fprintf(stderr, "hybridbench: error: %s\n", msg.c_str());
+    printError("", e.what());
     return 2;
   }
   std::string name;
@@ -522,10 +607,10 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
       return run();
     }
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "hybridbench %s: error: %s\n", name.c_str(), e.what());
+    printError(name, e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hybridbench: error: %s\n", e.what());
+    printError("", e.what());
     return 1;
   }
   return 2;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
@@ -176,6 +177,22 @@ void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields) {
                        env.starts[i].name + "' inside obstacle '" + o + "'");
 }
 
+void checkPlannerLimits(const PlannerSpec& p, double extent) {
+  if (p.timeBudget > limits::kMaxPlanTime)
+    throw UsageError("--plan-time: must be <= " + limits::text(limits::kMaxPlanTime) + " s (got " +
+                     formatNumber(p.timeBudget) + ")");
+  if (p.iterationBudget > limits::kMaxPlanIterations)
+    throw UsageError("--plan-iterations: must be <= " + limits::text(limits::kMaxPlanIterations) +
+                     " (got " + std::to_string(p.iterationBudget) + ")");
+  if (p.resolution < limits::kMinPlanResolution)
+    throw UsageError("--plan-resolution: must be >= " + limits::text(limits::kMinPlanResolution) +
+                     " (got " + formatNumber(p.resolution) + ")");
+  if (extent > 0 && p.pathSpacing > 0 && extent / p.pathSpacing > limits::kMaxPathStatesPerExtent)
+    throw UsageError("--path-spacing: extent / spacing = " + formatNumber(extent / p.pathSpacing) +
+                     " tracked states per extent, more than the limit " +
+                     limits::text(limits::kMaxPathStatesPerExtent));
+}
+
 namespace {
 
 // Plan-and-track: the planning context and a template tracker (see Problem::planning).
@@ -189,6 +206,7 @@ void makePlannerContender(const EnvironmentSpec& env, const MapFields& fields,
     throw UsageError(e.what());
   }
   auto ctx = std::make_shared<PlanningContext>(makePlanningContext(env, fields.obstacles));
+  checkPlannerLimits(ps, ctx->extent());
   const double d = ctx->obstacles->clearance(ctx->goal).distance;
   if (d <= ps.clearanceMargin) {
     std::string m = "--clearance-margin: the target of ";

@@ -61,6 +61,11 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
 // free space. Throws UsageError `FILE:LINE: FIELD: reason`.
 void checkFreeSpace(const EnvironmentSpec& env, const MapFields& fields);
 
+// The work limits of bench/cli/limits.hpp on a planner: --plan-time, --plan-iterations,
+// --plan-resolution and, for a space of the given extent (m; 0 = not checked), --path-spacing.
+// Throws UsageError naming the option.
+void checkPlannerLimits(const PlannerSpec& p, double extent);
+
 // kind: single-barrier | hybrid. The hybrid controller is refused (UsageError with the reasons)
 // where checkHybridConstruction fails. Throws UsageError on an unknown kind.
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,

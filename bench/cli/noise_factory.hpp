@@ -20,7 +20,10 @@ struct NoiseSpec {
 
 const std::vector<std::string>& noiseKinds();
 
-// Throws UsageError naming the option on an unknown kind, eps < 0, tau <= 0, non-finite values.
+inline constexpr double kMaxSigma = 1e100;
+
+// Throws UsageError naming the option on an unknown kind, eps < 0, tau <= 0, sigma > kMaxSigma,
+// non-finite values.
 void validate(const NoiseSpec& spec);
 
 // `boundary` is the decision boundary M of the separatrix adversary (and binary's default

@@ -1,8 +1,10 @@
 #include "bench/cli/options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
+#include "bench/cli/env_problem.hpp"
 #include "bench/cli/errors.hpp"
 
 namespace hb {
@@ -61,8 +63,9 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--eps", o.noise.eps, "Noise bound |e| <= eps")->capture_default_str();
   app.add_option("--tau", o.noise.tau, "Noise hold time (s)")->capture_default_str();
   app.add_option("--direction", o.direction, "Binary noise direction D1,D2 (default: across M)");
-  app.add_option("--sigma", o.noise.sigma, "Gaussian sigma before clipping (default eps/2)");
-  app.add_option("--seed", o.trial.seed, "Seed of every random draw")->capture_default_str();
+  app.add_option("--sigma", o.sigma, "Gaussian sigma before clipping, > 0 (default eps/2)");
+  app.add_option("--seed", o.seed, "Seed of every random draw, an integer in [0, 2^64-1]")
+      ->capture_default_str();
   app.add_option("--horizon", s.horizon, "Flow time horizon (s)")->capture_default_str();
   app.add_option("--goal-radius", o.trial.goalRadius, "Reached = |x - A_i| <= R; R > eps")
       ->capture_default_str();
@@ -110,8 +113,42 @@ Vec parseVector(const std::string& option, const std::string& text) {
   return out;
 }
 
+std::uint64_t parseSeed(const std::string& option, const std::string& text) {
+  std::uint64_t v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const bool digits =
+      !text.empty() && std::all_of(b, e, [](char c) { return c >= '0' && c <= '9'; });
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (!digits || ec != std::errc() || ptr != e)
+    throw UsageError(option + ": must be an integer in [0, 2^64-1] written in decimal (got '" +
+                     text + "')");
+  return v;
+}
+
+void checkProblemOptions(const CommonOptions& o) {
+  const HysteresisParameters& h = o.controller.hysteresis;
+  requireFinite("--mu", h.mu);
+  requireFinite("--lambda", h.lambda);
+  requireFinite("--gamma", h.gamma);
+  requireNonNegative("--max-speed", o.controller.maxSpeed);
+  PlannerSpec p = o.controller.planner;
+  p.name = plannerNames().front();  // the planner's name is checked with --controller
+  try {
+    validate(p);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  checkPlannerLimits(p, 0.0);
+}
+
 void finishTrialOptions(CommonOptions& o, const Problem& problem) {
   SimulationOptions& s = o.trial.simulation;
+  o.trial.seed = parseSeed("--seed", o.seed);
+  if (o.sigma) {
+    requirePositive("--sigma", *o.sigma);
+    o.noise.sigma = *o.sigma;
+  }
   if (o.integrator == "rk4")
     s.integrator.kind = IntegratorKind::kRK4;
   else if (o.integrator == "dopri5")

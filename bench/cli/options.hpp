@@ -3,6 +3,7 @@
 // library's own structs; strings are converted and checked by parse*() after CLI11 has run.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,8 @@ struct CommonOptions {
   int mode = 0;                      // 1-based on the command line; 0 = the controller's choice
   bool modeGiven = false;
   NoiseSpec noise;
+  std::optional<double> sigma;  // --sigma when given (> 0); else gaussian uses eps / 2
+  std::string seed = "1";       // --seed, checked by parseSeed
   std::string direction;
   std::string integrator = "rk4";
   std::string priority = "jumps";
@@ -37,6 +40,15 @@ void addPlannerOptions(CLI::App& app, PlannerSpec& p);
 
 // Vector from "a,b,..."; throws UsageError naming `option` when malformed or not finite.
 Vec parseVector(const std::string& option, const std::string& text);
+
+// A seed: an integer in [0, 2^64 - 1] written in decimal digits (no sign, no exponent);
+// throws UsageError naming `option` otherwise. CLI11 would wrap "-1" to 2^64 - 1 silently.
+std::uint64_t parseSeed(const std::string& option, const std::string& text);
+
+// The problem options' values on their own (whatever the problem): finite hysteresis
+// parameters, --max-speed >= 0, and the planner options valid and within bench/cli/limits.hpp
+// even where no planner uses them. Throws UsageError naming the option.
+void checkProblemOptions(const CommonOptions& o);
 
 // Completes o.trial from the string options and checks every value against the problem.
 void finishTrialOptions(CommonOptions& o, const Problem& problem);

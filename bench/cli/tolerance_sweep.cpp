@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "core/rng.hpp"
 #include "core/statistics.hpp"
 
@@ -19,12 +20,24 @@ ToleranceSweep::ToleranceSweep(const Problem& problem, TrialSpec base,
   validate(opt_, base_.goalRadius);
 }
 
+double toleranceGridPoints(const ToleranceSweepOptions& o) {
+  return std::floor(o.epsMax / o.epsStep + 1e-9) + 1;
+}
+
 void validate(const ToleranceSweepOptions& o, double goalRadius) {
   requirePositive("--eps-max", o.epsMax);
   requirePositive("--eps-step", o.epsStep);
   requirePositive("--refine", o.refine);
-  if (o.threads < 1) throw UsageError("--threads: must be >= 1");
-  if (o.seedsPerStart < 1) throw UsageError("--seeds-per-start: must be >= 1");
+  if (o.threads < 1 || o.threads > limits::kMaxThreads)
+    throw UsageError("--threads: must be in [1, " + std::to_string(limits::kMaxThreads) +
+                     "] (got " + std::to_string(o.threads) + ")");
+  if (o.seedsPerStart < 1 || o.seedsPerStart > limits::kMaxSeedsPerStart)
+    throw UsageError("--seeds-per-start: must be in [1, " +
+                     std::to_string(limits::kMaxSeedsPerStart) + "] (got " +
+                     std::to_string(o.seedsPerStart) + ")");
+  if (toleranceGridPoints(o) > limits::kMaxEpsGrid)
+    throw UsageError("--eps-max / --eps-step: " + formatNumber(toleranceGridPoints(o)) +
+                     " grid points, more than the limit " + std::to_string(limits::kMaxEpsGrid));
   if (goalRadius <= o.epsMax)
     throw UsageError("--goal-radius: must exceed --eps-max (" + formatNumber(o.epsMax) +
                      "), or the sweep measures the goal radius instead of the controller");
@@ -67,7 +80,7 @@ ToleranceResult ToleranceSweep::run(const std::string& noiseKind) const {
   r.noise = noiseKind;
   r.tau = base_.noise.tau;
   r.gridStep = opt_.epsStep;
-  const int steps = static_cast<int>(std::floor(opt_.epsMax / opt_.epsStep + 1e-9));
+  const int steps = static_cast<int>(toleranceGridPoints(opt_)) - 1;
   std::vector<double> grid;
   for (int k = 0; k <= steps; ++k) grid.push_back(k * opt_.epsStep);
   // Exact midpoints (0 digits) and no step cap: the sweep's committed results bisect so.

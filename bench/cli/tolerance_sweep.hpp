@@ -50,8 +50,12 @@ struct ToleranceSweepOptions {
   int threads = 1;
 };
 
-// Throws UsageError naming the option when a sweep setting is impossible.
+// Throws UsageError naming the option when a sweep setting is impossible or exceeds the limits
+// of bench/cli/limits.hpp (eps grid points, seeds per start, threads).
 void validate(const ToleranceSweepOptions& options, double goalRadius);
+
+// Points of the eps grid 0, step, ..., epsMax (as a double: the options may be absurd).
+double toleranceGridPoints(const ToleranceSweepOptions& options);
 
 class ToleranceSweep {
  public:

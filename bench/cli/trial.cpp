@@ -1,9 +1,72 @@
 #include "bench/cli/trial.hpp"
 
+#include <algorithm>
+
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "core/terminal_set.hpp"
 
 namespace hb {
+
+double stepBound(const SimulationOptions& s) {
+  const double h =
+      s.integrator.kind == IntegratorKind::kRK4 ? s.integrator.step : s.integrator.maxStep;
+  return s.horizon / h;
+}
+
+bool holdsNoise(const NoiseSpec& n) {
+  return n.kind == "uniform" || n.kind == "gaussian" || n.kind == "binary" ||
+         n.kind == "mode-aware";
+}
+
+double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n) {
+  const double chatterJumps =
+      (s.horizon / s.chattering.window + 1.0) * std::max(s.chattering.jumps, 1);
+  const double jumps = std::min(static_cast<double>(s.maxJumps), chatterJumps);
+  const double switches = holdsNoise(n) ? s.horizon / n.tau : 0.0;
+  return stepBound(s) / std::max(s.recordEvery, 1) + 2 * jumps + 2 * switches;
+}
+
+namespace {
+
+std::string over(double value, double limit) {
+  return formatNumber(value) + ", more than the limit " + limits::text(limit);
+}
+
+// The limits of bench/cli/limits.hpp on one trial; the options are known to be positive.
+void checkWork(const Problem& problem, const TrialSpec& spec) {
+  const SimulationOptions& s = spec.simulation;
+  const bool rk4 = s.integrator.kind == IntegratorKind::kRK4;
+  if (stepBound(s) > limits::kMaxStepsPerTrial)
+    throw UsageError(std::string(rk4 ? "--horizon / --step" : "--horizon / --max-step") +
+                     ": integration steps per trial " +
+                     over(stepBound(s), limits::kMaxStepsPerTrial));
+  if (!rk4 && s.integrator.rtol < limits::kMinRtol)
+    throw UsageError("--rtol: must be >= " + limits::text(limits::kMinRtol) +
+                     " (below round-off every step is the minimum step; got " +
+                     formatNumber(s.integrator.rtol) + ")");
+  if (!rk4 && s.integrator.atol < limits::kMinAtol)
+    throw UsageError("--atol: must be >= " + limits::text(limits::kMinAtol) + " (got " +
+                     formatNumber(s.integrator.atol) + ")");
+  if (holdsNoise(spec.noise) && s.horizon / spec.noise.tau > limits::kMaxNoiseSwitches)
+    throw UsageError("--horizon / --tau: noise switches per trial " +
+                     over(s.horizon / spec.noise.tau, limits::kMaxNoiseSwitches));
+  if (s.maxJumps > limits::kMaxJumps)
+    throw UsageError("--max-jumps: " + over(s.maxJumps, limits::kMaxJumps));
+  if (s.chattering.jumps > limits::kMaxChatterJumps)
+    throw UsageError("--chatter-jumps: " + over(s.chattering.jumps, limits::kMaxChatterJumps));
+  if (s.recordArc && arcSampleBound(s, spec.noise) > limits::kMaxArcSamples)
+    throw UsageError(
+        "--horizon: the recorded arc may hold " +
+        over(arcSampleBound(s, spec.noise), limits::kMaxArcSamples) +
+        " samples (steps / --record-every + 2 jumps + 2 noise switches); raise --record-every");
+  const double period = problem.plannerSpec.replanPeriod;
+  if (problem.planning && period > 0 && s.horizon / period > limits::kMaxReplans)
+    throw UsageError("--horizon / --replan-period: plans per trial " +
+                     over(s.horizon / period, limits::kMaxReplans));
+}
+
+}  // namespace
 
 void validate(const Problem& problem, const TrialSpec& spec) {
   validate(spec.noise);
@@ -28,6 +91,7 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (s.chattering.jumps < 1) throw UsageError("--chatter-jumps: must be >= 1");
   if (s.maxJumps < 0) throw UsageError("--max-jumps: must be >= 0");
   if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
+  checkWork(problem, spec);
   if (problem.planning) {
     const Point2 p(spec.start[0], spec.start[1]);
     const PlanningContext& c = *problem.planning;

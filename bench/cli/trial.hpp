@@ -33,8 +33,19 @@ struct TrialResult {
 // Throws UsageError when the start is not finite or has the wrong size, the mode is out of
 // range, the goal radius is not larger than eps, or the noise spec is invalid; for a planner
 // contender also when the start is outside the map or within the vehicle radius plus the
-// clearance margin of an obstacle.
+// clearance margin of an obstacle; also when the trial would take more work than
+// bench/cli/limits.hpp allows (steps, noise switches, jumps, recorded arc samples, replans).
 void validate(const Problem& problem, const TrialSpec& spec);
+
+// Work estimates of one trial, checked against bench/cli/limits.hpp before it runs.
+// Integration steps at least taken: horizon / step (RK4) or horizon / max-step (Dormand-Prince).
+double stepBound(const SimulationOptions& s);
+// Whether the noise model holds each value for tau seconds (uniform, gaussian, binary,
+// mode-aware); its switches are then at most horizon / tau.
+bool holdsNoise(const NoiseSpec& n);
+// Samples a recorded arc may hold: steps / record-every, two per jump that the jump and
+// chattering limits allow, two per noise switch.
+double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n);
 
 // Thread-safe for concurrent calls on one const Problem. Planner contenders plan from the
 // measured y(0) inside the simulation (planning time is in result.plan, not in sim.t).
