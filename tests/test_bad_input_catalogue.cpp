@@ -317,7 +317,7 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   EXPECT_EQ(r.code, 2) << r.out;
   ASSERT_FALSE(r.out.empty());
   EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "not one line: " << r.out;
-  EXPECT_LT(r.out.size(), 200u) << r.out;
+  EXPECT_LT(r.out.size() - 1, 200u) << r.out;  // the line, under 200 characters
   for (unsigned char ch : r.out.substr(0, r.out.size() - 1))
     EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "unprintable byte " << int(ch) << " in " << r.out;
   EXPECT_NE(r.out.find(in.mentions), std::string::npos) << "does not name " << in.mentions << ": "
