@@ -9,6 +9,7 @@
 #include "bench/cli/errors.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
+#include "suite/slurm_command.hpp"
 #include "suite/suite_results.hpp"
 #include "suite/suite_runner.hpp"
 
@@ -69,7 +70,7 @@ Command addRun(CLI::App& app) {
   cmd->add_option("--out", o->out, "Result directory (created; resumed when it exists)")
       ->required();
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
-  cmd->add_option("--shard", o->shard, "Run slice I of N (groups with index mod N = I)");
+  cmd->add_option("--shard", o->shard, "Run slice I of N (groups balanced by estimated cost)");
   cmd->add_flag("--no-progress", o->noProgress, "No progress output");
   cmd->add_flag("--plot", o->plot, "Draw figures and report.md afterwards (hybridbench plot)");
   return [o] {
@@ -177,7 +178,7 @@ Command addPlot(CLI::App& app) {
 }
 
 std::vector<std::pair<std::string, std::function<Command(CLI::App&)>>> suiteCommands() {
-  return {{"run", addRun}, {"merge", addMerge}, {"plot", addPlot}};
+  return {{"run", addRun}, {"merge", addMerge}, {"plot", addPlot}, {"slurm", addSlurm}};
 }
 
 }  // namespace hb

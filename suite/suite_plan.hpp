@@ -27,7 +27,7 @@ struct SuiteEnvironmentData {
 };
 
 struct TrialGroup {
-  int index = 0;  // position in the plan; shards take index % N == I
+  int index = 0;  // position in the plan (shard_assignment.hpp deals groups to shards)
   const SuiteEnvironmentData* env = nullptr;
   const SuiteContender* contender = nullptr;
   const SuiteStartSet* startSet = nullptr;

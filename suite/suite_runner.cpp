@@ -17,6 +17,7 @@
 #include "bench/cli/errors.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "bench/cli/trial.hpp"
+#include "suite/shard_assignment.hpp"
 #include "suite/suite_results.hpp"
 
 namespace hb {
@@ -221,9 +222,7 @@ RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOption
   TrialJournal journal(o.out / "journal.csv");
   RunReport report;
   report.trialsResumed = static_cast<long>(journal.records().size());
-  std::vector<const TrialGroup*> mine;
-  for (const TrialGroup& g : plan.groups)
-    if (g.index % o.shards == o.shard) mine.push_back(&g);
+  const std::vector<const TrialGroup*> mine = shardGroups(spec, plan, o.shard, o.shards);
   Progress progress(o.progress);
 
   std::vector<TrialTask> tasks;

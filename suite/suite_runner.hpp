@@ -4,8 +4,8 @@
 //
 // Determinism: a trial's seed comes from the suite seed and its key, trials do not share state,
 // and result files are sorted, so the files do not depend on the thread count or on how often the
-// run was interrupted. A shard (--shard I/N) runs the groups whose index is I mod N; merging the
-// shards' journals gives the files of the unsharded run.
+// run was interrupted. A shard (--shard I/N) runs the groups shard_assignment.hpp deals it
+// (balanced by estimated cost); merging the shards' journals gives the files of the unsharded run.
 #pragma once
 
 #include <filesystem>

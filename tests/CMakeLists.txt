@@ -23,3 +23,10 @@ set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300)
 add_test(NAME plot_suite_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300)
+
+# A real one-node SLURM cluster (Debian's slurm-wlm and munge, started and stopped by the
+# script): the smoke suite as 3 array tasks plus the merge job, byte-identical to a local run.
+add_test(NAME slurm_cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_cluster.sh $<TARGET_FILE:hybridbench>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 1800 LABELS cluster)
