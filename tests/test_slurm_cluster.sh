@@ -5,7 +5,9 @@
 # slurmctld and slurmd on free ports. `hybridbench slurm bench/suites/smoke.yaml --shards 3
 # --submit` runs the suite as 3 array tasks plus the merge job (afterok), into a result
 # directory whose name needs quoting; the merged trials.csv, summary.csv and tolerance.csv must be
-# byte-identical to a local `hybridbench run` of the suite.
+# byte-identical to a local `hybridbench run` of the suite. Then the README's re-run of a dead
+# task: shard 1's journal cut to half (as a task killed part way leaves it), `sbatch --array=1
+# array.sbatch` and the merge after it; the run must resume and the files must still be identical.
 #
 # Everything started here is stopped by its pid file on exit, also on failure. When the cluster
 # cannot start (not root, a package missing, a daemon that does not come up) the test FAILS with
@@ -24,6 +26,7 @@ T=$(mktemp -d /tmp/hb_slurm_cluster.XXXXXX) || { echo "FAIL: mktemp" >&2; exit 1
 OUT="$T/out dir 'q' \$x"
 export SLURM_CONF=$T/slurm.conf
 ARRAY="" MERGE=""
+JOBS=()  # every job submitted, for the logs and scancel
 
 log() { echo "test_slurm_cluster: $*"; }
 
@@ -33,11 +36,10 @@ dump() {
     echo "----- $f (last 60 lines)"
     tail -n 60 "$f"
   done
-  if [ -n "$ARRAY" ]; then
-    echo "----- scontrol show job $ARRAY $MERGE"
-    scontrol show job "$ARRAY" 2>&1 | head -n 80
-    [ -n "$MERGE" ] && scontrol show job "$MERGE" 2>&1 | head -n 40
-  fi
+  for job in "${JOBS[@]}"; do
+    echo "----- scontrol show job $job"
+    scontrol show job "$job" 2>&1 | head -n 80
+  done
 }
 
 fail() {
@@ -64,14 +66,31 @@ stop_pidfile() {
 cleanup() {
   local rc=$?
   # Our jobs first (slurmd leaves running steps alone when it stops).
-  [ -n "$ARRAY" ] && scancel "$ARRAY" ${MERGE:+"$MERGE"} 2>/dev/null
-  [ -n "$ARRAY" ] && sleep 1
+  if [ ${#JOBS[@]} -gt 0 ]; then
+    scancel "${JOBS[@]}" 2>/dev/null
+    sleep 1
+  fi
   stop_pidfile "$T/slurmd.pid"
   stop_pidfile "$T/slurmctld.pid"
   stop_pidfile "$T/munge/munged.pid"
   if [ "$rc" -eq 0 ]; then rm -rf "$T"; fi
   exit "$rc"
 }
+# Waits until job $1 completed; fails when it ended otherwise or after JOB_TIMEOUT.
+wait_for_job() {
+  local job=$1 state="" waited
+  for ((waited = 0; waited < JOB_TIMEOUT; waited += 2)); do
+    state=$(scontrol -o show job "$job" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+    case "$state" in
+      COMPLETED) return 0 ;;
+      FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE | PREEMPTED)
+        fail "job $job ended $state" ;;
+    esac
+    sleep 2
+  done
+  fail "job $job not finished after ${JOB_TIMEOUT} s (state '$state')"
+}
+
 trap cleanup EXIT
 trap 'fail "interrupted"' INT TERM
 
@@ -156,19 +175,9 @@ cat "$T/submit.log"
 ARRAY=$(sed -n 's/^array job \([0-9]*\) .*/\1/p' "$T/submit.log")
 MERGE=$(sed -n 's/.*, merge job \([0-9]*\) .*/\1/p' "$T/submit.log")
 [ -n "$ARRAY" ] && [ -n "$MERGE" ] || fail "no job ids in: $(cat "$T/submit.log")"
+JOBS+=("$ARRAY" "$MERGE")
 
-merge_state=""
-for ((waited = 0; waited < JOB_TIMEOUT; waited += 2)); do
-  merge_state=$(scontrol -o show job "$MERGE" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
-  case "$merge_state" in
-    COMPLETED) break ;;
-    FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE | PREEMPTED)
-      fail "merge job $MERGE ended $merge_state" ;;
-  esac
-  sleep 2
-done
-[ "$merge_state" = COMPLETED ] ||
-  fail "merge job $MERGE not finished after ${JOB_TIMEOUT} s (state '$merge_state')"
+wait_for_job "$MERGE"
 
 # Every array task completed with exit 0, as shard I of 3 in OUT/shard-I.
 tasks=$(scontrol -o show job "$ARRAY" | grep -c 'JobState=COMPLETED .*ExitCode=0:0') || true
@@ -180,8 +189,32 @@ for i in 0 1 2; do
   rows=$(wc -l <"$OUT/shard-$i/trials.csv")
   [ "$rows" -gt 1 ] || fail "shard $i ran no trial"
 done
-for f in trials.csv summary.csv tolerance.csv; do
-  cmp "$T/local/$f" "$OUT/merged/$f" || fail "merged $f differs from the local run's"
-done
+same_as_local() {
+  for f in trials.csv summary.csv tolerance.csv; do
+    cmp "$T/local/$f" "$OUT/merged/$f" || fail "$1: merged $f differs from the local run's"
+  done
+}
+same_as_local "3 array tasks + merge"
 log "3 array tasks + merge on a real cluster: trials.csv, summary.csv, tolerance.csv identical" \
   "to the local run ($(($(wc -l <"$OUT/merged/trials.csv") - 1)) trials)"
+
+# ---- a task that died part way, re-run as README.md says -----------------------------------
+# Shard 1's journal cut to its first half (what a task killed part way leaves), the merged
+# results gone; then `sbatch --array=1 array.sbatch` and the merge after it, from DIR/slurm.
+journal=$OUT/shard-1/journal.csv
+lines=$(wc -l <"$journal")
+head -n $((lines / 2)) "$journal" >"$T/half.csv" && mv "$T/half.csv" "$journal"
+rm -rf "$OUT/merged"
+RERUN=$(cd "$OUT/slurm" && sbatch --parsable --array=1 array.sbatch) || fail "sbatch --array=1 failed"
+RERUN=${RERUN%%;*}
+JOBS+=("$RERUN")
+MERGE2=$(cd "$OUT/slurm" && sbatch --parsable --dependency=afterok:"$RERUN" merge.sbatch) ||
+  fail "sbatch merge.sbatch failed"
+MERGE2=${MERGE2%%;*}
+JOBS+=("$MERGE2")
+wait_for_job "$MERGE2"
+grep -q "resumed" "$OUT/slurm/slurm-${RERUN}_1.out" ||
+  fail "the re-run of shard 1 did not resume its journal: $(cat "$OUT/slurm/slurm-${RERUN}_1.out")"
+same_as_local "shard 1 re-run + merge"
+log "shard 1 cut to half its journal, re-run with sbatch --array=1 and merged again: identical" \
+  "($(grep -o '[0-9]* resumed' "$OUT/slurm/slurm-${RERUN}_1.out"))"
