@@ -123,6 +123,30 @@ void validate(const SlurmOptions& o) {
     throw UsageError("--out: " + o.out + " exists and is not a directory");
 }
 
+// The job with absolute paths: the executable itself, the suite, DIR (no trailing slash).
+SlurmJob jobOf(const SlurmOptions& o, const SuiteSpec& spec) {
+  SlurmJob job;
+  job.binary = fs::read_symlink("/proc/self/exe").string();
+  job.suite = fs::absolute(o.suite).lexically_normal().string();
+  job.out = fs::absolute(o.out).lexically_normal().string();
+  while (job.out.size() > 1 && job.out.back() == '/') job.out.pop_back();
+  job.suiteName = spec.name, job.shards = o.shards, job.threads = o.threads;
+  job.partition = o.partition, job.time = o.time;
+  return job;
+}
+
+// DIR/slurm/{array.sbatch,merge.sbatch,submit.sh}; returns DIR/slurm.
+fs::path writeScripts(const SlurmJob& job) {
+  const fs::path dir = fs::path(job.out) / "slurm";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UsageError("--out: cannot create " + dir.string() + ": " + ec.message());
+  writeScript(dir / "array.sbatch", arrayScript(job));
+  writeScript(dir / "merge.sbatch", mergeScript(job));
+  writeScript(dir / "submit.sh", submitScript(job));
+  return dir;
+}
+
 }  // namespace
 
 Command addSlurm(CLI::App& app) {
@@ -153,21 +177,8 @@ Command addSlurm(CLI::App& app) {
     if (o->shards > groups)
       throw UsageError("--shards: " + std::to_string(o->shards) + " exceeds the suite's " +
                        std::to_string(groups) + " trial groups (a shard would be empty)");
-    SlurmJob job;
-    job.binary = fs::read_symlink("/proc/self/exe").string();
-    job.suite = fs::absolute(o->suite).lexically_normal().string();
-    job.out = fs::absolute(o->out).lexically_normal().string();
-    while (job.out.size() > 1 && job.out.back() == '/') job.out.pop_back();
-    job.suiteName = spec.name, job.shards = o->shards, job.threads = o->threads;
-    job.partition = o->partition, job.time = o->time;
-
-    const fs::path dir = fs::path(job.out) / "slurm";
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw UsageError("--out: cannot create " + dir.string() + ": " + ec.message());
-    writeScript(dir / "array.sbatch", arrayScript(job));
-    writeScript(dir / "merge.sbatch", mergeScript(job));
-    writeScript(dir / "submit.sh", submitScript(job));
+    const SlurmJob job = jobOf(*o, spec);
+    const fs::path dir = writeScripts(job);
     const ShardBalance b = shardBalance(spec, plan, o->shards);
     std::printf("%s: %d trial groups in %d shards (estimated cost per shard max/min %.2f)\n",
                 spec.name.c_str(), groups, o->shards, b.maxOverMin);
