@@ -11,6 +11,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libssl-dev
   python3-matplotlib python3-numpy sqlite3
+  slurm-wlm munge
 )
 
 missing=()
