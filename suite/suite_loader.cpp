@@ -450,10 +450,21 @@ void SuiteReader::workChecks(const MapView& view, const SuiteSpec& s) const {
   if (stepBound(o) > limits::kMaxStepsPerTrial)
     fail(at, "horizon / step (" + formatNumber(o.integrator.step) + " s) = " +
                  over(stepBound(o), limits::kMaxStepsPerTrial) + " integration steps per trial");
+  if (chatterEventBound(o) > limits::kMaxChatterEvents) {
+    const Field* c = view.find("chattering");
+    fail(c ? *c : at, "(horizon / window + 1) x jumps = " +
+                          over(chatterEventBound(o), limits::kMaxChatterEvents) +
+                          " jumps and restarts the chattering limit allows per trial");
+  }
   const std::vector<Field> noise = list(required(view, "noise"));
   for (std::size_t i = 0; i < s.noise.size(); ++i) {
-    const NoiseSpec& n = s.noise[i].spec;
-    if (!holdsNoise(n) || o.horizon / n.tau <= limits::kMaxNoiseSwitches) continue;
+    NoiseSpec n = s.noise[i].spec;
+    n.eps = s.eps.front();  // the smallest eps sizes the separatrix adversary's work
+    if (noiseSwitchBound(o, n) <= limits::kMaxNoiseSwitches) continue;
+    if (!holdsNoise(n))
+      fail(noise[i], "horizon / eps (smallest, " + formatNumber(n.eps) +
+                         ") = " + over(noiseSwitchBound(o, n), limits::kMaxNoiseSwitches) +
+                         " estimated adversary switches per trial");
     const MapView nv = map(noise[i]);
     const Field* tau = nv.find("tau");
     fail(tau ? *tau : noise[i],
@@ -473,11 +484,23 @@ void SuiteReader::workChecks(const MapView& view, const SuiteSpec& s) const {
   if (const Field* a = view.find("arcs"); a && !s.arcs.startSets.empty()) {
     SimulationOptions recorded = o;
     recorded.recordEvery = s.arcs.every;
-    for (const SuiteNoise& n : s.noise)
-      if (arcSampleBound(recorded, n.spec) > limits::kMaxArcSamples)
-        fail(*a, "an arc (noise " + n.spec.kind + ") may hold " +
-                     over(arcSampleBound(recorded, n.spec), limits::kMaxArcSamples) +
+    // The smallest eps whose arc is kept sizes the separatrix adversary's arc.
+    const double arcEps =
+        s.arcs.allEps
+            ? s.eps.front()
+            : (s.arcs.eps.empty() ? s.eps.back()
+                                  : *std::min_element(s.arcs.eps.begin(), s.arcs.eps.end()));
+    for (const SuiteNoise& k : s.noise) {
+      if (!s.arcs.noise.empty() &&
+          std::count(s.arcs.noise.begin(), s.arcs.noise.end(), k.spec.kind) == 0)
+        continue;
+      NoiseSpec n = k.spec;
+      n.eps = arcEps;
+      if (arcSampleBound(recorded, n) > limits::kMaxArcSamples)
+        fail(*a, "an arc (noise " + n.kind + ") may hold " +
+                     over(arcSampleBound(recorded, n), limits::kMaxArcSamples) +
                      " samples (horizon / step / every + 2 jumps + 2 noise switches); raise every");
+    }
   }
 }
 

@@ -287,12 +287,19 @@ const std::vector<LimitCase>& limitCases() {
       {"simulate --noise uniform --eps 0.01 --tau 1e-9 --out @OUT", "--tau"},
       {"simulate --noise uniform --eps 0.01 --tau 5e-324 --out @OUT", "--tau"},
       {"simulate --step 1e-300 --out @OUT", "--step"},
+      // The separatrix adversary switches at state events, about every eps / 2 s.
+      {"simulate --controller switching --start 0,1 --noise separatrix --eps 1e-7 --out @OUT",
+       "--eps"},
+      {"tolerance --controller switching --noise separatrix --eps-max 1e-4 --eps-step 1e-7 "
+       "--out @OUT",
+       "--eps"},
+      {"simulate --chatter-window 1e-300 --out @OUT", "--chatter-window"},
       {"simulate --integrator dopri5 --max-step 1e-9 --out @OUT", "--max-step"},
       {"simulate --integrator dopri5 --rtol 1e-300 --out @OUT", "--rtol"},
       {"simulate --integrator dopri5 --atol 1e-300 --out @OUT", "--atol"},
       {"simulate --max-jumps 2000000000 --out @OUT", "--max-jumps"},
       {"simulate --chatter-jumps 2000000000 --out @OUT", "--chatter-jumps"},
-      {"simulate --horizon 50000 --out @OUT", "--record-every"},  // 5e6 arc samples
+      {"simulate --horizon 50000 --chatter-window 1 --out @OUT", "--record-every"},  // 5e6 samples
       {"simulate --env @MAP --controller ompl:RRTConnect --plan-time 1e9 --out @OUT",
        "--plan-time"},
       {"simulate --plan-iterations 2000000000 --out @OUT", "--plan-iterations"},

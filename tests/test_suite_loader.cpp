@@ -113,13 +113,20 @@ TEST(SuiteLoaderLimits, WorkPerTrialIsBoundedAsAProduct) {
       {with("  - {kind: zero}", "  - {kind: mode-aware, tau: 5e-324}"), 10, "noise[0].tau",
        "noise switches"},
       // 1e4 s at 0.01 s is within the step limit; its kept arc, 1e6 steps, is not.
-      {std::string(kBase) + "horizon: 10000\narcs: {start_sets: [pts]}\n", 14, "arcs",
-       "raise every"},
+      {std::string(kBase) + "horizon: 10000\nchattering: {window: 1}\narcs: {start_sets: [pts]}\n",
+       15, "arcs", "raise every"},
+      // The separatrix adversary switches about every eps / 2 s: 4e8 times in 20 s at 1e-7.
+      {with("  - {kind: zero}\neps: [0.01]", "  - {kind: separatrix}\neps: [1e-7]"), 10, "noise[0]",
+       "adversary switches"},
+      // More than 50 events in 1e-300 s never happens: the chattering limit bounds nothing.
+      {std::string(kBase) + "chattering: {window: 1e-300}\n", 13, "chattering",
+       "jumps and restarts"},
   };
   for (const LoaderCase& c : cases) expectRefused(c);
   // The same arc thinned to every 10th step fits.
-  EXPECT_NO_THROW(parseSuite(
-      std::string(kBase) + "horizon: 10000\narcs: {start_sets: [pts], every: 10}\n", "ok.yaml"));
+  EXPECT_NO_THROW(parseSuite(std::string(kBase) + "horizon: 10000\nchattering: {window: 1}\n"
+                                                  "arcs: {start_sets: [pts], every: 10}\n",
+                             "ok.yaml"));
 }
 
 TEST(SuiteLoaderLimits, PlannerBudgetsAreBounded) {

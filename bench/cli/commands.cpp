@@ -386,7 +386,7 @@ Command addTolerance(CLI::App& app) {
       for (const std::string& n : noiseList) {
         CommonOptions check = *o;
         check.noise.kind = n;
-        check.noise.eps = 0;
+        check.noise.eps = sweep->epsStep;  // the smallest eps > 0 swept sizes the adversary's work
         finishTrialOptions(check, problems.back());
       }
     }

@@ -12,8 +12,13 @@ namespace hb::limits {
 
 // One trial: integration steps, horizon / step (RK4) or horizon / max-step (Dormand-Prince).
 inline constexpr double kMaxStepsPerTrial = 1e7;
-// One trial: changes of a held noise (uniform, gaussian, binary, mode-aware), horizon / tau.
+// One trial: changes of a held noise (uniform, gaussian, binary, mode-aware), horizon / tau;
+// of the separatrix adversary, which switches at state events about every eps / (2 speed) s,
+// 2 horizon / eps (an estimate at unit speed).
 inline constexpr double kMaxNoiseSwitches = 1e7;
+// One trial: jumps and restarts that the chattering limit allows, (horizon / W + 1) K for "more
+// than K within W seconds" (the defaults, 50 within 1 ms, allow horizons up to 2000 s).
+inline constexpr double kMaxChatterEvents = 1e8;
 // One trial: plans of a replanning planner contender, horizon / replan-period.
 inline constexpr double kMaxReplans = 1e5;
 // Jumps of one trial (--max-jumps, max_jumps).

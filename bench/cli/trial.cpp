@@ -19,12 +19,20 @@ bool holdsNoise(const NoiseSpec& n) {
          n.kind == "mode-aware";
 }
 
+double noiseSwitchBound(const SimulationOptions& s, const NoiseSpec& n) {
+  if (holdsNoise(n)) return s.horizon / n.tau;
+  // Measured on Example 5.1: sliding along M it switches every eps / 2 s (4000 in 2 s at 1e-3).
+  if (n.kind == "separatrix" && n.eps > 0) return 2 * s.horizon / n.eps;
+  return 0.0;
+}
+
+double chatterEventBound(const SimulationOptions& s) {
+  return (s.horizon / s.chattering.window + 1.0) * std::max(s.chattering.jumps, 1);
+}
+
 double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n) {
-  const double chatterJumps =
-      (s.horizon / s.chattering.window + 1.0) * std::max(s.chattering.jumps, 1);
-  const double jumps = std::min(static_cast<double>(s.maxJumps), chatterJumps);
-  const double switches = holdsNoise(n) ? s.horizon / n.tau : 0.0;
-  return stepBound(s) / std::max(s.recordEvery, 1) + 2 * jumps + 2 * switches;
+  const double jumps = std::min(static_cast<double>(s.maxJumps), chatterEventBound(s));
+  return stepBound(s) / std::max(s.recordEvery, 1) + 2 * jumps + 2 * noiseSwitchBound(s, n);
 }
 
 namespace {
@@ -48,9 +56,16 @@ void checkWork(const Problem& problem, const TrialSpec& spec) {
   if (!rk4 && s.integrator.atol < limits::kMinAtol)
     throw UsageError("--atol: must be >= " + limits::text(limits::kMinAtol) + " (got " +
                      formatNumber(s.integrator.atol) + ")");
-  if (holdsNoise(spec.noise) && s.horizon / spec.noise.tau > limits::kMaxNoiseSwitches)
-    throw UsageError("--horizon / --tau: noise switches per trial " +
-                     over(s.horizon / spec.noise.tau, limits::kMaxNoiseSwitches));
+  if (noiseSwitchBound(s, spec.noise) > limits::kMaxNoiseSwitches)
+    throw UsageError(
+        std::string(holdsNoise(spec.noise) ? "--horizon / --tau" : "--horizon / --eps") +
+        ": noise switches per trial " +
+        over(noiseSwitchBound(s, spec.noise), limits::kMaxNoiseSwitches));
+  if (chatterEventBound(s) > limits::kMaxChatterEvents)
+    throw UsageError(
+        "--horizon / --chatter-window x --chatter-jumps: jumps and restarts the "
+        "chattering limit allows " +
+        over(chatterEventBound(s), limits::kMaxChatterEvents));
   if (s.maxJumps > limits::kMaxJumps)
     throw UsageError("--max-jumps: " + over(s.maxJumps, limits::kMaxJumps));
   if (s.chattering.jumps > limits::kMaxChatterJumps)

@@ -34,7 +34,8 @@ struct TrialResult {
 // range, the goal radius is not larger than eps, or the noise spec is invalid; for a planner
 // contender also when the start is outside the map or within the vehicle radius plus the
 // clearance margin of an obstacle; also when the trial would take more work than
-// bench/cli/limits.hpp allows (steps, noise switches, jumps, recorded arc samples, replans).
+// bench/cli/limits.hpp allows (steps, noise switches, jumps and restarts, recorded arc samples,
+// replans).
 void validate(const Problem& problem, const TrialSpec& spec);
 
 // Work estimates of one trial, checked against bench/cli/limits.hpp before it runs.
@@ -43,8 +44,16 @@ double stepBound(const SimulationOptions& s);
 // Whether the noise model holds each value for tau seconds (uniform, gaussian, binary,
 // mode-aware); its switches are then at most horizon / tau.
 bool holdsNoise(const NoiseSpec& n);
+// Noise switches of one trial: horizon / tau for a held noise; the separatrix adversary
+// switches at state events, about every eps / (2 speed) seconds, counted as 2 horizon / eps (at
+// unit speed: an estimate, not a bound); 0 for zero noise.
+double noiseSwitchBound(const SimulationOptions& s, const NoiseSpec& n);
+// Jumps and restarts at flow discontinuities that the chattering limit allows: more than K in
+// any window of W seconds end the trial, so at most (horizon / W + 1) K.
+double chatterEventBound(const SimulationOptions& s);
 // Samples a recorded arc may hold: steps / record-every, two per jump that the jump and
-// chattering limits allow, two per noise switch.
+// chattering limits allow, two per noise switch. (Restarts add one each; they are bounded by
+// the chattering limit only.)
 double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n);
 
 // Thread-safe for concurrent calls on one const Problem. Planner contenders plan from the
