@@ -208,6 +208,14 @@ TEST(SuitePlanLimits, APathSpacingTooFineForTheMapIsTheSuitesError) {
   }
 }
 
+TEST(SuitePlanLimits, TheShippedSuitesAreWithinTheLimits) {
+  for (const char* name : {"smoke.yaml", "paper.yaml"}) {
+    const SuiteSpec spec = loadSuite(std::string(HB_SOURCE_DIR) + "/bench/suites/" + name);
+    const SuitePlan plan = planSuite(spec);
+    EXPECT_FALSE(plan.groups.empty()) << name;
+  }
+}
+
 // ---- through the executable -------------------------------------------------------------------
 
 struct RunOutput {

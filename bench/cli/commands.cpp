@@ -74,7 +74,8 @@ Command addSimulate(CLI::App& app) {
   addTrialOptions(*cmd, *o);
   cmd->add_option("--start", o->start, "Initial state X1,X2")->capture_default_str();
   cmd->add_option("--mode", o->mode, "Initial mode q0 (1-based; default: least V_q)");
-  cmd->add_option("--record-every", o->trial.simulation.recordEvery, "Record every k-th step")
+  cmd->add_option("--record-every", o->trial.simulation.recordEvery,
+                  "Record every k-th step (the arc: at most 1e6 samples)")
       ->capture_default_str();
   cmd->add_option("--name", *name, "Run name recorded in summary.json");
   cmd->add_option("--out", *out, "Output directory")->required();

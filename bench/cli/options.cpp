@@ -26,10 +26,11 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
 }
 
 void addPlannerOptions(CLI::App& app, PlannerSpec& p) {
-  app.add_option("--plan-time", p.timeBudget, "ompl:*: wall-clock cap of one plan (s) > 0")
+  app.add_option("--plan-time", p.timeBudget,
+                 "ompl:*: wall-clock cap of one plan (s), in (0, 3600]")
       ->capture_default_str();
   app.add_option("--plan-iterations", p.iterationBudget,
-                 "ompl:*: stop planning after N iterations (0 = time only)")
+                 "ompl:*: stop planning after N <= 1e6 iterations (0 = time only)")
       ->capture_default_str();
   app.add_option("--objective", p.objective, "ompl:*: length | clearance")->capture_default_str();
   app.add_flag("--simplify,!--no-simplify", p.simplify, "ompl:*: simplify the planned path")
@@ -61,12 +62,15 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--noise", o.noise.kind, "zero|uniform|gaussian|binary|separatrix|mode-aware")
       ->capture_default_str();
   app.add_option("--eps", o.noise.eps, "Noise bound |e| <= eps")->capture_default_str();
-  app.add_option("--tau", o.noise.tau, "Noise hold time (s)")->capture_default_str();
+  app.add_option("--tau", o.noise.tau, "Noise hold time (s); horizon / tau <= 1e7")
+      ->capture_default_str();
   app.add_option("--direction", o.direction, "Binary noise direction D1,D2 (default: across M)");
   app.add_option("--sigma", o.sigma, "Gaussian sigma before clipping, > 0 (default eps/2)");
   app.add_option("--seed", o.seed, "Seed of every random draw, an integer in [0, 2^64-1]")
       ->capture_default_str();
-  app.add_option("--horizon", s.horizon, "Flow time horizon (s)")->capture_default_str();
+  app.add_option("--horizon", s.horizon,
+                 "Flow time horizon (s); horizon / step <= 1e7 (see bench/README.md)")
+      ->capture_default_str();
   app.add_option("--goal-radius", o.trial.goalRadius, "Reached = |x - A_i| <= R; R > eps")
       ->capture_default_str();
   app.add_option("--integrator", o.integrator, "rk4 | dopri5")->capture_default_str();
@@ -84,8 +88,9 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--jump-policy", o.jumpPolicy, "Set-valued jump map: least | random")
       ->capture_default_str();
-  app.add_option("--max-jumps", s.maxJumps, "Jump limit")->capture_default_str();
-  app.add_option("--chatter-jumps", s.chattering.jumps, "Chattering: more than K jumps ...")
+  app.add_option("--max-jumps", s.maxJumps, "Jump limit (<= 1e7)")->capture_default_str();
+  app.add_option("--chatter-jumps", s.chattering.jumps,
+                 "Chattering: more than K jumps (<= 1e5) ...")
       ->capture_default_str();
   app.add_option("--chatter-window", s.chattering.window, "... within W seconds")
       ->capture_default_str();
