@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <tuple>
 
 #include "bench/cli/errors.hpp"
+#include "bench/cli/limits.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
 #include "suite/input_identity.hpp"
@@ -47,12 +49,24 @@ auto asUsage(F&& f) {
   }
 }
 
+// I/N in plain decimal digits, 0 <= I < N <= 100000 (no sign, no overflow: std::from_chars).
 std::pair<int, int> parseShard(const std::string& s) {
-  int i = 0, n = 0;
-  char slash = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &i, &slash, &n, &extra) != 3 || slash != '/' || n < 1 ||
-      i < 0 || i >= n)
-    throw UsageError("--shard: must be I/N with 0 <= I < N (got '" + s + "')");
+  const auto fail = [&] {
+    throw UsageError("--shard: must be I/N with 0 <= I < N <= 100000 (got '" + s + "')");
+  };
+  const std::size_t slash = s.find('/');
+  if (slash == std::string::npos) fail();
+  const auto number = [&](std::size_t from, std::size_t to) {
+    int v = -1;
+    const char* first = s.data() + from;
+    const char* last = s.data() + to;
+    if (first == last || *first < '0' || *first > '9') fail();
+    const auto [end, ec] = std::from_chars(first, last, v);
+    if (ec != std::errc() || end != last) fail();
+    return v;
+  };
+  const int i = number(0, slash), n = number(slash + 1, s.size());
+  if (n < 1 || n > 100000 || i >= n) fail();
   return {i, n};
 }
 
@@ -121,7 +135,9 @@ Command addRun(CLI::App& app) {
                   "When --out holds trials of other inputs (suite, maps, program): refuse | "
                   "restart (discard them)");
   return [o] {
-    if (o->threads < 0) throw UsageError("--threads: must be >= 0");
+    if (o->threads < 0 || o->threads > limits::kMaxThreads)
+      throw UsageError("--threads: must be in 0.." + std::to_string(limits::kMaxThreads) +
+                       " (got " + std::to_string(o->threads) + ")");
     if (o->onChange != "refuse" && o->onChange != "restart")
       throw UsageError("--on-change: must be refuse or restart (got '" + o->onChange + "')");
     const auto [shard, shards] = parseShard(o->shard);
@@ -241,8 +257,10 @@ Command addPlot(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("dir", o->dir, "Suite result directory")->required();
-  cmd->add_option("--dpi", o->dpi, "Figure resolution");
+  cmd->add_option("--dpi", o->dpi, "Figure resolution (10..1200; default: the script's)");
   return [o] {
+    if (o->dpi != 0 && (o->dpi < 10 || o->dpi > 1200))
+      throw UsageError("--dpi: must be in 10..1200 (got " + std::to_string(o->dpi) + ")");
     if (!fs::is_regular_file(fs::path(o->dir) / "trials.csv"))
       throw UsageError(o->dir + ": no trials.csv (not a suite result directory)");
     return plot(o->dir, o->dpi);

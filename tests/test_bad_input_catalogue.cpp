@@ -34,7 +34,9 @@ struct BadInput {
 };
 
 // gtest prints a failing case by its name, not as bytes.
-void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadInput& b, std::ostream* os) {
+  *os << b.name;
+}
 
 struct Result {
   int code = -1;
@@ -172,8 +174,7 @@ std::vector<BadInput> catalogue() {
       badSimulate("EpsNegative", {"--noise", "uniform", "--eps", "-0.1"}, "--eps"),
       badSimulate("EpsInfinite", {"--noise", "uniform", "--eps", "inf"}, "--eps"),
       badSimulate("GoalRadiusNotAboveEps",
-                  {"--noise", "uniform", "--eps", "0.1", "--goal-radius", "0.05"},
-                  "--goal-radius"),
+                  {"--noise", "uniform", "--eps", "0.1", "--goal-radius", "0.05"}, "--goal-radius"),
       badSimulate("MuNotAboveOne", {"--mu", "1"}, "--mu"),
       badSimulate("LambdaZero", {"--lambda", "0"}, "--lambda"),
       badSimulate("MuMinusLambdaNotAboveOne", {"--mu", "1.5", "--lambda", "0.6"}, "lambda"),
@@ -215,6 +216,31 @@ std::vector<BadInput> catalogue() {
        {"run", "suite.yaml", "--out", "out", "--shard", "3/2"},
        {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
        "--shard"},
+      {"RunShardOverflow",
+       {"run", "suite.yaml", "--out", "out", "--shard", "0/99999999999999999999"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--shard"},
+      {"RunShardSigned",
+       {"run", "suite.yaml", "--out", "out", "--shard", "+0/2"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--shard"},
+      {"RunThreadsHuge",
+       {"run", "suite.yaml", "--out", "out", "--threads", "100000"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--threads"},
+      {"PlotDpiNegative", {"plot", ".", "--dpi", "-5"}, {{"trials.csv", "x\n"}}, "--dpi"},
+      {"MergeOutIsAFile",
+       {"merge", "a", "--out", "afile"},
+       {{"afile", "x"}},
+       "a: not a suite result"},
+      {"SlurmShardsZero",
+       {"slurm", "suite.yaml", "--out", "out", "--shards", "0"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--shards"},
+      {"SlurmBadTime",
+       {"slurm", "suite.yaml", "--out", "out", "--shards", "1", "--time", "soon"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--time"},
       {"RunOnChangeUnknown",
        {"run", "suite.yaml", "--out", "out", "--on-change", "maybe"},
        {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
@@ -238,8 +264,8 @@ std::vector<BadInput> catalogue() {
       badMap("MapTargetInsideObstacle", "target: [3, 0]", "target: [1, 0]", "target"),
       badMap("MapStartInsideObstacle", "position: [0, 0.2]", "position: [1, 0.05]", "s"),
       badMap("MapEmptyBounds", "hi: [4, 1.5]", "hi: [-1, 1.5]", "bounds"),
-      badMap("MapHugeBarrierWidth", "starts:", "controller: {barrier_width: 4294967296}\nstarts:",
-             "barrier_width"),
+      badMap("MapHugeBarrierWidth",
+             "starts:", "controller: {barrier_width: 4294967296}\nstarts:", "barrier_width"),
       badMap("MapMuNotAboveOne", "starts:", "controller: {mu: 0.5}\nstarts:", "mu"),
       badMap("MapNameDotDot", "name: m", "name: ..", "name"),
       badMap("MapNameWithSlash", "name: m", "name: a/b", "name"),
@@ -257,8 +283,11 @@ std::vector<BadInput> catalogue() {
       badMap("MapTargetNotANumber", "target: [3, 0]", "target: [x, 0]", "target"),
       badMapText("MapNotYaml", "{{{{ [[[ :::", "map.yaml"),
       badMapText("MapEmpty", "", "map.yaml"),
-      badMapText("MapBinaryGarbage", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) +
-                                         std::string(500, '\x90'),
+      badMapText("MapBinaryGarbage",
+                 std::string("\x7f"
+                             "ELF\x02\x01\x01\0\0\0",
+                             10) +
+                     std::string(500, '\x90'),
                  "map.yaml"),
 
       // ---- suite files ----
@@ -304,8 +333,8 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   const BadInput& in = GetParam();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("hb_catalogue_" + std::to_string(::getpid())) / in.name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("hb_catalogue_" + std::to_string(::getpid())) / in.name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& [name, text] : in.files) {
@@ -320,8 +349,8 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   EXPECT_LT(r.out.size() - 1, 200u) << r.out;  // the line, under 200 characters
   for (unsigned char ch : r.out.substr(0, r.out.size() - 1))
     EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "unprintable byte " << int(ch) << " in " << r.out;
-  EXPECT_NE(r.out.find(in.mentions), std::string::npos) << "does not name " << in.mentions << ": "
-                                                        << r.out;
+  EXPECT_NE(r.out.find(in.mentions), std::string::npos)
+      << "does not name " << in.mentions << ": " << r.out;
   EXPECT_EQ(listing(dir), before) << "something was written";
   for (const auto& [name, text] : in.files) {
     std::ifstream f(dir / name, std::ios::binary);
@@ -331,7 +360,9 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   fs::remove_all(dir);
 }
 
-TEST(BadInputCatalogueSize, HoldsAtLeastSixtyCases) { EXPECT_GE(catalogue().size(), 60u); }
+TEST(BadInputCatalogueSize, HoldsAtLeastSixtyCases) {
+  EXPECT_GE(catalogue().size(), 60u);
+}
 
 INSTANTIATE_TEST_SUITE_P(All, BadInputCatalogue, ::testing::ValuesIn(catalogue()),
                          [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
