@@ -673,10 +673,15 @@ void Reader::barrierWidth(const Field& f, const EnvironmentSpec& spec,
                           MapControllerParameters& out) const {
   const double diag = (spec.boundsHi - spec.boundsLo).norm();
   const double lo = lim::kMinBarrierFraction * diag, hi = lim::kMaxBarrierFraction * diag;
-  const std::string range = "[" + formatValue(lo) + ", " + formatValue(hi) + "] (" +
-                            formatValue(lim::kMinBarrierFraction) + " - " +
-                            formatValue(lim::kMaxBarrierFraction) + " x the workspace diagonal " +
-                            formatValue(diag) + ")";
+  // Short: the whole line, file path included, must stay under 200 characters.
+  const auto g4 = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  const std::string range = "[" + g4(lo) + ", " + g4(hi) + "] m (" +
+                            formatValue(lim::kMinBarrierFraction) + "-" +
+                            formatValue(lim::kMaxBarrierFraction) + " workspace diagonals)";
   const MapView view = f.node.IsMap() ? map(f) : MapView{f, {}, {}};
   if (const Field* w = view.find("barrier_width")) {
     out.barrierWidth = positive(*w);

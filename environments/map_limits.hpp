@@ -47,7 +47,7 @@ inline constexpr std::size_t kMaxTotalVertices = 20000;
 inline constexpr std::size_t kMaxStarts = 10000;
 inline constexpr std::size_t kMaxStartRegions = 1000;
 inline constexpr int kMaxRegionCount = 100000;  // start_regions[].count
-// Names: see YamlReader::name (1..64 characters of [A-Za-z0-9_.-], not starting with '.'); the
+// Names: see YamlReader::name (1..64 characters of [A-Za-z0-9_.-], starting with a letter or digit); the
 // file's size: kMaxFileBytes (16 MiB), both in yaml_fields.hpp.
 
 }  // namespace hb::map_limits

@@ -250,14 +250,15 @@ std::string YamlReader::text(const Field& f) const {
 // plain: no '/', no "." or "..", nothing hidden, nothing longer than a file name should be.
 std::string YamlReader::name(const Field& f) const {
   const std::string s = text(f);
-  const bool plain = !s.empty() && s.size() <= kMaxNameLength && s.front() != '.' &&
+  const bool plain = !s.empty() && s.size() <= kMaxNameLength &&
+                     std::isalnum(static_cast<unsigned char>(s.front())) &&
                      std::all_of(s.begin(), s.end(), [](unsigned char c) {
                        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
                      });
   if (!plain) {
     fail(f, "must be a name of 1-" + std::to_string(kMaxNameLength) +
-                " letters, digits, '_', '-', '.', not starting with '.' (got \"" + clipped(s) +
-                "\")");
+                " letters, digits, '_', '-', '.', starting with a letter or digit (got \"" +
+                clipped(s) + "\")");
   }
   return s;
 }

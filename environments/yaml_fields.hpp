@@ -100,7 +100,8 @@ class YamlReader {
   bool boolean(const Field& f) const;  // true | false
   std::string text(const Field& f) const;
   // Names end up in file names, CSV columns and command-line options, so keep them plain:
-  // 1..kMaxNameLength letters, digits, '_', '-', '.', not starting with '.' (so never "." or
+  // 1..kMaxNameLength letters, digits, '_', '-', '.', starting with a letter or digit (so never "."
+  // or
   // "..", never a hidden file, never a path).
   std::string name(const Field& f) const;
   Point2 point(const Field& f) const;

@@ -49,7 +49,7 @@ class SuiteReader : public YamlReader {
   // A number or a list of numbers, each > `above`.
   std::vector<double> numbers(const Field& f, double above) const;
   std::vector<std::string> names(const Field& f) const;
-  // A name that becomes part of file names: see limits::nameProblem.
+  // A name that becomes part of file names: YamlReader::name, the rule maps use too.
   std::string plainName(const Field& f) const;
   // An integer in [1, max].
   int countAtMost(const Field& f, int max) const;
@@ -85,10 +85,7 @@ std::vector<double> SuiteReader::numbers(const Field& f, double above) const {
 }
 
 std::string SuiteReader::plainName(const Field& f) const {
-  const std::string n = name(f);
-  const std::string problem = limits::nameProblem(n);
-  if (!problem.empty()) fail(f, "name '" + n + "' " + problem);
-  return n;
+  return name(f);
 }
 
 int SuiteReader::countAtMost(const Field& f, int max) const {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "bench/cli/errors.hpp"
 #include "cli_run.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/map_limits.hpp"
@@ -69,13 +70,17 @@ TEST_P(MapReproducer, CheckEnvAndRunExitTwoWithOneLine) {
   const std::string want = fixture(r.file) + ":" + r.message + "\n";
   const auto check = hb::testing::run("check-env " + fixture(r.file));
   EXPECT_EQ(check.code, 2) << check.out;
-  EXPECT_EQ(check.out, "hybridbench check-env: error: " + want);
+  // As printed: one line, cut at 199 characters (a long checkout path can make it longer).
+  const auto printed = [&](const std::string& head) {
+    return hb::printableLine(head + want.substr(0, want.size() - 1)) + "\n";
+  };
+  EXPECT_EQ(check.out, printed("hybridbench check-env: error: "));
   const fs::path out = fs::temp_directory_path() / ("hb_map_validation_" + r.file);
   fs::remove_all(out);
   const auto run =
       hb::testing::run("simulate --env " + fixture(r.file) + " --start 0,0 --out " + out.string());
   EXPECT_EQ(run.code, 2) << run.out;
-  EXPECT_EQ(run.out, "hybridbench simulate: error: " + want);
+  EXPECT_EQ(run.out, printed("hybridbench simulate: error: "));
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -92,10 +97,10 @@ INSTANTIATE_TEST_SUITE_P(
                    "7: obstacles[0]: obstacle 'd' lies wholly outside bounds [-1, -1] - [1, 1]"},
         Reproducer{"dotdot_name.yaml",
                    "6: obstacles[0].name: must be a name of 1-64 letters, digits, '_', '-', "
-                   "'.', not starting with '.' (got \"..\")"},
+                   "'.', starting with a letter or digit (got \"..\")"},
         Reproducer{"huge_barrier.yaml",
-                   "9: controller.barrier_width: must be in [0.005830951895, 58.30951895] "
-                   "(0.001 - 10 x the workspace diagonal 5.830951895) (got 4294967296)"},
+                   "9: controller.barrier_width: must be in [0.005831, 58.31] m "
+                   "(0.001-10 workspace diagonals) (got 4294967296)"},
         Reproducer{"tiny_radius.yaml",
                    "6: obstacles[0].radius: must be in [1e-06, 2000000] m (got 1e-300)"},
         Reproducer{"collinear_polygon.yaml",
@@ -241,7 +246,8 @@ TEST(Limits, TotalVerticesOverAllPolygons) {
 
 TEST(Limits, NamesAreSafeInFilePaths) {
   const std::string reason =
-      "must be a name of 1-64 letters, digits, '_', '-', '.', not starting with '.' (got \"";
+      "must be a name of 1-64 letters, digits, '_', '-', '.', starting with a letter or digit (got "
+      "\"";
   EXPECT_EQ(parseRefusal("name: ..\n"), "maps/x.yaml:1: name: " + reason + "..\")");
   EXPECT_EQ(parseRefusal("name: .hidden\n"), "maps/x.yaml:1: name: " + reason + ".hidden\")");
   EXPECT_EQ(parseRefusal("name: a/b\n"), "maps/x.yaml:1: name: " + reason + "a/b\")");

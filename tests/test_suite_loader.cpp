@@ -152,16 +152,16 @@ TEST(SuiteLoaderNames, NamesThatCouldLeaveTheResultDirectoryAreRefused) {
     return with(set, "  - {name: \"" + n + "\", kind: points, points: [[0, 1]]}");
   };
   const std::vector<LoaderCase> cases = {
-      {setNamed(".."), 8, "start_sets[0].name", "must start with a letter or digit"},
-      {setNamed(".hidden"), 8, "start_sets[0].name", "must start with a letter or digit"},
+      {setNamed(".."), 8, "start_sets[0].name", "starting with a letter or digit"},
+      {setNamed(".hidden"), 8, "start_sets[0].name", "starting with a letter or digit"},
       {setNamed("a/b"), 8, "start_sets[0].name", "letters, digits"},
       {setNamed("a\\x01b"), 8, "start_sets[0].name", "letters, digits"},
-      {setNamed(std::string(65, 'a')), 8, "start_sets[0].name", "longer than 64"},
+      {setNamed(std::string(65, 'a')), 8, "start_sets[0].name", "1-64 letters"},
       {with("  - {name: hybrid, controller: hybrid}", "  - {name: .., controller: hybrid}"), 6,
-       "contenders[0].name", "must start with a letter or digit"},
+       "contenders[0].name", "starting with a letter or digit"},
       {with("  - {name: ex51, example: \"5.1\"}", "  - {name: ..., example: \"5.1\"}"), 4,
-       "environments[0].name", "must start with a letter or digit"},
-      {with("name: t", "name: .."), 1, "name", "must start with a letter or digit"},
+       "environments[0].name", "starting with a letter or digit"},
+      {with("name: t", "name: .."), 1, "name", "starting with a letter or digit"},
   };
   for (const LoaderCase& c : cases) expectRefused(c);
   // Plain names with dots and dashes inside still read.

@@ -67,15 +67,10 @@ inline constexpr int kMaxContenders = 10'000;
 inline constexpr int kMaxSuiteEps = 10'000;
 inline constexpr int kMaxBisectionSteps = 60;
 inline constexpr double kMaxSuiteTrials = 1e6;
-// Names of contenders, start sets, environments and suites become file names (arcs/...): they
-// start with a letter or digit, hold only letters, digits, '_', '-', '.', and are at most this
-// long.
-inline constexpr std::size_t kMaxNameLength = 64;
+// Names of contenders, start sets, environments and suites become file names (arcs/...): the
+// rule is YamlReader::name (environments/yaml_fields.hpp), the same for maps and suites.
 
 // "1e+07" style text of a limit for messages.
 std::string text(double limit);
-
-// Empty when `name` is a safe name (see kMaxNameLength), else the reason.
-std::string nameProblem(const std::string& name);
 
 }  // namespace hb::limits
