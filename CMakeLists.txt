@@ -12,6 +12,15 @@ endif()
 option(HB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HB_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(HB_WERROR "Treat warnings as errors" OFF)
+# libFuzzer harnesses (tests/fuzz): clang only; implies HB_SANITIZE. Every project target gets
+# coverage instrumentation (-fsanitize=fuzzer-no-link); the harnesses link libFuzzer's main.
+option(HB_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; implies HB_SANITIZE)" OFF)
+if(HB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HB_FUZZ=ON needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(HB_SANITIZE ON)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -34,6 +43,10 @@ if(HB_SANITIZE)
   target_compile_options(hb_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
   target_link_options(hb_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(HB_FUZZ)
+  target_compile_options(hb_warnings INTERFACE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 add_subdirectory(core)

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace hb {
 
@@ -111,12 +111,24 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
 }
 
 std::string readTextFile(const std::string& path) {
+  // Checked before opening: opening a FIFO blocks until a writer comes, and /dev/zero or
+  // /dev/stdin never end. Only regular files are input files.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw FileError(path, 0, "(file)", "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes)
+      throw FileError(path, 0, "(file)",
+                      "larger than " + std::to_string(kMaxTextFileBytes >> 20) + " MiB");
+  }
   if (in.bad()) throw FileError(path, 0, "(file)", "read error");
-  return text.str();
+  return text;
 }
 
 int YamlReader::integer(const Field& f) const {

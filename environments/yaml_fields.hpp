@@ -5,6 +5,7 @@
 // unknown and duplicate keys are refused), so yaml-cpp's own exceptions are not a path in use.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -66,7 +67,10 @@ std::string formatPoint(const Point2& p);
 
 // Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message).
 YAML::Node parseYaml(const std::string& text, const std::string& file);
-// Reads a whole file; failure to open or read becomes FileError(path, 0, "(file)", reason).
+// Reads a whole file; failure to open or read becomes FileError(path, 0, "(file)", reason), and
+// so do a path that is not a regular file (a directory, FIFO or device: /dev/stdin would block,
+// /dev/zero never ends) and a file larger than kMaxTextFileBytes.
+constexpr std::size_t kMaxTextFileBytes = std::size_t{4} << 20;  // 4 MiB
 std::string readTextFile(const std::string& path);
 
 class YamlReader {

@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib python3-numpy sqlite3
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14   # CI's sanitizer + fuzzing build
 )
 
 missing=()

@@ -80,6 +80,7 @@ Command addRun(CLI::App& app) {
     RunOptions r;
     r.out = o->out, r.threads = o->threads, r.shard = shard, r.shards = shards;
     r.progress = !o->noProgress;
+    inputsValidated();
     const RunReport rep = runSuite(spec, plan, r);
     std::printf("%s: %ld trials (%ld run now, %ld resumed) in %.1f s, %.1f trials/s -> %s\n",
                 spec.name.c_str(), rep.trialsTotal, rep.trialsRun, rep.trialsResumed,
@@ -130,6 +131,7 @@ Command addMerge(CLI::App& app) {
                        std::to_string(count) + " shards");
     const SuiteSpec spec = asUsage([&] { return parseSuite(text, source); });
     const SuitePlan plan = asUsage([&] { return planSuite(spec); });
+    inputsValidated();
     const fs::path out = o->out;
     fs::create_directories(out);
     writeFileAtomically(out / "suite.yaml", text);
@@ -172,6 +174,7 @@ Command addPlot(CLI::App& app) {
   return [o] {
     if (!fs::is_regular_file(fs::path(o->dir) / "trials.csv"))
       throw UsageError(o->dir + ": no trials.csv (not a suite result directory)");
+    inputsValidated();
     return plot(o->dir, o->dpi);
   };
 }

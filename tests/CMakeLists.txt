@@ -23,3 +23,8 @@ set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300)
 add_test(NAME plot_suite_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300)
+
+# The libFuzzer harnesses and their corpus/regression replay (clang builds with -DHB_FUZZ=ON).
+if(HB_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -92,6 +92,7 @@ Command addSimulate(CLI::App& app) {
             "--start: " + vecJson(o->trial.start).dump() + " is " +
             (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace") +
             " (value " + formatNumber(h->value(o->trial.start)) + ")");
+    inputsValidated();
     prepareOutputDir(*out);
     const auto t0 = std::chrono::steady_clock::now();
     const TrialResult r = runTrial(problem, o->trial);
@@ -180,6 +181,7 @@ Command addPlanBench(CLI::App& app) {
         throw UsageError(file + ": start or target in collision for --clearance-margin");
       problems.push_back(std::move(b));
     }
+    inputsValidated();
     prepareOutputDir(*out);
     for (const BenchmarkProblem& b : problems) {
       const fs::path log = fs::path(*out) / (b.name + ".log");
@@ -205,6 +207,7 @@ Command addMargins(CLI::App& app) {
     requirePositive("--resolution", *resolution);
     o->controller.kind = "hybrid";
     const Problem problem = makeExample(o->example, o->controller);
+    inputsValidated();
     const RobustnessMargins m =
         computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
     const HysteresisParameters& h = o->controller.hysteresis;
@@ -272,6 +275,7 @@ Command addSets(CLI::App& app) {
       std::snprintf(buf, sizeof buf, ",%.8g", v);
       s += buf;
     };
+    inputsValidated();
     for (int i2 = 0; i2 <= n2; ++i2)
       for (int i1 = 0; i1 <= n1; ++i1) {
         y << b.lo[0] + i1 * *spacing, b.lo[1] + i2 * *spacing;
@@ -343,6 +347,7 @@ Command addTolerance(CLI::App& app) {
         finishTrialOptions(check, problems.back());
       }
     }
+    inputsValidated();
     prepareOutputDir(*out);
     std::string csv = toleranceCsvHeader();
     nlohmann::json list = nlohmann::json::array();
@@ -417,6 +422,7 @@ Command addSaddles(CLI::App& app) {
   return [env, json, modes] {
     const EnvironmentSpec spec = loadEnvOrThrow(*env);
     const MapFields fields = buildMapFields(spec);
+    inputsValidated();
     const auto single = criticalPoints(spec, fields);
     if (!*json) {
       printCritical("single-barrier V", single);
@@ -482,6 +488,7 @@ Command addCheckEnv(CLI::App& app) {
     const EnvironmentSpec env = loadEnvOrThrow(*file);
     const MapFields fields = buildMapFields(env);
     checkFreeSpace(env, fields);
+    inputsValidated();
     const HybridValidity h = checkHybridConstruction(env, fields);
     if (*json)
       std::cout << envJson(env, fields, h).dump(2) << "\n";
@@ -489,6 +496,18 @@ Command addCheckEnv(CLI::App& app) {
       printEnvReport(env, fields, h);
     return h.valid ? 0 : 3;
   };
+}
+
+namespace {
+bool validateOnly = false;
+}  // namespace
+
+void setValidateOnly(bool on) {
+  validateOnly = on;
+}
+
+void inputsValidated() {
+  if (validateOnly) throw ValidationDone{};
 }
 
 int runCli(int argc, char** argv, const ExtraCommands& extra) {
@@ -521,6 +540,8 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
       name = n;
       return run();
     }
+  } catch (const ValidationDone&) {
+    return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hybridbench %s: error: %s\n", name.c_str(), e.what());
     return 2;

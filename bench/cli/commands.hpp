@@ -28,4 +28,13 @@ using ExtraCommands = std::vector<std::pair<std::string, std::function<Command(C
 // Parses and runs; prints one-line errors; returns the process exit code.
 int runCli(int argc, char** argv, const ExtraCommands& extra = {});
 
+// Validation-only runs, for the CLI fuzzer (tests/fuzz/fuzz_cli.cpp): when on, each command stops
+// at inputsValidated(), the point where its inputs are checked and before it computes, writes or
+// spawns anything, and runCli returns 0 there. Off in the executable.
+void setValidateOnly(bool on);
+// Each command calls this once its inputs are validated; throws ValidationDone when validate-only
+// is on. ValidationDone is not a std::exception, so no command's own catch handler takes it.
+struct ValidationDone {};
+void inputsValidated();
+
 }  // namespace hb

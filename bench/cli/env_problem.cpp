@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <tuple>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -64,6 +67,14 @@ HysteresisParameters mapHysteresis(const EnvironmentSpec& env, const HysteresisP
                               env.controller.gamma.value_or(d.gamma)};
 }
 
+namespace {
+std::optional<std::pair<int, int>> searchSeeds;  // see setCriticalSearchSeeds
+}  // namespace
+
+void setCriticalSearchSeeds(int gridPerAxis, int randomSeeds) {
+  searchSeeds = {gridPerAxis, randomSeeds};
+}
+
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode) {
   const auto field =
@@ -72,6 +83,7 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
   CriticalPointOptions o;
   o.lo = env.boundsLo;
   o.hi = env.boundsHi;
+  if (searchSeeds) std::tie(o.gridPerAxis, o.randomSeeds) = *searchSeeds;
   auto free = [&](const Eigen::Vector2d& x) { return field->clearance(x).distance > 0; };
   return findCriticalPoints(v, free, o);
 }

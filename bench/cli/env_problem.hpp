@@ -34,6 +34,12 @@ MapFields buildMapFields(const EnvironmentSpec& env);
 HysteresisParameters mapHysteresis(const EnvironmentSpec& env,
                                    const HysteresisParameters& defaults);
 
+// The seeds of every search criticalPoints() runs (and so buildMapFields, checkHybridConstruction,
+// check-env, saddles, planSuite): CriticalPointOptions' 60 x 60 grid plus 200 random points unless
+// set. Only the fuzz harnesses (tests/fuzz) change it, to a coarse search that reaches the same
+// code in milliseconds instead of seconds per map; results then differ from the real search's.
+void setCriticalSearchSeeds(int gridPerAxis, int randomSeeds);
+
 // Critical points of the single-barrier V (or of V_q with mode = 0, 1) in the workspace's free
 // space.
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
