@@ -1,6 +1,6 @@
-// readTextFile, the one way map and suite files are read: only regular files, at most
-// kMaxTextFileBytes, every refusal a one-line FileError naming the path. A suite's
-// `file: /dev/zero` used to grow without bound and `file: /dev/stdin` (or a FIFO) to block.
+// readTextFile, the one way map and suite files are read: only regular files, at most maxBytes,
+// every refusal a one-line FileError naming the path. A suite's `file: /dev/stdin` (or a FIFO)
+// used to block in open(), and `file: /dev/zero` to grow without bound.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,9 +25,9 @@ fs::path tempDir() {
   return d;
 }
 
-std::string refusal(const std::string& path) {
+std::string refusal(const std::string& path, std::size_t maxBytes = kMaxFileBytes) {
   try {
-    readTextFile(path);
+    readTextFile(path, maxBytes);
   } catch (const FileError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.line(), 0);
@@ -62,16 +62,10 @@ TEST(ReadTextFile, RefusesDirectoriesDevicesAndFifosWithoutBlocking) {
 
 TEST(ReadTextFile, RefusesFilesOverTheLimit) {
   const fs::path d = tempDir();
-  {
-    std::ofstream out(d / "limit.yaml", std::ios::binary);
-    out << std::string(kMaxTextFileBytes, '#');
-  }
-  EXPECT_EQ(readTextFile((d / "limit.yaml").string()).size(), kMaxTextFileBytes);
-  {
-    std::ofstream out(d / "big.yaml", std::ios::binary);
-    out << std::string(kMaxTextFileBytes + 1, '#');
-  }
-  EXPECT_EQ(refusal((d / "big.yaml").string()), "larger than 4 MiB");
+  std::ofstream(d / "limit.yaml", std::ios::binary) << std::string(1000, '#');
+  EXPECT_EQ(readTextFile((d / "limit.yaml").string(), 1000).size(), 1000u);
+  EXPECT_NE(refusal((d / "limit.yaml").string(), 999).find("larger than 999 bytes"),
+            std::string::npos);
   fs::remove_all(d);
 }
 
