@@ -18,6 +18,9 @@ import shlex
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
+# Larger files are left out (tests/maps/forest1000.yaml): libFuzzer cuts seeds to -max_len (4096
+# in CI), and a 1000-obstacle map costs seconds per execution under the sanitizers.
+MAX_SEED_BYTES = 16384
 MAP = "environments/maps/paper_ex52.yaml"
 CLI_LINES = [
     "--help",
@@ -60,6 +63,8 @@ CLI_LINES = [
 
 
 def put(harness, data):
+    if len(data) > MAX_SEED_BYTES:
+        return
     d = os.path.join(HERE, "corpus", harness)
     os.makedirs(d, exist_ok=True)
     path = os.path.join(d, hashlib.sha1(data).hexdigest())
