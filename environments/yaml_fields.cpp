@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace hb {
 
@@ -129,6 +129,12 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
 }
 
 std::string readTextFile(const std::string& path, std::size_t maxBytes) {
+  // Checked before opening: opening a FIFO blocks until a writer comes, and /dev/stdin can block
+  // or never end. Only regular files are input files.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw FileError(path, 0, "(file)", "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
   // Read in chunks and stop past the limit, so a huge (or endless, e.g. /dev/zero) input is

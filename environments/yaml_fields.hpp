@@ -5,6 +5,7 @@
 // unknown and duplicate keys are refused), so yaml-cpp's own exceptions are not a path in use.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -72,7 +73,8 @@ std::string formatPoint(const Point2& p);
 
 // Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message).
 YAML::Node parseYaml(const std::string& text, const std::string& file);
-// Reads a whole file; failure to open or read, or a file longer than maxBytes, becomes
+// Reads a whole file; failure to open or read, a path that is not a regular file (a directory,
+// FIFO or device: /dev/stdin would block), or a file longer than maxBytes, becomes
 // FileError(path, 0, "(file)", reason).
 std::string readTextFile(const std::string& path, std::size_t maxBytes = kMaxFileBytes);
 // At most 40 characters of s ("..." appended when cut), for echoing input in messages.

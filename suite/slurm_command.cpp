@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "bench/cli/commands.hpp"
 #include "bench/cli/errors.hpp"
 #include "bench/cli/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
@@ -178,6 +179,7 @@ Command addSlurm(CLI::App& app) {
       throw UsageError("--shards: " + std::to_string(o->shards) + " exceeds the suite's " +
                        std::to_string(groups) + " trial groups (a shard would be empty)");
     const SlurmJob job = jobOf(*o, spec);
+    inputsValidated();  // the CLI fuzzer stops here: nothing written, nothing submitted
     const fs::path dir = writeScripts(job);
     const ShardBalance b = shardBalance(spec, plan, o->shards);
     std::printf("%s: %d trial groups in %d shards (estimated cost per shard max/min %.2f)\n",

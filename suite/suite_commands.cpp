@@ -147,6 +147,7 @@ Command addRun(CLI::App& app) {
     r.out = o->out, r.threads = o->threads, r.shard = shard, r.shards = shards;
     r.progress = !o->noProgress;
     r.restartOnChange = o->onChange == "restart";
+    inputsValidated();
     const RunReport rep = runSuite(spec, plan, r);
     std::printf("%s: %ld trials (%ld run now, %ld resumed) in %.1f s, %.1f trials/s -> %s\n",
                 spec.name.c_str(), rep.trialsTotal, rep.trialsRun, rep.trialsResumed,
@@ -211,6 +212,7 @@ Command addMerge(CLI::App& app) {
       if (const auto diff = was.differenceTo(now))
         throw UsageError("--out: " + out.string() + " holds results of other inputs: " + *diff);
     }
+    inputsValidated();
     try {
       fs::create_directories(out);
     } catch (const fs::filesystem_error& e) {
@@ -263,6 +265,7 @@ Command addPlot(CLI::App& app) {
       throw UsageError("--dpi: must be in 10..1200 (got " + std::to_string(o->dpi) + ")");
     if (!fs::is_regular_file(fs::path(o->dir) / "trials.csv"))
       throw UsageError(o->dir + ": no trials.csv (not a suite result directory)");
+    inputsValidated();
     return plot(o->dir, o->dpi);
   };
 }

@@ -30,3 +30,8 @@ add_test(NAME slurm_cluster
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_cluster.sh $<TARGET_FILE:hybridbench>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 1800 LABELS cluster)
+
+# The libFuzzer harnesses and their corpus/regression replay (clang builds with -DHB_FUZZ=ON).
+if(HB_FUZZ)
+  add_subdirectory(fuzz)
+endif()

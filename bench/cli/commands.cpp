@@ -93,6 +93,7 @@ Command addSimulate(CLI::App& app) {
             (h->outcome() == Outcome::kCollision ? "inside an obstacle" : "outside the workspace") +
             " (value " + formatNumber(h->value(o->trial.start)) + ")");
     checkOutputDir(*out);
+    inputsValidated();
     createOutputDir(*out);
     const auto t0 = std::chrono::steady_clock::now();
     const TrialResult r = runTrial(problem, o->trial);
@@ -201,6 +202,7 @@ Command addPlanBench(CLI::App& app) {
       problems.push_back(std::move(b));
     }
     checkOutputDir(*out);
+    inputsValidated();
     createOutputDir(*out);
     for (const BenchmarkProblem& b : problems) {
       const fs::path log = fs::path(*out) / (b.name + ".log");
@@ -238,6 +240,7 @@ Command addMargins(CLI::App& app) {
                        " contour grid nodes, more than the limit " +
                        limits::text(limits::kMaxMarginNodes));
     if (!out->empty()) checkOutputFile(*out);
+    inputsValidated();
     const RobustnessMargins m =
         computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
     const HysteresisParameters& h = o->controller.hysteresis;
@@ -314,6 +317,7 @@ Command addSets(CLI::App& app) {
       std::snprintf(buf, sizeof buf, ",%.8g", v);
       s += buf;
     };
+    inputsValidated();
     for (int i2 = 0; i2 <= n2; ++i2)
       for (int i1 = 0; i1 <= n1; ++i1) {
         y << b.lo[0] + i1 * *spacing, b.lo[1] + i2 * *spacing;
@@ -402,6 +406,7 @@ Command addTolerance(CLI::App& app) {
           formatNumber(trials) + " trials, more than the limit " +
           limits::text(limits::kMaxSweepTrials));
     checkOutputDir(*out);
+    inputsValidated();
     createOutputDir(*out);
     std::string csv = toleranceCsvHeader();
     nlohmann::json list = nlohmann::json::array();
@@ -476,6 +481,7 @@ Command addSaddles(CLI::App& app) {
   return [env, json, modes] {
     const EnvironmentSpec spec = loadEnvOrThrow(*env);
     const MapFields fields = buildMapFields(spec);
+    inputsValidated();
     const auto single = criticalPoints(spec, fields);
     if (!*json) {
       printCritical("single-barrier V", single);
@@ -541,6 +547,7 @@ Command addCheckEnv(CLI::App& app) {
     const EnvironmentSpec env = loadEnvOrThrow(*file);
     const MapFields fields = buildMapFields(env);
     checkFreeSpace(env, fields);
+    inputsValidated();
     const HybridValidity h = checkHybridConstruction(env, fields);
     if (*json)
       std::cout << envJson(env, fields, h).dump(2) << "\n";
@@ -548,6 +555,18 @@ Command addCheckEnv(CLI::App& app) {
       printEnvReport(env, fields, h);
     return h.valid ? 0 : 3;
   };
+}
+
+namespace {
+bool validateOnly = false;
+}  // namespace
+
+void setValidateOnly(bool on) {
+  validateOnly = on;
+}
+
+void inputsValidated() {
+  if (validateOnly) throw ValidationDone{};
 }
 
 namespace {
@@ -607,6 +626,8 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
       name = n;
       return run();
     }
+  } catch (const ValidationDone&) {
+    return 0;
   } catch (const UsageError& e) {
     printError(name, e.what());
     return 2;
