@@ -179,13 +179,12 @@ TEST(Limits, ControllerAndVehicle) {
             "maps/x.yaml:4: vehicle_radius: must be in [0, 14.14213562] (up to the workspace "
             "diagonal) (got 15)");
   EXPECT_EQ(parseRefusal(kHead + "controller: {barrier_width: 0.01}\n"),
-            "maps/x.yaml:4: controller.barrier_width: must be in [0.01414213562, 141.4213562] "
-            "(0.001 - 10 x the workspace diagonal 14.14213562) (got 0.01)");
+            "maps/x.yaml:4: controller.barrier_width: must be in [0.01414, 141.4] m "
+            "(0.001-10 workspace diagonals) (got 0.01)");
   // The default width (1) must suit the workspace too.
   EXPECT_EQ(parseRefusal("name: t\nbounds: {lo: [0, 0], hi: [0.05, 0.05]}\ntarget: [0, 0]\n"),
             "maps/x.yaml:1: controller.barrier_width: missing, and the default 1 is outside "
-            "[7.071067812e-05, 0.7071067812] (0.001 - 10 x the workspace diagonal 0.07071067812): "
-            "give one");
+            "[7.071e-05, 0.7071] m (0.001-10 workspace diagonals): give one");
   EXPECT_EQ(parseRefusal("name: t\nbounds: {lo: [0, 0], hi: [0.05, 0.05]}\ntarget: [0, 0]\n"
                          "controller: {barrier_width: 0.01}\n"),
             "");
