@@ -93,15 +93,22 @@ std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironme
   std::vector<NamedPoint> out;
   const Vec& lo = p.environment.region.lo;
   const Vec& hi = p.environment.region.hi;
-  // At most 1000 draws per wanted point; 64-bit, as count may be up to
-  // limits::kMaxRandomStartsPerSet (a signed int product overflowed here before).
-  const long long maxTries = 1000LL * s.count;
-  for (long long tries = 0; tries < maxTries && static_cast<int>(out.size()) < s.count; ++tries) {
+  // At most 50 draws per wanted point (plus 1000): a free space that accepts fewer than ~2 % of
+  // the box's points cannot give the set honestly, and is refused rather than drawn for
+  // minutes (64-bit: count may be up to limits::kMaxRandomStartsPerSet).
+  const long long maxTries = 50LL * s.count + 1000;
+  long long tries = 0;
+  for (; tries < maxTries && static_cast<int>(out.size()) < s.count; ++tries) {
     const double a = rng.uniform(lo[0], hi[0]);
     const double b = rng.uniform(lo[1], hi[1]);
     const Vec x = vec2(a, b);
     if (ok(x)) out.push_back({"r" + std::to_string(out.size()), x});
   }
+  if (static_cast<int>(out.size()) < s.count)
+    failAt(spec, s.line, "start_sets." + s.name + ".count",
+           "drew only " + std::to_string(out.size()) + " of " + std::to_string(s.count) +
+               " free starts on '" + env.name + "' in " + std::to_string(tries) +
+               " draws (too little free space outside the goal ball)");
   return out;
 }
 

@@ -101,12 +101,16 @@ starts:
   - {name: s, position: [0, 0.2]}
 )";
 
+// `s` with `from` replaced by `to` (a text that says what is missing, if it is).
+std::string edited(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos) return "no " + from + " to replace";
+  return s.replace(at, from.size(), to);
+}
+
 // kMap with `from` replaced by `to`.
 std::string map(const std::string& from, const std::string& to) {
-  std::string s = kMap;
-  const std::size_t at = s.find(from);
-  if (at == std::string::npos) return "kMap has no " + from;
-  return s.replace(at, from.size(), to);
+  return edited(kMap, from, to);
 }
 
 const std::string kSuite = R"(name: s
@@ -124,10 +128,7 @@ goal_radius: 0.05
 )";
 
 std::string suite(const std::string& from, const std::string& to) {
-  std::string s = kSuite;
-  const std::size_t at = s.find(from);
-  if (at == std::string::npos) return "kSuite has no " + from;
-  return s.replace(at, from.size(), to);
+  return edited(kSuite, from, to);
 }
 
 // A case that runs `check-env map.yaml` on kMap edited.
@@ -293,6 +294,13 @@ std::vector<BadInput> catalogue() {
       // ---- suite files ----
       badSuite("SuiteRandomCountOverflow", "{name: pts, kind: points, points: [[0, 0.3]]}",
                "{name: pts, kind: random, count: 3000000}", "count"),
+      {"SuiteRandomStartsWithNoRoom",  // the goal ball covers the map: found by fuzz_suite
+       {"run", "suite.yaml", "--out", "out", "--no-progress"},
+       {{"suite.yaml", edited(suite("goal_radius: 0.05", "goal_radius: 5.05"),
+                              "{name: pts, kind: points, points: [[0, 0.3]]}",
+                              "{name: pts, kind: random, count: 10000}")},
+        {"map.yaml", kMap}},
+       "count"},
       badSuite("SuiteTrialsHuge", "goal_radius: 0.05", "goal_radius: 0.05\ntrials: 2000000000",
                "trials"),
       badSuite("SuiteGridHuge", "{name: pts, kind: points, points: [[0, 0.3]]}",
