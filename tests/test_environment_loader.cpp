@@ -271,8 +271,8 @@ TEST(Refusals, WrongTypes) {
                 "maps/x.yaml:3: target: must be a point [x, y] (got 3)");
   expectRefusal("name: [a]\n", "maps/x.yaml:1: name: must be a string (got a list of 1 item)");
   expectRefusal("name: a b\n",
-                "maps/x.yaml:1: name: must be a name of 1-64 letters, digits, '_', '-', '.', not "
-                "starting with '.' (got \"a b\")");
+                "maps/x.yaml:1: name: must be a name of 1-64 letters, digits, '_', '-', '.', "
+                "starting with a letter or digit (got \"a b\")");
   expectRefusal(kHead + "  {name: a}\n", "maps/x.yaml:5: obstacles: must be a list (got a map)");
   expectRefusal(kHead + "  - [1, 2]\n",
                 "maps/x.yaml:5: obstacles[0]: must be a map (got a list "
