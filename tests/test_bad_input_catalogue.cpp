@@ -21,6 +21,15 @@
 
 #include <gtest/gtest.h>
 
+// GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define HB_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HB_UNDER_ASAN 1
+#endif
+#endif
+
 namespace hb {
 namespace {
 
@@ -59,7 +68,7 @@ Result runIn(const fs::path& dir, const std::vector<std::string>& args) {
     // been accepted (SIGALRM and the limit survive exec). Sanitizer builds reserve terabytes of
     // address space for their shadow memory, so they run without the memory limit.
     ::alarm(60);
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(HB_UNDER_ASAN)
     const rlimit mem{2UL << 30, 2UL << 30};
     ::setrlimit(RLIMIT_AS, &mem);
 #endif
