@@ -45,6 +45,10 @@ void BarrierLyapunov::gradient(const Vec& x, Vec& g) const {
   g << grad[0], grad[1];
 }
 
+double BarrierLyapunov::domainClearance(const Vec& x) const {
+  return field_->clearance(Eigen::Vector2d(x[0], x[1])).distance;
+}
+
 double BarrierLyapunov::valueAndGradient(const Vec& x, Vec& g) const {
   const Eigen::Vector2d p(x[0], x[1]);
   const Clearance c = field_->clearance(p);

@@ -128,6 +128,10 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   u << -g.x(), -g.y();
 }
 
+double BladeHybridController::domainClearance(const Vec& y, int q) const {
+  return regionClearance(point(y), q).distance;
+}
+
 double BladeHybridController::flowSetValue(const Vec& y, int q) const {
   const Evaluation e = evaluate(y, q);
   if (e.v == kInf) return kInf;

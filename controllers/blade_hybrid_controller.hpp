@@ -46,6 +46,8 @@ class BladeHybridController final : public Controller {
   void jumpModes(const Vec& y, int q, ModeCandidates& out) const override;
   // Per pair, the wedge farther from y0 is excluded (the vehicle starts well inside O_q).
   int initialMode(const Vec& y0) const override;
+  // d̄_q(y): the clearance from the complement of O_q.
+  double domainClearance(const Vec& y, int q) const override;
 
   int pairs() const { return pairs_; }
   // V_q(y) and its clearance d̄_q(y).

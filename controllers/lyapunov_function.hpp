@@ -23,6 +23,11 @@ class LyapunovFunction {
     if (v < std::numeric_limits<double>::infinity()) gradient(x, g);
     return v;
   }
+  // The distance (units of x) from x to where V becomes +inf (the edge of O); +inf when O is
+  // everything. The simulator bounds each step's travel by a fraction of it.
+  virtual double domainClearance(const Vec& /*x*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 // V(x) = scale * |x - center|^2 (Example 5.1: scale 1, centers A_1, A_2).

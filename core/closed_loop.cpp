@@ -1,5 +1,6 @@
 #include "core/closed_loop.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace hb {
@@ -16,6 +17,19 @@ void ClosedLoop::flowMap(const Vec& x, int q, const Vec& y, Vec& xdot) const {
   Vec u(plant_->inputDim());
   controller_->control(y, q, u);
   plant_->dynamics(x, u, xdot);
+}
+
+double ClosedLoop::maxFlowStep(const Vec& x, int q, const Vec& y) const {
+  const double clearance = controller_->domainClearance(y, q);
+  // Outside the domain (noise put y inside an obstacle) the controllers' escape laws are
+  // bounded, and at +inf there is nothing to guard.
+  if (!(clearance > 0) || clearance == std::numeric_limits<double>::infinity())
+    return std::numeric_limits<double>::infinity();
+  Vec xdot(x.size());
+  flowMap(x, q, y, xdot);
+  const double speed = xdot.norm();
+  if (!(speed > 0)) return std::numeric_limits<double>::infinity();
+  return kDomainStepFraction * clearance / speed;
 }
 
 void ClosedLoop::jumpMap(const Vec& x, int q, const Vec& y, JumpCandidates& out) const {

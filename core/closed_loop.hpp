@@ -11,28 +11,10 @@
 #include <string>
 
 #include "core/hybrid_system.hpp"
+#include "core/plant.hpp"
+#include "core/single_integrator.hpp"
 
 namespace hb {
-
-class Plant {
- public:
-  virtual ~Plant() = default;
-  virtual int stateDim() const = 0;
-  virtual int inputDim() const = 0;
-  virtual void dynamics(const Vec& x, const Vec& u, Vec& xdot) const = 0;
-};
-
-// xdot = u, the vehicle of Examples 5.1 and 5.2 (u in the units of x per second).
-class SingleIntegrator final : public Plant {
- public:
-  explicit SingleIntegrator(int n) : n_(n) {}
-  int stateDim() const override { return n_; }
-  int inputDim() const override { return n_; }
-  void dynamics(const Vec& /*x*/, const Vec& u, Vec& xdot) const override { xdot = u; }
-
- private:
-  int n_;
-};
 
 // A mode candidate of the controller's jump map with its score (V_q'(y) for Q_c).
 using ModeCandidates = JumpCandidates;
@@ -54,6 +36,13 @@ class Controller {
   virtual double discontinuityValue(const Vec& /*y*/, int /*q*/, int /*i*/) const { return 1.0; }
   // The mode a trial starts in when none is given (default 0).
   virtual int initialMode(const Vec& /*y0*/) const { return 0; }
+  // How far (in the units of y) y may move before u can leave its domain: for a barrier
+  // controller the clearance d̄_q(y) from the set where V_q = +inf. The simulator keeps each
+  // integration step's travel below a fraction of it (see HybridSystem::maxFlowStep). Default
+  // +inf: u is defined everywhere.
+  virtual double domainClearance(const Vec& /*y*/, int /*q*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 class ClosedLoop final : public HybridSystem {
@@ -74,6 +63,11 @@ class ClosedLoop final : public HybridSystem {
   double flowDiscontinuityValue(const Vec& y, int q, int i) const override {
     return controller_->discontinuityValue(y, q, i);
   }
+  // kDomainStepFraction x the controller's domainClearance(y, q) / |F(x, q, y)|.
+  double maxFlowStep(const Vec& x, int q, const Vec& y) const override;
+  // A step travels at most this fraction of the clearance: RK4's stages then stay well inside
+  // the domain even where |u| grows like 1/clearance (a barrier's gradient).
+  static constexpr double kDomainStepFraction = 0.25;
 
   const Plant& plant() const { return *plant_; }
   const Controller& controller() const { return *controller_; }

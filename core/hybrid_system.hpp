@@ -72,6 +72,15 @@ class HybridSystem {
   // fixed; the i-th surface is {y : flowDiscontinuityValue(y, q, i) = 0}.
   virtual int numFlowDiscontinuities() const { return 0; }
   virtual double flowDiscontinuityValue(const Vec& /*y*/, int /*q*/, int /*i*/) const { return 1; }
+
+  // The longest flow step (s) the simulator may take from (x, q) with measurement y: where F
+  // grows without bound near the edge of its domain (a barrier controller's u ~ B'(d) as the
+  // clearance d -> 0), a fixed step could carry x across a barrier surface or out of the map in
+  // one unresolved step; the limit keeps every step's travel a fraction of the clearance, so
+  // such crossings are either impossible or located as events. Default: no limit.
+  virtual double maxFlowStep(const Vec& /*x*/, int /*q*/, const Vec& /*y*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 }  // namespace hb

@@ -86,6 +86,7 @@ class SolutionBuilder {
   }
   double locate(const FlowField& f, const Watch& w, const Vec& x0, double h) const;
   void trackMinima();
+  double stepLimit(const Vec& e, double left) const;
 
   const SimulationOptions& opt_;
   const HybridSystem& sys_;
@@ -298,7 +299,7 @@ bool SolutionBuilder::flow() {
   if (supervisor_) tEnd = std::min(tEnd, std::max(supervisor_->nextEventTime(), t_));
   Vec xNew(x_.size());
   while (t_ < tEnd) {
-    const double hTaken = integrator_.advance(f, x_, tEnd - t_, xNew);
+    const double hTaken = integrator_.advance(f, x_, stepLimit(e, tEnd - t_), xNew);
     ++res_.stats.steps;
     if (!xNew.allFinite()) {
       x_ = xNew;  // not an accepted step: the path length stays finite
@@ -336,6 +337,15 @@ bool SolutionBuilder::flow() {
   }
   res_.stats.rhsEvaluations += f.evaluations();
   return false;
+}
+
+// The next step's bound: the time left in the flow interval, and the system's domain guard
+// (HybridSystem::maxFlowStep), floored at 1e-6 of the nominal step so that a pathological
+// field cannot stall the solution in ever shorter steps.
+double SolutionBuilder::stepLimit(const Vec& e, double left) const {
+  const double guard = sys_.maxFlowStep(x_, q_, x_ + e);
+  if (!(guard < left)) return left;
+  return std::max(guard, 1e-6 * integrator_.settings().step);
 }
 
 void SolutionBuilder::trackMinima() {

@@ -7,6 +7,7 @@ add_library(hb_environments
   multi_target_environment.cpp
   obstacle_distance.cpp
   support_pairs.cpp
+  vehicle_spec.cpp
   yaml_fields.cpp)
 target_link_libraries(hb_environments PUBLIC hb_core yaml-cpp PRIVATE hb_warnings)
 # FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.

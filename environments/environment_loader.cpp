@@ -349,7 +349,9 @@ bool overlapsBox(const ObstacleSpec& ob, const Point2& lo, const Point2& hi) {
 
 const std::vector<std::string> kTopKeys = {"name",   "description",    "bounds",
                                            "target", "vehicle_radius", "obstacles",
-                                           "starts", "start_regions",  "controller"};
+                                           "starts", "start_regions",  "controller",
+                                           "vehicle"};
+const std::vector<std::string> kVehicleKeys = {"max_speed"};
 const std::vector<std::string> kCircleKeys = {"name", "type", "center", "radius"};
 const std::vector<std::string> kBoxKeys = {"name", "type", "center", "size", "angle_deg"};
 const std::vector<std::string> kPolygonKeys = {"name", "type", "vertices", "parts"};
@@ -746,6 +748,15 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   fields = items("start_regions", lim::kMaxStartRegions, "start regions");
   for (const Field& item : fields) spec.startRegions.push_back(startRegion(item, spec));
   checkUniqueNames(spec.startRegions, fields, file());
+
+  if (const Field* v = view.find("vehicle")) {
+    const MapView vehicle = map(*v);
+    checkKeys(vehicle, kVehicleKeys, "");
+    if (const Field* s = vehicle.find("max_speed")) {
+      positive(*s);  // the plain "must be > 0" first
+      spec.vehicle.maxSpeed = inRange(*s, lim::kMinSpeed, lim::kMaxSpeed, " m/s");
+    }
+  }
 
   const Field* c = view.find("controller");
   if (c && !c->node.IsNull()) {

@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "environments/vehicle_spec.hpp"
+
 namespace hb {
 
 using Point2 = Eigen::Vector2d;
@@ -60,6 +62,7 @@ struct EnvironmentSpec {
   Point2 target = Point2::Zero();
   int targetLine = 0;
   double vehicleRadius = 0.0;  // 0 = a point vehicle
+  VehicleSpec vehicle;         // the map's `vehicle:` block (its speed bound; unbounded if none)
   std::vector<ObstacleSpec> obstacles;
   std::vector<NamedStart> starts;
   std::vector<StartRegion> startRegions;

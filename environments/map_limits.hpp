@@ -14,6 +14,9 @@ namespace hb::map_limits {
 
 // Every coordinate (bounds, target, centres, vertices, parts, starts, start regions): |v| <= this.
 inline constexpr double kMaxCoordinate = 1e6;
+// vehicle.max_speed (here and in suites) in [kMinSpeed, kMaxSpeed] m/s.
+inline constexpr double kMinSpeed = 1e-6;
+inline constexpr double kMaxSpeed = 1e6;
 // The workspace box: hi - lo >= this in each coordinate.
 inline constexpr double kMinExtent = 1e-3;
 // Circle radius, box width and height, a polygon's bounding-box extent: in [kMinSize, kMaxSize].

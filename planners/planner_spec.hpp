@@ -14,7 +14,7 @@ namespace hb {
 // u = min(maxSpeed, gain * |c - y|) * (c - y) / |c - y|.
 struct TrackerGains {
   double lookahead = 0.05;  // carrot distance along the path ahead of y's projection, m
-  double maxSpeed = 1.0;    // m/s
+  double maxSpeed = 1.0;    // m/s (problem builders set the vehicle's bound where a spec says 0)
   double gain = 20.0;       // 1/s (gain * lookahead >= maxSpeed: full speed along the path)
 };
 

@@ -9,6 +9,7 @@
 #include "bench/cli/errors.hpp"
 #include "bench/cli/limits.hpp"
 #include "bench/cli/trial.hpp"
+#include "environments/map_limits.hpp"
 #include "environments/yaml_fields.hpp"
 #include "planners/planner_spec.hpp"
 #include "suite/suite_spec.hpp"
@@ -25,8 +26,10 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {
     "name",   "seed",    "description", "environments", "contenders", "start_sets", "noise", "eps",
-    "trials", "horizon", "goal_radius", "max_jumps",    "chattering", "tolerance",  "arcs"};
-const std::vector<std::string> kEnvKeys = {"name", "example", "file"};
+    "trials", "horizon", "goal_radius", "max_jumps",    "chattering", "tolerance",  "arcs",
+    "vehicle"};
+const std::vector<std::string> kEnvKeys = {"name", "example", "file", "vehicle"};
+const std::vector<std::string> kVehicleKeys = {"max_speed"};
 const std::vector<std::string> kContenderKeys = {
     "name",         "controller",    "environments",
     "mu",           "lambda",        "gamma",
@@ -56,6 +59,7 @@ class SuiteReader : public YamlReader {
   // A number in (0, max].
   double positiveAtMost(const Field& f, double max) const;
   SuiteEnvironment environment(const Field& f) const;
+  VehicleSpec vehicle(const Field& f) const;
   std::vector<SuiteContender> contenders(const Field& f) const;
   void plannerFields(const MapView& view, ControllerSpec& c) const;
   SuiteStartSet startSet(const Field& f) const;
@@ -135,7 +139,21 @@ SuiteEnvironment SuiteReader::environment(const Field& f) const {
     e.file = (p.is_absolute() ? p : fs::path(this->file()).parent_path() / p).lexically_normal();
     if (!fs::is_regular_file(e.file)) fail(*file, "no such file: " + e.file);
   }
+  if (const Field* v = view.find("vehicle")) e.vehicle = vehicle(*v);
   return e;
+}
+
+VehicleSpec SuiteReader::vehicle(const Field& f) const {
+  const MapView view = map(f);
+  checkKeys(view, kVehicleKeys, "");
+  VehicleSpec v;
+  const Field speed = required(view, "max_speed");
+  v.maxSpeed = positive(speed);
+  if (v.maxSpeed < map_limits::kMinSpeed || v.maxSpeed > map_limits::kMaxSpeed)
+    fail(speed, "must be in [" + formatNumber(map_limits::kMinSpeed) + ", " +
+                    formatNumber(map_limits::kMaxSpeed) + "] m/s (got " + speed.node.Scalar() +
+                    ")");
+  return v;
 }
 
 void SuiteReader::plannerFields(const MapView& view, ControllerSpec& c) const {
@@ -155,7 +173,7 @@ void SuiteReader::plannerFields(const MapView& view, ControllerSpec& c) const {
   }
   if (const Field* f = view.find("replan_period")) p.replanPeriod = nonNegative(*f);
   if (const Field* f = view.find("lookahead")) p.tracker.lookahead = positive(*f);
-  if (const Field* f = view.find("max_speed")) p.tracker.maxSpeed = positive(*f);
+  if (const Field* f = view.find("max_speed")) c.maxSpeed = positive(*f);
   if (const Field* f = view.find("tracker_gain")) p.tracker.gain = positive(*f);
   if (const Field* f = view.find("path_spacing")) p.pathSpacing = nonNegative(*f);
   try {
@@ -198,6 +216,10 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
            "plan_iterations: required for planner contenders (a plan stopped by its "
            "wall-clock budget depends on the machine's load)");
   } else if (const Field* s = view.find("max_speed")) {
+    if (c.kind != "single-barrier")
+      fail(*s,
+           "only for single-barrier and ompl:<planner> contenders (the " + c.kind +
+               " controller runs at the vehicle's bound: set vehicle: {max_speed: V})");
     c.maxSpeed = nonNegative(*s);
   }
   for (const std::string& k : view.order) {
@@ -550,6 +572,7 @@ SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
 
   s.eps = epsGrid(required(view, "eps"));
   s.goalRadius = positive(required(view, "goal_radius"));
+  if (const Field* v = view.find("vehicle")) s.vehicle = vehicle(*v);
   limits(view, s);
   if (const Field* a = view.find("arcs")) arcs(*a, s);
   crossChecks(view, s);

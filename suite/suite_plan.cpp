@@ -175,8 +175,29 @@ ControllerSpec resolvedController(const SuiteContender& c, const SuiteEnvironmen
   return spec;
 }
 
+// The vehicle of an environment's cells: the entry's, else the suite's, else the map's own
+// (nullopt: makeMapProblem takes the map's), else unbounded.
+std::optional<VehicleSpec> vehicleOverride(const SuiteSpec& spec, const SuiteEnvironment& e) {
+  return e.vehicle ? e.vehicle : spec.vehicle;
+}
+
+VehicleSpec vehicleOf(const SuiteSpec& spec, const SuiteEnvironmentData& env) {
+  return vehicleOverride(spec, *env.spec).value_or(env.map ? env.map->vehicle : VehicleSpec{});
+}
+
+// A contender's own speed limit above its cell's vehicle bound is the suite file's error.
+void checkSpeed(const SuiteSpec& spec, const SuiteContender& c, const SuiteEnvironmentData& env) {
+  try {
+    checkContenderSpeed(c.controller, vehicleOf(spec, env));
+  } catch (const UsageError& e) {
+    std::string m = e.what();
+    if (m.rfind("max_speed: ", 0) == 0) m.erase(0, 11);
+    failAt(spec, c.line, "contenders." + c.name + ".max_speed", m + " on '" + env.spec->name + "'");
+  }
+}
+
 // The Problem of a contender on an environment, or the reason it does not apply.
-std::shared_ptr<const Problem> buildProblem(const SuiteContender& c,
+std::shared_ptr<const Problem> buildProblem(const SuiteSpec& suite, const SuiteContender& c,
                                             const SuiteEnvironmentData& env, std::string& reason) {
   const ControllerSpec spec = resolvedController(c, env);
   try {
@@ -185,13 +206,14 @@ std::shared_ptr<const Problem> buildProblem(const SuiteContender& c,
         reason = "Example 5.1 has no obstacle map (only hybrid and switching apply)";
         return nullptr;
       }
-      return std::make_shared<Problem>(makeExample51(spec));
+      return std::make_shared<Problem>(makeExample51(spec, vehicleOf(suite, env)));
     }
     if (spec.kind == "switching") {
       reason = "the switching rule is defined for Example 5.1 only";
       return nullptr;
     }
-    return std::make_shared<Problem>(makeMapProblem(*env.map, *env.fields, spec));
+    return std::make_shared<Problem>(
+        makeMapProblem(*env.map, *env.fields, spec, vehicleOverride(suite, *env.spec)));
   } catch (const UsageError& e) {
     reason = e.what();
     return nullptr;
@@ -314,8 +336,9 @@ SuitePlan planSuite(const SuiteSpec& spec) {
     for (const SuiteContender& c : spec.contenders) {
       if (!applies(c.environments, env->spec->name)) continue;
       checkPlannerWork(spec, c, *env);
+      checkSpeed(spec, c, *env);
       std::string reason;
-      auto problem = buildProblem(c, *env, reason);
+      auto problem = buildProblem(spec, c, *env, reason);
       if (!problem) {
         plan.skipped.push_back({env->spec->name, c.name, "*", "*", reason});
         continue;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -100,6 +101,11 @@ std::string cellPrefix(const TrialGroup& g) {
          "," + g.noise->spec.kind;
 }
 
+// The cell's vehicle bound as a CSV value: m/s, or inf for the paper's unbounded x' = u.
+std::string maxSpeedValue(const TrialGroup& g) {
+  return g.problem->vehicle.bounded() ? num(g.problem->vehicle.maxSpeed, "%.6g") : "inf";
+}
+
 long writeTrials(const std::vector<GroupRows>& all, const fs::path& dir) {
   std::string trials = "id," + trialColumns() + "\n";
   std::string timings = "id,planning_time,simplification_time,wall_time\n";
@@ -120,7 +126,7 @@ void writeSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
   std::string s =
       "env,contender,family,start_set,noise,eps,trials,successes,rate,wilson_lo,wilson_hi";
   for (Outcome o : kAllOutcomes) s += "," + std::string(toString(o));
-  s += ",mean_time,mean_path_length,mean_min_clearance\n";
+  s += ",mean_time,mean_path_length,mean_min_clearance,max_speed\n";
   for (const GroupRows& g : all)
     for (const auto& [eps, rows] : g.byEps) {
       const Cell c = cellOf(rows);
@@ -131,7 +137,8 @@ void writeSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
       for (int n : c.counts) s += "," + std::to_string(n);
       s += "," + (c.successes ? num(c.time / c.successes) : "") + "," +
            (c.successes ? num(c.path / c.successes) : "") + "," +
-           (c.clearanceN ? num(c.clearance / c.clearanceN) : "") + "\n";
+           (c.clearanceN ? num(c.clearance / c.clearanceN) : "") + "," + maxSpeedValue(*g.group) +
+           "\n";
     }
   writeFileAtomically(dir / "summary.csv", s);
 }
@@ -163,14 +170,14 @@ std::vector<ToleranceRow> tolerances(const SuiteSpec& spec, const std::vector<Gr
 void writeTolerance(const std::vector<ToleranceRow>& rows, const fs::path& dir) {
   std::string s =
       "env,contender,family,start_set,noise,threshold,eps_star,status,eps_pass,eps_fail,"
-      "trials_per_eps\n";
+      "trials_per_eps,max_speed\n";
   for (const ToleranceRow& r : rows) {
     const bool done = r.status != "incomplete";
     s += cellPrefix(*r.group) + "," + num(r.group->noise->threshold, "%.6g") + "," +
          (done ? num(r.est.epsStar, "%.10g") : "") + "," + r.status + "," +
          (done ? num(r.est.epsPass, "%.10g") : "") + "," +
          (done && r.est.epsFail ? num(*r.est.epsFail, "%.10g") : "") + "," +
-         std::to_string(r.perEps) + "\n";
+         std::to_string(r.perEps) + "," + maxSpeedValue(*r.group) + "\n";
   }
   writeFileAtomically(dir / "tolerance.csv", s);
 }
@@ -181,6 +188,23 @@ std::string toleranceText(const ToleranceRow& r) {
   if (r.est.status == ToleranceStatus::kNonePass)
     return "0 (fails at " + num(*r.est.epsFail, "%.4g") + ")";
   return num(r.est.epsStar, "%.4g");
+}
+
+// Every contender of an environment's cells drives the same vehicle (its plant saturates u).
+std::map<std::string, VehicleSpec> vehicles(const SuitePlan& plan) {
+  std::map<std::string, VehicleSpec> v;
+  for (const TrialGroup& g : plan.groups) v[g.env->spec->name] = g.problem->vehicle;
+  return v;
+}
+
+std::string vehicleText(const SuitePlan& plan) {
+  std::string md = "Vehicle (the same for every contender of an environment: x' = sat(u)): ";
+  bool first = true;
+  for (const auto& [env, v] : vehicles(plan)) {
+    md += (first ? "" : "; ") + env + " " + describe(v);
+    first = false;
+  }
+  return md + ".\n\n";
 }
 
 void writeMarkdown(const SuitePlan& plan, const std::vector<GroupRows>& all,
@@ -194,6 +218,7 @@ void writeMarkdown(const SuitePlan& plan, const std::vector<GroupRows>& all,
       " s. A trial succeeds when it enters the "
       "goal ball. Noise tolerance eps* = the largest eps at which a group's success rate stays at "
       "or above its threshold, bisected between grid points.\n\n";
+  md += vehicleText(plan);
   md +=
       "## Noise tolerance eps*\n\n| env | contender | start set | noise | threshold | eps* | "
       "trials per eps |\n|---|---|---|---|---|---|---|\n";
@@ -407,6 +432,11 @@ void writeManifest(const SuitePlan& plan, long trials, long capped, const fs::pa
       {"groups", plan.groups.size()},
       {"peak_rss_mb", peakRssMegabytes()},
       {"skipped", skipped}};
+  nlohmann::json v = nlohmann::json::object();
+  for (const auto& [env, vehicle] : vehicles(plan))
+    v[env] = {{"max_speed", vehicle.bounded() ? nlohmann::json(vehicle.maxSpeed) : nullptr},
+              {"plant", "single_integrator"}};
+  m["vehicles"] = v;
   writeFileAtomically(dir / "manifest.json", m.dump(2) + "\n");
 }
 

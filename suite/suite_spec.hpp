@@ -7,12 +7,15 @@
 //   name: paper                 # required plain name
 //   seed: 20261216              # required integer >= 0; every trial's seed derives from it
 //   description: "..."          # optional
+//   vehicle: {max_speed: 2}     # optional: the speed bound (m/s) of every contender's vehicle,
+//                               # over each map's own `vehicle:`; absent everywhere: unbounded
 //   environments:               # required, >= 1
 //     - {name: ex51, example: "5.1"}                       # a paper example, or
-//     - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml}
+//     - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml,
+//        vehicle: {max_speed: 2}}                          # an entry's vehicle wins
 //   contenders:                 # required, >= 1
 //     - {name: hybrid, controller: hybrid, mu: [2, 3], lambda: 0.7}  # lists make a grid
-//     - {name: single-barrier, controller: single-barrier, max_speed: 0}
+//     - {name: single-barrier, controller: single-barrier, max_speed: 0}  # own limit <= vehicle
 //     - {name: switching, controller: switching}          # Example 5.1 only
 //     - {name: rrtc, controller: ompl:RRTConnect, plan_time: 1, plan_iterations: 5000,
 //        objective: length, simplify: true, clearance_margin: 0.01, replan_period: 0,
@@ -64,6 +67,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +81,7 @@ struct SuiteEnvironment {
   std::string name;
   std::string example;  // "5.1", or empty for a map file
   std::string file;     // resolved path of the map file
+  std::optional<VehicleSpec> vehicle;  // this entry's `vehicle:`, over the suite's and the map's
   int line = 0;
 };
 
@@ -126,6 +131,7 @@ struct SuiteSpec {
   std::string name, description;
   std::uint64_t seed = 0;
   std::vector<SuiteEnvironment> environments;
+  std::optional<VehicleSpec> vehicle;  // the suite's `vehicle:`, over each map's own
   std::vector<SuiteContender> contenders;
   std::vector<SuiteStartSet> startSets;
   std::vector<SuiteNoise> noise;

@@ -188,6 +188,12 @@ void makePlannerContender(const EnvironmentSpec& env, const MapFields& fields,
                           const ControllerSpec& spec, const std::string& planner, Problem& p) {
   PlannerSpec ps = spec.planner;
   ps.name = planner;
+  // The tracker drives at the contender's own limit, else at the vehicle's bound; the spec's own
+  // tracker speed (1 m/s by default) only where the vehicle is unbounded.
+  if (spec.maxSpeed > 0)
+    ps.tracker.maxSpeed = spec.maxSpeed;
+  else if (p.vehicle.bounded())
+    ps.tracker.maxSpeed = p.vehicle.maxSpeed;
   try {
     validate(ps);
   } catch (const std::invalid_argument& e) {
@@ -213,9 +219,20 @@ void makePlannerContender(const EnvironmentSpec& env, const MapFields& fields,
 
 }  // namespace
 
+void checkContenderSpeed(const ControllerSpec& spec, const VehicleSpec& vehicle) {
+  requireNonNegative("--max-speed", spec.maxSpeed);
+  if (vehicle.bounded() && spec.maxSpeed > vehicle.maxSpeed)
+    throw UsageError("max_speed: the contender's speed limit " + formatNumber(spec.maxSpeed) +
+                     " m/s exceeds the vehicle's bound " + formatNumber(vehicle.maxSpeed) +
+                     " m/s, which the vehicle cannot honour");
+}
+
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
-                       const ControllerSpec& spec) {
+                       const ControllerSpec& spec, const std::optional<VehicleSpec>& vehicle) {
   Problem p;
+  p.vehicle = vehicle.value_or(env.vehicle);
+  p.plant = makeVehicle(p.vehicle);
+  checkContenderSpeed(spec, p.vehicle);
   p.environment = MultiTargetEnvironment{
       env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
   if (spec.kind == "single-barrier") {
@@ -225,9 +242,13 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
       const Clearance c = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
       d = toVec(c.gradient);
     };
-    requireNonNegative("--max-speed", spec.maxSpeed);
-    p.controller = std::make_shared<GradientController>("single-barrier", v, spec.maxSpeed, escape);
+    const double own = spec.maxSpeed > 0 ? spec.maxSpeed : p.vehicle.maxSpeed;
+    p.controller = std::make_shared<GradientController>("single-barrier", v, own, escape);
   } else if (spec.kind == "hybrid") {
+    if (spec.maxSpeed > 0)
+      throw UsageError(
+          "max_speed: the hybrid controller has no speed limit of its own; it runs at the "
+          "vehicle's bound (vehicle.max_speed, --max-speed)");
     const HybridValidity validity = checkHybridConstruction(env, fields);
     if (!validity.valid)
       throw UsageError("--controller hybrid: the two-region construction does not apply to " +
@@ -251,7 +272,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     m += ")";
     throw UsageError(m);
   }
-  p.system = std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(2), p.controller);
+  p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);
   for (const CriticalPoint& c : fields.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Vec s = toVec(c.position);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bench/cli/problem.hpp"
@@ -74,7 +75,15 @@ void checkPlannerLimits(const PlannerSpec& p, double extent);
 
 // kind: single-barrier | hybrid. The hybrid controller is refused (UsageError with the reasons)
 // where checkHybridConstruction fails. Throws UsageError on an unknown kind.
+// The vehicle is `vehicle` when given, else the map's own (env.vehicle). A contender's own
+// speed limit (single barrier max_speed, the tracker's track_speed) above a bounded vehicle's is
+// refused (UsageError): the vehicle cannot honour it; where a contender sets none it runs at the
+// vehicle's bound.
+// A contender's own speed limit against the vehicle's bound (see makeMapProblem).
+void checkContenderSpeed(const ControllerSpec& spec, const VehicleSpec& vehicle);
+
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
-                       const ControllerSpec& spec);
+                       const ControllerSpec& spec,
+                       const std::optional<VehicleSpec>& vehicle = std::nullopt);
 
 }  // namespace hb

@@ -19,9 +19,9 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--gamma", o.controller.hysteresis.gamma,
                  "Flow-set level gamma > 0 (Assumption 4.2)")
       ->capture_default_str();
-  app.add_option("--max-speed", o.controller.maxSpeed,
-                 "Single barrier: saturate |u| (m/s); 0 = none")
-      ->capture_default_str();
+  app.add_option("--max-speed", o.vehicle.maxSpeed,
+                 "Vehicle speed bound |x'| <= V (m/s) for every contender; 0 = unbounded "
+                 "(default: the map's vehicle, else unbounded)");
   addPlannerOptions(app, o.controller.planner);
 }
 
@@ -48,7 +48,8 @@ void addPlannerOptions(CLI::App& app, PlannerSpec& p) {
       ->capture_default_str();
   app.add_option("--lookahead", p.tracker.lookahead, "ompl:*: tracker carrot distance (m)")
       ->capture_default_str();
-  app.add_option("--track-speed", p.tracker.maxSpeed, "ompl:*: tracker speed limit (m/s)")
+  app.add_option("--track-speed", p.tracker.maxSpeed,
+                 "ompl:*: tracker speed limit (m/s) on an unbounded vehicle (else the vehicle's)")
       ->capture_default_str();
   app.add_option("--track-gain", p.tracker.gain, "ompl:*: tracker gain (1/s)")
       ->capture_default_str();
@@ -136,7 +137,7 @@ void checkProblemOptions(const CommonOptions& o) {
   requireFinite("--mu", h.mu);
   requireFinite("--lambda", h.lambda);
   requireFinite("--gamma", h.gamma);
-  requireNonNegative("--max-speed", o.controller.maxSpeed);
+  requireNonNegative("--max-speed", o.vehicle.maxSpeed);
   PlannerSpec p = o.controller.planner;
   p.name = plannerNames().front();  // the planner's name is checked with --controller
   try {

@@ -18,6 +18,7 @@ struct CommonOptions {
   std::string example = "5.1";
   std::string env;  // environment file; overrides --example
   ControllerSpec controller;
+  VehicleSpec vehicle;  // --max-speed; when not given, the map's vehicle
   std::string start = "0.0005,1";
   std::optional<Vec> resolvedStart;  // set when --start named a start of the map
   int mode = 0;                      // 1-based on the command line; 0 = the controller's choice

@@ -1,8 +1,10 @@
 #include "bench/cli/problem.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "bench/cli/errors.hpp"
+#include "environments/map_limits.hpp"
 #include "controllers/switching_controller.hpp"
 
 namespace hb {
@@ -18,8 +20,23 @@ bool isPlannerKind(const std::string& kind, std::string* name) {
   return true;
 }
 
-Problem makeExample51(const ControllerSpec& spec) {
+std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
+  if (!(vehicle.maxSpeed >= 0) || !std::isfinite(vehicle.maxSpeed))
+    throw UsageError("--max-speed: must be a finite number >= 0 (got " +
+                     formatNumber(vehicle.maxSpeed) + ")");
+  if (vehicle.bounded() &&
+      (vehicle.maxSpeed < map_limits::kMinSpeed || vehicle.maxSpeed > map_limits::kMaxSpeed))
+    throw UsageError("--max-speed: must be 0 (unbounded) or in [" +
+                     formatNumber(map_limits::kMinSpeed) + ", " +
+                     formatNumber(map_limits::kMaxSpeed) + "] m/s (got " +
+                     formatNumber(vehicle.maxSpeed) + ")");
+  return std::make_shared<SingleIntegrator>(2, vehicle.maxSpeed);
+}
+
+Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle) {
   Problem p;
+  p.vehicle = vehicle;
+  p.plant = makeVehicle(vehicle);
   p.environment = example51();
   const Vec origin = Vec::Zero(2);
   Vec e1 = Vec::Zero(2);
@@ -39,7 +56,7 @@ Problem makeExample51(const ControllerSpec& spec) {
     throw UsageError("--controller: unknown controller '" + spec.kind +
                      "' for example 5.1 (known: hybrid, switching)");
   }
-  p.system = std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(2), p.controller);
+  p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);
   return p;
 }
 
@@ -51,8 +68,9 @@ std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) c
   return best->boundary;
 }
 
-Problem makeExample(const std::string& example, const ControllerSpec& spec) {
-  if (example == "5.1") return makeExample51(spec);
+Problem makeExample(const std::string& example, const ControllerSpec& spec,
+                    const VehicleSpec& vehicle) {
+  if (example == "5.1") return makeExample51(spec, vehicle);
   throw UsageError("--example: unknown example '" + example + "' (known: 5.1)");
 }
 

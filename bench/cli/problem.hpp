@@ -12,6 +12,7 @@
 #include "core/noise_model.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/multi_target_environment.hpp"
+#include "environments/vehicle_spec.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"
 
@@ -20,7 +21,9 @@ namespace hb {
 struct ControllerSpec {
   std::string kind = "hybrid";  // hybrid | switching | single-barrier | ompl:<Planner>
   HysteresisParameters hysteresis;
-  double maxSpeed = 0.0;  // single barrier: saturation |u| <= maxSpeed (m/s); 0 = none
+  // Single barrier: its own saturation |u| <= maxSpeed (m/s); 0 = the vehicle's bound. Above a
+  // bounded vehicle's it is refused: the vehicle could not honour it.
+  double maxSpeed = 0.0;
   PlannerSpec planner;    // ompl:<Planner> (planner.name is set from the kind)
 };
 
@@ -29,6 +32,8 @@ bool isPlannerKind(const std::string& kind, std::string* name = nullptr);
 
 struct Problem {
   MultiTargetEnvironment environment;
+  VehicleSpec vehicle;                 // what `plant` was built from
+  std::shared_ptr<const Plant> plant;  // the vehicle every contender drives (x' = sat(u))
   std::shared_ptr<const Controller> controller;
   std::shared_ptr<const HybridSystem> system;
   std::shared_ptr<const DecisionBoundary> boundary;
@@ -54,11 +59,16 @@ struct Problem {
 
 const std::vector<std::string>& controllerKinds();
 
+// The single integrator with the vehicle's speed bound. Throws UsageError (naming --max-speed)
+// for a negative, non-finite or out-of-range bound.
+std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle);
+
 // Example 5.1: x' = u in R^2, A_1 = (-1, 0), A_2 = (1, 0), V_i = |x - A_i|^2, M = {x_1 = 0}.
 // Throws UsageError for an unknown controller or impossible hysteresis parameters.
-Problem makeExample51(const ControllerSpec& spec);
+Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle = {});
 
 // Builds the problem named by --example (only "5.1" for now).
-Problem makeExample(const std::string& example, const ControllerSpec& spec);
+Problem makeExample(const std::string& example, const ControllerSpec& spec,
+                    const VehicleSpec& vehicle = {});
 
 }  // namespace hb

@@ -10,7 +10,7 @@ namespace hb {
 LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
   LoadedProblem lp;
   if (o.env.empty()) {
-    lp.problem = makeExample(o.example, o.controller);
+    lp.problem = makeExample(o.example, o.controller, o.vehicle);
     return lp;
   }
   try {
@@ -25,7 +25,9 @@ LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
   if (cmd.count("--gamma") == 0) h.gamma = fromMap.gamma;
   const MapFields fields = buildMapFields(*lp.env);
   checkFreeSpace(*lp.env, fields);
-  lp.problem = makeMapProblem(*lp.env, fields, o.controller);
+  std::optional<VehicleSpec> vehicle;
+  if (cmd.count("--max-speed") > 0) vehicle = o.vehicle;
+  lp.problem = makeMapProblem(*lp.env, fields, o.controller, vehicle);
   return lp;
 }
 

@@ -136,7 +136,7 @@ TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   // A tracker per trial: the supervisor gives it its path at t = 0.
   auto tracker = std::make_shared<PathTracker>(problem.plannerSpec.tracker,
                                                TrackedPath({problem.planning->goal}));
-  const ClosedLoop loop(std::make_shared<SingleIntegrator>(2), tracker);
+  const ClosedLoop loop(problem.plant, tracker);
   PlanSupervisor supervisor(problem.planning, problem.plannerSpec, *tracker, spec.seed);
   auto noise = makeNoise(spec.noise, problem.boundaryFor(spec.start), spec.start);
   const Simulator sim(spec.simulation);

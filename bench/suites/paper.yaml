@@ -6,12 +6,18 @@
 name: paper
 seed: 20261216
 description: "Examples 5.1 and 5.2 and the shipped maps: hybrid vs single barrier vs OMPL plan-and-track under measurement noise."
+# One vehicle per map for every contender: x' = sat(u) with |x'| <= 2 m/s (radial saturation,
+# core/single_integrator.hpp). 2 m/s clips the gradient flows only where they are fast (the
+# first metres, where |x - x_t| > 2, and next to a barrier, where a held measurement gave the
+# unbounded flows 20-500 m/s); it is what the tracker reaches with lookahead 0.1 m and gain
+# 20 1/s; and every map's run ends well inside the 20 s horizon. Example 5.1 stays the paper's
+# unbounded x' = u, so its numbers reproduce the paper's.
 environments:
   - {name: ex51, example: "5.1"}
-  - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml}
-  - {name: sphere_world, file: ../../environments/maps/sphere_world.yaml}
-  - {name: forest20, file: ../../environments/maps/forest20.yaml}
-  - {name: clutter, file: ../../environments/maps/clutter.yaml}
+  - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml, vehicle: {max_speed: 2}}
+  - {name: sphere_world, file: ../../environments/maps/sphere_world.yaml, vehicle: {max_speed: 2}}
+  - {name: forest20, file: ../../environments/maps/forest20.yaml, vehicle: {max_speed: 2}}
+  - {name: clutter, file: ../../environments/maps/clutter.yaml, vehicle: {max_speed: 2}}
 contenders:
   - {name: hybrid, controller: hybrid}
   # The map paper_ex52 carries the paper's Figure 5 parameters (mu 1.1, lambda 0.09); the other
@@ -22,12 +28,13 @@ contenders:
   - {name: hyst, controller: hybrid, mu: [1.5, 3], lambda: 0.4, gamma: 0.5, environments: [ex51]}
   - {name: switching, controller: switching}
   - {name: single-barrier, controller: single-barrier}
+  # The trackers drive at the vehicle's bound (no max_speed of their own).
   - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
-     lookahead: 0.1, max_speed: 1}
+     lookahead: 0.1}
   - {name: rrtstar, controller: "ompl:RRTstar", plan_time: 2, plan_iterations: 1500,
-     lookahead: 0.1, max_speed: 1, environments: [paper_ex52]}
+     lookahead: 0.1, environments: [paper_ex52]}
   - {name: rrtconnect-replan, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
-     lookahead: 0.1, max_speed: 1, replan_period: 0.5, environments: [paper_ex52]}
+     lookahead: 0.1, replan_period: 0.5, environments: [paper_ex52]}
 start_sets:
   - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 4}
   - {name: grid, kind: grid, size: [5, 4], margin: 0.1}
