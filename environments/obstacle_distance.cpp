@@ -371,6 +371,7 @@ struct BroadphaseData {
   const fcl::CollisionObjectd* probe = nullptr;
   ObstacleFilter filter;
   Candidate best;
+  double cutoff = kInf;  // signed distance beyond which nothing is looked for (query's cutoff + r)
   int lastEvaluated = -1;  // pieces of one long box come in runs: evaluate the box once per run
 };
 
@@ -380,7 +381,7 @@ bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
   const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
   const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
   if (q.filter.include && !q.filter.include(entry.index, q.filter.context)) {
-    minDistance = pruneBound(q.best.signedDistance);
+    minDistance = pruneBound(std::min(q.best.signedDistance, q.cutoff));
     return false;
   }
   if (entry.index != q.lastEvaluated) {
@@ -389,7 +390,7 @@ bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
     const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
     if (c.signedDistance < q.best.signedDistance) q.best = c;
   }
-  minDistance = pruneBound(q.best.signedDistance);
+  minDistance = pruneBound(std::min(q.best.signedDistance, q.cutoff));
   return false;  // never stop early: another obstacle may still be nearer
 }
 
@@ -495,12 +496,32 @@ ClearanceQuery ObstacleField::query(const Point2& x) const {
 }
 
 ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter) const {
+  return query(x, filter, kInf);
+}
+
+// The cutoff only lowers the traversal's pruning bound, from the root on: FCL's DFS visits the
+// children of a node nearer-first whatever the bound, so the obstacles still evaluated come in
+// the same order, and the first of the nearest ones (which wins ties) is among them whenever it
+// is nearer than the cutoff. The tree's own distanceRecurse is called because the manager's
+// distance() always starts from an unbounded search.
+ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter,
+                                    double cutoff) const {
   Probe probe(x);
   BroadphaseData data;
   data.x = &x;
   data.probe = &probe.object();
   data.filter = filter;
-  impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
+  data.cutoff = cutoff + impl_->vehicleRadius;
+  if (!(data.cutoff < kInf)) {
+    data.cutoff = kInf;
+    impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
+    return impl_->finish(data.best, x);
+  }
+  if (impl_->broadphase.size() == 0) return impl_->finish(data.best, x);
+  double minDistance = pruneBound(data.cutoff);
+  fcl::detail::dynamic_AABB_tree::distanceRecurse<double>(impl_->broadphase.getTree().getRoot(),
+                                                          probe.mutableObject(), &data,
+                                                          broadphaseCallback, minDistance);
   return impl_->finish(data.best, x);
 }
 

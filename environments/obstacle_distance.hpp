@@ -93,6 +93,14 @@ class ObstacleField {
   ClearanceQuery query(const Point2& x) const;
   // The clearance from the obstacles the filter includes (+inf, obstacle -1 if none).
   ClearanceQuery query(const Point2& x, const ObstacleFilter& filter) const;
+  // The same query cut off at clearance `cutoff`: the broadphase prunes every obstacle whose
+  // bounding box is farther than the cutoff, so far obstacles cost nothing. Where the filtered
+  // clearance is below `cutoff` the answer is exactly query(x, filter)'s (same distance, point,
+  // gradient and obstacle: the traversal visits the same obstacles in the same order, minus
+  // pruned ones that could not have won); otherwise its distance is >= cutoff (+inf and obstacle
+  // -1 when nothing was evaluated) and the rest is unspecified. A barrier that is flat beyond
+  // its width needs nothing more. cutoff = +inf is query(x, filter).
+  ClearanceQuery query(const Point2& x, const ObstacleFilter& filter, double cutoff) const;
   // The same by calling fcl::distance on every obstacle: a cross-check of the broadphase.
   ClearanceQuery queryBruteForce(const Point2& x) const;
   // The clearance from independent closed forms (circle, rotated box, polygon edges with a
