@@ -1,6 +1,8 @@
 #include "controllers/blade_hybrid_controller.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -44,6 +46,13 @@ std::vector<ObstacleSpec> cutAlongLength(const ObstacleSpec& box, double piece) 
 
 // The mode is a bit per pair in an int. Checked before the blades are cut into pieces, since a
 // map with many saddles would otherwise build millions of pieces before being refused.
+// Serial numbers for the evaluation cache's key: an address could be reused by a later
+// controller on another map.
+std::uint64_t nextSerial() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 const std::vector<std::array<ObstacleSpec, 2>>& checkedPairs(
     const std::vector<std::array<ObstacleSpec, 2>>& pairs) {
   if (pairs.size() > 30) throw std::invalid_argument("hybrid: more than 30 wedge pairs (saddles)");
@@ -80,7 +89,8 @@ BladeHybridController::BladeHybridController(
     const std::vector<ObstacleSpec>& obstacles,
     const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs, double vehicleRadius,
     const Point2& target, Barrier barrier, HysteresisParameters parameters)
-    : parts_(layout(obstacles, checkedPairs(wedgePairs), barrier.width())),
+    : serial_(nextSerial()),
+      parts_(layout(obstacles, checkedPairs(wedgePairs), barrier.width())),
       field_(parts_.specs, vehicleRadius),
       obstacles_(static_cast<int>(obstacles.size())),
       pairs_(static_cast<int>(wedgePairs.size())),
@@ -105,20 +115,68 @@ double BladeHybridController::lyapunov(const Vec& y, int q) const {
   return valueFrom(p, regionClearance(p, q).distance);
 }
 
-BladeHybridController::Evaluation BladeHybridController::evaluate(const Vec& y, int q) const {
+int BladeHybridController::pairOfPart(int part) const {
+  if (part < obstacles_ || part >= static_cast<int>(parts_.group.size())) return -1;
+  return parts_.group[static_cast<std::size_t>(part)] / 2;
+}
+
+namespace {
+
+// This thread's last evaluation: the key (controller serial, bits of y, q) and the value.
+template <class E>
+struct EvaluationSlot {
+  std::uint64_t serial = 0;  // 0: empty
+  std::uint64_t y0 = 0, y1 = 0;
+  int q = -1;
+  E e{};
+};
+
+}  // namespace
+
+// Only the value of d̄ up to the width matters to V and u (B and B' are 0 beyond it), so both
+// queries are cut off there: where d̄ < width they are exact, and beyond it valueFrom gives the
+// same 0.5 |y - x_t|^2 + 0.0 whatever the distance. The flip's nearest part does not matter
+// (only its distance), so its tie-breaking does not either.
+const BladeHybridController::Evaluation& BladeHybridController::evaluate(const Vec& y, int q,
+                                                                         bool withFlip) const {
+  static thread_local EvaluationSlot<Evaluation> slot;
+  const std::uint64_t y0 = std::bit_cast<std::uint64_t>(y[0]);
+  const std::uint64_t y1 = std::bit_cast<std::uint64_t>(y[1]);
   const Point2 p = point(y);
-  Evaluation e{0.0, kInf, -1, regionClearance(p, q)};
-  e.v = valueFrom(p, e.c.distance);
-  if (e.c.obstacle >= obstacles_ && e.c.distance < barrier_.width()) {
-    e.kStar = parts_.group[static_cast<std::size_t>(e.c.obstacle)] / 2;
-    e.vFlip = valueFrom(p, regionClearance(p, q ^ (1 << e.kStar)).distance);
+  const double w = barrier_.width();
+  if (slot.serial != serial_ || slot.y0 != y0 || slot.y1 != y1 || slot.q != q) {
+    slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
+    const ModeFilter f{&parts_.group, q};
+    const ClearanceQuery c = field_.query(p, ObstacleFilter{includeInMode, &f}, w);
+    Evaluation& e = slot.e;
+    e.c = Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+    e.near = c.distance < w;
+    e.v = valueFrom(p, c.distance);
+    e.kStar = e.near && c.obstacle >= obstacles_ ? pairOfPart(c.obstacle) : -1;
+    e.flipDone = e.kStar < 0;
+    e.vFlip = kInf;
+    slot.y0 = y0;
+    slot.y1 = y1;
+    slot.q = q;
+    slot.serial = serial_;
+  }
+  Evaluation& e = slot.e;
+  if (withFlip && !e.flipDone) {
+    const ModeFilter f{&parts_.group, q ^ (1 << e.kStar)};
+    e.vFlip = valueFrom(p, field_.query(p, ObstacleFilter{includeInMode, &f}, w).distance);
+    e.flipDone = true;
   }
   return e;
 }
 
 void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   const Point2 p = point(y);
-  const Clearance c = regionClearance(p, q);
+  const Evaluation& e = evaluate(y, q, false);
+  Clearance c = e.c;
+  // Beyond the width B' = 0 and the formula below adds 0 * gradient: +-0, which changes nothing
+  // unless a coordinate of y - x_t is itself zero, where the zero's sign comes from the
+  // gradient; only there is the exact clearance needed.
+  if (!e.near && ((p - target_).array() == 0.0).any()) c = regionClearance(p, q);
   u.resize(2);
   if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
     u << c.gradient.x(), c.gradient.y();
@@ -129,13 +187,13 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
 }
 
 double BladeHybridController::flowSetValue(const Vec& y, int q) const {
-  const Evaluation e = evaluate(y, q);
+  const Evaluation& e = evaluate(y, q, true);
   if (e.v == kInf) return kInf;
   return std::min(e.v - p_.mu * std::min(e.v, e.vFlip), e.v - p_.gamma);
 }
 
 double BladeHybridController::jumpSetValue(const Vec& y, int q) const {
-  const Evaluation e = evaluate(y, q);
+  const Evaluation& e = evaluate(y, q, true);
   if (e.kStar < 0) {
     if (e.v == kInf) return pairs_ > 0 ? -kInf : kInf;  // inside a wedge: leave the mode
     return std::max((p_.mu - p_.lambda - 1.0) * e.v, std::numeric_limits<double>::min());
@@ -146,7 +204,7 @@ double BladeHybridController::jumpSetValue(const Vec& y, int q) const {
 
 void BladeHybridController::jumpModes(const Vec& y, int q, ModeCandidates& out) const {
   out.clear();
-  const Evaluation e = evaluate(y, q);
+  const Evaluation& e = evaluate(y, q, true);
   if (e.kStar >= 0 && e.vFlip < kInf && e.v >= (p_.mu - p_.lambda) * e.vFlip)
     out.add(Vec::Zero(2), q ^ (1 << e.kStar), e.vFlip);
 }

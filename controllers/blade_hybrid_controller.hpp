@@ -16,9 +16,18 @@
 // function is (mu - lambda - 1) V_q > 0 (its value where k* appears, so it stays continuous),
 // and at the target, where V_q = 0, it is the least positive double: as for the
 // HybridLyapunovController, A x {q} is taken out of D_c (see that header). Metres, m^2.
+//
+// Speed. control, flowSetValue, jumpSetValue and jumpModes at one (y, q) share one evaluation
+// (the simulator calls them at the same point: a step's end, then the next step's first stage):
+// the last one is kept per thread (thread_local, keyed by this controller's serial number, y's
+// bits and q; no lock, no allocation), so a point costs one field query for control and at most
+// one more for the flip. Both queries are cut off at the barrier width: B and B' vanish beyond
+// it, so the values are bitwise those of unbounded queries while far blade pieces are pruned.
+// lyapunov() and regionClearance() stay exact, uncached queries.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,19 +57,27 @@ class BladeHybridController final : public Controller {
   int initialMode(const Vec& y0) const override;
 
   int pairs() const { return pairs_; }
-  // V_q(y) and its clearance d̄_q(y).
+  // V_q(y) and its clearance d̄_q(y) (exact, uncached).
   double lyapunov(const Vec& y, int q) const;
   Clearance regionClearance(const Point2& y, int q) const;
+  // The pair k of a part of the field (Clearance::obstacle of regionClearance), -1 for an
+  // obstacle of the map.
+  int pairOfPart(int part) const;
   const HysteresisParameters& parameters() const { return p_; }
 
  private:
+  // What the four calls share at one (y, q).
   struct Evaluation {
-    double v;      // V_q(y)
-    double vFlip;  // V_q^k*(y), +inf when there is no k*
-    int kStar;     // -1 when the nearest part is an obstacle or none is within the width
-    Clearance c;   // d̄_q(y)
+    Clearance c;    // d̄_q(y) when near; else only c.distance >= width is known
+    bool near;      // d̄_q(y) < width
+    double v;       // V_q(y)
+    int kStar;      // -1 when the nearest part is an obstacle or none is within the width
+    bool flipDone;  // vFlip is computed (always when kStar < 0)
+    double vFlip;   // V_q^k*(y), +inf when there is no k*
   };
-  Evaluation evaluate(const Vec& y, int q) const;
+  // The evaluation at (y, q), from this thread's cache when it holds that point; with
+  // withFlip, vFlip is computed too.
+  const Evaluation& evaluate(const Vec& y, int q, bool withFlip) const;
   double valueFrom(const Point2& y, double clearance) const;
 
   // The field's parts: the obstacles, then every blade cut into pieces no longer than the
@@ -72,6 +89,7 @@ class BladeHybridController final : public Controller {
   static Parts layout(const std::vector<ObstacleSpec>& obstacles,
                       const std::vector<std::array<ObstacleSpec, 2>>& pairs, double piece);
 
+  std::uint64_t serial_;  // unique per controller constructed: the evaluation cache's key
   Parts parts_;
   ObstacleField field_;
   int obstacles_;

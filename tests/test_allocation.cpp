@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "bench/cli/env_problem.hpp"
 #include "bench/cli/trial.hpp"
+#include "environments/environment_loader.hpp"
 #include "test_systems.hpp"
 
 namespace {
@@ -32,7 +34,8 @@ namespace {
 
 // One trial without a goal set (it runs to the horizon), from the noise model's construction
 // to the result.
-long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, double horizon) {
+long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, double horizon,
+                        const Vec& x0 = testing::vec2(0.0005, 1.0)) {
   NoiseSpec n;
   n.kind = noise;
   n.eps = eps;
@@ -40,7 +43,6 @@ long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, 
   SimulationOptions o;
   o.horizon = horizon;
   o.recordArc = false;
-  const Vec x0 = testing::vec2(0.0005, 1.0);
   const long before = g_allocations.load();
   auto model = makeNoise(n, p.boundary, x0);
   const SimulationResult r = Simulator(o).run(*p.system, *model, x0, 0, {}, 3);
@@ -60,6 +62,26 @@ TEST(Allocation, TrialAllocationsDoNotGrowWithItsLength) {
       EXPECT_EQ(shortRun, longRun) << kind << " " << noise;
       EXPECT_LT(shortRun, 20) << kind << " " << noise;
     }
+  }
+}
+
+// The hybrid controller on a map (FCL queries, its per-thread evaluation cache) from near a
+// saddle of the forest, where blades are nearest and the flip query runs.
+TEST(Allocation, MapHybridTrialAllocationsDoNotGrowWithItsLength) {
+  const EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/forest20.yaml");
+  const MapFields f = buildMapFields(env);
+  ControllerSpec spec;
+  spec.kind = "hybrid";
+  spec.hysteresis = mapHysteresis(env, spec.hysteresis);
+  const Problem p = makeMapProblem(env, f, spec);
+  const auto& s = p.saddles.front();
+  const Vec x0 = s.saddle + 0.05 * s.boundary->normal(s.saddle);
+  for (const char* noise : {"uniform", "binary"}) {
+    const long shortRun = allocationsOfTrial(p, noise, 0.001, 2.0, x0);
+    const long longRun = allocationsOfTrial(p, noise, 0.001, 20.0, x0);
+    EXPECT_EQ(shortRun, longRun) << noise;
+    EXPECT_LT(shortRun, 20) << noise;
   }
 }
 
