@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <random>
 #include <stdexcept>
@@ -530,6 +531,45 @@ TEST(ObstacleDistance, QueriesDoNotAllocate) {
   const long beforeBrute = g_allocations.load();
   (void)poly.queryBruteForce(points[1]);
   EXPECT_EQ(g_allocations.load() - beforeBrute, 2);
+}
+
+// A query cut off at a clearance: where the filtered clearance is below the cutoff it is
+// bitwise the uncut query (same obstacle among ties, point, gradient), elsewhere it says only
+// ">= cutoff". Blades cut into many obstacles among disks (the hybrid controller's field), a
+// filter keeping half of them, a vehicle radius, cutoffs around the answers.
+TEST(ObstacleDistance, CutOffQueriesAreExactBelowTheCutoff) {
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(-20, 20), ur(0.2, 0.35), ua(-kPi, kPi), uc(0, 2);
+  std::vector<ObstacleSpec> specs;
+  for (int i = 0; i < 40; ++i) specs.push_back(circle({u(rng), u(rng)}, ur(rng)));
+  for (int i = 0; i < 300; ++i) specs.push_back(box({u(rng), u(rng)}, {0.25, 0.02}, ua(rng)));
+  specs.push_back(box({0, 0}, {0.25, 0.02}, 0.0));  // two blades meeting: equally near points
+  specs.push_back(box({0, 0}, {0.25, 0.02}, kPi / 2));
+  const ObstacleField f(specs, 0.05);
+  auto odd = [](int index, const void*) { return index % 2 == 1 || index < 40; };
+  int below = 0, beyond = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const Point2 x = i % 3 ? Point2(u(rng), u(rng)) : Point2(0.1 * u(rng), 0.1 * u(rng));
+    for (const ObstacleFilter& filter : {ObstacleFilter{}, ObstacleFilter{odd, nullptr}}) {
+      const ClearanceQuery a = f.query(x, filter);
+      const double cutoff = i % 5 == 0 ? a.distance : a.distance + uc(rng) - 1.0;
+      const ClearanceQuery b = f.query(x, filter, cutoff);
+      if (a.distance < cutoff) {
+        ++below;
+        ASSERT_EQ(a.distance, b.distance) << x.transpose();
+        EXPECT_EQ(a.obstacle, b.obstacle) << x.transpose();
+        EXPECT_EQ(a.nearest, b.nearest) << x.transpose();
+        EXPECT_EQ(a.gradient, b.gradient) << x.transpose();
+      } else {
+        ++beyond;
+        EXPECT_GE(b.distance, cutoff) << x.transpose();
+      }
+    }
+    EXPECT_EQ(f.query(x, ObstacleFilter{}, std::numeric_limits<double>::infinity()).distance,
+              f.query(x).distance);
+  }
+  EXPECT_GT(below, 3000);
+  EXPECT_GT(beyond, 3000);
 }
 
 }  // namespace
