@@ -1,5 +1,6 @@
-// Controllers on obstacle maps: one control evaluation (kappa, h_C, h_D at one measurement) and
-// one whole 20 s trial with noise held 0.01 s, on the paper's map and on the 20-disk forest.
+// Controllers on obstacle maps: one control evaluation (kappa, h_C, h_D at one measurement), u
+// alone, and one whole 20 s trial with noise held 0.01 s, on the paper's map and on the 20-disk
+// forest.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -60,6 +61,23 @@ BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, paper_single, "paper_ex52", false);
 BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, paper_hybrid, "paper_ex52", true);
 BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, forest_single, "forest20", false);
 BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, forest_hybrid, "forest20", true);
+
+// u alone at a new measurement each time: what an integrator stage inside a step costs (the
+// hybrid controller's region query without the flip; its cache never hits here).
+void BM_Map_Control(benchmark::State& state, const char* map, bool hybrid) {
+  const Problem& p = pick(map, hybrid);
+  Vec y = nearSaddle(p), u(2);
+  const int q = p.controller->initialMode(y);
+  for (auto _ : state) {
+    p.controller->control(y, q, u);
+    benchmark::DoNotOptimize(u);
+    y[0] += 1e-12;
+  }
+}
+BENCHMARK_CAPTURE(BM_Map_Control, paper_single, "paper_ex52", false);
+BENCHMARK_CAPTURE(BM_Map_Control, paper_hybrid, "paper_ex52", true);
+BENCHMARK_CAPTURE(BM_Map_Control, forest_single, "forest20", false);
+BENCHMARK_CAPTURE(BM_Map_Control, forest_hybrid, "forest20", true);
 
 void BM_Map_Trial20s(benchmark::State& state, const char* map, bool hybrid) {
   const Problem& p = pick(map, hybrid);
