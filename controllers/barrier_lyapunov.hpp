@@ -3,10 +3,13 @@
 // w = 1), V = +inf where d <= 0. With d the clearance from the obstacles this is the single
 // barrier function of Example 5.2 (C^1; its gradient flow has a saddle behind each obstacle);
 // with d = d̄_q, the distance to the complement of a region O_q, it is the hybrid controller's V_q.
+// On a field with per-obstacle widths (environments/barrier_clearance_field.hpp: d scaled to the
+// reference width w of `barrier`) it is V = 1/2 |x - x_t|^2 + sum_i B_{w_i}(d_i), still C^1.
 // Metres; V in m^2.
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "controllers/lyapunov_function.hpp"
 #include "environments/distance_field.hpp"
@@ -24,6 +27,16 @@ class Barrier {
 
  private:
   double w_;
+};
+
+// Per-obstacle barrier widths of a map (environments/barrier_widths.hpp) as the hybrid
+// controller takes them: one per obstacle, and one per blade pair (the width of the obstacle
+// the pair is anchored to). Both empty when every obstacle has the Barrier's width: then the
+// controllers read plain clearances, exactly as before per-obstacle widths existed.
+struct BarrierWidths {
+  std::vector<double> obstacles;
+  std::vector<double> pairs;
+  bool uniform() const { return obstacles.empty() && pairs.empty(); }
 };
 
 class BarrierLyapunov final : public LyapunovFunction {

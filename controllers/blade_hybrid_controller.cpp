@@ -1,5 +1,7 @@
 #include "controllers/blade_hybrid_controller.hpp"
 
+#include "environments/barrier_clearance_field.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -68,6 +70,18 @@ BladeHybridController::Parts BladeHybridController::layout(
   return p;
 }
 
+std::vector<double> BladeHybridController::partWidths(const Parts& parts,
+                                                      const BarrierWidths& widths,
+                                                      std::size_t obstacles, std::size_t pairs) {
+  if (widths.uniform()) return {};
+  if (widths.obstacles.size() != obstacles || widths.pairs.size() != pairs)
+    throw std::invalid_argument("hybrid: one barrier width per obstacle and per blade pair needed");
+  std::vector<double> w;
+  for (const int g : parts.group)
+    w.push_back(g < 0 ? widths.obstacles[w.size()] : widths.pairs[static_cast<std::size_t>(g / 2)]);
+  return w;
+}
+
 namespace {
 
 Point2 point(const Vec& y) {
@@ -79,7 +93,8 @@ Point2 point(const Vec& y) {
 BladeHybridController::BladeHybridController(
     const std::vector<ObstacleSpec>& obstacles,
     const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs, double vehicleRadius,
-    const Point2& target, Barrier barrier, HysteresisParameters parameters)
+    const Point2& target, Barrier barrier, HysteresisParameters parameters,
+    const BarrierWidths& widths)
     : parts_(layout(obstacles, checkedPairs(wedgePairs), barrier.width())),
       field_(parts_.specs, vehicleRadius),
       obstacles_(static_cast<int>(obstacles.size())),
@@ -88,11 +103,18 @@ BladeHybridController::BladeHybridController(
       barrier_(barrier),
       p_(parameters) {
   validate(p_);
+  if (std::vector<double> w = partWidths(parts_, widths, obstacles.size(), wedgePairs.size());
+      !w.empty())
+    widths_.emplace(std::move(w));
 }
 
 Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
   const ModeFilter f{&parts_.group, q};
-  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeInMode, &f});
+  const ObstacleFilter filter{includeInMode, &f};
+  if (widths_)  // d̄_q scaled to the barrier's width: B(d̄_q) = B_{w_k}(d_k) for the part k
+    return toReferenceWidth(field_.queryNormalised(y, *widths_, filter), *widths_,
+                            barrier_.width());
+  const ClearanceQuery c = field_.query(y, filter);
   return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
 }
 
@@ -121,7 +143,8 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   const Clearance c = regionClearance(p, q);
   u.resize(2);
   if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
-    u << c.gradient.x(), c.gradient.y();
+    const Point2 out = widths_ ? c.gradient.normalized() : c.gradient;  // scaled: not unit
+    u << out.x(), out.y();
     return;
   }
   const Point2 g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,11 +33,14 @@ namespace hb {
 
 class BladeHybridController final : public Controller {
  public:
-  // Throws std::invalid_argument for more than 30 pairs or impossible parameters.
+  // Throws std::invalid_argument for more than 30 pairs or impossible parameters. widths: per
+  // obstacle and per pair (see BarrierWidths; empty: every part has the barrier's width); with
+  // them d̄_q is the normalised clearance of environments/barrier_clearance_field.hpp, the
+  // blades of pair k counting with width widths.pairs[k].
   BladeHybridController(const std::vector<ObstacleSpec>& obstacles,
                         const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs,
                         double vehicleRadius, const Point2& target, Barrier barrier,
-                        HysteresisParameters parameters);
+                        HysteresisParameters parameters, const BarrierWidths& widths = {});
 
   std::string name() const override { return "hybrid"; }
   int numModes() const override { return 1 << pairs_; }
@@ -72,8 +76,13 @@ class BladeHybridController final : public Controller {
   static Parts layout(const std::vector<ObstacleSpec>& obstacles,
                       const std::vector<std::array<ObstacleSpec, 2>>& pairs, double piece);
 
+  // One width per part (an obstacle's, or its blade pair's); empty when uniform.
+  static std::vector<double> partWidths(const Parts& parts, const BarrierWidths& widths,
+                                        std::size_t obstacles, std::size_t pairs);
+
   Parts parts_;
   ObstacleField field_;
+  std::optional<ObstacleWidths> widths_;  // per part; none: plain clearances
   int obstacles_;
   int pairs_;
   Point2 target_;

@@ -6,6 +6,7 @@ add_library(hb_environments
   environment_loader.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp
+  barrier_widths.cpp
   support_pairs.cpp
   yaml_fields.cpp)
 target_link_libraries(hb_environments PUBLIC hb_core yaml-cpp PRIVATE hb_warnings)

@@ -372,7 +372,33 @@ struct BroadphaseData {
   ObstacleFilter filter;
   Candidate best;
   int lastEvaluated = -1;  // pieces of one long box come in runs: evaluate the box once per run
+  // queryNormalised: rank by (sd - radius) / width instead of sd (null: plain query).
+  const ObstacleWidths* widths = nullptr;
+  double radius = 0.0;
+  double bestRatio = kInf;
 };
+
+// Whether candidate c (of obstacle `index`) beats the best so far, updating it if so.
+void offer(BroadphaseData& q, const Candidate& c, int index) {
+  if (!q.widths) {
+    if (c.signedDistance < q.best.signedDistance) q.best = c;
+    return;
+  }
+  const double ratio = (c.signedDistance - q.radius) / (*q.widths)[index];
+  if (ratio < q.bestRatio) {
+    q.best = c;
+    q.bestRatio = ratio;
+  }
+}
+
+// The signed distance sd an obstacle needs to beat the best so far: sd itself, or for a ratio
+// rho, sd - r < rho w_i for some width w_i, i.e. below r + rho times the largest width (rho > 0)
+// or the smallest (rho <= 0).
+double pruneDistance(const BroadphaseData& q) {
+  if (!q.widths) return q.best.signedDistance;
+  if (q.bestRatio == kInf) return kInf;
+  return q.radius + q.bestRatio * (q.bestRatio > 0 ? q.widths->largest() : q.widths->smallest());
+}
 
 bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
                         double& minDistance) {
@@ -380,16 +406,15 @@ bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
   const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
   const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
   if (q.filter.include && !q.filter.include(entry.index, q.filter.context)) {
-    minDistance = pruneBound(q.best.signedDistance);
+    minDistance = pruneBound(pruneDistance(q));
     return false;
   }
   if (entry.index != q.lastEvaluated) {
     // A second evaluation of the same box (through another of its pieces) could not change best.
     q.lastEvaluated = entry.index;
-    const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
-    if (c.signedDistance < q.best.signedDistance) q.best = c;
+    offer(q, evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation), entry.index);
   }
-  minDistance = pruneBound(q.best.signedDistance);
+  minDistance = pruneBound(pruneDistance(q));
   return false;  // never stop early: another obstacle may still be nearer
 }
 
@@ -446,6 +471,16 @@ struct ObstacleField::Impl {
   }
 };
 
+ObstacleWidths::ObstacleWidths(std::vector<double> widths) : widths_(std::move(widths)) {
+  smallest_ = kInf;
+  for (const double w : widths_) {
+    if (!(w > 0) || !std::isfinite(w))
+      throw std::invalid_argument("ObstacleWidths: every width must be a finite number > 0");
+    smallest_ = std::min(smallest_, w);
+    largest_ = std::max(largest_, w);
+  }
+}
+
 ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
                              double broadphasePiece)
     : impl_(std::make_unique<Impl>()) {
@@ -500,6 +535,22 @@ ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filte
   data.x = &x;
   data.probe = &probe.object();
   data.filter = filter;
+  impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
+  return impl_->finish(data.best, x);
+}
+
+ClearanceQuery ObstacleField::queryNormalised(const Point2& x, const ObstacleWidths& widths,
+                                              const ObstacleFilter& filter) const {
+  if (widths.size() != size())
+    throw std::invalid_argument("ObstacleField: " + std::to_string(widths.size()) + " widths for " +
+                                std::to_string(size()) + " obstacles");
+  Probe probe(x);
+  BroadphaseData data;
+  data.x = &x;
+  data.probe = &probe.object();
+  data.filter = filter;
+  data.widths = &widths;
+  data.radius = impl_->vehicleRadius;
   impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
   return impl_->finish(data.best, x);
 }

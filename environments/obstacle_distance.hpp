@@ -64,6 +64,23 @@ struct ObstacleFilter {
   const void* context = nullptr;
 };
 
+// One positive, finite length per obstacle (its barrier width, see
+// environments/barrier_clearance_field.hpp), checked once so that queries need not. Metres.
+class ObstacleWidths {
+ public:
+  // Throws std::invalid_argument when a width is not a finite number > 0.
+  explicit ObstacleWidths(std::vector<double> widths);
+  double operator[](int i) const { return widths_[static_cast<std::size_t>(i)]; }
+  int size() const { return static_cast<int>(widths_.size()); }
+  double smallest() const { return smallest_; }
+  double largest() const { return largest_; }
+  const std::vector<double>& values() const { return widths_; }
+
+ private:
+  std::vector<double> widths_;
+  double smallest_ = 0.0, largest_ = 0.0;
+};
+
 class ObstacleField {
  public:
   // Throws std::invalid_argument for a negative or non-finite vehicle radius, a circle without a
@@ -93,6 +110,14 @@ class ObstacleField {
   ClearanceQuery query(const Point2& x) const;
   // The clearance from the obstacles the filter includes (+inf, obstacle -1 if none).
   ClearanceQuery query(const Point2& x, const ObstacleFilter& filter) const;
+  // The normalised clearance: the query of the obstacle i (among those the filter includes) with
+  // the least clearance_i(x) / widths[i], its own clearance unscaled (+inf, obstacle -1 if
+  // none). Through the same broadphase: an obstacle can beat the best ratio rho so far only if
+  // its clearance is below rho * (rho > 0 ? largest : smallest) width, which bounds FCL's
+  // pruning distance, so far obstacles are skipped as in query(). Throws std::invalid_argument
+  // when widths does not hold one width per obstacle.
+  ClearanceQuery queryNormalised(const Point2& x, const ObstacleWidths& widths,
+                                 const ObstacleFilter& filter = {}) const;
   // The same by calling fcl::distance on every obstacle: a cross-check of the broadphase.
   ClearanceQuery queryBruteForce(const Point2& x) const;
   // The clearance from independent closed forms (circle, rotated box, polygon edges with a

@@ -73,6 +73,49 @@ std::vector<Point2> boundarySamples(const ObstacleSpec& o, double step) {
   return ring;
 }
 
+// The least of f over [lo, hi] for f unimodal there (golden-section search, to rounding).
+template <class F>
+double goldenMinimum(F f, double lo, double hi) {
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 80 && c < d; ++it) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - g * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + g * (b - a), fd = f(d);
+    }
+  }
+  return std::min({fc, fd, f(lo), f(hi)});
+}
+
+// The gap of i to j refined around ring sample k (the best one): between the neighbouring
+// samples the boundary of i is a circular arc (circles) or at most two straight pieces (boxes and
+// polygons: consecutive samples lie on one edge or meet at a corner), along which the clearance
+// from a convex j is unimodal; so the search finds the boundary's least clearance where sampling
+// only bounds it from above. Not above the sampled value.
+double refinedClearance(const ObstacleSpec& o, const std::vector<Point2>& ring, std::size_t k,
+                        const ObstacleField& other, double sampled) {
+  const auto at = [&](const Point2& p) { return other.query(p).distance; };
+  const std::size_t n = ring.size();
+  double best = sampled;
+  if (o.kind == ObstacleKind::kCircle) {
+    const double step = 2 * std::numbers::pi / static_cast<double>(n);
+    const double a0 = step * static_cast<double>(k);
+    const auto arc = [&](double a) {
+      return at(o.center + o.radius * Point2(std::cos(a), std::sin(a)));
+    };
+    return std::min(best, goldenMinimum(arc, a0 - step, a0 + step));
+  }
+  for (const std::size_t m : {(k + n - 1) % n, (k + 1) % n}) {
+    const Point2 a = ring[k], b = ring[m];
+    best = std::min(best, goldenMinimum([&](double t) { return at(a + t * (b - a)); }, 0.0, 1.0));
+  }
+  return best;
+}
+
 bool near(const Point2& p, const Box2& b, double margin) {
   return (p.array() >= b.lo.array() - margin).all() && (p.array() <= b.hi.array() + margin).all();
 }
@@ -129,16 +172,18 @@ std::vector<SupportMeeting> meetingSupportPairs(const EnvironmentSpec& env, doub
       if (!field)
         field = std::make_unique<ObstacleField>(std::vector{obs[static_cast<std::size_t>(j)]}, r);
       double gap = std::numeric_limits<double>::infinity();
-      for (const Point2& p : ring)
-        if (near(p, boxes[static_cast<std::size_t>(j)], margin))
-          gap = std::min(gap, field->query(p).distance);
-      gap -= r;  // the vehicle must fit: both sides are inflated
-      if (!(gap < 2 * width)) continue;
+      std::size_t best = 0;
+      for (std::size_t k = 0; k < ring.size(); ++k)
+        if (near(ring[k], boxes[static_cast<std::size_t>(j)], margin))
+          if (const double d = field->query(ring[k]).distance; d < gap) gap = d, best = k;
+      if (!(gap - r < 2 * width)) continue;
       if (out.size() == maxPairs) {
         if (truncated) *truncated = true;
         return out;
       }
-      out.push_back({i, j, gap});
+      const double refined =
+          refinedClearance(obs[static_cast<std::size_t>(i)], ring, best, *field, gap);
+      out.push_back({i, j, gap - r, refined - r});  // the vehicle must fit: both are inflated
     }
   }
   return out;

@@ -28,6 +28,10 @@ inline constexpr std::size_t kMaxBoundarySamples = 1000000;
 struct SupportMeeting {
   int first = -1, second = -1;  // obstacle indices, first < second
   double gap = 0.0;             // sampled gap between the inflated obstacles, metres
+  // The gap refined between the best sample's neighbours (golden-section search along the
+  // boundary of `first`): <= gap, and the exact gap to rounding where the clearance is unimodal
+  // there (two convex obstacles). What per-obstacle barrier widths are computed from.
+  double refinedGap = 0.0;
 };
 
 // Meeting pairs in the order (first, second) ascending, at most maxPairs of them; `truncated`

@@ -148,7 +148,7 @@ TEST(BladeHybrid, RunsOnEveryShippedMap) {
       EXPECT_GT(r.sim.minTerminalValue[1], 0.0) << env.name << " from " << s.name;
     }
   }
-  EXPECT_EQ(maps, 5);
+  EXPECT_EQ(maps, 6);
 }
 
 }  // namespace

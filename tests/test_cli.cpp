@@ -81,7 +81,8 @@ TEST(Cli, MarginsJson) {
 }
 
 std::string mapFile(const std::string& name) {
-  const bool fixture = name == "close_pair" || name == "bad_trap";  // refused maps: test fixtures
+  const bool fixture =  // test fixtures
+      name == "close_pair" || name == "touching_pair" || name == "bad_trap";
   return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name +
          ".yaml";
 }
@@ -134,10 +135,14 @@ TEST(CliEnv, SaddleStartsByNameAndTheAdversaryHoldsTheSingleBarrierThere) {
   EXPECT_NE(bad.out.find("--start"), std::string::npos);
 }
 
-TEST(CliEnv, ClosePairIsRefusedForTheHybridBecauseSupportsMeet) {
-  const CliRun r = run("check-env " + mapFile("close_pair"));
+TEST(CliEnv, TouchingPairIsRefusedForTheHybridButClosePairGetsPerObstacleWidths) {
+  const CliRun r = run("check-env " + mapFile("touching_pair"));
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("barrier supports of 'upper' and 'lower' meet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("touch or overlap"), std::string::npos) << r.out;
+  const CliRun close = run("check-env " + mapFile("close_pair"));  // gap 0.3 < 2 x 0.5
+  EXPECT_EQ(close.code, 0) << close.out;
+  EXPECT_NE(close.out.find("hybrid two-region construction: valid"), std::string::npos);
 }
 
 TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {

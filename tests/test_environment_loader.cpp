@@ -21,9 +21,10 @@ using hb::Point2;
 using Polygon = std::vector<Point2>;
 
 // Shipped maps live in environments/maps/; the fixtures that the hybrid construction must
-// refuse (close_pair, bad_trap) in tests/maps/.
+// refuse (touching_pair, bad_trap) or that exercise close obstacles (close_pair) in tests/maps/.
 std::string mapPath(const std::string& name) {
-  const bool fixture = name == "close_pair.yaml" || name == "bad_trap.yaml";
+  const bool fixture =
+      name == "close_pair.yaml" || name == "touching_pair.yaml" || name == "bad_trap.yaml";
   return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name;
 }
 
@@ -93,7 +94,9 @@ INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
                                            MapCounts{"sphere_world.yaml", 4, 8, 0},
                                            MapCounts{"forest20.yaml", 22, 5, 1},
                                            MapCounts{"clutter.yaml", 4, 3, 1},
+                                           MapCounts{"narrow_gap.yaml", 2, 3, 0},
                                            MapCounts{"close_pair.yaml", 2, 1, 0},
+                                           MapCounts{"touching_pair.yaml", 2, 1, 0},
                                            MapCounts{"bad_trap.yaml", 1, 2, 0}),
                          [](const auto& info) {
                            const std::string& f = info.param.file;

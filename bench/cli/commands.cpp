@@ -303,7 +303,8 @@ Command addSets(CLI::App& app) {
     if (lp.env) {
       const MapFields fields = buildMapFields(*lp.env);
       clearance = fields.obstacles;
-      single = std::make_shared<BarrierLyapunov>(lp.env->target, fields.obstacles, fields.barrier);
+      single =
+          std::make_shared<BarrierLyapunov>(lp.env->target, fields.barrierClearance, fields.barrier);
     }
     std::string s = single ? "x1,x2,d,V" : "x1,x2";
     for (const char* col : {"V", "hC", "hD"})

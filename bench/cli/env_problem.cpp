@@ -14,6 +14,8 @@
 #include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
+#include "environments/barrier_clearance_field.hpp"
+#include "environments/barrier_widths.hpp"
 #include "environments/blocking_blade.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/map_limits.hpp"
@@ -39,11 +41,25 @@ Vec toVec(const Point2& p) {
   return v;
 }
 
+// The normalised clearance of environments/barrier_clearance_field.hpp.
+std::shared_ptr<const DistanceField> makeBarrierField(std::vector<ObstacleSpec> obstacles,
+                                                      std::vector<double> widths, double r,
+                                                      double width, double broadphasePiece = 0.0) {
+  return std::make_shared<BarrierClearanceField>(
+      ObstacleField(std::move(obstacles), r, broadphasePiece), ObstacleWidths(std::move(widths)),
+      width);
+}
+
 }  // namespace
 
 MapFields buildMapFields(const EnvironmentSpec& env) {
   const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);
-  MapFields f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}};
+  MapFields f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}, {}, {}};
+  f.barrierClearance = f.obstacles;
+  if (const BarrierWidthPlan plan = barrierWidths(env, width); plan.reduced) {
+    f.widths.obstacles = plan.widths;
+    f.barrierClearance = makeBarrierField(env.obstacles, plan.widths, env.vehicleRadius, width);
+  }
   f.singleBarrierCritical = criticalPoints(env, f);
   const double diag = (env.boundsHi - env.boundsLo).norm();
   const double h = env.controller.wedgeHalfAngle.value_or(kDefaultWedgeHalfAngle);
@@ -51,20 +67,32 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
   const double length = 1.2 * diag + 3 * width;
   for (const CriticalPoint& c : f.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
-    const Clearance near = f.obstacles->clearance(c.position);
+    // The obstacle whose barrier support holds the saddle (with per-obstacle widths not
+    // necessarily the nearest one); its width is the blades'.
+    const Clearance near = f.barrierClearance->clearance(c.position);
     const Point2 b = (c.position - near.nearest).normalized();
     const ObstacleSpec& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
     const auto w = blockingBlades(o.name, o.line, near.nearest, b, h, length, 1e-3 * diag);
     for (int q = 0; q < 2; ++q)
       f.wedges[static_cast<std::size_t>(q)].push_back(w[static_cast<std::size_t>(q)]);
+    if (!f.widths.uniform())
+      f.widths.pairs.push_back(f.widths.obstacles[static_cast<std::size_t>(near.obstacle)]);
   }
   for (int q = 0; q < 2; ++q) {
     std::vector<ObstacleSpec> complement = env.obstacles;
     for (const ObstacleSpec& w : f.wedges[static_cast<std::size_t>(q)]) complement.push_back(w);
     // Every blade crosses the map: in the broadphase as pieces, or each query would evaluate all
     // of them (the O(saddles) per query that made check-env on 1000 disks take minutes).
-    f.regionComplement[static_cast<std::size_t>(q)] =
-        makeField(std::move(complement), env.vehicleRadius, std::max(width, length / 64));
+    const double piece = std::max(width, length / 64);
+    auto& field = f.regionComplement[static_cast<std::size_t>(q)];
+    if (f.widths.uniform()) {
+      field = makeField(std::move(complement), env.vehicleRadius, piece);
+      continue;
+    }
+    std::vector<double> partWidths = f.widths.obstacles;
+    partWidths.insert(partWidths.end(), f.widths.pairs.begin(), f.widths.pairs.end());
+    field = makeBarrierField(std::move(complement), std::move(partWidths), env.vehicleRadius,
+                             width, piece);
   }
   return f;
 }
@@ -85,8 +113,8 @@ void setCriticalSearchSeeds(int gridPerAxis, int randomSeeds) {
 
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode) {
-  const auto field =
-      mode < 0 ? fields.obstacles : fields.regionComplement[static_cast<std::size_t>(mode)];
+  const auto field = mode < 0 ? fields.barrierClearance
+                              : fields.regionComplement[static_cast<std::size_t>(mode)];
   const BarrierLyapunov v(env.target, field, fields.barrier);
   CriticalPointOptions o;
   o.lo = env.boundsLo;
@@ -109,19 +137,31 @@ std::string pointText(const Point2& p) {
 std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double width) {
   // A pile of overlapping obstacles has ~n^2/2 meeting pairs: list the first few.
   constexpr std::size_t kMaxListed = 20;
+  const double narrowest =
+      2 * map_limits::kMinBarrierFraction * (env.boundsHi - env.boundsLo).norm();
+  const BarrierWidthPlan plan = barrierWidths(env, width);
   std::vector<std::string> reasons;
-  bool more = false;
-  for (const SupportMeeting& m : meetingSupportPairs(env, width, kMaxListed, &more)) {
+  for (const SupportMeeting& m : plan.meetings) {
+    if (m.refinedGap >= narrowest) continue;  // per-obstacle widths separate the supports
+    if (reasons.size() == kMaxListed) {
+      reasons.push_back("more obstacles are too close (the list stops after " +
+                        std::to_string(kMaxListed) + " pairs)");
+      return reasons;
+    }
     const std::string& a = env.obstacles[static_cast<std::size_t>(m.first)].name;
     const std::string& b = env.obstacles[static_cast<std::size_t>(m.second)].name;
-    reasons.push_back("the barrier supports of '" + a + "' and '" + b + "' meet (gap " +
-                      formatNumber(std::round(m.gap * 1e4) / 1e4) + " < 2 x barrier width " +
-                      formatNumber(width) +
-                      "): B(min d) has a kink there whose valley can hold the vehicle");
+    const std::string gap = formatNumber(std::round(m.refinedGap * 1e4) / 1e4);
+    reasons.push_back(
+        "the barrier supports of '" + a + "' and '" + b + "' meet (gap " + gap +
+        (m.refinedGap > 0 ? " < 2 x the smallest barrier width " + formatNumber(narrowest / 2)
+                          : ": they touch or overlap") +
+        "): no per-obstacle width separates them, B(min d) has a kink there whose valley can "
+        "hold the vehicle");
   }
-  if (more)
-    reasons.push_back("more barrier supports meet (the check stops after " +
-                      std::to_string(kMaxListed) + " pairs)");
+  if (plan.truncated)
+    reasons.push_back("more than " + std::to_string(kMaxWidthPairs) +
+                      " obstacle pairs lie within 2.1 barrier widths: too many to give "
+                      "per-obstacle widths");
   return reasons;
 }
 
@@ -219,7 +259,8 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   p.environment = MultiTargetEnvironment{
       env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
   if (spec.kind == "single-barrier") {
-    auto v = std::make_shared<BarrierLyapunov>(env.target, fields.obstacles, fields.barrier);
+    auto v =
+        std::make_shared<BarrierLyapunov>(env.target, fields.barrierClearance, fields.barrier);
     auto obstacles = fields.obstacles;
     auto escape = [obstacles](const Vec& y, Vec& d) {
       const Clearance c = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
@@ -237,7 +278,8 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
       pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
     try {
       p.controller = std::make_shared<BladeHybridController>(
-          env.obstacles, pairs, env.vehicleRadius, env.target, fields.barrier, spec.hysteresis);
+          env.obstacles, pairs, env.vehicleRadius, env.target, fields.barrier, spec.hysteresis,
+          fields.widths);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--") + e.what());
     }

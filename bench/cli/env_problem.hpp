@@ -16,12 +16,23 @@ namespace hb {
 
 // The FCL-backed distance fields of a map: to the obstacles, and to the complement of each
 // region O_q (obstacles plus blocking blades on side q).
+//
+// Barrier widths: obstacles closer than twice the map's width w get their own widths
+// (environments/barrier_widths.hpp). Then `barrierClearance` and `regionComplement` are
+// normalised clearances scaled to w (environments/barrier_clearance_field.hpp), so that
+// BarrierLyapunov(target, field, barrier) is the C^1 sum of the obstacles' barriers; the blades
+// of a pair take the width of the obstacle they are anchored to. On maps without close
+// obstacles `widths` is empty, `barrierClearance` is `obstacles` itself and nothing differs
+// from a single width. `obstacles` is always the plain (Euclidean) clearance: collisions,
+// planners and the escape direction use it.
 struct MapFields {
   std::shared_ptr<const DistanceField> obstacles;
   std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
   Barrier barrier;
   std::vector<CriticalPoint> singleBarrierCritical;  // of V = 1/2|x - x_t|^2 + B(d(x))
   std::array<std::vector<ObstacleSpec>, 2> wedges;   // W_q, one per saddle of V
+  std::shared_ptr<const DistanceField> barrierClearance;  // what the single barrier's V reads
+  BarrierWidths widths;  // per obstacle and per blade pair; empty when all are w
 };
 
 // Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
@@ -57,10 +68,13 @@ struct HybridValidity {
 };
 HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields);
 
-// Pairs of obstacles closer than twice the barrier width (their barrier supports meet): there
+// Pairs of obstacles that no per-obstacle barrier width can separate: obstacles that touch or
+// overlap (gap <= 0 between the inflated obstacles), and gaps so narrow that a width of half the
+// gap would fall below the map limits' smallest barrier width (1e-3 workspace diagonals). There
 // d is a minimum of two distances, V has a kink, and the kink is a valley of V along which the
 // gradient flow can stop without grad V ever vanishing (the critical-point search cannot see
-// it). One sentence per pair; the hybrid construction assumes there are none.
+// it). Closer pairs with room between them get per-obstacle widths instead (MapFields) and are
+// accepted. One sentence per pair; the hybrid construction assumes there are none.
 std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double width);
 
 // File-level geometric checks that need distances: the target and the named starts must be in
