@@ -140,3 +140,41 @@ TEST(SupportPairs, StopsAtMaxPairs) {
 
 }  // namespace
 }  // namespace hb
+
+namespace hb {
+namespace {
+
+// The refined gap (what per-obstacle barrier widths use) is the exact gap of two disks, and of
+// a disk and a box, to rounding, and never above the sampled gap.
+TEST(SupportPairs, RefinedGapIsTheExactGap) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ur(0.1, 1.0), ug(0.01, 0.9), ua(-kPi, kPi);
+  for (int k = 0; k < 50; ++k) {
+    ObstacleSpec a, b;
+    a.name = "a";
+    b.name = "b";
+    a.radius = ur(rng);
+    b.radius = ur(rng);
+    const double gap = ug(rng), angle = ua(rng);
+    b.center = (a.radius + b.radius + gap) * Point2(std::cos(angle), std::sin(angle));
+    EnvironmentSpec env;
+    env.obstacles = {a, b};
+    const auto m = meetingSupportPairs(env, 0.5, 10);
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_NEAR(m[0].refinedGap, gap, 1e-9);
+    EXPECT_LE(m[0].refinedGap, m[0].gap);
+    // A disk above an axis-aligned box's top edge.
+    ObstacleSpec box;
+    box.name = "box";
+    box.kind = ObstacleKind::kBox;
+    box.halfExtents = Point2(2, 0.5);
+    box.center = Point2(0.3 * angle, -a.radius - gap - 0.5);
+    env.obstacles = {box, a};
+    const auto n = meetingSupportPairs(env, 0.5, 10);
+    ASSERT_EQ(n.size(), 1u);
+    EXPECT_NEAR(n[0].refinedGap, gap, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace hb
