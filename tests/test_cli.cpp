@@ -145,6 +145,21 @@ TEST(CliEnv, TouchingPairIsRefusedForTheHybridButClosePairGetsPerObstacleWidths)
   EXPECT_NE(close.out.find("hybrid two-region construction: valid"), std::string::npos);
 }
 
+TEST(CliEnv, CheckEnvReportsPerObstacleWidthsOnlyWhereObstaclesAreClose) {
+  const CliRun r = run("check-env " + mapFile("narrow_gap"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("per-obstacle barrier widths, min(width, gap / 2): upper 0.25 lower 0.25"),
+            std::string::npos)
+      << r.out;
+  const CliRun j = run("check-env --json " + mapFile("narrow_gap"));
+  ASSERT_EQ(j.code, 0) << j.out;
+  const auto env = nlohmann::json::parse(j.out);
+  EXPECT_NEAR(env["obstacles"][0]["barrier_width"].get<double>(), 0.25, 1e-8);
+  const CliRun forest = run("check-env --json " + mapFile("forest20"));
+  ASSERT_EQ(forest.code, 0) << forest.out;
+  EXPECT_FALSE(nlohmann::json::parse(forest.out)["obstacles"][0].contains("barrier_width"));
+}
+
 TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
   const CliRun r = run("saddles --env " + mapFile("paper_ex52") + " --json");
   ASSERT_EQ(r.code, 0) << r.out;

@@ -303,8 +303,8 @@ Command addSets(CLI::App& app) {
     if (lp.env) {
       const MapFields fields = buildMapFields(*lp.env);
       clearance = fields.obstacles;
-      single =
-          std::make_shared<BarrierLyapunov>(lp.env->target, fields.barrierClearance, fields.barrier);
+      single = std::make_shared<BarrierLyapunov>(lp.env->target, fields.barrierClearance,
+                                                 fields.barrier);
     }
     std::string s = single ? "x1,x2,d,V" : "x1,x2";
     for (const char* col : {"V", "hC", "hD"})
@@ -519,6 +519,12 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
   std::printf("  obstacles: %zu\n", env.obstacles.size());
   for (const ObstacleSpec& o : env.obstacles)
     std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
+  if (!f.widths.uniform()) {  // close obstacles (environments/README.md, "Close obstacles")
+    std::printf("  per-obstacle barrier widths, min(width, gap / 2):");
+    for (std::size_t i = 0; i < env.obstacles.size(); ++i)
+      std::printf(" %s %.4g", env.obstacles[i].name.c_str(), f.widths.obstacles[i]);
+    std::printf("\n");
+  }
   std::printf("  free space: target clearance %.4g\n", f.obstacles->clearance(env.target).distance);
   for (const NamedStart& s : env.starts)
     std::printf("    start %-10s (%g, %g) clearance %.4g\n", s.name.c_str(), s.position.x(),

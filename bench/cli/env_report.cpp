@@ -69,6 +69,9 @@ nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const Hyb
       {"barrier_width", f.barrier.width()}};
   j["obstacles"] = nlohmann::json::array();
   for (const ObstacleSpec& o : env.obstacles) j["obstacles"].push_back(obstacleJson(o));
+  // Close obstacles' own barrier widths (environments/barrier_widths.hpp); absent when all are w.
+  for (std::size_t i = 0; i < f.widths.obstacles.size(); ++i)
+    j["obstacles"][i]["barrier_width"] = f.widths.obstacles[i];
   j["starts"] = nlohmann::json::array();
   for (const NamedStart& s : env.starts)
     j["starts"].push_back({{"name", s.name}, {"position", pointJson(s.position)}});
