@@ -91,8 +91,8 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
     }
     std::vector<double> partWidths = f.widths.obstacles;
     partWidths.insert(partWidths.end(), f.widths.pairs.begin(), f.widths.pairs.end());
-    field = makeBarrierField(std::move(complement), std::move(partWidths), env.vehicleRadius,
-                             width, piece);
+    field = makeBarrierField(std::move(complement), std::move(partWidths), env.vehicleRadius, width,
+                             piece);
   }
   return f;
 }
@@ -113,8 +113,8 @@ void setCriticalSearchSeeds(int gridPerAxis, int randomSeeds) {
 
 std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapFields& fields,
                                           int mode) {
-  const auto field = mode < 0 ? fields.barrierClearance
-                              : fields.regionComplement[static_cast<std::size_t>(mode)];
+  const auto field =
+      mode < 0 ? fields.barrierClearance : fields.regionComplement[static_cast<std::size_t>(mode)];
   const BarrierLyapunov v(env.target, field, fields.barrier);
   CriticalPointOptions o;
   o.lo = env.boundsLo;
@@ -129,6 +129,12 @@ namespace {
 std::string pointText(const Point2& p) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", p.x(), p.y());
+  return buf;
+}
+
+std::string lengthText(double v) {  // four significant digits
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
 
@@ -153,7 +159,7 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
     const std::string gap = formatNumber(std::round(m.refinedGap * 1e4) / 1e4);
     reasons.push_back(
         "the barrier supports of '" + a + "' and '" + b + "' meet (gap " + gap +
-        (m.refinedGap > 0 ? " < 2 x the smallest barrier width " + formatNumber(narrowest / 2)
+        (m.refinedGap > 0 ? " < 2 x the smallest barrier width " + lengthText(narrowest / 2)
                           : ": they touch or overlap") +
         "): no per-obstacle width separates them, B(min d) has a kink there whose valley can "
         "hold the vehicle");
@@ -259,8 +265,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   p.environment = MultiTargetEnvironment{
       env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
   if (spec.kind == "single-barrier") {
-    auto v =
-        std::make_shared<BarrierLyapunov>(env.target, fields.barrierClearance, fields.barrier);
+    auto v = std::make_shared<BarrierLyapunov>(env.target, fields.barrierClearance, fields.barrier);
     auto obstacles = fields.obstacles;
     auto escape = [obstacles](const Vec& y, Vec& d) {
       const Clearance c = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
