@@ -1,5 +1,7 @@
 #include "controllers/blade_hybrid_controller.hpp"
 
+#include "environments/barrier_clearance_field.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -77,6 +79,18 @@ BladeHybridController::Parts BladeHybridController::layout(
   return p;
 }
 
+std::vector<double> BladeHybridController::partWidths(const Parts& parts,
+                                                      const BarrierWidths& widths,
+                                                      std::size_t obstacles, std::size_t pairs) {
+  if (widths.uniform()) return {};
+  if (widths.obstacles.size() != obstacles || widths.pairs.size() != pairs)
+    throw std::invalid_argument("hybrid: one barrier width per obstacle and per blade pair needed");
+  std::vector<double> w;
+  for (const int g : parts.group)
+    w.push_back(g < 0 ? widths.obstacles[w.size()] : widths.pairs[static_cast<std::size_t>(g / 2)]);
+  return w;
+}
+
 namespace {
 
 Point2 point(const Vec& y) {
@@ -88,7 +102,8 @@ Point2 point(const Vec& y) {
 BladeHybridController::BladeHybridController(
     const std::vector<ObstacleSpec>& obstacles,
     const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs, double vehicleRadius,
-    const Point2& target, Barrier barrier, HysteresisParameters parameters)
+    const Point2& target, Barrier barrier, HysteresisParameters parameters,
+    const BarrierWidths& widths)
     : serial_(nextSerial()),
       parts_(layout(obstacles, checkedPairs(wedgePairs), barrier.width())),
       field_(parts_.specs, vehicleRadius),
@@ -98,11 +113,25 @@ BladeHybridController::BladeHybridController(
       barrier_(barrier),
       p_(parameters) {
   validate(p_);
+  if (std::vector<double> w = partWidths(parts_, widths, obstacles.size(), wedgePairs.size());
+      !w.empty())
+    widths_.emplace(std::move(w));
 }
 
 Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
   const ModeFilter f{&parts_.group, q};
-  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeInMode, &f});
+  const ObstacleFilter filter{includeInMode, &f};
+  if (widths_)  // d̄_q scaled to the barrier's width: B(d̄_q) = B_{w_k}(d_k) for the part k
+    return toReferenceWidth(field_.queryNormalised(y, *widths_, filter), *widths_,
+                            barrier_.width());
+  const ClearanceQuery c = field_.query(y, filter);
+  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+}
+
+Clearance BladeHybridController::nearClearance(const Point2& y, int q) const {
+  if (widths_) return regionClearance(y, q);  // normalised queries take no cutoff
+  const ModeFilter f{&parts_.group, q};
+  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeInMode, &f}, barrier_.width());
   return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
 }
 
@@ -146,10 +175,9 @@ const BladeHybridController::Evaluation& BladeHybridController::evaluate(const V
   const double w = barrier_.width();
   if (slot.serial != serial_ || slot.y0 != y0 || slot.y1 != y1 || slot.q != q) {
     slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
-    const ModeFilter f{&parts_.group, q};
-    const ClearanceQuery c = field_.query(p, ObstacleFilter{includeInMode, &f}, w);
+    const Clearance c = nearClearance(p, q);
     Evaluation& e = slot.e;
-    e.c = Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+    e.c = c;
     e.near = c.distance < w;
     e.v = valueFrom(p, c.distance);
     e.kStar = e.near && c.obstacle >= obstacles_ ? pairOfPart(c.obstacle) : -1;
@@ -162,8 +190,7 @@ const BladeHybridController::Evaluation& BladeHybridController::evaluate(const V
   }
   Evaluation& e = slot.e;
   if (withFlip && !e.flipDone) {
-    const ModeFilter f{&parts_.group, q ^ (1 << e.kStar)};
-    e.vFlip = valueFrom(p, field_.query(p, ObstacleFilter{includeInMode, &f}, w).distance);
+    e.vFlip = valueFrom(p, nearClearance(p, q ^ (1 << e.kStar)).distance);
     e.flipDone = true;
   }
   return e;
@@ -179,7 +206,8 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   if (!e.near && ((p - target_).array() == 0.0).any()) c = regionClearance(p, q);
   u.resize(2);
   if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
-    u << c.gradient.x(), c.gradient.y();
+    const Point2 out = widths_ ? c.gradient.normalized() : c.gradient;  // scaled: not unit
+    u << out.x(), out.y();
     return;
   }
   const Point2 g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
@@ -187,7 +215,8 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
 }
 
 double BladeHybridController::domainClearance(const Vec& y, int q) const {
-  return regionClearance(point(y), q).distance;
+  // The cached, cut-off d̄_q: exact below the width, and the width is a lower bound beyond it.
+  return std::min(evaluate(y, q, false).c.distance, barrier_.width());
 }
 
 double BladeHybridController::flowSetValue(const Vec& y, int q) const {

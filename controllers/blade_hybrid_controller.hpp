@@ -29,6 +29,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,11 +42,14 @@ namespace hb {
 
 class BladeHybridController final : public Controller {
  public:
-  // Throws std::invalid_argument for more than 30 pairs or impossible parameters.
+  // Throws std::invalid_argument for more than 30 pairs or impossible parameters. widths: per
+  // obstacle and per pair (see BarrierWidths; empty: every part has the barrier's width); with
+  // them d̄_q is the normalised clearance of environments/barrier_clearance_field.hpp, the
+  // blades of pair k counting with width widths.pairs[k].
   BladeHybridController(const std::vector<ObstacleSpec>& obstacles,
                         const std::vector<std::array<ObstacleSpec, 2>>& wedgePairs,
                         double vehicleRadius, const Point2& target, Barrier barrier,
-                        HysteresisParameters parameters);
+                        HysteresisParameters parameters, const BarrierWidths& widths = {});
 
   std::string name() const override { return "hybrid"; }
   int numModes() const override { return 1 << pairs_; }
@@ -81,6 +85,8 @@ class BladeHybridController final : public Controller {
   // withFlip, vFlip is computed too.
   const Evaluation& evaluate(const Vec& y, int q, bool withFlip) const;
   double valueFrom(const Point2& y, double clearance) const;
+  // d̄_q(y), exact where it is below the barrier width (cut off there when widths are uniform).
+  Clearance nearClearance(const Point2& y, int q) const;
 
   // The field's parts: the obstacles, then every blade cut into pieces no longer than the
   // barrier width; group[i] is -1 for an obstacle, 2 k + side for a piece of blade (k, side).
@@ -92,8 +98,13 @@ class BladeHybridController final : public Controller {
                       const std::vector<std::array<ObstacleSpec, 2>>& pairs, double piece);
 
   std::uint64_t serial_;  // unique per controller constructed: the evaluation cache's key
+  // One width per part (an obstacle's, or its blade pair's); empty when uniform.
+  static std::vector<double> partWidths(const Parts& parts, const BarrierWidths& widths,
+                                        std::size_t obstacles, std::size_t pairs);
+
   Parts parts_;
   ObstacleField field_;
+  std::optional<ObstacleWidths> widths_;  // per part; none: plain clearances
   int obstacles_;
   int pairs_;
   Point2 target_;

@@ -81,7 +81,8 @@ TEST(Cli, MarginsJson) {
 }
 
 std::string mapFile(const std::string& name) {
-  const bool fixture = name == "close_pair" || name == "bad_trap";  // refused maps: test fixtures
+  const bool fixture =  // test fixtures
+      name == "close_pair" || name == "touching_pair" || name == "bad_trap";
   return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name +
          ".yaml";
 }
@@ -134,10 +135,29 @@ TEST(CliEnv, SaddleStartsByNameAndTheAdversaryHoldsTheSingleBarrierThere) {
   EXPECT_NE(bad.out.find("--start"), std::string::npos);
 }
 
-TEST(CliEnv, ClosePairIsRefusedForTheHybridBecauseSupportsMeet) {
-  const CliRun r = run("check-env " + mapFile("close_pair"));
+TEST(CliEnv, TouchingPairIsRefusedForTheHybridButClosePairGetsPerObstacleWidths) {
+  const CliRun r = run("check-env " + mapFile("touching_pair"));
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("barrier supports of 'upper' and 'lower' meet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("touch or overlap"), std::string::npos) << r.out;
+  const CliRun close = run("check-env " + mapFile("close_pair"));  // gap 0.3 < 2 x 0.5
+  EXPECT_EQ(close.code, 0) << close.out;
+  EXPECT_NE(close.out.find("hybrid two-region construction: valid"), std::string::npos);
+}
+
+TEST(CliEnv, CheckEnvReportsPerObstacleWidthsOnlyWhereObstaclesAreClose) {
+  const CliRun r = run("check-env " + mapFile("narrow_gap"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("per-obstacle barrier widths, min(width, gap / 2): upper 0.25 lower 0.25"),
+            std::string::npos)
+      << r.out;
+  const CliRun j = run("check-env --json " + mapFile("narrow_gap"));
+  ASSERT_EQ(j.code, 0) << j.out;
+  const auto env = nlohmann::json::parse(j.out);
+  EXPECT_NEAR(env["obstacles"][0]["barrier_width"].get<double>(), 0.25, 1e-8);
+  const CliRun forest = run("check-env --json " + mapFile("forest20"));
+  ASSERT_EQ(forest.code, 0) << forest.out;
+  EXPECT_FALSE(nlohmann::json::parse(forest.out)["obstacles"][0].contains("barrier_width"));
 }
 
 TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
