@@ -4,5 +4,6 @@ add_library(hb_controllers
   gradient_controller.cpp
   hybrid_lyapunov_controller.cpp
   robustness_margins.cpp
+  map_margins.cpp
   blade_hybrid_controller.cpp)
 target_link_libraries(hb_controllers PUBLIC hb_core hb_environments PRIVATE hb_warnings)

@@ -633,33 +633,69 @@ BoundaryDistance distanceBetweenZeroSets(const ScalarField& f, const ScalarField
 }
 
 RobustnessMargins computeMargins(const Controller& controller, const MarginOptions& options) {
+  const int m = controller.numModes();
+  if (m < 2)
+    throw std::invalid_argument(
+        "robustness margins: the controller needs at least two modes (has " + std::to_string(m) +
+        ")");
+  std::vector<int> modes;
+  std::vector<std::pair<int, int>> pairs;
+  for (int q = 0; q < m; ++q) {
+    modes.push_back(q);
+    for (int p = q + 1; p < m; ++p) pairs.emplace_back(q, p);
+  }
+  return computeMargins(controller, options, modes, pairs);
+}
+
+RobustnessMargins computeMargins(const Controller& controller, const MarginOptions& options,
+                                 const std::vector<int>& modes,
+                                 const std::vector<std::pair<int, int>>& pairs) {
   const Setup s = makeSetup(options);
   const int m = controller.numModes();
   if (m < 2)
     throw std::invalid_argument(
         "robustness margins: the controller needs at least two modes (has " + std::to_string(m) +
         ")");
+  if (modes.empty()) throw std::invalid_argument("robustness margins: no modes given");
+  for (int q : modes)
+    if (q < 0 || q >= m)
+      throw std::invalid_argument("robustness margins: mode " + std::to_string(q) +
+                                  " out of range");
+  auto slot = [&](int q) {
+    const auto it = std::find(modes.begin(), modes.end(), q);
+    if (it == modes.end())
+      throw std::invalid_argument("robustness margins: pair names unlisted mode " +
+                                  std::to_string(q));
+    return static_cast<std::size_t>(it - modes.begin());
+  };
   // Each zero set is traced once: the boundary of D_c^q serves both margins.
   std::vector<ScalarField> flow, jump;
   std::vector<ZeroSet> flowSet, jumpSet;
-  for (int q = 0; q < m; ++q) {
-    flow.emplace_back([&controller, q](const Vec& y) { return controller.flowSetValue(y, q); });
-    jump.emplace_back([&controller, q](const Vec& y) { return controller.jumpSetValue(y, q); });
+  const auto& out = options.excluded;
+  for (int q : modes) {
+    flow.emplace_back([&controller, &out, q](const Vec& y) {
+      return out && out(y) ? kInf : controller.flowSetValue(y, q);
+    });
+    jump.emplace_back([&controller, &out, q](const Vec& y) {
+      return out && out(y) ? kInf : controller.jumpSetValue(y, q);
+    });
     flowSet.push_back(traceField(flow.back(), s));
     jumpSet.push_back(traceField(jump.back(), s));
   }
   RobustnessMargins r;
-  for (int q = 0; q < m; ++q) {
-    PlaneField fc(flow[q]), fd(jump[q]);
-    r.existencePerMode.push_back(toResult(closestPair(flowSet[q], jumpSet[q], fc, fd, s), q, q));
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    PlaneField fc(flow[i]), fd(jump[i]);
+    r.existencePerMode.push_back(
+        toResult(closestPair(flowSet[i], jumpSet[i], fc, fd, s), modes[i], modes[i]));
   }
-  for (int q = 0; q < m; ++q)
-    for (int p = q + 1; p < m; ++p) {
-      PlaneField fq(jump[q]), fp(jump[p]);
-      r.jumpPerPair.push_back(toResult(closestPair(jumpSet[q], jumpSet[p], fq, fp, s), q, p));
-    }
+  for (const auto& [q, p] : pairs) {
+    const std::size_t a = slot(q), b = slot(p);
+    PlaneField fq(jump[a]), fp(jump[b]);
+    r.jumpPerPair.push_back(toResult(closestPair(jumpSet[a], jumpSet[b], fq, fp, s), q, p));
+  }
   r.existence = least(r.existencePerMode);
-  r.jump = least(r.jumpPerPair);
+  if (!r.jumpPerPair.empty()) r.jump = least(r.jumpPerPair);
+  r.jump.distance = r.jumpPerPair.empty() ? kInf : r.jump.distance;
   return r;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/closed_loop.hpp"
@@ -22,6 +23,9 @@ struct MarginOptions {
   Box region;                // 2-D box in which the boundaries are traced
   double resolution = 2e-3;  // grid spacing of the contour tracing
   double tolerance = 1e-7;   // target accuracy of a distance
+  // Optional: points where it is true are left out (every field is +inf there, which never
+  // counts as a crossing), e.g. a band along the obstacles where all mode boundaries meet.
+  std::function<bool(const Vec&)> excluded;
 };
 
 struct BoundaryDistance {
@@ -46,5 +50,14 @@ BoundaryDistance distanceBetweenZeroSets(const ScalarField& f, const ScalarField
 
 // Throws std::invalid_argument if the controller is not 2-D or has fewer than two modes.
 RobustnessMargins computeMargins(const Controller& controller, const MarginOptions& options);
+
+// The same restricted to some modes and some unordered pairs of modes (each mode of a pair must
+// be listed in `modes`; every zero set is traced once): existencePerMode follows `modes`,
+// jumpPerPair follows `pairs`. For controllers with 2^K modes, where only a few matter in a
+// region (see controllers/map_margins.hpp). Throws std::invalid_argument as computeMargins does,
+// and for an empty `modes` list, a mode out of range or a pair naming an unlisted mode.
+RobustnessMargins computeMargins(const Controller& controller, const MarginOptions& options,
+                                 const std::vector<int>& modes,
+                                 const std::vector<std::pair<int, int>>& pairs);
 
 }  // namespace hb

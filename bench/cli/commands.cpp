@@ -532,6 +532,7 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
     std::printf("  hybrid two-region construction: REFUSED\n");
     for (const std::string& r : h.reasons) std::printf("    - %s\n", r.c_str());
   }
+  printTrapsAndMargins(h, mapMargins(env, f));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "bench/cli/errors.hpp"
 #include "bench/cli/limits.hpp"
+#include "bench/cli/trap_search.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
@@ -125,6 +126,35 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
   return reasons;
 }
 
+namespace {
+
+// The trap search of trap_search.hpp: its critical points and traps become reasons, a trap first.
+void searchAllModes(const EnvironmentSpec& env, const MapFields& fields, HybridValidity& v) {
+  std::shared_ptr<TrapSearchReport> traps;
+  try {
+    traps = std::make_shared<TrapSearchReport>(searchTraps(env, fields));
+  } catch (const std::invalid_argument&) {
+    return;  // no controller on this map (e.g. more than 30 saddles): makeMapProblem says why
+  }
+  for (const auto& [q, c] : traps->critical) {
+    v.valid = false;
+    v.reasons.push_back(std::string("V_q has a ") + toString(c.kind) + " at " + pointText(c.position) +
+                        " in mode " + std::to_string(q) +
+                        ", besides the target: a solution can stop there");
+  }
+  if (const TrapRun* t = traps->firstTrap()) {
+    v.valid = false;
+    v.trap = "hybrid: trap at " + pointText(t->final) + " in mode " + std::to_string(t->finalMode) +
+             ": without noise the solution from " + pointText(t->start) + " in mode " +
+             std::to_string(t->mode) + " ends as " + std::string(toString(t->outcome)) +
+             " after " + formatNumber(std::round(t->t * 1e3) / 1e3) + " s short of the target";
+    v.reasons.insert(v.reasons.begin(), v.trap);
+  }
+  v.traps = std::move(traps);
+}
+
+}  // namespace
+
 HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields) {
   HybridValidity v;
   for (int q = 0; q < 2; ++q) {
@@ -145,6 +175,7 @@ HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFiel
     v.valid = false;
     v.reasons.push_back(r);
   }
+  searchAllModes(env, fields, v);
   return v;
 }
 
@@ -229,6 +260,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     p.controller = std::make_shared<GradientController>("single-barrier", v, spec.maxSpeed, escape);
   } else if (spec.kind == "hybrid") {
     const HybridValidity validity = checkHybridConstruction(env, fields);
+    if (!validity.trap.empty()) throw UsageError(env.file + ": " + validity.trap);
     if (!validity.valid)
       throw UsageError("--controller hybrid: the two-region construction does not apply to " +
                        env.file + ": " + validity.reasons.front());

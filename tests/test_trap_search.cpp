@@ -1,0 +1,94 @@
+// The trap search of the hybrid construction (bench/cli/trap_search.hpp): a planted kink-valley
+// trap (tests/maps/notch_trap.yaml: a notch facing away from the target, where grad V never
+// vanishes) is found by simulation and refused with its position, through the library and the
+// executable; every shipped map passes.
+#include "bench/cli/trap_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "bench/cli/env_problem.hpp"
+#include "cli_run.hpp"
+#include "environments/environment_loader.hpp"
+
+namespace hb {
+namespace {
+
+const std::string kNotch = std::string(HB_SOURCE_DIR) + "/tests/maps/notch_trap.yaml";
+
+TEST(TrapSearch, FindsTheNotchTrapWithoutACriticalPoint) {
+  const EnvironmentSpec env = loadEnvironment(kNotch);
+  const MapFields f = buildMapFields(env);
+  const HybridValidity v = checkHybridConstruction(env, f);
+  // The extremes' critical-point search sees nothing besides the target ...
+  for (const auto& points : v.critical)
+    for (const CriticalPoint& c : points)
+      EXPECT_LT((c.position - env.target).norm(), 1e-6) << toString(c.kind);
+  // ... the simulation finds the vehicle held in the notch, on its axis, before the apex (2.2, 0).
+  EXPECT_FALSE(v.valid);
+  ASSERT_TRUE(v.traps);
+  const TrapRun* t = v.traps->firstTrap();
+  ASSERT_NE(t, nullptr);
+  EXPECT_GT(t->final.x(), 1.5);
+  EXPECT_LT(t->final.x(), 2.2);
+  EXPECT_LT(std::abs(t->final.y()), 0.05);
+  EXPECT_GT(v.traps->kinkPoints, 0);
+  EXPECT_EQ(v.trap.rfind("hybrid: trap at (1.", 0), 0u) << v.trap;
+  EXPECT_EQ(v.reasons.front(), v.trap);
+}
+
+TEST(TrapSearch, TheExecutableRefusesTheTrapInOneLine) {
+  const auto check = testing::run("check-env " + kNotch);
+  EXPECT_EQ(check.code, 3) << check.out;
+  EXPECT_NE(check.out.find("TRAP: from"), std::string::npos) << check.out;
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / "hb_trap_search_refused";
+  std::filesystem::remove_all(d);
+  const auto sim = testing::run("simulate --env " + kNotch +
+                                " --controller hybrid --start outside --out " + d.string());
+  EXPECT_EQ(sim.code, 2) << sim.out;
+  EXPECT_EQ(sim.out.rfind("hybridbench simulate: error: " + kNotch + ": hybrid: trap at (1.", 0),
+            0u)
+      << sim.out;
+  EXPECT_EQ(sim.out.find('\n'), sim.out.size() - 1) << sim.out;
+  EXPECT_FALSE(std::filesystem::exists(d));
+}
+
+TEST(TrapSearch, EveryShippedMapPasses) {
+  int maps = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++maps;
+    const EnvironmentSpec env = loadEnvironment(entry.path().string());
+    const MapFields f = buildMapFields(env);
+    const TrapSearchReport r = searchTraps(env, f);
+    EXPECT_EQ(r.firstTrap(), nullptr) << env.name;
+    EXPECT_TRUE(r.critical.empty()) << env.name;
+    EXPECT_GT(r.simulations, 0) << env.name;
+    EXPECT_GE(r.modes.size(), 2u) << env.name;
+  }
+  EXPECT_GE(maps, 5);
+}
+
+// The searched modes: both extremes, every single flip, and for pairs whose blades come near
+// each other the double flips.
+TEST(TrapSearch, ModesCoverExtremesAndFlips) {
+  const EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_world.yaml");
+  const MapFields f = buildMapFields(env);
+  bool truncated = true;
+  const std::vector<int> modes = trapSearchModes(env, f, &truncated);
+  const int K = static_cast<int>(f.wedges[0].size());
+  ASSERT_GE(K, 2);
+  auto has = [&](int q) { return std::find(modes.begin(), modes.end(), q) != modes.end(); };
+  EXPECT_TRUE(has(0));
+  EXPECT_TRUE(has((1 << K) - 1));
+  for (int k = 0; k < K; ++k) EXPECT_TRUE(has(1 << k)) << k;
+  EXPECT_FALSE(truncated);
+}
+
+}  // namespace
+}  // namespace hb
