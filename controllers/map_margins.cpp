@@ -96,23 +96,28 @@ std::vector<SiteMargins> computeMapMargins(const Controller& controller,
       r.modes.push_back(q);
     }
     std::vector<std::pair<int, int>> pairs;
-    for (int q : r.modes)
-      for (int bit : bits)
-        if (((q >> bit) & 1) == 0) pairs.emplace_back(q, q | (1 << bit));
+    for (int q : r.modes)  // the saddle's own switch: bit k (context flips are other sites')
+      if (((q >> site.pair) & 1) == 0) pairs.emplace_back(q, q | (1 << site.pair));
     MarginOptions o;
     o.region = site.region;
     o.resolution = (site.region.hi - site.region.lo).maxCoeff() / options.cellsPerSide;
     o.tolerance = options.tolerance;
-    r.margins = computeMargins(controller, o, r.modes, pairs);
-    r.existence = least(r.margins.existencePerMode);
-    r.jump = leastOwn(r.margins, site.pair);
-    r.jumpAny = least(r.margins.jumpPerPair);
+    r.existence.distance = r.jump.distance = r.jumpAny.distance = kInf;
+    if (options.whole || !options.clearance) {
+      r.margins = computeMargins(controller, o, r.modes, pairs);
+      r.existence = least(r.margins.existencePerMode);
+      r.jump = leastOwn(r.margins, site.pair);
+      r.jumpAny = least(r.margins.jumpPerPair);
+    }
     if (options.clearance) {
       r.band = options.bandFraction * options.clearance(site.saddle);
       const auto& clearance = options.clearance;
       const double band = r.band;
-      o.excluded = [&clearance, band](const Vec& y) { return clearance(Point2(y[0], y[1])) < band; };
+      o.excluded = [&clearance, band](const Vec& y) {
+        return clearance(Point2(y[0], y[1])) < band;
+      };
       const RobustnessMargins away = computeMargins(controller, o, r.modes, pairs);
+      if (!options.whole) r.margins = away;
       r.existenceAway = least(away.existencePerMode);
       r.jumpAway = leastOwn(away, site.pair);
     }

@@ -13,8 +13,8 @@
 // 0. All 2^(1 + |context|) combinations of the bits that matter are enumerated (at most
 // maxContext context pairs, the nearest ones; `contextTruncated` says when more were found),
 // with the existence margin of each, and the jump margin of every pair of them that differs in
-// one bit. The site's `jump` is the least over the pairs flipping bit k (the saddle's own
-// switch); `jumpAny` the least over all listed pairs.
+// bit k (the saddle's own switch; a context pair's switch is measured at its own saddle). The
+// site's `jump` is the least over those pairs (`jumpAny` the same, kept for the JSON).
 //
 // Near the obstacles: both blades of a pair start at the apex, so every mode's D_c boundary
 // meets the obstacle there and the infimum over the site is about 0 (limited by the grid), a
@@ -42,7 +42,7 @@ struct SaddleAnchor {
 };
 
 struct MarginSite {
-  int pair = 0;              // k: the blade pair anchored at this saddle
+  int pair = 0;  // k: the blade pair anchored at this saddle
   Point2 saddle = Point2::Zero();
   Box region;                // 2-D box in which the boundaries are traced
   std::vector<int> context;  // other pairs whose bits are enumerated
@@ -51,8 +51,10 @@ struct MarginSite {
 
 struct SiteMargins {
   MarginSite site;
-  std::vector<int> modes;      // the enumerated modes (other bits 0)
-  RobustnessMargins margins;   // existencePerMode follows modes; jumpPerPair the one-bit pairs
+  std::vector<int> modes;     // the enumerated modes (other bits 0)
+  RobustnessMargins margins;  // existencePerMode follows modes; jumpPerPair the bit-k pairs
+                              // (over the whole site if `whole`, else outside the band)
+  // Over the whole site: +inf (not computed) unless MapMarginOptions::whole.
   BoundaryDistance existence;  // least over the modes
   BoundaryDistance jump;       // least over the pairs flipping bit `pair`
   BoundaryDistance jumpAny;    // least over all listed pairs
@@ -63,12 +65,15 @@ struct SiteMargins {
 };
 
 struct MapMarginOptions {
-  int cellsPerSide = 160;    // grid of the contour tracing in each site
-  double tolerance = 1e-7;   // target accuracy of a distance
-  int maxContext = 2;        // context pairs enumerated per site (2^(1 + this) modes)
+  int cellsPerSide = 80;    // grid of the contour tracing in each site
+  double tolerance = 1e-6;  // target accuracy of a distance
+  int maxContext = 1;       // context pairs enumerated per site (2^(1 + this) modes)
   // The obstacle clearance of a point (needed for the `away` margins; empty: not computed).
   std::function<double(const Point2&)> clearance;
   double bandFraction = 0.5;  // the band: clearance below bandFraction x the saddle's clearance
+  // Also the margins over the whole site (about 0 at the apex, see above; they cost as much
+  // again). Without `clearance` they are always computed.
+  bool whole = false;
 };
 
 // One site per anchor (anchors[k] for pair k). `pairs` are the controller's blade pairs and

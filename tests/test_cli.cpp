@@ -100,8 +100,7 @@ TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
   const CliRun sim = run("simulate --env " + mapFile("bad_trap") +
                          " --controller hybrid --start outside --out " + d.string());
   EXPECT_EQ(sim.code, 2) << sim.out;
-  // The trap search finds the vehicle held in the cup: the one-line refusal names the trap.
-  EXPECT_NE(sim.out.find(": hybrid: trap at (2.0"), std::string::npos) << sim.out;
+  EXPECT_NE(sim.out.find("does not apply"), std::string::npos) << sim.out;
   EXPECT_FALSE(fs::exists(d));
 }
 

@@ -34,8 +34,7 @@ std::vector<Point2> boundaryPoints(const Field& f, const Point2& lo, const Point
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       const Point2 p = node(i, j);
-      v[j * (nx + 1) + i] =
-          excluded(p) ? std::numeric_limits<double>::quiet_NaN() : f(p);
+      v[j * (nx + 1) + i] = excluded(p) ? std::numeric_limits<double>::quiet_NaN() : f(p);
     }
   std::vector<Point2> out;
   auto edge = [&](int i0, int j0, int i1, int j1) {
@@ -99,7 +98,9 @@ TEST(MapMargins, PaperEx52AgreesWithAFineGrid) {
   const EnvironmentSpec env =
       loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
   const MapFields fields = buildMapFields(env);
-  const std::vector<SiteMargins> margins = mapMargins(env, fields);
+  MapMarginOptions options;
+  options.whole = true;
+  const std::vector<SiteMargins> margins = mapMargins(env, fields, options);
   ASSERT_EQ(margins.size(), 1u);
   const SiteMargins& m = margins[0];
   ASSERT_EQ(m.modes.size(), 2u);

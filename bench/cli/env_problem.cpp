@@ -175,7 +175,9 @@ HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFiel
     v.valid = false;
     v.reasons.push_back(r);
   }
-  searchAllModes(env, fields, v);
+  // Only where the cheap checks pass: a refused map needs no simulation (and a 1000-disk one
+  // would take minutes).
+  if (v.valid) searchAllModes(env, fields, v);
   return v;
 }
 

@@ -48,7 +48,7 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
 // Whether the hybrid construction is valid on the map: V_q may have no critical point in the
 // free space other than the minimum at the target (a trap the hysteresis cannot leave), searched
 // in the two extreme modes (every pair excluding its first blade, every pair its second; kept in
-// `critical`) and by the trap search of bench/cli/trap_search.hpp in every mode
+// `critical`) and, where those and the support check pass, by the trap search of bench/cli/trap_search.hpp in every mode
 // that matters (critical points, kink valleys, and zero-noise simulations from a grid of starts).
 // Coverage needs no check: the two blades of a pair share only their apex, so every free point
 // lies in some O_q.
@@ -57,7 +57,7 @@ struct HybridValidity {
   bool valid = true;
   std::vector<std::string> reasons;                    // one sentence each
   std::array<std::vector<CriticalPoint>, 2> critical;  // of V_1, V_2
-  std::shared_ptr<const TrapSearchReport> traps;       // null when no controller can be built
+  std::shared_ptr<const TrapSearchReport> traps;       // null when not run (refused before it)
   std::string trap;  // "hybrid: trap at (x, y) in mode q: ..." when the simulation found one
 };
 HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields);

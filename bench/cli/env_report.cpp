@@ -73,14 +73,16 @@ std::vector<SiteMargins> mapMargins(const EnvironmentSpec& env, const MapFields&
     if (c.kind == CriticalKind::kSaddle)
       anchors.push_back({c.position, f.obstacles->clearance(c.position).nearest});
   std::vector<std::array<ObstacleSpec, 2>> pairs;
-  for (std::size_t k = 0; k < f.wedges[0].size(); ++k) pairs.push_back({f.wedges[0][k], f.wedges[1][k]});
+  for (std::size_t k = 0; k < f.wedges[0].size(); ++k)
+    pairs.push_back({f.wedges[0][k], f.wedges[1][k]});
   Box bounds{Vec(2), Vec(2)};
   bounds.lo << env.boundsLo.x(), env.boundsLo.y();
   bounds.hi << env.boundsHi.x(), env.boundsHi.y();
   try {
     const BladeHybridController c = mapHybridController(env, f);
     MapMarginOptions o = options;
-    if (!o.clearance) o.clearance = [&f](const Point2& x) { return f.obstacles->clearance(x).distance; };
+    if (!o.clearance)
+      o.clearance = [&f](const Point2& x) { return f.obstacles->clearance(x).distance; };
     const auto sites = marginSites(anchors, pairs, f.barrier.width(), env.vehicleRadius, bounds,
                                    options.maxContext);
     return computeMapMargins(c, sites, o);
@@ -104,14 +106,19 @@ nlohmann::json distanceJson(const BoundaryDistance& d) {
 }
 
 nlohmann::json runJson(const TrapRun& t) {
-  return {{"start", pointJson(t.start)},      {"mode", t.mode},
-          {"outcome", toString(t.outcome)},   {"final", pointJson(t.final)},
-          {"final_mode", t.finalMode},        {"t", t.t},
-          {"from_kink", t.fromKink},          {"trap", t.trap()}};
+  return {{"start", pointJson(t.start)},
+          {"mode", t.mode},
+          {"outcome", toString(t.outcome)},
+          {"final", pointJson(t.final)},
+          {"final_mode", t.finalMode},
+          {"t", t.t},
+          {"from_kink", t.fromKink},
+          {"held", t.held},
+          {"trap", t.trap()}};
 }
 
 std::string distanceText(const BoundaryDistance& d) {
-  if (!std::isfinite(d.distance)) return "none in the site";
+  if (!std::isfinite(d.distance)) return "none";
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.6f (modes %d, %d)", d.distance, d.modeA, d.modeB);
   return buf;
@@ -123,12 +130,14 @@ nlohmann::json marginsJson(const std::vector<SiteMargins>& margins) {
   nlohmann::json out = nlohmann::json::array();
   for (const SiteMargins& m : margins) {
     nlohmann::json existence = nlohmann::json::array(), jump = nlohmann::json::array();
-    for (const BoundaryDistance& d : m.margins.existencePerMode) existence.push_back(distanceJson(d));
+    for (const BoundaryDistance& d : m.margins.existencePerMode)
+      existence.push_back(distanceJson(d));
     for (const BoundaryDistance& d : m.margins.jumpPerPair) jump.push_back(distanceJson(d));
     out.push_back({{"pair", m.site.pair},
                    {"saddle", pointJson(m.site.saddle)},
-                   {"region", {{"lo", {m.site.region.lo[0], m.site.region.lo[1]}},
-                               {"hi", {m.site.region.hi[0], m.site.region.hi[1]}}}},
+                   {"region",
+                    {{"lo", {m.site.region.lo[0], m.site.region.lo[1]}},
+                     {"hi", {m.site.region.hi[0], m.site.region.hi[1]}}}},
                    {"context_pairs", m.site.context},
                    {"context_truncated", m.site.contextTruncated},
                    {"modes", m.modes},
@@ -166,12 +175,12 @@ nlohmann::json trapSearchJson(const TrapSearchReport& t) {
 void printTrapsAndMargins(const HybridValidity& h, const std::vector<SiteMargins>& margins) {
   if (h.traps) {
     const TrapSearchReport& t = *h.traps;
-    std::printf("  trap search: %zu mode(s)%s, %zu critical point(s) besides the target, "
-                "%d kink point(s) (%d valleys, %d simulated), %d zero-noise run(s): %d reached, "
-                "%zu failed\n",
-                t.modes.size(), t.modesTruncated ? " (truncated)" : "", t.critical.size(),
-                t.kinkPoints, t.kinkValleys, t.kinkCandidates, t.simulations, t.reached,
-                t.failures.size());
+    std::printf(
+        "  trap search: %zu mode(s)%s, %zu critical point(s) besides the target, "
+        "%d kink point(s) (%d valleys, %d simulated), %d zero-noise run(s): %d reached, "
+        "%zu failed\n",
+        t.modes.size(), t.modesTruncated ? " (truncated)" : "", t.critical.size(), t.kinkPoints,
+        t.kinkValleys, t.kinkCandidates, t.simulations, t.reached, t.failures.size());
     constexpr std::size_t kListed = 8;  // the JSON report lists them all
     for (std::size_t i = 0; i < std::min(kListed, t.failures.size()); ++i) {
       const TrapRun& r = t.failures[i];
@@ -183,17 +192,15 @@ void printTrapsAndMargins(const HybridValidity& h, const std::vector<SiteMargins
     if (t.failures.size() > kListed)
       std::printf("    ... %zu more (check-env --json lists them)\n", t.failures.size() - kListed);
   } else {
-    std::printf("  trap search: not run (no hybrid controller on this map)\n");
+    std::printf("  trap search: not run (refused before it)\n");
   }
   for (const SiteMargins& m : margins)
-    std::printf("  margins at saddle (%.4f, %.4f), pair %d, %zu mode(s)%s: existence %s, jump %s, "
-                "least jump of any listed pair %s; outside the band d < %.4f: existence %s, "
-                "jump %s\n",
-                m.site.saddle.x(), m.site.saddle.y(), m.site.pair, m.modes.size(),
-                m.site.contextTruncated ? " (context truncated)" : "",
-                distanceText(m.existence).c_str(), distanceText(m.jump).c_str(),
-                distanceText(m.jumpAny).c_str(), m.band, distanceText(m.existenceAway).c_str(),
-                distanceText(m.jumpAway).c_str());
+    std::printf(
+        "  margins at saddle (%.4f, %.4f), pair %d, %zu mode(s)%s, outside the band "
+        "d < %.4f: existence %s, jump %s\n",
+        m.site.saddle.x(), m.site.saddle.y(), m.site.pair, m.modes.size(),
+        m.site.contextTruncated ? " (context truncated)" : "", m.band,
+        distanceText(m.existenceAway).c_str(), distanceText(m.jumpAway).c_str());
 }
 
 nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {

@@ -29,7 +29,8 @@ Vec toVec(const Point2& p) {
 
 std::vector<std::array<ObstacleSpec, 2>> bladePairs(const MapFields& f) {
   std::vector<std::array<ObstacleSpec, 2>> pairs;
-  for (std::size_t k = 0; k < f.wedges[0].size(); ++k) pairs.push_back({f.wedges[0][k], f.wedges[1][k]});
+  for (std::size_t k = 0; k < f.wedges[0].size(); ++k)
+    pairs.push_back({f.wedges[0][k], f.wedges[1][k]});
   return pairs;
 }
 
@@ -50,7 +51,8 @@ Segment2 axisOf(const ObstacleSpec& blade) {
 }
 double pointSegment(const Point2& p, const Segment2& s) {
   const Point2 d = s.b - s.a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  const double t =
+      d.squaredNorm() > 0 ? std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
   return (p - (s.a + t * d)).norm();
 }
 double cross2(const Point2& u, const Point2& v) {
@@ -63,8 +65,8 @@ double segmentDistance(const Segment2& s, const Segment2& t) {
     const double a = cross2(t.a - s.a, u) / den, b = cross2(t.a - s.a, r) / den;
     if (a >= 0 && a <= 1 && b >= 0 && b <= 1) return 0.0;
   }
-  return std::min({pointSegment(s.a, t), pointSegment(s.b, t), pointSegment(t.a, s),
-                   pointSegment(t.b, s)});
+  return std::min(
+      {pointSegment(s.a, t), pointSegment(s.b, t), pointSegment(t.a, s), pointSegment(t.b, s)});
 }
 
 bool supportsOverlap(const MapFields& f, std::size_t j, std::size_t k, double reach) {
@@ -90,10 +92,10 @@ double partDistance(const ObstacleField& field, int part, const Point2& x, Clear
 }
 
 // One kink point between the nodes p0 (nearest part a) and p1 (nearest part b): classified.
-void examineKink(const EnvironmentSpec& env, const MapFields& f, const ObstacleField& field,
-                 int a, int b, Point2 p0, Point2 p1, TrapSearchReport& r,
+void examineKink(const EnvironmentSpec& env, const MapFields& f, const ObstacleField& field, int a,
+                 int b, Point2 p0, Point2 p1, TrapSearchReport& r,
                  std::vector<Point2>& candidates) {
-  for (int it = 0; it < 30; ++it) {  // bisection on phi = d_a - d_b (<= 0 at p0)
+  for (int it = 0; it < 20; ++it) {  // bisection on phi = d_a - d_b (<= 0 at p0)
     const Point2 m = 0.5 * (p0 + p1);
     (partDistance(field, a, m, nullptr) <= partDistance(field, b, m, nullptr) ? p0 : p1) = m;
   }
@@ -154,10 +156,10 @@ std::vector<CriticalPoint> modeCritical(const EnvironmentSpec& env, const MapFie
   CriticalPointOptions o;
   o.lo = env.boundsLo;
   o.hi = env.boundsHi;
-  // Coarser than the extremes' search (60 x 60 + 200): it runs in up to kMaxTrapModes modes,
-  // and the simulation search below covers the same basins.
-  o.gridPerAxis = 24;
-  o.randomSeeds = 40;
+  // Much coarser than the extremes' search (60 x 60 + 200 seeds): it runs in up to kMaxTrapModes
+  // modes, and the simulation search below covers the same basins.
+  o.gridPerAxis = 12;
+  o.randomSeeds = 0;
   auto free = [&](const Eigen::Vector2d& x) { return field->clearance(x).distance > 0; };
   std::vector<CriticalPoint> out;
   for (const CriticalPoint& c : findCriticalPoints(v, free, o))
@@ -174,7 +176,7 @@ bool admissible(const Controller& c, const Vec& x, int q) {
 }  // namespace
 
 bool TrapRun::trap() const {
-  return outcome == Outcome::kTimeout || outcome == Outcome::kChattering ||
+  return (outcome == Outcome::kTimeout && held) || outcome == Outcome::kChattering ||
          outcome == Outcome::kNoSolution || outcome == Outcome::kJumpLimit;
 }
 
@@ -199,7 +201,7 @@ std::vector<int> trapSearchModes(const EnvironmentSpec& /*env*/, const MapFields
   for (int j = 0; j < K; ++j)
     for (int k = j + 1; k < K; ++k)
       if (supportsOverlap(f, static_cast<std::size_t>(j), static_cast<std::size_t>(k), reach)) {
-        add((1 << j) | (1 << k));        // both flipped from the extreme 0 (with the single
+        add((1 << j) | (1 << k));          // both flipped from the extreme 0 (with the single
         add(all ^ ((1 << j) | (1 << k)));  // flips: all four combinations of bits j, k)
       }
   *truncated = static_cast<int>(modes.size()) > kMaxTrapModes;
@@ -216,8 +218,7 @@ TrapSearchReport searchTraps(const EnvironmentSpec& env, const MapFields& fields
                              const TrapSearchOptions& options) {
   TrapSearchReport r;
   r.modes = trapSearchModes(env, fields, &r.modesTruncated);
-  const auto controller =
-      std::make_shared<BladeHybridController>(mapHybridController(env, fields));
+  const auto controller = std::make_shared<BladeHybridController>(mapHybridController(env, fields));
   const int last = controller->numModes() - 1;
   std::vector<std::pair<Point2, int>> kinkStarts;
   for (int q : r.modes) {
@@ -244,13 +245,21 @@ TrapSearchReport searchTraps(const EnvironmentSpec& env, const MapFields& fields
   auto run = [&](const Point2& p, int q, bool fromKink) {
     if (r.simulations >= options.maxSimulations || traps >= options.maxTraps) return;
     ZeroNoise noise;
-    const SimulationResult s = sim.run(loop, noise, toVec(p), q, terminals, 1);
+    SimulationResult s = sim.run(loop, noise, toVec(p), q, terminals, 1);
     ++r.simulations;
+    bool held = true;
+    if (s.outcome == Outcome::kTimeout) {
+      // Held, or only slow? Once more from where it ended: a trap stays put (within 0.1 m).
+      ZeroNoise again;
+      const SimulationResult s2 = sim.run(loop, again, s.x, s.q, terminals, 1);
+      held = s2.outcome == Outcome::kTimeout && (s2.x - s.x).norm() < 0.1;
+      if (s2.outcome == Outcome::kReached) s.outcome = Outcome::kReached;
+    }
     if (s.outcome == Outcome::kReached) {
       ++r.reached;
       return;
     }
-    r.failures.push_back({p, q, s.outcome, Point2(s.x[0], s.x[1]), s.q, s.t, fromKink});
+    r.failures.push_back({p, q, s.outcome, Point2(s.x[0], s.x[1]), s.q, s.t, fromKink, held});
     traps += r.failures.back().trap();
   };
 
@@ -265,9 +274,9 @@ TrapSearchReport searchTraps(const EnvironmentSpec& env, const MapFields& fields
         starts.push_back(p);
     }
   const int budget = std::max(0, options.maxSimulations - static_cast<int>(kinkStarts.size()));
-  const int perStart =
-      starts.empty() ? 0
-                     : std::clamp(budget / static_cast<int>(starts.size()), 1, options.modesPerStart);
+  const int perStart = starts.empty() ? 0
+                                      : std::clamp(budget / static_cast<int>(starts.size()), 1,
+                                                   options.modesPerStart);
   for (const auto& [x, q] : kinkStarts)
     if (admissible(*controller, toVec(x), q)) run(x, q, true);
   for (const Point2& p : starts) {

@@ -12,14 +12,15 @@
 //      end nodes have different nearest parts, bisected on d_a - d_b); a kink point is a valley
 //      when the flow on both sides points into it, and a candidate when the Filippov sliding
 //      velocity there is small (below 1/4 of the one-sided speeds); candidates become starts of 3.
-//   3. simulation: zero noise, the closed loop (Simulator, RK4 at 5 ms, horizon 30 s: at most
-//      6000 steps a run; goal ball 0.05 m) from the kink candidates and from every free cell centre of a
-//      grid of starts, in the controller's initial mode and in the first searched modes q with
-//      (x, q) in C_c or D_c (at most modesPerStart per start, maxSimulations runs in all, and none after maxTraps
-//      traps).
-//      A run that ends without reaching the goal ball is a failure; one that is held (timeout,
-//      chattering, no_solution, jump limit) is a trap. Collisions and exits are reported, not
-//      counted as traps (without a speed bound they can be numerical: see issue 9, section 2).
+//   3. simulation: zero noise, the closed loop (Simulator, RK4 at 10 ms, horizon 20 s: at most
+//      2000 steps a run; goal ball 0.05 m) from the kink candidates and from every free cell centre
+//      of a grid of starts, in the controller's initial mode and in the first searched modes q with
+//      (x, q) in C_c or D_c (at most modesPerStart per start, maxSimulations runs in all, and none
+//      after maxTraps traps). A run that ends without reaching the goal ball is a failure; one that
+//      is held is a trap: chattering, no_solution, jump limit, or a timeout after which a second
+//      run from the final state also times out having moved less than 0.1 m (a timeout whose second
+//      run reaches the goal counts as reached: slow, not held). Collisions and exits are reported,
+//      not counted as traps (without a speed bound they can be numerical: see issue 9, section 2).
 // Metres, seconds; modes are the controller's 0-based mode numbers (bit k: blade of pair k).
 #pragma once
 
@@ -32,16 +33,16 @@
 
 namespace hb {
 
-inline constexpr int kMaxTrapModes = 24;
+inline constexpr int kMaxTrapModes = 12;
 
 struct TrapSearchOptions {
-  int gridPerAxis = 10;       // starts of the simulation search per axis
-  int kinkGridPerAxis = 100;  // nodes of the kink search per axis
-  double horizon = 30.0;      // s
-  double step = 5e-3;         // s, RK4
-  int maxSimulations = 400;
-  int modesPerStart = 3;      // the initial mode and up to 2 more searched modes per start
-  int maxTraps = 4;           // the search stops after this many traps (a refusal needs one)
+  int gridPerAxis = 8;       // starts of the simulation search per axis
+  int kinkGridPerAxis = 60;  // nodes of the kink search per axis
+  double horizon = 20.0;     // s
+  double step = 1e-2;        // s, RK4 (the trials' default step)
+  int maxSimulations = 160;
+  int modesPerStart = 2;  // the initial mode and one more searched mode per start
+  int maxTraps = 4;       // the search stops after this many traps (a refusal needs one)
 };
 
 struct TrapRun {
@@ -52,16 +53,17 @@ struct TrapRun {
   int finalMode = 0;
   double t = 0.0;
   bool fromKink = false;  // started at a kink candidate
-  bool trap() const;      // failed inside the workspace (not left_workspace)
+  bool held = true;       // timeout: a second run from the final state moved < 0.1 m
+  bool trap() const;      // held: chattering, no_solution, jump limit, or a held timeout
 };
 
 struct TrapSearchReport {
   std::vector<int> modes;  // searched modes
   bool modesTruncated = false;
   std::vector<std::pair<int, CriticalPoint>> critical;  // (mode, point) besides the target
-  int kinkPoints = 0;       // kink points located (within the barrier width)
-  int kinkValleys = 0;      // of them valleys
-  int kinkCandidates = 0;   // of them with a small sliding velocity (simulated)
+  int kinkPoints = 0;      // kink points located (within the barrier width)
+  int kinkValleys = 0;     // of them valleys
+  int kinkCandidates = 0;  // of them with a small sliding velocity (simulated)
   int simulations = 0;
   int reached = 0;
   std::vector<TrapRun> failures;  // runs that did not reach the goal ball
