@@ -1,7 +1,10 @@
 #include "environments/blocking_blade.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "environments/obstacle_distance.hpp"
 
 namespace hb {
 
@@ -29,6 +32,40 @@ std::array<ObstacleSpec, 2> blockingBlades(const std::string& name, int line, co
     s.angle = std::atan2(d.y(), d.x());
   }
   return w;
+}
+
+namespace {
+
+struct AllBut {
+  int anchor;
+};
+
+bool includeAllBut(int index, const void* context) {
+  return index != static_cast<const AllBut*>(context)->anchor;
+}
+
+}  // namespace
+
+ObstacleSpec clippedAtObstacles(const ObstacleSpec& blade, const Point2& apex,
+                                const ObstacleField& obstacles, int anchor, double depth) {
+  const Point2 d(std::cos(blade.angle), std::sin(blade.angle));
+  const double length = 2 * blade.halfExtents.x();
+  const AllBut context{anchor};
+  const ObstacleFilter others{includeAllBut, &context};
+  const double minStep = 0.25 * depth;
+  double t = 0;
+  for (int i = 0; i < 100000 && t < length; ++i) {
+    const double c = obstacles.query(apex + t * d, others).distance;
+    if (c <= 0) {  // inside the first obstacle met: end `depth` further in
+      ObstacleSpec s = blade;
+      const double l = std::min(length, t + depth);
+      s.halfExtents.x() = 0.5 * l;
+      s.center = apex + 0.5 * l * d;
+      return s;
+    }
+    t += std::max(c, minStep);
+  }
+  return blade;
 }
 
 }  // namespace hb

@@ -28,4 +28,17 @@ std::array<ObstacleSpec, 2> blockingBlades(const std::string& name, int line, co
                                            const Point2& b, double halfAngle, double length,
                                            double thickness);
 
+class ObstacleField;
+
+// The blade shortened to end `depth` inside the first other obstacle it runs into (every
+// obstacle of `obstacles` except index `anchor`, the one its apex sits on), found by sphere
+// tracing along its axis from `apex`; unchanged if it meets none. A blade that crosses another
+// obstacle and goes on forms, on that obstacle's far side, two corners of free space whose apex
+// points towards the target: the target's pull holds a vehicle in them (kink-valley traps that
+// the trap search found on forest20). Ending inside the obstacle keeps its tip out of free space
+// (no saddle behind a tip) and removes those corners; the corners on the near side open towards
+// the target, out of which the pull leads.
+ObstacleSpec clippedAtObstacles(const ObstacleSpec& blade, const Point2& apex,
+                                const ObstacleField& obstacles, int anchor, double depth);
+
 }  // namespace hb

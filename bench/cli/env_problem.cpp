@@ -11,6 +11,7 @@
 
 #include "bench/cli/errors.hpp"
 #include "bench/cli/limits.hpp"
+#include "bench/cli/trap_search.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
@@ -65,6 +66,8 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
   const double h = env.controller.wedgeHalfAngle.value_or(kDefaultWedgeHalfAngle);
   // Long enough to leave the workspace grown by the barrier width from anywhere inside it.
   const double length = 1.2 * diag + 3 * width;
+  const ObstacleField plain(env.obstacles, 0.0);  // the bodies the blades end in
+  const double thickness = 1e-3 * diag;
   for (const CriticalPoint& c : f.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
     // The obstacle whose barrier support holds the saddle (with per-obstacle widths not
@@ -72,9 +75,10 @@ MapFields buildMapFields(const EnvironmentSpec& env) {
     const Clearance near = f.barrierClearance->clearance(c.position);
     const Point2 b = (c.position - near.nearest).normalized();
     const ObstacleSpec& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
-    const auto w = blockingBlades(o.name, o.line, near.nearest, b, h, length, 1e-3 * diag);
+    const auto w = blockingBlades(o.name, o.line, near.nearest, b, h, length, thickness);
     for (int q = 0; q < 2; ++q)
-      f.wedges[static_cast<std::size_t>(q)].push_back(w[static_cast<std::size_t>(q)]);
+      f.wedges[static_cast<std::size_t>(q)].push_back(clippedAtObstacles(
+          w[static_cast<std::size_t>(q)], near.nearest, plain, near.obstacle, 2 * thickness));
     if (!f.widths.uniform())
       f.widths.pairs.push_back(f.widths.obstacles[static_cast<std::size_t>(near.obstacle)]);
   }
@@ -171,6 +175,42 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
   return reasons;
 }
 
+namespace {
+
+// The trap search of trap_search.hpp: its critical points and traps become reasons, a trap first.
+void searchAllModes(const EnvironmentSpec& env, const MapFields& fields, HybridValidity& v) {
+  std::shared_ptr<TrapSearchReport> traps;
+  try {
+    TrapSearchOptions o;
+    if (searchSeeds) {  // the fuzz harnesses' coarse search: the same code, a few runs
+      o.gridPerAxis = 2;
+      o.kinkGridPerAxis = 8;
+      o.horizon = 0.5;
+      o.maxSimulations = 4;
+    }
+    traps = std::make_shared<TrapSearchReport>(searchTraps(env, fields, o));
+  } catch (const std::invalid_argument&) {
+    return;  // no controller on this map (e.g. more than 30 saddles): makeMapProblem says why
+  }
+  for (const auto& [q, c] : traps->critical) {
+    v.valid = false;
+    v.reasons.push_back(std::string("V_q has a ") + toString(c.kind) + " at " + pointText(c.position) +
+                        " in mode " + std::to_string(q) +
+                        ", besides the target: a solution can stop there");
+  }
+  if (const TrapRun* t = traps->firstTrap()) {
+    v.valid = false;
+    v.trap = "hybrid: trap at " + pointText(t->final) + " in mode " + std::to_string(t->finalMode) +
+             ": without noise the solution from " + pointText(t->start) + " in mode " +
+             std::to_string(t->mode) + " ends as " + std::string(toString(t->outcome)) +
+             " after " + formatNumber(std::round(t->t * 1e3) / 1e3) + " s short of the target";
+    v.reasons.insert(v.reasons.begin(), v.trap);
+  }
+  v.traps = std::move(traps);
+}
+
+}  // namespace
+
 HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFields& fields) {
   HybridValidity v;
   for (int q = 0; q < 2; ++q) {
@@ -191,6 +231,9 @@ HybridValidity checkHybridConstruction(const EnvironmentSpec& env, const MapFiel
     v.valid = false;
     v.reasons.push_back(r);
   }
+  // Only where the cheap checks pass: a refused map needs no simulation (and a 1000-disk one
+  // would take minutes).
+  if (v.valid) searchAllModes(env, fields, v);
   return v;
 }
 
@@ -296,6 +339,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
           "max_speed: the hybrid controller has no speed limit of its own; it runs at the "
           "vehicle's bound (vehicle.max_speed, --max-speed)");
     const HybridValidity validity = checkHybridConstruction(env, fields);
+    if (!validity.trap.empty()) throw UsageError(env.file + ": " + validity.trap);
     if (!validity.valid)
       throw UsageError("--controller hybrid: the two-region construction does not apply to " +
                        env.file + ": " + validity.reasons.front());
