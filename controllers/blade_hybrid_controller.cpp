@@ -206,7 +206,8 @@ void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   if (!e.near && ((p - target_).array() == 0.0).any()) c = regionClearance(p, q);
   u.resize(2);
   if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
-    const Point2 out = widths_ ? c.gradient.normalized() : c.gradient;  // scaled: not unit
+    const Clearance o = obstacleClearance(p);  // in an obstacle: straight out of it
+    const Point2 out = (o.distance <= 0 ? o.gradient : c.gradient).normalized();
     u << out.x(), out.y();
     return;
   }
@@ -219,14 +220,30 @@ double BladeHybridController::domainClearance(const Vec& y, int q) const {
   return std::min(evaluate(y, q, false).c.distance, barrier_.width());
 }
 
+namespace {
+
+bool includeObstacles(int index, const void* context) {
+  return (*static_cast<const std::vector<int>*>(context))[static_cast<std::size_t>(index)] < 0;
+}
+
+}  // namespace
+
+Clearance BladeHybridController::obstacleClearance(const Point2& y) const {
+  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeObstacles, &parts_.group});
+  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+}
+
 double BladeHybridController::flowSetValue(const Vec& y, int q) const {
   const Evaluation& e = evaluate(y, q, true);
-  if (e.v == kInf) return kInf;
+  // A measurement inside an obstacle (noise larger than the clearance) lies in no region O_q:
+  // C_c holds it, and u drives straight out (control()), as the single barrier does.
+  if (e.v == kInf) return obstacleClearance(point(y)).distance <= 0 ? -1.0 : kInf;
   return std::min(e.v - p_.mu * std::min(e.v, e.vFlip), e.v - p_.gamma);
 }
 
 double BladeHybridController::jumpSetValue(const Vec& y, int q) const {
   const Evaluation& e = evaluate(y, q, true);
+  if (e.v == kInf && obstacleClearance(point(y)).distance <= 0) return kInf;  // flow out
   if (e.kStar < 0) {
     if (e.v == kInf) return pairs_ > 0 ? -kInf : kInf;  // inside a wedge: leave the mode
     return std::max((p_.mu - p_.lambda - 1.0) * e.v, std::numeric_limits<double>::min());

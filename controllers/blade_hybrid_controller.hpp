@@ -15,7 +15,10 @@
 // the paper's controller with V_1, V_2 of Example 5.2. Where no blade is nearest the jump-set
 // function is (mu - lambda - 1) V_q > 0 (its value where k* appears, so it stays continuous),
 // and at the target, where V_q = 0, it is the least positive double: as for the
-// HybridLyapunovController, A x {q} is taken out of D_c (see that header). Metres, m^2.
+// HybridLyapunovController, A x {q} is taken out of D_c (see that header). A measurement inside
+// an obstacle (noise larger than the clearance; in no O_q) is in C_c and not in D_c, and u leaves
+// the obstacle along its outward normal at 1 m/s (the single barrier's escape): without that
+// extension C_c u D_c would not cover it and the solution would end as no_solution. Metres, m^2.
 //
 // Speed. control, flowSetValue, jumpSetValue and jumpModes at one (y, q) share one evaluation
 // (the simulator calls them at the same point: a step's end, then the next step's first stage):
@@ -66,6 +69,8 @@ class BladeHybridController final : public Controller {
   // V_q(y) and its clearance d̄_q(y) (exact, uncached).
   double lyapunov(const Vec& y, int q) const;
   Clearance regionClearance(const Point2& y, int q) const;
+  // The clearance from the obstacles alone (no blades): <= 0 where y is inside one.
+  Clearance obstacleClearance(const Point2& y) const;
   // The pair k of a part of the field (Clearance::obstacle of regionClearance), -1 for an
   // obstacle of the map.
   int pairOfPart(int part) const;

@@ -69,7 +69,7 @@ TEST(Allocation, TrialAllocationsDoNotGrowWithItsLength) {
 // saddle of the forest, where blades are nearest and the flip query runs.
 TEST(Allocation, MapHybridTrialAllocationsDoNotGrowWithItsLength) {
   const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/forest20.yaml");
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_world.yaml");
   const MapFields f = buildMapFields(env);
   ControllerSpec spec;
   spec.kind = "hybrid";

@@ -64,21 +64,23 @@ TEST(BladeHybrid, WithOnePairItIsThePapersControllerOnVOneAndVTwo) {
   EXPECT_GT(inBand, 10);  // ... and their overlap with the flow sets
 }
 
-TEST(BladeHybrid, OnTheForestEachSaddleHasItsPairAndFlipsAreLocal) {
-  const EnvironmentSpec env = map("forest20");
+// On sphere_world (forest20's construction is refused: the trap search finds traps there, see
+// tests/test_trap_search.cpp).
+TEST(BladeHybrid, OnAMultiSaddleMapEachSaddleHasItsPairAndFlipsAreLocal) {
+  const EnvironmentSpec env = map("sphere_world");
   const MapFields f = buildMapFields(env);
   ControllerSpec spec;
   spec.kind = "hybrid";
   const Problem p = makeMapProblem(env, f, spec);
   const auto& c = static_cast<const BladeHybridController&>(*p.controller);
   EXPECT_EQ(c.pairs(), static_cast<int>(p.saddles.size()));
-  EXPECT_EQ(c.pairs(), 22);
+  EXPECT_EQ(c.pairs(), 4);
   // Near a saddle its own pair is the one a jump flips, and a jump changes exactly one bit.
   for (const auto& s : p.saddles) {
     const int q = c.initialMode(s.saddle);
     const Vec y = s.saddle + 0.02 * s.boundary->normal(s.saddle);
     ModeCandidates out;
-    for (int mode : {q, q ^ 1, q ^ (1 << 5)}) {
+    for (int mode : {q, q ^ 1, q ^ (1 << 3)}) {
       c.jumpModes(y, mode, out);
       for (int i = 0; i < out.size(); ++i) {
         const int diff = out[i].q ^ mode;
@@ -89,8 +91,8 @@ TEST(BladeHybrid, OnTheForestEachSaddleHasItsPairAndFlipsAreLocal) {
   }
 }
 
-TEST(BladeHybrid, ReachesTheTargetFromTheForestsSaddleStartsUnderTheTheorem26Adversary) {
-  const EnvironmentSpec env = map("forest20");
+TEST(BladeHybrid, ReachesTheTargetFromSphereWorldsSaddleStartsUnderTheTheorem26Adversary) {
+  const EnvironmentSpec env = map("sphere_world");
   const MapFields f = buildMapFields(env);
   ControllerSpec spec;
   spec.kind = "hybrid";
@@ -98,7 +100,7 @@ TEST(BladeHybrid, ReachesTheTargetFromTheForestsSaddleStartsUnderTheTheorem26Adv
   spec.kind = "single-barrier";
   const Problem single = makeMapProblem(env, f, spec);
   int singleHeld = 0;
-  for (std::size_t i = 0; i < hybrid.saddles.size(); i += 3) {
+  for (std::size_t i = 0; i < hybrid.saddles.size(); ++i) {
     const auto& s = hybrid.saddles[i];
     Vec n = s.boundary->normal(s.saddle);
     const Vec start = s.saddle + 0.05 * Vec(v2(-n[1], n[0]));  // on the stable tangent
@@ -133,6 +135,12 @@ TEST(BladeHybrid, RunsOnEveryShippedMap) {
     const EnvironmentSpec env = loadEnvironment(entry.path().string());
     const MapFields f = buildMapFields(env);
     const HybridValidity v = checkHybridConstruction(env, f);
+    if (env.name == "forest20") {  // refused: traps (tests/test_trap_search.cpp)
+      EXPECT_FALSE(v.valid);
+      ASSERT_FALSE(v.reasons.empty());
+      EXPECT_NE(v.reasons.front().find("trap at"), std::string::npos) << v.reasons.front();
+      continue;
+    }
     EXPECT_TRUE(v.valid) << env.name << ": " << (v.reasons.empty() ? "" : v.reasons.front());
     ControllerSpec spec;
     spec.kind = "hybrid";

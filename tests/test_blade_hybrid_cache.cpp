@@ -51,8 +51,15 @@ Values reference(const BladeHybridController& c, const Point2& target, const Bar
     r.target = q ^ (1 << k);
     r.score = vf;
   }
+  // A measurement inside an obstacle: in C_c, not in D_c, and u leaves the obstacle.
+  const Clearance o = c.obstacleClearance(p);
+  if (v == kInf && o.distance <= 0) {
+    r.flow = -1.0;
+    r.jump = kInf;
+  }
   if (!(cl.distance > 0)) {
-    r.u << cl.gradient.x(), cl.gradient.y();
+    const Point2 out = (o.distance <= 0 ? o.gradient : cl.gradient).normalized();
+    r.u << out.x(), out.y();
   } else {
     const Point2 g = (p - target) + b.derivative(cl.distance) * cl.gradient;
     r.u << -g.x(), -g.y();
@@ -206,7 +213,7 @@ TEST(BladeHybridCache, EqualsThePlainEvaluationBitwiseOnForest20) {
   const auto paper = build("paper_ex52");
   const Coverage cov = compareAtRandomPoints(*m, 2, 3000, paper.get());
   EXPECT_GT(cov.nearBlade, 300);
-  EXPECT_GT(cov.inJumpSet, 100);
+  EXPECT_GT(cov.inJumpSet, 10);  // fewer since blades end in the first obstacle they meet
   EXPECT_GT(cov.jumps, 15);
   EXPECT_GT(cov.outside, 10);
 }

@@ -155,7 +155,7 @@ TEST(CliEnv, CheckEnvReportsPerObstacleWidthsOnlyWhereObstaclesAreClose) {
   ASSERT_EQ(j.code, 0) << j.out;
   const auto env = nlohmann::json::parse(j.out);
   EXPECT_NEAR(env["obstacles"][0]["barrier_width"].get<double>(), 0.25, 1e-8);
-  const CliRun forest = run("check-env --json " + mapFile("forest20"));
+  const CliRun forest = run("check-env --json " + mapFile("sphere_world"));
   ASSERT_EQ(forest.code, 0) << forest.out;
   EXPECT_FALSE(nlohmann::json::parse(forest.out)["obstacles"][0].contains("barrier_width"));
 }

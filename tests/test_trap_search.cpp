@@ -57,10 +57,11 @@ TEST(TrapSearch, TheExecutableRefusesTheTrapInOneLine) {
   EXPECT_FALSE(std::filesystem::exists(d));
 }
 
-// forest20 holds a trap the search found (a kink valley in the extreme mode 2^22 - 1, at about
-// (5.08, -3.57): two zero-noise runs of 20 s each end within 0.1 m of it). It is listed here,
-// and must be refused with that trap, until the construction (issue 9, section 3) removes it;
-// every other shipped map must pass.
+// forest20 holds traps the search finds. With blades crossing the whole map they were kink
+// valleys on the far side of obstacles a blade crossed, e.g. at (5.08, -3.57) in mode 2^22 - 1;
+// with blades ending inside the first obstacle they meet those are gone, and held runs remain
+// next to tree10 (about (4.55, 3.59)) and tree16 (about (6.84, 4.06)) in mode 0. It is listed
+// here, and must be refused, until the construction removes them; every other map must pass.
 const std::set<std::string> kKnownTrapped = {"forest20"};
 
 TEST(TrapSearch, EveryShippedMapPasses) {
@@ -74,8 +75,6 @@ TEST(TrapSearch, EveryShippedMapPasses) {
     const TrapSearchReport r = searchTraps(env, f);
     if (kKnownTrapped.count(env.name)) {
       ASSERT_NE(r.firstTrap(), nullptr) << env.name << ": fixed? drop it from kKnownTrapped";
-      EXPECT_NEAR(r.firstTrap()->final.x(), 5.08, 0.1);
-      EXPECT_NEAR(r.firstTrap()->final.y(), -3.57, 0.1);
       continue;
     }
     EXPECT_EQ(r.firstTrap(), nullptr) << env.name;
