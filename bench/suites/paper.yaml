@@ -18,6 +18,7 @@ environments:
   - {name: sphere_world, file: ../../environments/maps/sphere_world.yaml, vehicle: {max_speed: 2}}
   - {name: forest20, file: ../../environments/maps/forest20.yaml, vehicle: {max_speed: 2}}
   - {name: clutter, file: ../../environments/maps/clutter.yaml, vehicle: {max_speed: 2}}
+  - {name: narrow_gap, file: ../../environments/maps/narrow_gap.yaml, vehicle: {max_speed: 2}}
 contenders:
   - {name: hybrid, controller: hybrid}
   # The map paper_ex52 carries the paper's Figure 5 parameters (mu 1.1, lambda 0.09); the other
