@@ -25,9 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {
-    "name",   "seed",    "description", "environments", "contenders", "start_sets", "noise", "eps",
-    "trials", "horizon", "goal_radius", "max_jumps",    "chattering", "tolerance",  "arcs",
-    "vehicle"};
+    "name",       "seed",      "description", "environments", "contenders",  "start_sets",
+    "noise",      "eps",       "trials",      "horizon",      "goal_radius", "max_jumps",
+    "chattering", "tolerance", "arcs",        "vehicle"};
 const std::vector<std::string> kEnvKeys = {"name", "example", "file", "vehicle"};
 const std::vector<std::string> kVehicleKeys = {"max_speed"};
 const std::vector<std::string> kContenderKeys = {
@@ -217,9 +217,8 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f) const {
            "wall-clock budget depends on the machine's load)");
   } else if (const Field* s = view.find("max_speed")) {
     if (c.kind != "single-barrier")
-      fail(*s,
-           "only for single-barrier and ompl:<planner> contenders (the " + c.kind +
-               " controller runs at the vehicle's bound: set vehicle: {max_speed: V})");
+      fail(*s, "only for single-barrier and ompl:<planner> contenders (the " + c.kind +
+                   " controller runs at the vehicle's bound: set vehicle: {max_speed: V})");
     c.maxSpeed = nonNegative(*s);
   }
   for (const std::string& k : view.order) {

@@ -64,12 +64,12 @@ TEST(ToleranceTargets, HybridSurvivesTheAdversariesUpToItsMargins) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string maps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
-  std::ofstream(dir / "targets.yaml") << "name: targets\nseed: 9\nenvironments:\n"
-                                      << "  - {name: paper_ex52, file: " << maps
-                                      << "paper_ex52.yaml, vehicle: {max_speed: 2}}\n"
-                                      << "  - {name: sphere_world, file: " << maps
-                                      << "sphere_world.yaml, vehicle: {max_speed: 2}}\n"
-                                      << R"(contenders:
+  std::ofstream(dir / "targets.yaml")
+      << "name: targets\nseed: 9\nenvironments:\n"
+      << "  - {name: paper_ex52, file: " << maps << "paper_ex52.yaml, vehicle: {max_speed: 2}}\n"
+      << "  - {name: sphere_world, file: " << maps
+      << "sphere_world.yaml, vehicle: {max_speed: 2}}\n"
+      << R"(contenders:
   - {name: hybrid, controller: hybrid}
   - {name: single-barrier, controller: single-barrier}
 start_sets:

@@ -194,16 +194,16 @@ void searchAllModes(const EnvironmentSpec& env, const MapFields& fields, HybridV
   }
   for (const auto& [q, c] : traps->critical) {
     v.valid = false;
-    v.reasons.push_back(std::string("V_q has a ") + toString(c.kind) + " at " + pointText(c.position) +
-                        " in mode " + std::to_string(q) +
+    v.reasons.push_back(std::string("V_q has a ") + toString(c.kind) + " at " +
+                        pointText(c.position) + " in mode " + std::to_string(q) +
                         ", besides the target: a solution can stop there");
   }
   if (const TrapRun* t = traps->firstTrap()) {
     v.valid = false;
     v.trap = "hybrid: trap at " + pointText(t->final) + " in mode " + std::to_string(t->finalMode) +
              ": without noise the solution from " + pointText(t->start) + " in mode " +
-             std::to_string(t->mode) + " ends as " + std::string(toString(t->outcome)) +
-             " after " + formatNumber(std::round(t->t * 1e3) / 1e3) + " s short of the target";
+             std::to_string(t->mode) + " ends as " + std::string(toString(t->outcome)) + " after " +
+             formatNumber(std::round(t->t * 1e3) / 1e3) + " s short of the target";
     v.reasons.insert(v.reasons.begin(), v.trap);
   }
   v.traps = std::move(traps);
@@ -308,6 +308,21 @@ void makePlannerContender(const EnvironmentSpec& env, const MapFields& fields,
 
 }  // namespace
 
+std::shared_ptr<const Controller> makeBladeHybrid(const EnvironmentSpec& env,
+                                                  const MapFields& fields,
+                                                  const HysteresisParameters& hysteresis) {
+  std::vector<std::array<ObstacleSpec, 2>> pairs;
+  for (std::size_t k = 0; k < fields.wedges[0].size(); ++k)
+    pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
+  try {
+    return std::make_shared<BladeHybridController>(env.obstacles, pairs, env.vehicleRadius,
+                                                   env.target, fields.barrier, hysteresis,
+                                                   fields.widths);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+}
+
 void checkContenderSpeed(const ControllerSpec& spec, const VehicleSpec& vehicle) {
   requireNonNegative("--max-speed", spec.maxSpeed);
   if (vehicle.bounded() && spec.maxSpeed > vehicle.maxSpeed)
@@ -343,16 +358,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
     if (!validity.valid)
       throw UsageError("--controller hybrid: the two-region construction does not apply to " +
                        env.file + ": " + validity.reasons.front());
-    std::vector<std::array<ObstacleSpec, 2>> pairs;
-    for (std::size_t k = 0; k < fields.wedges[0].size(); ++k)
-      pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
-    try {
-      p.controller = std::make_shared<BladeHybridController>(
-          env.obstacles, pairs, env.vehicleRadius, env.target, fields.barrier, spec.hysteresis,
-          fields.widths);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--") + e.what());
-    }
+    p.controller = makeBladeHybrid(env, fields, spec.hysteresis);
   } else if (std::string planner; isPlannerKind(spec.kind, &planner)) {
     makePlannerContender(env, fields, spec, planner, p);
   } else {

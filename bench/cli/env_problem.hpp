@@ -30,8 +30,8 @@ struct MapFields {
   std::shared_ptr<const DistanceField> obstacles;
   std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
   Barrier barrier;
-  std::vector<CriticalPoint> singleBarrierCritical;  // of V = 1/2|x - x_t|^2 + B(d(x))
-  std::array<std::vector<ObstacleSpec>, 2> wedges;   // W_q, one per saddle of V
+  std::vector<CriticalPoint> singleBarrierCritical;       // of V = 1/2|x - x_t|^2 + B(d(x))
+  std::array<std::vector<ObstacleSpec>, 2> wedges;        // W_q, one per saddle of V
   std::shared_ptr<const DistanceField> barrierClearance;  // what the single barrier's V reads
   BarrierWidths widths;  // per obstacle and per blade pair; empty when all are w
 };
@@ -60,10 +60,10 @@ std::vector<CriticalPoint> criticalPoints(const EnvironmentSpec& env, const MapF
 // Whether the hybrid construction is valid on the map: V_q may have no critical point in the
 // free space other than the minimum at the target (a trap the hysteresis cannot leave), searched
 // in the two extreme modes (every pair excluding its first blade, every pair its second; kept in
-// `critical`) and, where those and the support check pass, by the trap search of bench/cli/trap_search.hpp in every mode
-// that matters (critical points, kink valleys, and zero-noise simulations from a grid of starts).
-// Coverage needs no check: the two blades of a pair share only their apex, so every free point
-// lies in some O_q.
+// `critical`) and, where those and the support check pass, by the trap search of
+// bench/cli/trap_search.hpp in every mode that matters (critical points, kink valleys, and
+// zero-noise simulations from a grid of starts). Coverage needs no check: the two blades of a pair
+// share only their apex, so every free point lies in some O_q.
 struct TrapSearchReport;
 struct HybridValidity {
   bool valid = true;
@@ -98,6 +98,13 @@ void checkPlannerLimits(const PlannerSpec& p, double extent);
 // speed limit (single barrier max_speed, the tracker's track_speed) above a bounded vehicle's is
 // refused (UsageError): the vehicle cannot honour it; where a contender sets none it runs at the
 // vehicle's bound.
+// The hybrid controller of the map's construction, without checkHybridConstruction: for
+// benchmarks and tests of the controller itself (forest20's is refused for its traps but its
+// evaluation cost is still measured). Throws UsageError for impossible parameters.
+std::shared_ptr<const Controller> makeBladeHybrid(const EnvironmentSpec& env,
+                                                  const MapFields& fields,
+                                                  const HysteresisParameters& hysteresis);
+
 // A contender's own speed limit against the vehicle's bound (see makeMapProblem).
 void checkContenderSpeed(const ControllerSpec& spec, const VehicleSpec& vehicle);
 

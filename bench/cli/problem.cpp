@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "bench/cli/errors.hpp"
-#include "environments/map_limits.hpp"
 #include "controllers/switching_controller.hpp"
+#include "environments/map_limits.hpp"
 
 namespace hb {
 
@@ -26,10 +26,9 @@ std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
                      formatNumber(vehicle.maxSpeed) + ")");
   if (vehicle.bounded() &&
       (vehicle.maxSpeed < map_limits::kMinSpeed || vehicle.maxSpeed > map_limits::kMaxSpeed))
-    throw UsageError("--max-speed: must be 0 (unbounded) or in [" +
-                     formatNumber(map_limits::kMinSpeed) + ", " +
-                     formatNumber(map_limits::kMaxSpeed) + "] m/s (got " +
-                     formatNumber(vehicle.maxSpeed) + ")");
+    throw UsageError(
+        "--max-speed: must be 0 (unbounded) or in [" + formatNumber(map_limits::kMinSpeed) + ", " +
+        formatNumber(map_limits::kMaxSpeed) + "] m/s (got " + formatNumber(vehicle.maxSpeed) + ")");
   return std::make_shared<SingleIntegrator>(2, vehicle.maxSpeed);
 }
 

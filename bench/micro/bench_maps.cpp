@@ -27,8 +27,10 @@ const MapProblems& problems(const std::string& name) {
   s.hysteresis = mapHysteresis(env, s.hysteresis);
   s.kind = "single-barrier";
   Problem single = makeMapProblem(env, f, s);
-  s.kind = "hybrid";
-  Problem hybrid = makeMapProblem(env, f, s);
+  // The controller itself, also where the construction is refused (forest20: traps).
+  Problem hybrid = single;
+  hybrid.controller = makeBladeHybrid(env, f, s.hysteresis);
+  hybrid.system = std::make_shared<ClosedLoop>(hybrid.plant, hybrid.controller);
   return cache.emplace(name, MapProblems{std::move(single), std::move(hybrid)}).first->second;
 }
 
