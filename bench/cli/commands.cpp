@@ -539,7 +539,8 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
     std::printf("  hybrid two-region construction: REFUSED\n");
     for (const std::string& r : h.reasons) std::printf("    - %s\n", r.c_str());
   }
-  printTrapsAndMargins(h, mapMargins(env, f));
+  // No margins for a construction refused before the trap search (see envJson).
+  printTrapsAndMargins(h, h.valid || h.traps ? mapMargins(env, f) : std::vector<SiteMargins>{});
 }
 
 }  // namespace

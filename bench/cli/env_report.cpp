@@ -236,7 +236,11 @@ nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const Hyb
   }
   j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};
   if (h.traps) j["hybrid"]["trap_search"] = trapSearchJson(*h.traps);
-  j["hybrid"]["margins"] = marginsJson(mapMargins(env, f));
+  // Margins of a construction refused before the trap search (a critical point of V_q,
+  // touching obstacles) would measure a controller nobody runs, and cost minutes on maps with
+  // many polygon saddles: they are left out (empty).
+  const bool measured = h.valid || h.traps;
+  j["hybrid"]["margins"] = marginsJson(measured ? mapMargins(env, f) : std::vector<SiteMargins>{});
   return j;
 }
 
