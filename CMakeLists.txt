@@ -51,6 +51,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(plants)
 add_subdirectory(environments)
 add_subdirectory(controllers)
 add_subdirectory(analysis)

@@ -20,14 +20,16 @@ class TerminalSet {
   virtual Outcome outcome() const = 0;
 };
 
-// The union of closed balls of one radius around the targets: Outcome::kReached.
+// The union of closed balls of one radius around the targets (of the position p = P(x), the
+// leading components of the state): Outcome::kReached.
 class GoalBalls final : public TerminalSet {
  public:
   GoalBalls(std::vector<Vec> centers, double radius)
       : centers_(std::move(centers)), radius_(radius) {}
   double value(const Vec& x) const override {
     double best = std::numeric_limits<double>::infinity();
-    for (const Vec& c : centers_) best = std::min(best, (x - c).norm());
+    // The centres are positions: a plant's state starts with its position (core/plant.hpp).
+    for (const Vec& c : centers_) best = std::min(best, (x.head(c.size()) - c).norm());
     return best - radius_;
   }
   Outcome outcome() const override { return Outcome::kReached; }

@@ -8,8 +8,8 @@ add_library(hb_environments
   obstacle_distance.cpp
   barrier_widths.cpp
   support_pairs.cpp
-  vehicle_spec.cpp
+  vehicle_reader.cpp
   yaml_fields.cpp)
-target_link_libraries(hb_environments PUBLIC hb_geometry hb_core yaml-cpp PRIVATE hb_warnings)
+target_link_libraries(hb_environments PUBLIC hb_geometry hb_plants hb_core yaml-cpp PRIVATE hb_warnings)
 # FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.
 target_link_libraries(hb_environments PRIVATE fcl)

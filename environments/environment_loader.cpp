@@ -3,6 +3,8 @@
 // name where it happened; the polygon geometry it checks with is geometry/'s.
 #include "environments/environment_loader.hpp"
 
+#include "environments/vehicle_reader.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -71,7 +73,6 @@ const std::vector<std::string> kTopKeys = {
     "name",   "description",   "bounds",     "target",  "vehicle_radius", "obstacles",
     "starts", "start_regions", "controller", "vehicle", "workspace"};
 const std::vector<std::string> kWorkspaceKeys = {"type", "center", "radius"};
-const std::vector<std::string> kVehicleKeys = {"max_speed"};
 const std::vector<std::string> kCircleKeys = {"name", "type", "center", "radius"};
 const std::vector<std::string> kBoxKeys = {"name", "type", "center", "size", "angle_deg"};
 const std::vector<std::string> kPolygonKeys = {"name", "type", "vertices", "parts"};
@@ -529,14 +530,7 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   for (const Field& item : fields) spec.startRegions.push_back(startRegion(item, spec));
   checkUniqueNames(spec.startRegions, fields, file());
 
-  if (const Field* v = view.find("vehicle")) {
-    const MapView vehicle = map(*v);
-    checkKeys(vehicle, kVehicleKeys, "");
-    if (const Field* s = vehicle.find("max_speed")) {
-      positive(*s);  // the plain "must be > 0" first
-      spec.vehicle.maxSpeed = inRange(*s, lim::kMinSpeed, lim::kMaxSpeed, " m/s");
-    }
-  }
+  if (const Field* v = view.find("vehicle")) spec.vehicle = readVehicle(*this, *v, false);
 
   const Field* c = view.find("controller");
   if (c && !c->node.IsNull()) {

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "environments/vehicle_spec.hpp"
+#include "plants/vehicle_spec.hpp"
 #include "geometry/point2.hpp"
 
 namespace hb {

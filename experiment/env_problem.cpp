@@ -2,6 +2,8 @@
 
 #include "contenders/contender_registry.hpp"
 #include "environments/hazard_sets.hpp"
+#include "environments/obstacle_distance_field.hpp"
+#include "plants/plant_registry.hpp"
 
 namespace hb {
 namespace {
@@ -17,12 +19,13 @@ Vec toVec(const Point2& p) {
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec, const std::optional<VehicleSpec>& vehicle) {
   Problem p;
-  p.vehicle = vehicle.value_or(env.vehicle);
-  p.plant = makeVehicle(p.vehicle);
+  const VehicleSpec v = vehicle.value_or(env.vehicle);
+  p.contenderMap = std::make_shared<const EnvironmentSpec>(contenderMap(env, v));
+  p.vehicle = v;
   p.environment = MultiTargetEnvironment{
       env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
   ContenderContext ctx;
-  ctx.map = &env;
+  ctx.map = p.contenderMap.get();
   ctx.fields = &fields;
   ctx.targets = p.environment.targets;
   ctx.vehicle = p.vehicle;
@@ -33,16 +36,27 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   p.plannerSpec = std::move(b.plannerSpec);
   p.family = type->family();
   p.parameters = std::move(b.resolved);
-  p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);
+  attachPlant(p, v);
   for (const CriticalPoint& c : fields.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Vec s = toVec(c.position);
     p.saddles.push_back({s, std::make_shared<HyperplaneBoundary>(s, toVec(c.unstableDirection))});
   }
   if (!p.saddles.empty()) p.boundary = p.saddles.front().boundary;
-  p.hazards = {std::make_shared<CollisionSet>(fields.obstacles),
-               std::make_shared<WorkspaceExit>(env)};
+  // The body's clearance: the contender's field when it sees the map as it is, else the map's own
+  // obstacles for the vehicle's radius (the contender's are inflated by the look-ahead).
+  std::shared_ptr<const DistanceField> body = fields.obstacles;
+  if (p.realiser->inflation() > 0)
+    body = std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
+  p.hazards = {std::make_shared<CollisionSet>(body), std::make_shared<WorkspaceExit>(env)};
   return p;
+}
+
+EnvironmentSpec contenderMap(const EnvironmentSpec& env, const VehicleSpec& vehicle) {
+  makeVehicle(vehicle);  // its errors first
+  EnvironmentSpec m = env;
+  m.vehicleRadius += buildRealiser(vehicle)->inflation();
+  return m;
 }
 
 }  // namespace hb

@@ -19,8 +19,18 @@ namespace hb {
 // left-workspace terminal sets, and one decision boundary per saddle of the single-barrier V.
 // Throws ParameterError for a bad parameter and NotApplicable where the contender does not
 // apply (both UsageErrors).
+//
+// `fields` are those of the map as the contender sees it, buildMapFields(contenderMap(env,
+// vehicle)): with a look-ahead realiser its obstacles are inflated by the look-ahead distance l,
+// and the contender (its barrier, saddles, blades, planner) works on the inflated map, while the
+// collision and left-workspace sets are the body's on `env` itself.
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec,
                        const std::optional<VehicleSpec>& vehicle = std::nullopt);
+
+// The map as a contender on `vehicle` sees it: vehicle_radius grown by the realiser's
+// inflation (the look-ahead distance), the map itself otherwise. Throws UsageError for a vehicle
+// the plant registry refuses.
+EnvironmentSpec contenderMap(const EnvironmentSpec& env, const VehicleSpec& vehicle);
 
 }  // namespace hb

@@ -24,6 +24,7 @@ void validate(const NoiseSpec& spec) {
   if (spec.sigma > kMaxSigma)
     throw UsageError("--sigma: must be <= " + formatNumber(kMaxSigma) + " (got " +
                      formatNumber(spec.sigma) + ")");
+  for (const auto& [name, eps] : spec.channels) requireNonNegative("--" + name + "-eps", eps);
   if (spec.direction.size() > 0) {
     for (int i = 0; i < spec.direction.size(); ++i) requireFinite("--direction", spec.direction[i]);
     if (spec.direction.norm() == 0) throw UsageError("--direction: must be a non-zero vector");

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/noise_model.hpp"
@@ -16,6 +17,15 @@ struct NoiseSpec {
   double tau = 0.01;          // hold time (s) of uniform, gaussian, binary, mode-aware
   Vec direction;              // binary: unit direction; empty = the decision boundary's normal
   double sigma = -1.0;        // gaussian: standard deviation before clipping; <= 0 = eps / 2
+  // Bounds on the plant's further noise channels by name ("heading" in rad, "velocity" in m/s;
+  // plants/plant_type.hpp), uniform and held for tau like the random models; eps bounds the
+  // position part only.
+  std::vector<std::pair<std::string, double>> channels;
+  bool hasChannels() const {
+    for (const auto& c : channels)
+      if (c.second > 0) return true;
+    return false;
+  }
 };
 
 const std::vector<std::string>& noiseKinds();

@@ -6,8 +6,17 @@
 #include "contenders/contender_registry.hpp"
 #include "core/errors.hpp"
 #include "environments/map_limits.hpp"
+#include "plants/plant_registry.hpp"
+#include "plants/realised_controller.hpp"
 
 namespace hb {
+
+std::string vehicleFlag(const std::string& key) {
+  std::string f = "--" + key;
+  for (char& c : f)
+    if (c == '_') c = '-';
+  return f;
+}
 
 std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
   if (!(vehicle.maxSpeed >= 0) || !std::isfinite(vehicle.maxSpeed))
@@ -18,13 +27,49 @@ std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
     throw UsageError(
         "--max-speed: must be 0 (unbounded) or in [" + formatNumber(map_limits::kMinSpeed) + ", " +
         formatNumber(map_limits::kMaxSpeed) + "] m/s (got " + formatNumber(vehicle.maxSpeed) + ")");
-  return std::make_shared<SingleIntegrator>(2, vehicle.maxSpeed);
+  if (const auto why = checkVehicle(vehicle))
+    throw UsageError(vehicleFlag(why->first) + ": " + why->second);
+  return buildPlant(vehicle);
+}
+
+void attachPlant(Problem& p, const VehicleSpec& vehicle) {
+  p.vehicle = vehicle;
+  p.plant = makeVehicle(vehicle);
+  p.realiser = buildRealiser(vehicle);
+  p.workspaceController = p.controller;
+  p.workspaceSystem =
+      std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(2), p.workspaceController);
+  if (!p.realiser->isIdentity())
+    p.controller = std::make_shared<RealisedController>(p.workspaceController, p.realiser);
+  p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);
+}
+
+Vec Problem::decisionPoint(const Vec& x) const {
+  Vec z(2);
+  if (realiser && x.size() == plant->stateDim()) {
+    realiser->decisionPoint(x, z);
+    return z;
+  }
+  return x.head(std::min<Eigen::Index>(2, x.size()));
+}
+
+Vec Problem::startState(const Vec& z0) const {
+  double heading = 0.0;
+  if (vehicle.initialHeading) {
+    heading = *vehicle.initialHeading;
+  } else if (!environment.targets.empty()) {
+    const Vec* best = &environment.targets.front();
+    for (const Vec& t : environment.targets)
+      if ((t - z0).norm() < (*best - z0).norm()) best = &t;
+    const Vec d = *best - z0;
+    if (d.norm() > 0) heading = std::atan2(d[1], d[0]);
+  }
+  return realiser ? realiser->startState(z0, heading) : z0;
 }
 
 Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle) {
   Problem p;
-  p.vehicle = vehicle;
-  p.plant = makeVehicle(vehicle);
+  makeVehicle(vehicle);  // the vehicle's errors before the contender's
   p.environment = example51();
   const Vec origin = Vec::Zero(2);
   Vec e1 = Vec::Zero(2);
@@ -40,15 +85,16 @@ Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle) {
   p.controller = std::move(b.controller);
   p.family = type->family();
   p.parameters = std::move(b.resolved);
-  p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);
+  attachPlant(p, vehicle);
   return p;
 }
 
 std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) const {
   if (saddles.empty()) return boundary;
+  const Vec z = decisionPoint(start);
   const SaddleBoundary* best = &saddles.front();
   for (const SaddleBoundary& s : saddles)
-    if ((s.saddle - start).norm() < (best->saddle - start).norm()) best = &s;
+    if ((s.saddle - z).norm() < (best->saddle - z).norm()) best = &s;
   return best->boundary;
 }
 

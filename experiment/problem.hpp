@@ -12,10 +12,12 @@
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
 #include "core/terminal_set.hpp"
+#include "environments/environment_spec.hpp"
 #include "environments/multi_target_environment.hpp"
-#include "environments/vehicle_spec.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"
+#include "plants/realiser.hpp"
+#include "plants/vehicle_spec.hpp"
 
 namespace hb {
 
@@ -29,10 +31,20 @@ struct ControllerSpec {
 
 struct Problem {
   MultiTargetEnvironment environment;
-  VehicleSpec vehicle;                 // what `plant` was built from
-  std::shared_ptr<const Plant> plant;  // the vehicle every contender drives (x' = sat(u))
-  std::shared_ptr<const Controller> controller;
-  std::shared_ptr<const HybridSystem> system;
+  VehicleSpec vehicle;                 // what `plant` and `realiser` were built from
+  std::shared_ptr<const Plant> plant;  // the vehicle every contender drives
+  // How the contender's reference velocity becomes the plant's input; the identity on the
+  // single integrator, where `controller` is the contender itself.
+  std::shared_ptr<const Realiser> realiser;
+  std::shared_ptr<const Controller> controller;  // on the plant's state (RealisedController)
+  std::shared_ptr<const HybridSystem> system;    // the closed loop on the plant's state
+  // The contender as built, on the plane, and as a planar system (its C_c, D_c: what the
+  // mode-aware adversary aims at, in the decision point's coordinates).
+  std::shared_ptr<const Controller> workspaceController;
+  std::shared_ptr<const HybridSystem> workspaceSystem;
+  // The map as the contender sees it: obstacles inflated by the realiser's look-ahead distance
+  // (the map itself when that is 0). Null for the paper's examples.
+  std::shared_ptr<const EnvironmentSpec> contenderMap;
   std::shared_ptr<const DecisionBoundary> boundary;
   // Further terminal sets besides the goal (collision, left_workspace); hazards[0], if present,
   // is the collision set whose minimum along the arc is the trial's minimum clearance.
@@ -53,12 +65,26 @@ struct Problem {
   // The contender's parameters as used, defaults and map values resolved.
   std::vector<std::pair<std::string, std::string>> parameters;
 
-  // The decision boundary a trial from `start` is attacked at.
+  // The decision boundary a trial from `start` (a plant state) is attacked at: the one of the
+  // saddle nearest its decision point.
   std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;
+  // z = Z(x): the workspace point the contender decides from (m).
+  Vec decisionPoint(const Vec& x) const;
+  // The plant state at rest whose decision point is z0 (m), facing the vehicle's
+  // initial_heading, else the target nearest z0.
+  Vec startState(const Vec& z0) const;
 };
 
-// The single integrator with the vehicle's speed bound. Throws UsageError (naming --max-speed)
-// for a negative, non-finite or out-of-range bound.
+// Builds the plant and realiser of `vehicle` into `p` and wraps p.controller (the contender as
+// built) through the realiser. Throws UsageError naming the vehicle field as a command-line flag
+// (--max-speed, --max-turn-rate, ...) for a vehicle the plant registry refuses.
+void attachPlant(Problem& p, const VehicleSpec& vehicle);
+
+// The flag that sets a `vehicle:` key on the command line: max_turn_rate -> --max-turn-rate.
+std::string vehicleFlag(const std::string& key);
+
+// The vehicle's plant (plants/plant_registry.hpp). Throws UsageError (naming the flag, e.g.
+// --max-speed) for a vehicle the registry refuses or a speed bound out of range.
 std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle);
 
 // Example 5.1: x' = u in R^2, A_1 = (-1, 0), A_2 = (1, 0), V_i = |x - A_i|^2, M = {x_1 = 0}.

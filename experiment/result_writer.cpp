@@ -72,19 +72,14 @@ void appendNumber(std::string& s, double v) {
 }
 }  // namespace
 
-std::string arcCsv(const HybridArc& arc, int n) {
+std::string arcCsv(const HybridArc& arc, const Plant& plant) {
+  const int n = plant.stateDim(), np = plant.positionDim();
   std::string s = "t,j";
-  for (char v : {'x', 'q', 'y', 'e'}) {
-    if (v == 'q') {
-      s += ",q";
-      continue;
-    }
-    for (int i = 1; i <= n; ++i) {
-      s += ',';
-      s += v;
-      s += std::to_string(i);
-    }
-  }
+  for (int i = 0; i < n; ++i) s += "," + plant.componentName(i);
+  s += ",q";
+  for (const char* v : {"y", "e"})
+    for (int i = 0; i < n; ++i)
+      s += "," + (i < np ? v + std::to_string(i + 1) : v + ("_" + plant.componentName(i)));
   s += '\n';
   s.reserve(arc.samples().size() * (16 * (3 * n + 2)));
   for (const ArcSample& a : arc.samples()) {

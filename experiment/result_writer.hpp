@@ -14,8 +14,10 @@ namespace hb {
 
 void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
 
-// Columns t, j, x1..xn, q, y1..yn, e1..en; q 1-based.
-std::string arcCsv(const HybridArc& arc, int dimension);
+// Columns t, j, the state's components by name (Plant::componentName: x1, x2, then e.g. theta
+// or v1, v2), q, the measurement's (y1, y2, then y_theta, ...), the noise's (e1, e2, then
+// e_theta, ...); q 1-based. On the single integrator: t, j, x1, x2, q, y1, y2, e1, e2.
+std::string arcCsv(const HybridArc& arc, const Plant& plant);
 
 nlohmann::json vecJson(const Vec& v);
 

@@ -6,11 +6,11 @@
 #include <optional>
 #include <thread>
 
+#include "analysis/success_rate.hpp"
+#include "analysis/tolerance_search.hpp"
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "core/rng.hpp"
-#include "analysis/success_rate.hpp"
-#include "analysis/tolerance_search.hpp"
 
 namespace hb {
 

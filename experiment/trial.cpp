@@ -5,6 +5,9 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "core/terminal_set.hpp"
+#include "plants/plant_noise.hpp"
+#include "plants/plant_registry.hpp"
+#include "plants/realised_controller.hpp"
 
 namespace hb {
 
@@ -20,10 +23,11 @@ bool holdsNoise(const NoiseSpec& n) {
 }
 
 double noiseSwitchBound(const SimulationOptions& s, const NoiseSpec& n) {
-  if (holdsNoise(n)) return s.horizon / n.tau;
+  const double channels = n.hasChannels() ? s.horizon / n.tau : 0.0;
+  if (holdsNoise(n)) return s.horizon / n.tau + channels;
   // Measured on Example 5.1: sliding along M it switches every eps / 2 s (4000 in 2 s at 1e-3).
-  if (n.kind == "separatrix" && n.eps > 0) return 2 * s.horizon / n.eps;
-  return 0.0;
+  if (n.kind == "separatrix" && n.eps > 0) return 2 * s.horizon / n.eps + channels;
+  return channels;
 }
 
 double chatterEventBound(const SimulationOptions& s) {
@@ -36,6 +40,28 @@ double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n) {
 }
 
 namespace {
+
+std::string stateNamesText(const Problem& problem) {
+  std::string s;
+  for (int i = 0; i < problem.plant->stateDim(); ++i)
+    s += (i ? ", " : "") + problem.plant->componentName(i);
+  return s;
+}
+
+// Every named noise channel must be one of the plant's (a heading noise on a double integrator
+// is a mistake, not a no-op).
+void checkChannels(const Problem& problem, const NoiseSpec& noise) {
+  const std::vector<NoiseChannel> have = plantType(problem.vehicle).noiseChannels();
+  for (const auto& [name, eps] : noise.channels) {
+    bool found = false;
+    for (const NoiseChannel& c : have) found = found || c.name == name;
+    if (found) continue;
+    std::string known;
+    for (const NoiseChannel& c : have) known += (known.empty() ? "" : ", ") + c.name;
+    throw UsageError("--" + name + "-eps: the " + problem.vehicle.plant + " plant has no " + name +
+                     " (its noise channels: " + (known.empty() ? "none" : known) + ")");
+  }
+}
 
 std::string over(double value, double limit) {
   return formatNumber(value) + ", more than the limit " + limits::text(limit);
@@ -85,9 +111,11 @@ void checkWork(const Problem& problem, const TrialSpec& spec) {
 
 void validate(const Problem& problem, const TrialSpec& spec) {
   validate(spec.noise);
+  checkChannels(problem, spec.noise);
   if (spec.start.size() != problem.system->dimension())
     throw UsageError("--start: needs " + std::to_string(problem.system->dimension()) +
-                     " comma-separated numbers");
+                     " comma-separated numbers, the " + problem.vehicle.plant + " plant's state (" +
+                     stateNamesText(problem) + ")");
   for (int i = 0; i < spec.start.size(); ++i) requireFinite("--start", spec.start[i]);
   if (spec.mode < -1 || spec.mode >= problem.system->numModes())
     throw UsageError("--mode: must be between 1 and " + std::to_string(problem.system->numModes()) +
@@ -108,7 +136,8 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
   checkWork(problem, spec);
   if (problem.planning) {
-    const Point2 p(spec.start[0], spec.start[1]);
+    const Vec z = problem.decisionPoint(spec.start);
+    const Point2 p(z[0], z[1]);
     const PlanningContext& c = *problem.planning;
     if ((p.array() < c.lo.array()).any() || (p.array() > c.hi.array()).any())
       throw UsageError("--start: outside the map's bounds");
@@ -124,6 +153,19 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   }
 }
 
+std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec) {
+  const Vec z0 = problem.decisionPoint(spec.start);
+  auto workspace = makeNoise(spec.noise, problem.boundaryFor(spec.start), z0);
+  if (!problem.realiser || problem.realiser->isIdentity()) return workspace;
+  std::vector<PlantNoise::Channel> channels;
+  for (const NoiseChannel& c : plantType(problem.vehicle).noiseChannels())
+    for (const auto& [name, eps] : spec.noise.channels)
+      if (name == c.name) channels.push_back({c.first, c.count, eps});
+  return std::make_unique<PlantNoise>(std::move(workspace), problem.realiser,
+                                      problem.workspaceSystem, problem.plant->stateDim(),
+                                      std::move(channels), spec.noise.tau);
+}
+
 namespace {
 
 TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
@@ -136,9 +178,12 @@ TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   // A tracker per trial: the supervisor gives it its path at t = 0.
   auto tracker = std::make_shared<PathTracker>(problem.plannerSpec.tracker,
                                                TrackedPath({problem.planning->goal}));
-  const ClosedLoop loop(problem.plant, tracker);
+  std::shared_ptr<const Controller> driver = tracker;
+  if (!problem.realiser->isIdentity())
+    driver = std::make_shared<RealisedController>(tracker, problem.realiser);
+  const ClosedLoop loop(problem.plant, driver);
   PlanSupervisor supervisor(problem.planning, problem.plannerSpec, *tracker, spec.seed);
-  auto noise = makeNoise(spec.noise, problem.boundaryFor(spec.start), spec.start);
+  auto noise = makeTrialNoise(problem, spec);
   const Simulator sim(spec.simulation);
   r.sim = sim.run(loop, *noise, spec.start, 0, terminals, spec.seed, &supervisor);
   r.plan = supervisor.record();
@@ -155,7 +200,7 @@ TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
   const GoalBalls goal(problem.environment.targets, spec.goalRadius);
   std::vector<const TerminalSet*> terminals{&goal};
   for (const auto& h : problem.hazards) terminals.push_back(h.get());
-  auto noise = makeNoise(spec.noise, problem.boundaryFor(spec.start), spec.start);
+  auto noise = makeTrialNoise(problem, spec);
   const Simulator sim(spec.simulation);
   r.sim = sim.run(*problem.system, *noise, spec.start, r.initialMode, terminals, spec.seed);
   return r;

@@ -56,6 +56,11 @@ double chatterEventBound(const SimulationOptions& s);
 // the chattering limit only.)
 double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n);
 
+// The trial's noise model: the spec's model on the workspace (aimed at the decision point, at
+// the saddle nearest the start), wrapped with the plant's further channels (plants/
+// plant_noise.hpp) on plants other than the single integrator.
+std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec);
+
 // Thread-safe for concurrent calls on one const Problem. Planner contenders plan from the
 // measured y(0) inside the simulation (planning time is in result.plan, not in sim.t).
 TrialResult runTrial(const Problem& problem, const TrialSpec& spec);

@@ -12,7 +12,7 @@
 
 #include "analysis/tolerance_search.hpp"
 #include "core/outcome.hpp"
-#include "environments/vehicle_spec.hpp"
+#include "plants/vehicle_spec.hpp"
 #include "suite/suite_plan.hpp"
 #include "suite/trial_record.hpp"
 

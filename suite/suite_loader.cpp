@@ -10,9 +10,11 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "environments/map_limits.hpp"
+#include "environments/vehicle_reader.hpp"
 #include "environments/yaml_fields.hpp"
 #include "experiment/trial.hpp"
 #include "planners/planner_spec.hpp"
+#include "plants/plant_registry.hpp"
 #include "suite/suite_spec.hpp"
 
 namespace hb {
@@ -30,7 +32,6 @@ const std::vector<std::string> kTopKeys = {
     "noise",      "eps",       "trials",      "horizon",      "goal_radius", "max_jumps",
     "chattering", "tolerance", "arcs",        "vehicle",      "inapplicable"};
 const std::vector<std::string> kEnvKeys = {"name", "example", "file", "vehicle"};
-const std::vector<std::string> kVehicleKeys = {"max_speed"};
 const std::vector<std::string> kStartKeys = {"name",  "kind",    "names", "points", "radius",
                                              "count", "saddles", "size",  "margin", "environments"};
 const std::vector<std::string> kNoiseKeys = {"kind", "tau", "sigma", "threshold"};
@@ -152,16 +153,7 @@ SuiteEnvironment SuiteReader::environment(const Field& f) const {
 }
 
 VehicleSpec SuiteReader::vehicle(const Field& f) const {
-  const MapView view = map(f);
-  checkKeys(view, kVehicleKeys, "");
-  VehicleSpec v;
-  const Field speed = required(view, "max_speed");
-  v.maxSpeed = positive(speed);
-  if (v.maxSpeed < map_limits::kMinSpeed || v.maxSpeed > map_limits::kMaxSpeed)
-    fail(speed, "must be in [" + formatNumber(map_limits::kMinSpeed) + ", " +
-                    formatNumber(map_limits::kMaxSpeed) + "] m/s (got " + speed.node.Scalar() +
-                    ")");
-  return v;
+  return readVehicle(*this, f, true);
 }
 
 // One parameter's value (or, where the parameter allows a grid, list of values) as declared by
@@ -313,7 +305,14 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
 SuiteNoise SuiteReader::noise(const Field& f, double adversaryThreshold,
                               double randomThreshold) const {
   const MapView view = map(f);
-  checkKeys(view, kNoiseKeys, "");
+  // Besides the model's keys, NAME_eps for every noise channel of a registered plant (heading,
+  // velocity): whether the cell's plant has it is checked when the suite is planned.
+  std::vector<std::string> keys = kNoiseKeys;
+  for (const std::string& plant : PlantRegistry::global().names())
+    for (const NoiseChannel& c : PlantRegistry::global().find(plant)->noiseChannels())
+      if (std::find(keys.begin(), keys.end(), c.name + "_eps") == keys.end())
+        keys.push_back(c.name + "_eps");
+  checkKeys(view, keys, "");
   SuiteNoise n;
   n.line = f.line;
   const Field kindField = required(view, "kind");
@@ -326,6 +325,9 @@ SuiteNoise SuiteReader::noise(const Field& f, double adversaryThreshold,
   }
   if (const Field* t = view.find("tau")) n.spec.tau = positive(*t);
   if (const Field* s = view.find("sigma")) n.spec.sigma = positiveAtMost(*s, kMaxSigma);
+  for (std::size_t k = kNoiseKeys.size(); k < keys.size(); ++k)
+    if (const Field* c = view.find(keys[k]))
+      n.spec.channels.emplace_back(keys[k].substr(0, keys[k].size() - 4), nonNegative(*c));
   n.threshold = n.random() ? randomThreshold : adversaryThreshold;
   if (const Field* t = view.find("threshold")) {
     n.threshold = positive(*t);

@@ -1,6 +1,8 @@
 // Expansion of a suite into trial groups (see suite_plan.hpp).
 #include "suite/suite_plan.hpp"
 
+#include "plants/plant_registry.hpp"
+
 #include <algorithm>
 
 #include "contenders/contender_registry.hpp"
@@ -45,9 +47,11 @@ struct StartFilter {
   double goalRadius;
   bool operator()(const Vec& x) const {
     if (!problem->environment.region.contains(x)) return false;
-    if (!problem->hazards.empty() && problem->hazards[0]->value(x) <= clearance) return false;
+    // The hazards are the body's: checked at the start state whose decision point is x.
+    const Vec x0 = problem->startState(x);
+    if (!problem->hazards.empty() && problem->hazards[0]->value(x0) <= clearance) return false;
     for (std::size_t i = 1; i < problem->hazards.size(); ++i)  // e.g. outside a workspace disk
-      if (problem->hazards[i]->value(x) <= 0) return false;
+      if (problem->hazards[i]->value(x0) <= 0) return false;
     for (const Vec& t : problem->environment.targets)
       if ((x - t).norm() <= goalRadius) return false;
     return true;
@@ -211,19 +215,39 @@ std::string noiseReason(const TrialGroup& g) {
   return "";
 }
 
+// A noise entry's channel bounds (heading_eps, velocity_eps) must be channels of the cell's
+// plant: heading noise on a double integrator is the file's mistake, not a no-op.
+void checkNoiseChannels(const SuiteSpec& spec, const SuiteNoise& n, const Problem& p,
+                        const std::string& env) {
+  const std::vector<NoiseChannel> have = plantType(p.vehicle).noiseChannels();
+  for (const auto& [name, eps] : n.spec.channels) {
+    bool found = false;
+    std::string known;
+    for (const NoiseChannel& c : have) {
+      found = found || c.name == name;
+      known += (known.empty() ? "" : ", ") + c.name + "_eps (" + c.unit + ")";
+    }
+    if (!found)
+      failAt(spec, n.line, "noise[" + std::to_string(&n - spec.noise.data()) + "]." + name + "_eps",
+             "the " + p.vehicle.plant + " plant of '" + env + "' has no " + name +
+                 " (its channels: " + (known.empty() ? "none" : known) + ")");
+  }
+}
+
 // Every start of a group must be a valid trial start for its contender (e.g. outside the
 // planner's clearance margin); a bad named start or point is the suite file's error.
 void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
   for (const NamedPoint& s : g.starts) {
+    const Vec x0 = g.problem->startState(s.x);
     for (const auto& h : g.problem->hazards)
-      if (h->value(s.x) <= 0)
+      if (h->value(x0) <= 0)
         failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
                "start '" + s.name + "' (" + formatNumber(s.x[0]) + ", " + formatNumber(s.x[1]) +
                    ") on '" + g.env->spec->name + "' is " +
                    (h->outcome() == Outcome::kCollision ? "inside an obstacle"
                                                         : "outside the workspace"));
     TrialSpec t;
-    t.start = s.x;
+    t.start = x0;
     t.goalRadius = spec.goalRadius;
     t.simulation = spec.simulation;
     t.noise = g.noise->spec;
@@ -237,13 +261,25 @@ void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
   }
 }
 
-std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteEnvironment& e) {
+// The map and its fields as the cell's contenders see it: with a look-ahead realiser the
+// obstacles are inflated by the look-ahead distance (experiment/env_problem.hpp). The free-space
+// check of the target and the named starts is the map's own.
+std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteSpec& spec,
+                                                          const SuiteEnvironment& e) {
   auto d = std::make_unique<SuiteEnvironmentData>();
   d->spec = &e;
   if (e.example.empty()) {
     d->map = loadEnvironment(e.file);
     auto fields = std::make_shared<MapFields>(buildMapFields(*d->map));
     checkFreeSpace(*d->map, *fields);
+    EnvironmentSpec seen;
+    try {
+      seen = contenderMap(*d->map, vehicleOf(spec, *d));
+    } catch (const UsageError& err) {
+      failAt(spec, e.line, "environments." + e.name + ".vehicle", err.what());
+    }
+    if (seen.vehicleRadius != d->map->vehicleRadius)
+      fields = std::make_shared<MapFields>(buildMapFields(seen));
     d->fields = fields;
   }
   return d;
@@ -272,6 +308,7 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
       g.family = problem->family;
       g.problem = problem;
       g.starts = starts;
+      checkNoiseChannels(spec, n, *problem, env.spec->name);
       std::string reason = starts.empty() ? "the start set is empty on this map" : noiseReason(g);
       if (!reason.empty()) {
         plan.skipped.push_back({env.spec->name, c.name, s.name, n.spec.kind, reason});
@@ -295,7 +332,8 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
 SuitePlan planSuite(const SuiteSpec& spec) {
   SuitePlan plan;
   plan.spec = &spec;
-  for (const SuiteEnvironment& e : spec.environments) plan.envs.push_back(loadEnvironmentData(e));
+  for (const SuiteEnvironment& e : spec.environments)
+    plan.envs.push_back(loadEnvironmentData(spec, e));
   double trials = 0;
   for (const auto& env : plan.envs)
     for (const SuiteContender& c : spec.contenders) {

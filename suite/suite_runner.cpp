@@ -117,13 +117,24 @@ std::string arcPath(const TrialTask& t) {
       .string();
 }
 
+// A state's components separated by spaces, %.10g (a CSV field without commas).
+std::string stateText(const Vec& x) {
+  std::string s;
+  char buf[32];
+  for (int i = 0; i < x.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.10g", x[i]);
+    s += (i ? " " : "") + std::string(buf);
+  }
+  return s;
+}
+
 }  // namespace
 
 TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::path& dir) {
   const TrialGroup& g = *t.group;
   const NamedPoint& start = g.starts[static_cast<std::size_t>(t.start)];
   TrialSpec ts;
-  ts.start = start.x;
+  ts.start = g.problem->startState(start.x);
   ts.noise = g.noise->spec;
   ts.noise.eps = t.eps;
   ts.simulation = spec.simulation;
@@ -139,6 +150,9 @@ TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::p
   rec.startSet = g.startSet->name, rec.start = start.name, rec.noise = g.noise->spec.kind;
   rec.eps = t.eps, rec.index = t.index, rec.seed = t.seed;
   rec.x0 = start.x[0], rec.y0 = start.x[1];
+  rec.plant = g.problem->vehicle.plant;
+  rec.startState = stateText(ts.start);
+  rec.finalState = stateText(r.sim.x);
   rec.outcome = std::string(toString(r.sim.outcome));
   rec.success = r.sim.outcome == Outcome::kReached;
   rec.time = r.sim.t, rec.jumps = r.sim.j, rec.pathLength = r.sim.stats.pathLength;
@@ -153,7 +167,7 @@ TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::p
   if (t.recordArc) {
     const fs::path p = dir / arcPath(t);
     fs::create_directories(p.parent_path());
-    writeFileAtomically(p, arcCsv(r.sim.arc, 2));
+    writeFileAtomically(p, arcCsv(r.sim.arc, *g.problem->plant));
   }
   return rec;
 }

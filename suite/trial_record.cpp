@@ -49,8 +49,8 @@ const std::string& journalColumns() {
 
 TrialRecord parseRecord(const std::string& line) {
   const std::vector<std::string> f = split(line);
-  if (f.size() != 26)
-    throw std::invalid_argument("expected 26 fields, got " + std::to_string(f.size()));
+  if (f.size() != 29)
+    throw std::invalid_argument("expected 29 fields, got " + std::to_string(f.size()));
   TrialRecord r;
   r.env = f[0], r.contender = f[1], r.family = f[2], r.startSet = f[3], r.start = f[4];
   r.noise = f[5];
@@ -70,9 +70,10 @@ TrialRecord parseRecord(const std::string& line) {
   r.replans = f[20].empty() ? 0 : std::stoi(f[20]);
   r.homotopySwitches = f[21].empty() ? 0 : std::stoi(f[21]);
   r.planCapped = f[22] == "1";
-  r.planningTime = parseNum(f[23]);
-  r.simplificationTime = parseNum(f[24]);
-  r.wallTime = parseNum(f[25]);
+  r.plant = f[23], r.startState = f[24], r.finalState = f[25];
+  r.planningTime = parseNum(f[26]);
+  r.simplificationTime = parseNum(f[27]);
+  r.wallTime = parseNum(f[28]);
   return r;
 }
 
@@ -91,7 +92,7 @@ const std::string& trialColumns() {
   static const std::string c =
       "env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome,success,time,"
       "jumps,path_length,min_clearance,plan_status,plan_length,plan_states,replans,"
-      "homotopy_switches,plan_capped";
+      "homotopy_switches,plan_capped,plant,start_state,final_state";
   return c;
 }
 
@@ -110,6 +111,7 @@ std::string trialRow(const TrialRecord& r) {
                   std::to_string(r.replans) + "," + std::to_string(r.homotopySwitches) + "," +
                   (r.planCapped ? "1" : "0")
             : std::string(",,,,");
+  s += "," + r.plant + "," + r.startState + "," + r.finalState;
   return s;
 }
 

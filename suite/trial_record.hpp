@@ -21,7 +21,7 @@ struct TrialRecord {
   double eps = 0.0;
   int index = 0;
   std::uint64_t seed = 0;
-  double x0 = 0.0, y0 = 0.0;  // start (m)
+  double x0 = 0.0, y0 = 0.0;  // the start set's point (m): the decision point at t = 0
   std::string outcome;
   bool success = false;
   double time = 0.0;  // s: time to target when reached, else the final time
@@ -32,6 +32,9 @@ struct TrialRecord {
   double planLength = 0.0, planningTime = 0.0, simplificationTime = 0.0;
   int planStates = 0, replans = 0, homotopySwitches = 0;
   bool planCapped = false;  // a plan hit its wall-clock cap: this trial is not reproducible
+  std::string plant;        // the vehicle's plant (plants/plant_registry.hpp)
+  std::string startState;   // every component of the start state, space-separated
+  std::string finalState;   // every component of the final state, space-separated
   double wallTime = 0.0;    // s, the whole trial (planning and simulation)
 
   std::string key() const;  // as trialKey()

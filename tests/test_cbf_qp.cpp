@@ -528,7 +528,7 @@ TEST(CbfQpMaps, ReachesTheTargetOnPaperEx52FromEveryOffAxisStart) {
   const CbfMap m("paper_ex52");
   const Point2 xStar(1.0 - 1.0 / (20.0 * std::sqrt(2.0)), 0.0);
   for (const std::optional<VehicleSpec>& v :
-       {std::optional<VehicleSpec>{}, std::optional<VehicleSpec>{VehicleSpec{2.0}}}) {
+       {std::optional<VehicleSpec>{}, std::optional<VehicleSpec>{VehicleSpec::singleIntegrator(2.0)}}) {
     const Problem p = m.problem({}, v);
     for (const NamedStart& s : m.env.starts) {
       const TrialResult r = run(p, s.position);
@@ -546,7 +546,7 @@ TEST(CbfQpMaps, NeverCollidesOnClutterAndForest) {
   for (const char* name : {"clutter", "forest20"}) {
     const CbfMap m(name);
     for (const CbfQpParameters& par : {isotropic(1.0), full(1, 0, 4, 2)}) {
-      const Problem p = m.problem(par, VehicleSpec{2.0});
+      const Problem p = m.problem(par, VehicleSpec::singleIntegrator(2.0));
       for (const NamedStart& s : m.env.starts) {
         const TrialResult r = run(p, s.position, 30.0);
         EXPECT_NE(r.sim.outcome, Outcome::kCollision) << name << " " << s.name;

@@ -119,7 +119,7 @@ TEST(Vehicle, TheMapsBoundAppliesAndAContenderCannotExceedIt) {
   ControllerSpec s;
   s.kind = "single-barrier";
   EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s).vehicle.maxSpeed, 0.25);
-  EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s, VehicleSpec{2.0}).vehicle.maxSpeed, 2.0);
+  EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s, VehicleSpec::singleIntegrator(2.0)).vehicle.maxSpeed, 2.0);
   s.params.set("max_speed", 0.5);
   EXPECT_THROW(makeMapProblem(env, f, s), UsageError);
   s.params.set("max_speed", 0.1);  // slower than the vehicle: its own choice
@@ -133,7 +133,7 @@ TEST(Vehicle, TheMapsBoundAppliesAndAContenderCannotExceedIt) {
 // bounded and the unbounded runs jump at the same places to the same modes.
 TEST(Vehicle, SaturationKeepsThePathsTheJumpPointsAndTheModes) {
   const Map m("paper_ex52");
-  const Problem fast = m.problem("hybrid", {}), slow = m.problem("hybrid", VehicleSpec{0.3});
+  const Problem fast = m.problem("hybrid", {}), slow = m.problem("hybrid", VehicleSpec::singleIntegrator(0.3));
   int compared = 0;
   // Both initial modes: in the one whose blade lies on the start's side the flow runs into D_c
   // and jumps on the way.
@@ -197,7 +197,7 @@ TEST(Vehicle, AMeasurementInsideAnObstacleDrivesOutOfIt) {
   const Map m("sphere_world");
   const Vec center = v2(-3, 3.5);  // disk r = 0.5
   for (const char* kind : {"single-barrier", "hybrid"}) {
-    const Problem p = m.problem(kind, VehicleSpec{2.0});
+    const Problem p = m.problem(kind, VehicleSpec::singleIntegrator(2.0));
     for (double a = 0; a < 6.28; a += 0.5) {
       const Vec y = center + 0.3 * v2(std::cos(a), std::sin(a));
       for (int q = 0; q < p.controller->numModes() && q < 16; ++q) {

@@ -104,7 +104,7 @@ Command addSimulate(CLI::App& app) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const fs::path dir(*out);
-    writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, problem.system->dimension()));
+    writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, *problem.plant));
     nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
                                    o->controller.kind, o->trial, r);
     if (lp.env)

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "experiment/env_problem.hpp"
+#include "plants/plant_registry.hpp"
 
 namespace hb {
 
@@ -18,13 +19,73 @@ void addProblemOptions(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--gamma", o.hysteresis.gamma, "Flow-set level gamma > 0 (Assumption 4.2)")
       ->capture_default_str();
-  app.add_option("--max-speed", o.vehicle.maxSpeed,
-                 "Vehicle speed bound |x'| <= V (m/s) for every contender; 0 = unbounded "
-                 "(default: the map's vehicle, else unbounded)");
+  addVehicleOptions(app, o);
   addPlannerOptions(app, o.planner);
   app.add_option("--param", o.params,
                  "A contender parameter NAME=VALUE (repeatable; `hybridbench contenders` lists "
                  "them)");
+}
+
+void addVehicleOptions(CLI::App& app, CommonOptions& o) {
+  VehicleSpec& v = o.vehicle;
+  app.add_option("--plant", v.plant,
+                 "Vehicle dynamics: " + PlantRegistry::global().namesText() +
+                     " (default: the map's, else single_integrator)");
+  app.add_option("--max-speed", v.maxSpeed,
+                 "Vehicle speed bound |x'| <= V (m/s) for every contender; 0 = unbounded "
+                 "(default: the map's vehicle, else unbounded)");
+  app.add_option("--max-turn-rate", v.maxTurnRate,
+                 "unicycle: |omega| bound (rad/s); 0 = unbounded");
+  app.add_flag("--forward-only", o.forwardOnly, "unicycle: v >= 0 (no reversing)");
+  app.add_option("--max-accel", v.maxAccel, "double_integrator: |a| bound (m/s^2); 0 = unbounded");
+  app.add_option("--realiser", v.realiser,
+                 "How a contender drives the plant: unicycle look_ahead | heading; "
+                 "double_integrator velocity_tracking");
+  app.add_option("--look-ahead", v.lookAhead,
+                 "unicycle look_ahead realiser: distance l of the steered point (m)");
+  app.add_option("--heading-gain", v.headingGain, "unicycle heading realiser: k_omega (1/s)");
+  app.add_option("--velocity-gain", v.velocityGain,
+                 "double_integrator velocity tracking: k_v (1/s)");
+  app.add_option("--initial-heading", o.initialHeading,
+                 "unicycle: heading at t = 0 for named and saddle starts (rad; default: facing "
+                 "the target)");
+}
+
+std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptions& o,
+                                          const VehicleSpec& base) {
+  VehicleSpec v = base;
+  bool any = false;
+  const auto given = [&](const char* flag) {
+    const bool g = cmd.get_option_no_throw(flag) != nullptr && cmd.count(flag) > 0;
+    any = any || g;
+    return g;
+  };
+  if (given("--plant")) {
+    // Another plant: its own defaults, not the map plant's settings.
+    if (o.vehicle.plant != base.plant) v = VehicleSpec{}, v.maxSpeed = base.maxSpeed;
+    v.plant = o.vehicle.plant;
+  }
+  if (given("--max-speed")) v.maxSpeed = o.vehicle.maxSpeed;
+  if (given("--max-turn-rate")) v.maxTurnRate = o.vehicle.maxTurnRate;
+  if (given("--forward-only")) v.reverse = false;
+  if (given("--max-accel")) v.maxAccel = o.vehicle.maxAccel;
+  if (given("--realiser")) v.realiser = o.vehicle.realiser;
+  if (given("--look-ahead")) v.lookAhead = o.vehicle.lookAhead;
+  if (given("--heading-gain")) v.headingGain = o.vehicle.headingGain;
+  if (given("--velocity-gain")) v.velocityGain = o.vehicle.velocityGain;
+  if (given("--initial-heading")) v.initialHeading = o.initialHeading;
+  if (!any) return std::nullopt;
+  // A flag the plant does not read (--max-accel on a unicycle) is refused, not ignored.
+  std::vector<std::string> keys;
+  for (const char* k : {"max_turn_rate", "max_accel", "realiser", "look_ahead", "heading_gain",
+                        "velocity_gain", "initial_heading"})
+    if (cmd.count(vehicleFlag(k)) > 0) keys.push_back(k);
+  if (cmd.count("--forward-only") > 0) keys.push_back("reverse");
+  if (const auto why = checkVehicle(v, keys))
+    throw UsageError((why->first == "reverse" ? std::string("--forward-only")
+                                              : vehicleFlag(why->first)) +
+                     ": " + why->second);
+  return v;
 }
 
 void addPlannerOptions(CLI::App& app, PlannerSpec& p) {
@@ -69,6 +130,12 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--direction", o.direction, "Binary noise direction D1,D2 (default: across M)");
   app.add_option("--sigma", o.sigma, "Gaussian sigma before clipping, > 0 (default eps/2)");
+  for (const std::string& plant : PlantRegistry::global().names())
+    for (const NoiseChannel& c : PlantRegistry::global().find(plant)->noiseChannels())
+      if (!o.channelEps.count(c.name))
+        app.add_option(
+            "--" + c.name + "-eps", o.channelEps[c.name],
+            "Noise bound on the plant's " + c.name + " (" + c.unit + "), uniform, held for tau");
   app.add_option("--seed", o.seed, "Seed of every random draw, an integer in [0, 2^64-1]")
       ->capture_default_str();
   app.add_option("--horizon", s.horizon,
@@ -284,6 +351,9 @@ void finishTrialOptions(CommonOptions& o, const Problem& problem) {
     throw UsageError("--jump-policy: unknown '" + o.jumpPolicy + "' (known: least, random)");
   requirePositive("--event-tol", s.eventTolerance);
   if (!o.direction.empty()) o.noise.direction = parseVector("--direction", o.direction);
+  o.noise.channels.clear();
+  for (const auto& [name, eps] : o.channelEps)
+    if (eps) o.noise.channels.emplace_back(name, *eps);
   o.trial.noise = o.noise;
   o.trial.start = o.resolvedStart ? *o.resolvedStart : parseVector("--start", o.start);
   if (o.mode < 0 || (o.modeGiven && o.mode == 0))

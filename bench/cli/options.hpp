@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -17,12 +18,18 @@ namespace hb {
 
 struct CommonOptions {
   std::string example = "5.1";
-  std::string env;  // environment file; overrides --example
-  ControllerSpec controller;  // --controller and, after contenderSpec(), the parameters set
+  std::string env;                  // environment file; overrides --example
+  ControllerSpec controller;        // --controller and, after contenderSpec(), the parameters set
   HysteresisParameters hysteresis;  // --mu, --lambda, --gamma (hybrid)
   PlannerSpec planner;              // --plan-time ... --track-gain (ompl:*)
   std::vector<std::string> params;  // --param NAME=VALUE, any contender's parameter
-  VehicleSpec vehicle;  // --max-speed; when not given, the map's vehicle
+  // --plant, --max-speed, --max-turn-rate, ... (addVehicleOptions); the flags given override the
+  // map's vehicle (resolveVehicle).
+  VehicleSpec vehicle;
+  std::optional<double> initialHeading;  // --initial-heading (rad)
+  bool forwardOnly = false;              // --forward-only: unicycle v >= 0
+  // --NAME-eps for every noise channel of a registered plant (heading, velocity), when given.
+  std::map<std::string, std::optional<double>> channelEps;
   std::string start = "0.0005,1";
   std::optional<Vec> resolvedStart;  // set when --start named a start of the map
   int mode = 0;                      // 1-based on the command line; 0 = the controller's choice
@@ -38,6 +45,14 @@ struct CommonOptions {
 };
 
 void addProblemOptions(CLI::App& app, CommonOptions& o);
+// The vehicle flags, one per `vehicle:` key (plants/vehicle_spec.hpp): --plant, --max-speed,
+// --max-turn-rate, --forward-only, --max-accel, --realiser, --look-ahead, --heading-gain,
+// --velocity-gain, --initial-heading.
+void addVehicleOptions(CLI::App& app, CommonOptions& o);
+// `base` (the map's vehicle, or the default single integrator) with every vehicle flag given on
+// `cmd` applied; nullopt when none is given.
+std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptions& o,
+                                          const VehicleSpec& base);
 void addTrialOptions(CLI::App& app, CommonOptions& o);
 // --plan-time, --plan-iterations, --objective, --[no-]simplify, --clearance-margin,
 // --plan-resolution, --path-spacing, --replan-period, --lookahead, --track-speed, --track-gain.

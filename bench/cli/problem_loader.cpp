@@ -4,6 +4,7 @@
 
 #include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
+#include "experiment/env_problem.hpp"
 
 namespace hb {
 
@@ -12,7 +13,8 @@ LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
   contenderSpec(cmd, o);
   try {
     if (o.env.empty()) {
-      lp.problem = makeExample(o.example, o.controller, o.vehicle);
+      lp.problem =
+          makeExample(o.example, o.controller, resolveVehicle(cmd, o, {}).value_or(VehicleSpec{}));
       return lp;
     }
     try {
@@ -20,10 +22,12 @@ LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
     } catch (const EnvironmentError& e) {
       throw UsageError(e.what());
     }
-    const MapFields fields = buildMapFields(*lp.env);
+    MapFields fields = buildMapFields(*lp.env);
     checkFreeSpace(*lp.env, fields);
-    std::optional<VehicleSpec> vehicle;
-    if (cmd.count("--max-speed") > 0) vehicle = o.vehicle;
+    const std::optional<VehicleSpec> vehicle = resolveVehicle(cmd, o, lp.env->vehicle);
+    // A look-ahead realiser's contender sees the map with inflated obstacles.
+    const EnvironmentSpec seen = contenderMap(*lp.env, vehicle.value_or(lp.env->vehicle));
+    if (seen.vehicleRadius != lp.env->vehicleRadius) fields = buildMapFields(seen);
     lp.problem = makeMapProblem(*lp.env, fields, o.controller, vehicle);
   } catch (const UsageError&) {
     rethrowForCommandLine(std::current_exception());
@@ -41,11 +45,13 @@ Vec resolveStart(const LoadedProblem& lp, const std::string& text) {
       if (s.name == text) {
         Vec v(2);
         v << s.position.x(), s.position.y();
-        return v;
+        return lp.problem.startState(v);
       }
   for (const NamedPoint& s : saddleStarts(lp.problem))
-    if (s.name == text) return s.x;
-  throw UsageError("--start: '" + text + "' is neither X1,X2 nor a start of this map");
+    if (s.name == text) return lp.problem.startState(s.x);
+  throw UsageError("--start: '" + text + "' is neither the plant's state (" +
+                   std::to_string(lp.problem.plant->stateDim()) +
+                   " comma-separated numbers) nor a start of this map");
 }
 
 }  // namespace hb

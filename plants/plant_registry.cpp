@@ -1,0 +1,105 @@
+#include "plants/plant_registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "plants/builtin_plants.hpp"
+
+namespace hb {
+
+PlantRegistry& PlantRegistry::global() {
+  static PlantRegistry* r = [] {
+    auto* reg = new PlantRegistry;
+    registerSingleIntegrator(*reg);
+    registerUnicycle(*reg);
+    registerDoubleIntegrator(*reg);
+    return reg;
+  }();
+  return *r;
+}
+
+void PlantRegistry::add(std::shared_ptr<const PlantType> type) {
+  if (!type || find(type->name()))
+    throw std::invalid_argument("PlantRegistry: null or duplicate plant");
+  types_.push_back(std::move(type));
+}
+
+const PlantType* PlantRegistry::find(const std::string& name) const {
+  for (const auto& t : types_)
+    if (t->name() == name) return t.get();
+  return nullptr;
+}
+
+std::vector<std::string> PlantRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& t : types_) n.push_back(t->name());
+  return n;
+}
+
+std::string PlantRegistry::namesText() const {
+  std::string s;
+  for (const auto& t : types_) s += (s.empty() ? "" : ", ") + t->name();
+  return s;
+}
+
+VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>& presentKeys) {
+  const PlantType* t = PlantRegistry::global().find(v.plant);
+  if (!t)
+    return std::make_pair(std::string("plant"), "unknown plant '" + v.plant + "' (known: " +
+                                                    PlantRegistry::global().namesText() + ")");
+  const std::vector<std::string> keys = t->keys();
+  for (const std::string& k : presentKeys) {
+    if (k == "plant" || k == "max_speed") continue;
+    if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
+    std::string known = "plant, max_speed";
+    for (const std::string& o : keys) known += ", " + o;
+    return std::make_pair(
+        k, "the " + v.plant + " plant has no such setting (it reads: " + known + ")");
+  }
+  if (!(v.maxSpeed >= 0) || !std::isfinite(v.maxSpeed))
+    return std::make_pair(std::string("max_speed"), std::string("must be a finite number >= 0"));
+  return t->check(v);
+}
+
+const PlantType& plantType(const VehicleSpec& v) {
+  if (auto why = checkVehicle(v)) throw std::invalid_argument(why->first + ": " + why->second);
+  return *PlantRegistry::global().find(v.plant);
+}
+
+std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v) {
+  return plantType(v).plant(v);
+}
+
+std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v) {
+  return plantType(v).realiser(v);
+}
+
+VehicleProblem PlantType::check(const VehicleSpec& v) const {
+  if (v.realiser.empty()) return std::nullopt;
+  const std::vector<std::string> r = realisers();
+  if (std::find(r.begin(), r.end(), v.realiser) != r.end()) return std::nullopt;
+  std::string known;
+  for (const std::string& o : r) known += (known.empty() ? "" : ", ") + o;
+  return std::make_pair(std::string("realiser"), "unknown realiser '" + v.realiser + "' for the " +
+                                                     name() + " plant (known: " + known + ")");
+}
+
+}  // namespace hb
+
+namespace hb {
+
+VehicleProblem checkVehicleNumber(const std::string& key, double value, bool zeroMeansUnbounded) {
+  if (zeroMeansUnbounded && value == 0.0) return std::nullopt;
+  if (std::isfinite(value) && value >= vehicle_limits::kMinBound &&
+      value <= vehicle_limits::kMaxBound)
+    return std::nullopt;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "must be %sin [%g, %g] (got %.10g)",
+                zeroMeansUnbounded ? "0 (unbounded) or " : "", vehicle_limits::kMinBound,
+                vehicle_limits::kMaxBound, value);
+  return std::make_pair(key, std::string(buf));
+}
+
+}  // namespace hb

@@ -1,0 +1,45 @@
+// PlantRegistry: every PlantType by name. The suite loader, the map loader (`vehicle:` blocks),
+// the command line (`--plant`) and `hybridbench plants` read it; nothing above it switches on a
+// plant's name. Built-in plants register in plant_registry.cpp; a test or an embedding program
+// may add its own with PlantRegistry::global().add().
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plants/plant_type.hpp"
+
+namespace hb {
+
+class PlantRegistry {
+ public:
+  static PlantRegistry& global();
+  // Throws std::invalid_argument for a duplicate name.
+  void add(std::shared_ptr<const PlantType> type);
+  const PlantType* find(const std::string& name) const;  // nullptr if unknown
+  std::vector<std::string> names() const;                // registration order
+  // "single_integrator, unicycle, double_integrator"
+  std::string namesText() const;
+
+ private:
+  std::vector<std::shared_ptr<const PlantType>> types_;
+};
+
+// The plant's type, or a refusal naming the field: ("plant", "unknown plant 'X' (known: ...)"),
+// or a key the plant does not read, or the type's own check. `presentKeys` are the `vehicle:`
+// keys the spec was read from (empty: not from a file, no key check).
+VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>& presentKeys = {});
+
+// The spec's plant and realiser; throw std::invalid_argument for a spec checkVehicle refuses.
+std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v);
+std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v);
+const PlantType& plantType(const VehicleSpec& v);
+
+// The bounds every plant's `vehicle:` block may give (m/s, rad/s, m/s^2, m, 1/s).
+namespace vehicle_limits {
+inline constexpr double kMinBound = 1e-3;
+inline constexpr double kMaxBound = 1e3;
+}  // namespace vehicle_limits
+
+}  // namespace hb

@@ -1,0 +1,57 @@
+// PlantType: one kind of vehicle dynamics the suite can run every workspace contender on - its
+// name in `vehicle: {plant: NAME}` and `--plant NAME`, the `vehicle:` keys it reads, its
+// realisers (the first is its default), the plant and realiser built from a VehicleSpec, and the
+// noise channels its state has besides the position (a heading in rad, a velocity in m/s). One
+// file per plant (plants/*_plant.cpp) and one line in plant_registry.cpp; plants/README.md.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/plant.hpp"
+#include "plants/realiser.hpp"
+#include "plants/vehicle_spec.hpp"
+
+namespace hb {
+
+// Noise on state components other than the position: `NAME_eps` in a suite's noise entry (and
+// `--NAME-eps` on the command line) bounds it, in `unit`, on components [first, first + count).
+struct NoiseChannel {
+  std::string name;  // "heading", "velocity"
+  std::string unit;  // "rad", "m/s"
+  int first = 2;
+  int count = 1;
+};
+
+// A refusal of a vehicle: the `vehicle:` key at fault and why.
+using VehicleProblem = std::optional<std::pair<std::string, std::string>>;
+
+class PlantType {
+ public:
+  virtual ~PlantType() = default;
+  virtual std::string name() const = 0;
+  virtual std::string summary() const = 0;
+  // `vehicle:` keys besides `plant` and `max_speed` (which every plant reads).
+  virtual std::vector<std::string> keys() const { return {}; }
+  virtual std::vector<std::string> realisers() const = 0;  // the first is the default
+  virtual std::vector<NoiseChannel> noiseChannels() const { return {}; }
+  // Names of the state components, as result files write them.
+  virtual std::vector<std::string> stateNames() const = 0;
+  // Plant-specific checks of a spec whose plant is this one (ranges, realiser names).
+  virtual VehicleProblem check(const VehicleSpec& v) const;
+  virtual std::shared_ptr<const Plant> plant(const VehicleSpec& v) const = 0;
+  virtual std::shared_ptr<const Realiser> realiser(const VehicleSpec& v) const = 0;
+};
+
+}  // namespace hb
+
+namespace hb {
+
+// A bound or gain of a `vehicle:` block: finite and in [1e-3, 1e3] (plants/plant_registry.hpp's
+// vehicle_limits), or 0 where `zeroMeansUnbounded`.
+VehicleProblem checkVehicleNumber(const std::string& key, double value, bool zeroMeansUnbounded);
+
+}  // namespace hb
