@@ -16,7 +16,7 @@
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/vehicle_spec.hpp"
+#include "plants/vehicle_spec.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"
 

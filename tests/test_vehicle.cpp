@@ -94,7 +94,7 @@ TEST(SingleIntegrator, SaturatesRadiallyAndKeepsTheDirection) {
 // Single barrier, hybrid and plan-and-track on one map and one bounded vehicle: none is faster.
 TEST(Vehicle, EveryContenderObeysTheSpeedBound) {
   const Map m("paper_ex52");
-  const VehicleSpec slow{0.5};
+  const VehicleSpec slow = VehicleSpec::singleIntegrator(0.5);
   for (const char* kind : {"single-barrier", "hybrid", "ompl:RRTConnect"}) {
     const Problem p = m.problem(kind, slow);
     const TrialResult r = runTrial(p, zeroNoise(v2(0.0, -0.01), 40.0));
