@@ -215,23 +215,31 @@ std::string noiseReason(const TrialGroup& g) {
   return "";
 }
 
-// A noise entry's channel bounds (heading_eps, velocity_eps) must be channels of the cell's
-// plant: heading noise on a double integrator is the file's mistake, not a no-op.
-void checkNoiseChannels(const SuiteSpec& spec, const SuiteNoise& n, const Problem& p,
-                        const std::string& env) {
+// A noise entry's channel bounds (heading_eps, velocity_eps) apply to the cells whose plant has
+// the channel: one entry serves a suite of unicycles and double integrators alike.
+NoiseSpec cellNoise(const SuiteNoise& n, const Problem& p) {
+  NoiseSpec out = n.spec;
+  out.channels.clear();
   const std::vector<NoiseChannel> have = plantType(p.vehicle).noiseChannels();
-  for (const auto& [name, eps] : n.spec.channels) {
-    bool found = false;
-    std::string known;
-    for (const NoiseChannel& c : have) {
-      found = found || c.name == name;
-      known += (known.empty() ? "" : ", ") + c.name + "_eps (" + c.unit + ")";
+  for (const auto& c : n.spec.channels)
+    for (const NoiseChannel& h : have)
+      if (h.name == c.first) out.channels.push_back(c);
+  return out;
+}
+
+// A channel bound that no cell's plant has is a mistake in the file (velocity_eps on a suite of
+// unicycles), not a no-op.
+void checkNoiseChannels(const SuiteSpec& spec, const SuitePlan& plan) {
+  for (std::size_t i = 0; i < spec.noise.size(); ++i)
+    for (const auto& [name, eps] : spec.noise[i].spec.channels) {
+      bool used = false;
+      for (const TrialGroup& g : plan.groups)
+        for (const auto& c : g.noiseSpec.channels) used = used || c.first == name;
+      if (!used)
+        failAt(spec, spec.noise[i].line, "noise[" + std::to_string(i) + "]." + name + "_eps",
+               "no plant of the suite's cells has a " + name +
+                   " (unicycles have heading, double integrators velocity)");
     }
-    if (!found)
-      failAt(spec, n.line, "noise[" + std::to_string(&n - spec.noise.data()) + "]." + name + "_eps",
-             "the " + p.vehicle.plant + " plant of '" + env + "' has no " + name +
-                 " (its channels: " + (known.empty() ? "none" : known) + ")");
-  }
 }
 
 // Every start of a group must be a valid trial start for its contender (e.g. outside the
@@ -250,7 +258,7 @@ void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
     t.start = x0;
     t.goalRadius = spec.goalRadius;
     t.simulation = spec.simulation;
-    t.noise = g.noise->spec;
+    t.noise = g.noiseSpec;
     try {
       validate(*g.problem, t);
     } catch (const UsageError& e) {
@@ -308,7 +316,7 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
       g.family = problem->family;
       g.problem = problem;
       g.starts = starts;
-      checkNoiseChannels(spec, n, *problem, env.spec->name);
+      g.noiseSpec = cellNoise(n, *problem);
       std::string reason = starts.empty() ? "the start set is empty on this map" : noiseReason(g);
       if (!reason.empty()) {
         plan.skipped.push_back({env.spec->name, c.name, s.name, n.spec.kind, reason});
@@ -346,6 +354,7 @@ SuitePlan planSuite(const SuiteSpec& spec) {
       }
       addGroups(spec, *env, c, problem, plan, trials);
     }
+  checkNoiseChannels(spec, plan);
   return plan;
 }
 

@@ -135,7 +135,7 @@ TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& t, const fs::p
   const NamedPoint& start = g.starts[static_cast<std::size_t>(t.start)];
   TrialSpec ts;
   ts.start = g.problem->startState(start.x);
-  ts.noise = g.noise->spec;
+  ts.noise = g.noiseSpec;
   ts.noise.eps = t.eps;
   ts.simulation = spec.simulation;
   ts.simulation.recordArc = t.recordArc;

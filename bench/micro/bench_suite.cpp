@@ -41,7 +41,7 @@ void BM_Suite_BareTrial(benchmark::State& state) {
     const TrialTask& t = s.tasks[i++ % s.tasks.size()];
     TrialSpec ts;
     ts.start = t.group->starts[static_cast<std::size_t>(t.start)].x;
-    ts.noise = t.group->noise->spec;
+    ts.noise = t.group->noiseSpec;
     ts.noise.eps = t.eps;
     ts.simulation = s.spec.simulation;
     ts.goalRadius = s.spec.goalRadius;
