@@ -10,6 +10,7 @@
 #include "controllers/blade_hybrid_controller.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
+#include "tests/sanitizer_build.hpp"
 
 namespace hb {
 namespace {
@@ -126,12 +127,20 @@ namespace {
 
 // Every map shipped in environments/maps/ admits the hybrid construction, and from each of its
 // named starts the hybrid controller reaches the target without noise and without collision.
+// Under the sanitizers (tests/sanitizer_build.hpp) on three maps that take every branch: a valid
+// construction run from its starts (paper_ex52, hysteresis_rl) and the refusal for a minimum of V
+// (u_trap); the refusal for a trap found by simulation runs there on notch_trap and forest20 in
+// tests/test_trap_search.cpp. forest20 alone is most of this test's cost.
 TEST(BladeHybrid, RunsOnEveryShippedMap) {
+  testing::noteReducedSweep("maps paper_ex52, hysteresis_rl, u_trap");
   int maps = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (entry.path().extension() != ".yaml") continue;
     ++maps;
+    if (!testing::sweptHere(entry.path().stem().string(),
+                            {"paper_ex52", "hysteresis_rl", "u_trap"}))
+      continue;
     const EnvironmentSpec env = loadEnvironment(entry.path().string());
     const MapFields f = buildMapFields(env);
     const HybridValidity v = checkHybridConstruction(env, f);

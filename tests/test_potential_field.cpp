@@ -22,6 +22,7 @@
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
+#include "tests/sanitizer_build.hpp"
 
 namespace hb {
 namespace {
@@ -138,8 +139,11 @@ TEST(PotentialFieldTrap, CriticalPointFinderFindsTheLocalMinimumInTheU) {
 // A 5 x 17 grid of starts in front of the U's mouth (x in [-1, 1], y in [-4, 4], step 0.5),
 // no noise, 2 m/s: the starts that enter the pocket's basin stay at the local minimum (timeout
 // within 1e-3 m of it), the others reach the target; so the success rate is strictly between
-// 0 and 1. Measured: 14 of 85 reach (16.5 %).
+// 0 and 1. Measured: 14 of 85 reach (16.5 %). Under the sanitizers (tests/sanitizer_build.hpp)
+// every second row and column (3 x 9 starts, step 1 m): the same simulations on fewer starts.
 TEST(PotentialFieldTrap, StartGridSucceedsOnlyInPartAndFailuresEndAtTheMinimum) {
+  testing::noteReducedSweep("3 x 9 of the 5 x 17 starts");
+  const int stride = testing::sweepSize(1, 2);
   const EnvironmentSpec env = map("u_trap");
   const PotentialField u(env.target, env.obstacles, env.vehicleRadius, {});
   Eigen::Vector2d trap(0, 0);
@@ -148,8 +152,8 @@ TEST(PotentialFieldTrap, StartGridSucceedsOnlyInPartAndFailuresEndAtTheMinimum) 
   ASSERT_TRUE(inPocket(trap));
   const auto c = makePotentialField(env, {});
   int reached = 0, n = 0;
-  for (int i = 0; i <= 4; ++i) {
-    for (int k = 0; k <= 16; ++k) {
+  for (int i = 0; i <= 4; i += stride) {
+    for (int k = 0; k <= 16; k += stride) {
       const Vec x0 = v2(-1 + 0.5 * i, -4 + 0.5 * k);
       const SimulationResult r = run(env, c, x0, 30.0);
       ++n;

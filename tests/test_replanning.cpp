@@ -15,6 +15,7 @@
 #include "core/simulator.hpp"
 #include "environments/environment_loader.hpp"
 #include "planners/homotopy.hpp"
+#include "tests/sanitizer_build.hpp"
 #include "tests/test_systems.hpp"
 
 using namespace hb;
@@ -138,7 +139,14 @@ int side(const std::vector<Point2>& path) {
 // plans marked switched, and it equals the number of changes of the side at which consecutive
 // plans pass the disk (recomputed from the recorded paths, independently of the winding
 // numbers). The counts are printed: they are the finding reported in planners/README.md.
+// Under the sanitizers (tests/sanitizer_build.hpp) from 5 of the 9 starts (the saddle and +-10 mm
+// along and across) with seed 1 only: the same supervisor, planner and homotopy code on fewer
+// repetitions (30 trials instead of 108).
 TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
+  hb::testing::noteReducedSweep("5 of the 9 saddle starts, seed 1 only");
+  const int startsPerSide = hb::testing::sweepSize(2, 1);
+  const std::vector<std::uint64_t> seeds =
+      hb::testing::sweepSize<std::vector<std::uint64_t>>({1, 2}, {1});
   const EnvironmentSpec env =
       loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
   const MapFields fields = buildMapFields(env);
@@ -150,9 +158,9 @@ TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
     cs.params.set("replan_period", 0.1);
     const Problem p = makeMapProblem(env, fields, cs);
     int totalSwitches = 0, trials = 0, reached = 0, zeroNoiseSwitches = 0;
-    for (const NamedPoint& s : saddleStarts(p))
+    for (const NamedPoint& s : saddleStarts(p, 0.01, startsPerSide))
       for (const char* noise : {"zero", "binary", "separatrix"})
-        for (std::uint64_t seed : {1, 2}) {
+        for (std::uint64_t seed : seeds) {
           TrialSpec t;
           t.start = s.x;
           t.noise.kind = noise;

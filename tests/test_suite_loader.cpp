@@ -15,6 +15,7 @@
 #include "environments/yaml_fields.hpp"
 #include "suite/suite_plan.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/sanitizer_build.hpp"
 
 namespace hb {
 namespace {
@@ -208,8 +209,12 @@ TEST(SuitePlanLimits, APathSpacingTooFineForTheMapIsTheSuitesError) {
   }
 }
 
+// Under the sanitizers (tests/sanitizer_build.hpp) the smoke suite only: planning paper.yaml runs
+// the same loader and planner on every shipped map (the full critical-point searches are its cost).
 TEST(SuitePlanLimits, TheShippedSuitesAreWithinTheLimits) {
+  testing::noteReducedSweep("smoke.yaml only");
   for (const char* name : {"smoke.yaml", "paper.yaml"}) {
+    if (!testing::sweptHere(name, {"smoke.yaml"})) continue;
     const SuiteSpec spec = loadSuite(std::string(HB_SOURCE_DIR) + "/bench/suites/" + name);
     const SuitePlan plan = planSuite(spec);
     EXPECT_FALSE(plan.groups.empty()) << name;

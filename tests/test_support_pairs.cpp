@@ -14,6 +14,7 @@
 
 #include "environments/obstacle_distance.hpp"
 #include "environments/support_pairs.hpp"
+#include "tests/sanitizer_build.hpp"
 
 namespace hb {
 namespace {
@@ -101,8 +102,13 @@ void expectSame(const std::vector<SupportMeeting>& a, const std::vector<SupportM
   }
 }
 
+// Under the sanitizers (tests/sanitizer_build.hpp) on the first random map only (both radii and
+// widths): the brute force's O(n^2) FCL queries are the cost, the second map repeats them.
 TEST(SupportPairs, SameAsEveryPairOnRandomMaps) {
-  for (const std::uint64_t seed : {1u, 2u}) {
+  testing::noteReducedSweep("random map seed 1 only");
+  const std::vector<std::uint64_t> seeds =
+      testing::sweepSize<std::vector<std::uint64_t>>({1u, 2u}, {1u});
+  for (const std::uint64_t seed : seeds) {
     for (const double r : {0.0, 0.05}) {
       EnvironmentSpec env = randomMap(seed, 60, 6);
       env.vehicleRadius = r;

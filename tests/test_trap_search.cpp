@@ -14,6 +14,7 @@
 #include "cli_run.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
+#include "tests/sanitizer_build.hpp"
 
 namespace hb {
 namespace {
@@ -70,12 +71,18 @@ TEST(TrapSearch, TheExecutableRefusesTheTrapInOneLine) {
 const std::set<std::string> kKnownTrapped = {"forest20"};
 const std::set<std::string> kRefusedBeforeTheSearch = {"u_trap"};
 
+// Under the sanitizers (tests/sanitizer_build.hpp) on paper_ex52 (one pair), sphere_world (several
+// pairs, double flips), forest20 (the known traps) and u_trap (skipped): every branch of the loop.
 TEST(TrapSearch, EveryShippedMapPasses) {
+  testing::noteReducedSweep("maps paper_ex52, sphere_world, forest20, u_trap");
   int maps = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (entry.path().extension() != ".yaml") continue;
     ++maps;
+    if (!testing::sweptHere(entry.path().stem().string(),
+                            {"paper_ex52", "sphere_world", "forest20", "u_trap"}))
+      continue;
     const EnvironmentSpec env = loadEnvironment(entry.path().string());
     if (kRefusedBeforeTheSearch.count(env.name)) continue;
     const MapFields f = buildMapFields(env);
