@@ -50,6 +50,11 @@ struct StartFilter {
     // The hazards are the body's: checked at the start state whose decision point is x.
     const Vec x0 = problem->startState(x);
     if (!problem->hazards.empty() && problem->hazards[0]->value(x0) <= clearance) return false;
+    // The decision point too, in the contender's map (obstacles inflated by the look-ahead l:
+    // the body's clearance at x less l).
+    const double l = problem->realiser ? problem->realiser->inflation() : 0.0;
+    if (l > 0 && !problem->hazards.empty() && problem->hazards[0]->value(x) - l <= clearance)
+      return false;
     for (std::size_t i = 1; i < problem->hazards.size(); ++i)  // e.g. outside a workspace disk
       if (problem->hazards[i]->value(x0) <= 0) return false;
     for (const Vec& t : problem->environment.targets)
