@@ -12,6 +12,7 @@ void registerBuiltinContenders(ContenderRegistry& r) {
   r.add(potentialFieldContender());
   r.add(avoidanceHybridContender());
   registerOmplContenders(r);
+  registerOmplControlContenders(r);
 }
 
 }  // namespace hb

@@ -2,6 +2,7 @@
 // plans a path on the map's FCL validity checker once per trial (or every replan_period s), and
 // a pure-pursuit tracker drives the vehicle along it (planners/). Sucan, Moll, Kavraki, "The Open
 // Motion Planning Library", IEEE RAM 2012, and each planner's own paper (planners/README.md).
+// Also the parameters and build every plan-and-track contender shares (builtin_contenders.hpp).
 #include "contenders/builtin_contenders.hpp"
 #include "core/limits.hpp"
 #include "planners/path_tracker.hpp"
@@ -9,7 +10,47 @@
 namespace hb {
 namespace {
 
-std::vector<ParameterSpec> plannerParameters() {
+class OmplContender final : public ContenderType {
+ public:
+  explicit OmplContender(std::string planner) : planner_(std::move(planner)) {}
+  std::string name() const override { return "ompl:" + planner_; }
+  std::string family() const override { return "ompl"; }
+  std::string summary() const override {
+    return "OMPL " + planner_ + " path on the FCL validity checker, tracked by pure pursuit";
+  }
+  std::string source() const override {
+    return "Sucan, Moll, Kavraki, The Open Motion Planning Library, IEEE RAM 2012";
+  }
+  const std::vector<ParameterSpec>& parameters() const override {
+    static const std::vector<ParameterSpec> p = planAndTrackParameters(true);
+    return p;
+  }
+  std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (!c.map)
+      return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
+    return std::nullopt;
+  }
+  std::string irreproducible() const override {
+    if (planner_ == "PRM" || planner_ == "PRMstar" || planner_ == "BITstar")
+      return "planner " + planner_ +
+             " is not reproducible under a seed (see planners/README.md); suites need "
+             "reproducible trials";
+    return "";
+  }
+  double startClearance(const Parameters& p) const override { return p.number("clearance_margin"); }
+  ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
+    PlannerSpec ps = planAndTrackSpec(p, true);
+    ps.name = planner_;
+    return buildPlanAndTrack(c, p, std::move(ps));
+  }
+
+ private:
+  std::string planner_;
+};
+
+}  // namespace
+
+std::vector<ParameterSpec> planAndTrackParameters(bool geometric) {
   const PlannerSpec d;
   ParameterSpec iterations =
       atMost(atLeast(integerParameter("plan_iterations", static_cast<double>(d.iterationBudget),
@@ -19,12 +60,10 @@ std::vector<ParameterSpec> plannerParameters() {
   iterations.requiredInSuites =
       "required for planner contenders (a plan stopped by its wall-clock budget depends on the "
       "machine's load)";
-  return {
+  std::vector<ParameterSpec> p = {
       atMost(above(realParameter("plan_time", "s", d.timeBudget, "wall-clock cap of one plan"), 0),
              limits::kMaxPlanTime),
       iterations,
-      choiceParameter("objective", {"length", "clearance"}, d.objective, "optimisation objective"),
-      boolParameter("simplify", d.simplify, "simplify the planned path"),
       atLeast(realParameter("clearance_margin", "m", d.clearanceMargin,
                             "added to the vehicle radius for the validity check"),
               0),
@@ -43,83 +82,54 @@ std::vector<ParameterSpec> plannerParameters() {
                           "tracker speed where the vehicle is unbounded and max_speed is 0"),
             0),
   };
+  if (geometric)
+    p.insert(p.begin() + 2, {choiceParameter("objective", {"length", "clearance"}, d.objective,
+                                             "optimisation objective"),
+                             boolParameter("simplify", d.simplify, "simplify the planned path")});
+  return p;
 }
 
-class OmplContender final : public ContenderType {
- public:
-  explicit OmplContender(std::string planner) : planner_(std::move(planner)) {}
-  std::string name() const override { return "ompl:" + planner_; }
-  std::string family() const override { return "ompl"; }
-  std::string summary() const override {
-    return "OMPL " + planner_ + " path on the FCL validity checker, tracked by pure pursuit";
-  }
-  std::string source() const override {
-    return "Sucan, Moll, Kavraki, The Open Motion Planning Library, IEEE RAM 2012";
-  }
-  const std::vector<ParameterSpec>& parameters() const override {
-    static const std::vector<ParameterSpec> p = plannerParameters();
-    return p;
-  }
-  std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (!c.map)
-      return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
-    return std::nullopt;
-  }
-  std::string irreproducible() const override {
-    if (planner_ == "PRM" || planner_ == "PRMstar" || planner_ == "BITstar")
-      return "planner " + planner_ +
-             " is not reproducible under a seed (see planners/README.md); suites need "
-             "reproducible trials";
-    return "";
-  }
-  double startClearance(const Parameters& p) const override { return p.number("clearance_margin"); }
-  ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
-    PlannerSpec ps = spec(p);
-    // The tracker drives at the contender's own limit, else at the vehicle's bound; track_speed
-    // only where the vehicle is unbounded.
-    if (const double own = ownSpeedLimit(p, c.vehicle); own > 0) ps.tracker.maxSpeed = own;
-    auto ctx = std::make_shared<PlanningContext>(makePlanningContext(*c.map, c.fields->obstacles));
-    const double extent = ctx->extent();
-    if (extent > 0 && ps.pathSpacing > 0 &&
-        extent / ps.pathSpacing > limits::kMaxPathStatesPerExtent)
-      throw ParameterError("path_spacing",
-                           "extent / spacing = " + formatNumber(extent / ps.pathSpacing) +
-                               " tracked states per extent, more than the limit " +
-                               limits::text(limits::kMaxPathStatesPerExtent));
-    const double d = ctx->obstacles->clearance(ctx->goal).distance;
-    if (d <= ps.clearanceMargin)
-      throw ParameterError("clearance_margin",
-                           "the target of " + (c.map->file.empty() ? c.map->name : c.map->file) +
-                               " is in collision for the planner (clearance " + formatNumber(d) +
-                               " <= margin " + formatNumber(ps.clearanceMargin) + ")");
-    ContenderBuild b;
-    b.planning = ctx;
-    b.plannerSpec = ps;
-    b.controller = std::make_shared<PathTracker>(ps.tracker, TrackedPath({ctx->goal}));
-    return b;
-  }
-
- private:
-  PlannerSpec spec(const Parameters& p) const {
-    PlannerSpec s;
-    s.name = planner_;
-    s.timeBudget = p.number("plan_time");
-    s.iterationBudget = static_cast<long>(p.number("plan_iterations"));
+PlannerSpec planAndTrackSpec(const Parameters& p, bool geometric) {
+  PlannerSpec s;
+  s.timeBudget = p.number("plan_time");
+  s.iterationBudget = static_cast<long>(p.number("plan_iterations"));
+  if (geometric) {
     s.objective = p.choice("objective");
     s.simplify = p.flag("simplify");
-    s.clearanceMargin = p.number("clearance_margin");
-    s.resolution = p.number("resolution");
-    s.pathSpacing = p.number("path_spacing");
-    s.replanPeriod = p.number("replan_period");
-    s.tracker.lookahead = p.number("lookahead");
-    s.tracker.gain = p.number("tracker_gain");
-    s.tracker.maxSpeed = p.number("track_speed");
-    return s;
   }
-  std::string planner_;
-};
+  s.clearanceMargin = p.number("clearance_margin");
+  s.resolution = p.number("resolution");
+  s.pathSpacing = p.number("path_spacing");
+  s.replanPeriod = p.number("replan_period");
+  s.tracker.lookahead = p.number("lookahead");
+  s.tracker.gain = p.number("tracker_gain");
+  s.tracker.maxSpeed = p.number("track_speed");
+  return s;
+}
 
-}  // namespace
+ContenderBuild buildPlanAndTrack(const ContenderContext& c, const Parameters& p, PlannerSpec ps) {
+  // The tracker drives at the contender's own limit, else at the vehicle's bound; track_speed
+  // only where the vehicle is unbounded.
+  if (const double own = ownSpeedLimit(p, c.vehicle); own > 0) ps.tracker.maxSpeed = own;
+  auto ctx = std::make_shared<PlanningContext>(makePlanningContext(*c.map, c.fields->obstacles));
+  const double extent = ctx->extent();
+  if (extent > 0 && ps.pathSpacing > 0 && extent / ps.pathSpacing > limits::kMaxPathStatesPerExtent)
+    throw ParameterError("path_spacing",
+                         "extent / spacing = " + formatNumber(extent / ps.pathSpacing) +
+                             " tracked states per extent, more than the limit " +
+                             limits::text(limits::kMaxPathStatesPerExtent));
+  const double d = ctx->obstacles->clearance(ctx->goal).distance;
+  if (d <= ps.clearanceMargin)
+    throw ParameterError("clearance_margin",
+                         "the target of " + (c.map->file.empty() ? c.map->name : c.map->file) +
+                             " is in collision for the planner (clearance " + formatNumber(d) +
+                             " <= margin " + formatNumber(ps.clearanceMargin) + ")");
+  ContenderBuild b;
+  b.planning = ctx;
+  b.plannerSpec = ps;
+  b.controller = std::make_shared<PathTracker>(ps.tracker, TrackedPath({ctx->goal}));
+  return b;
+}
 
 void registerOmplContenders(ContenderRegistry& r) {
   for (const std::string& planner : plannerNames()) r.add(std::make_shared<OmplContender>(planner));

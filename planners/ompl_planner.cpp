@@ -30,6 +30,7 @@
 #include <ompl/util/Console.h>
 
 #include "core/rng.hpp"
+#include "planners/plan_budget.hpp"
 
 namespace hb {
 namespace ob = ompl::base;
@@ -195,44 +196,6 @@ ob::OptimizationObjectivePtr makeObjective(const ob::SpaceInformationPtr& si,
   return multi;
 }
 
-// A polyline with duplicate points removed and every segment cut to <= spacing.
-std::vector<Point2> interpolate(const std::vector<Point2>& in, double spacing) {
-  std::vector<Point2> out;
-  for (const Point2& p : in) {
-    if (!out.empty() && (p - out.back()).norm() < 1e-9) continue;
-    if (!out.empty()) {
-      const Point2 a = out.back();
-      const int n = static_cast<int>(std::ceil((p - a).norm() / spacing));
-      for (int k = 1; k < n; ++k) out.push_back(a + (p - a) * (static_cast<double>(k) / n));
-    }
-    out.push_back(p);
-  }
-  return out;
-}
-
-// Evaluated by the planner once per iteration: counts, and stops at the iteration budget (as
-// ompl::base::IterationTerminationCondition(N): the first N + 1 evaluations pass) or at the
-// wall-clock cap, recording which. The clock is read every 32 evaluations (it costs more than a
-// cheap planner iteration on a VM). Relaxed atomics without read-modify-write: PRM's
-// solution-checking thread evaluates it too (a lost count there only adds to PRM's documented
-// nondeterminism), and single-threaded planners pay no locked instruction.
-struct Budget {
-  long limit = 0;
-  Clock::time_point deadline;
-  std::atomic<long> calls{0};
-  std::atomic<bool> capHit{false};
-  bool operator()() {
-    const long n = calls.load(std::memory_order_relaxed);
-    calls.store(n + 1, std::memory_order_relaxed);
-    if (limit > 0 && n > limit) return true;
-    if (capHit.load(std::memory_order_relaxed)) return true;
-    if (n % 32 != 0) return false;
-    if (Clock::now() < deadline) return false;
-    capHit = true;
-    return true;
-  }
-};
-
 }  // namespace
 
 const char* toString(PlanStatus s) {
@@ -276,6 +239,20 @@ PlanningContext makePlanningContext(const EnvironmentSpec& env,
 bool isValidPoint(const PlanningContext& ctx, const PlannerSpec& spec, const Point2& p) {
   if ((p.array() < ctx.lo.array()).any() || (p.array() > ctx.hi.array()).any()) return false;
   return ctx.obstacles->clearance(p).distance > spec.clearanceMargin;
+}
+
+std::vector<Point2> interpolatePolyline(const std::vector<Point2>& in, double spacing) {
+  std::vector<Point2> out;
+  for (const Point2& p : in) {
+    if (!out.empty() && (p - out.back()).norm() < 1e-9) continue;
+    if (!out.empty()) {
+      const Point2 a = out.back();
+      const int n = static_cast<int>(std::ceil((p - a).norm() / spacing));
+      for (int k = 1; k < n; ++k) out.push_back(a + (p - a) * (static_cast<double>(k) / n));
+    }
+    out.push_back(p);
+  }
+  return out;
 }
 
 double polylineLength(const std::vector<Point2>& path) {
@@ -388,11 +365,8 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Point
     return r;
   }
   const OmplSetup o = makeOmplSetup(ctx, spec, start, seed);
-  Budget budget;
-  budget.limit = spec.iterationBudget;
   const auto t0 = Clock::now();
-  budget.deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(spec.timeBudget));
+  PlanBudget budget(spec.iterationBudget, spec.timeBudget);
   const ob::PlannerStatus status =
       o.planner->solve(ob::PlannerTerminationCondition([&budget] { return budget(); }));
   r.planningTime = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -408,10 +382,8 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Point
   og::PathGeometric path = *o.pdef->getSolutionPath()->as<og::PathGeometric>();
   if (spec.simplify) {
     SeededSimplifier simplifier(o.si, o.pdef->getGoal(), deriveSeed(seed, kSimplifierStream));
-    Budget cap;
     const auto s0 = Clock::now();
-    cap.deadline = s0 + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(spec.timeBudget));
+    PlanBudget cap(0, spec.timeBudget);
     simplifier.simplify(path, ob::PlannerTerminationCondition([&cap] { return cap(); }));
     r.simplificationTime = std::chrono::duration<double>(Clock::now() - s0).count();
     r.timeCapHit = r.timeCapHit || cap.capHit;
@@ -421,7 +393,7 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Point
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     points.push_back(pointOf(path.getState(i)));
   const double spacing = spec.pathSpacing > 0 ? spec.pathSpacing : 0.01 * ctx.extent();
-  r.path = interpolate(points, spacing);
+  r.path = interpolatePolyline(points, spacing);
   if (r.path.size() < 2) r.path.push_back(r.path.back());
   r.pathLength = polylineLength(r.path);
   r.minClearance = pathClearance(*ctx.obstacles, r.path, 0.1 * spec.resolution * ctx.extent());

@@ -72,6 +72,10 @@ double pathClearance(const DistanceField& field, const std::vector<Point2>& path
 
 double polylineLength(const std::vector<Point2>& path);
 
+// The polyline with consecutive duplicate points removed and every segment cut into equal
+// pieces of <= spacing (m): the path as the tracker follows it.
+std::vector<Point2> interpolatePolyline(const std::vector<Point2>& in, double spacing);
+
 // The OMPL objects plan() uses, exposed for the wrapper-overhead benchmark and plan-bench: a
 // seeded space information with the validity checker set up, a problem definition with start,
 // goal and objective, and a seeded planner by name.

@@ -1,9 +1,11 @@
 #include "planners/plan_supervisor.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "core/rng.hpp"
 #include "planners/homotopy.hpp"
+#include "planners/ompl_control_planner.hpp"
 
 namespace hb {
 
@@ -23,10 +25,20 @@ std::vector<Point2> remainingPath(const PathTracker& tracker, const Point2& y, i
   return rest;
 }
 
+PlanResult PlanSupervisor::planFrom(const Vec& y, std::uint64_t seed) const {
+  const Point2 p(y[0], y[1]);
+  if (spec_.family == PlannerFamily::kGeometric) return plan(*ctx_, spec_, p, seed);
+  // A control plan starts from the whole measured unicycle state; a planar measurement (a
+  // plant without heading) faces the goal.
+  const Point2 d = ctx_->goal - p;
+  const double theta = y.size() > 2 ? y[2] : std::atan2(d.y(), d.x());
+  return planControl(*ctx_, spec_, UnicycleState(p.x(), p.y(), theta), seed).result;
+}
+
 Supervisor::Action PlanSupervisor::onEvent(double t, const Vec& /*x*/, const Vec& y, int q) {
   const int k = static_cast<int>(record_.plans.size());
   const Point2 start(y[0], y[1]);
-  PlanSummary s{t, start, plan(*ctx_, spec_, start, planSeed(trialSeed_, k)), false};
+  PlanSummary s{t, start, planFrom(y, planSeed(trialSeed_, k)), false};
   const PlanResult& r = s.result;
   record_.planningTime += r.planningTime;
   record_.simplificationTime += r.simplificationTime;

@@ -5,6 +5,8 @@
 // Outcome::kNoPlan; a failed replan keeps the current path. Each new plan is compared with the
 // rest of the path it replaces (from y's projection on, see planners/homotopy.hpp): a change of
 // homotopy class is a switch. Plan seeds: deriveSeed(trialSeed, 100 + k) for the k-th plan.
+// The spec's family picks the planner: a geometric plan starts from y's position, a control
+// plan (planners/ompl_control_planner.hpp) from the measured unicycle state (y[0], y[1], y[2]).
 #pragma once
 
 #include <cstdint>
@@ -53,6 +55,7 @@ class PlanSupervisor final : public Supervisor {
   static std::uint64_t planSeed(std::uint64_t trialSeed, int k);
 
  private:
+  PlanResult planFrom(const Vec& y, std::uint64_t seed) const;
   std::shared_ptr<const PlanningContext> ctx_;
   PlannerSpec spec_;
   PathTracker& tracker_;

@@ -25,18 +25,30 @@ void requirePositive(const char* option, double v) {
   require(std::isfinite(v) && v > 0, option, "must be > 0 (got " + number(v) + ")");
 }
 
-}  // namespace
-
-const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names = {"RRTConnect", "RRT", "RRTstar", "InformedRRTstar",
-                                                 "BITstar",    "FMT", "PRM",     "PRMstar",
-                                                 "LazyPRMstar"};
-  return names;
+// The control family's own fields.
+void validateControl(const PlannerSpec& spec) {
+  const UnicycleBounds& b = spec.unicycle;
+  requirePositive("--max-speed", b.maxSpeed);
+  requirePositive("--max-turn-rate", b.maxTurnRate);
+  require(b.minSpeed == 0 || b.minSpeed == -b.maxSpeed, "--reverse",
+          "the least speed must be 0 or -max_speed (got " + number(b.minSpeed) + ")");
+  require(std::isfinite(spec.goalTolerance) && spec.goalTolerance >= 0, "--goal-tolerance",
+          "must be >= 0 (got " + number(spec.goalTolerance) + ")");
 }
 
-std::string plannerNameList() {
+}  // namespace
+
+const std::vector<std::string>& plannerNames(PlannerFamily family) {
+  static const std::vector<std::string> geometric = {
+      "RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "BITstar",
+      "FMT",        "PRM", "PRMstar", "LazyPRMstar"};
+  static const std::vector<std::string> control = {"RRT", "KPIECE1", "SST"};
+  return family == PlannerFamily::kControl ? control : geometric;
+}
+
+std::string plannerNameList(PlannerFamily family) {
   std::string s;
-  for (const std::string& n : plannerNames()) {
+  for (const std::string& n : plannerNames(family)) {
     if (!s.empty()) s += ", ";
     s += n;
   }
@@ -44,11 +56,11 @@ std::string plannerNameList() {
 }
 
 void validate(const PlannerSpec& spec) {
-  const auto& names = plannerNames();
+  const auto& names = plannerNames(spec.family);
   std::string known = "unknown planner '";
   known += spec.name;
   known += "' (known: ";
-  known += plannerNameList();
+  known += plannerNameList(spec.family);
   known += ")";
   require(std::find(names.begin(), names.end(), spec.name) != names.end(), "--controller", known);
   requirePositive("--plan-time", spec.timeBudget);
@@ -69,6 +81,7 @@ void validate(const PlannerSpec& spec) {
   requirePositive("--lookahead", spec.tracker.lookahead);
   requirePositive("--track-speed", spec.tracker.maxSpeed);
   requirePositive("--track-gain", spec.tracker.gain);
+  if (spec.family == PlannerFamily::kControl) validateControl(spec);
 }
 
 }  // namespace hb
