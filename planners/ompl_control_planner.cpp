@@ -219,10 +219,14 @@ ob::PlannerPtr makeControlPlanner(const std::string& name, const oc::SpaceInform
     k->setGoalBias(kKpieceGoalBias);
     return k;
   }
-  auto sst = std::make_shared<Seeded<oc::SST>>(si, s);
-  sst->setSelectionRadius(kSstSelection * extent);
-  sst->setPruningRadius(kSstPruning * extent);
-  return sst;
+  if (name == "SST") {
+    auto sst = std::make_shared<Seeded<oc::SST>>(si, s);
+    sst->setSelectionRadius(kSstSelection * extent);
+    sst->setPruningRadius(kSstPruning * extent);
+    return sst;
+  }
+  throw std::invalid_argument("--controller: unknown control planner '" + name +
+                              "' (known: " + plannerNameList(PlannerFamily::kControl) + ")");
 }
 
 oc::SpaceInformationPtr makeControlSpaceInformation(const PlanningContext& ctx,
@@ -259,7 +263,7 @@ void readSolution(oc::PathControl path, ControlPlanResult& r) {
 
 // The tracked path: the trajectory's positions, then the goal itself where the straight segment
 // to it is clear (the goal ball is the planner's; the tracker's rest point is the goal, as in
-// the geometric family), interpolated to the path spacing.
+// the geometric family; else the path ends in the ball), interpolated to the path spacing.
 void trackedPath(const PlanningContext& ctx, const PlannerSpec& spec, ControlPlanResult& r) {
   std::vector<Point2> points;
   for (const UnicycleState& s : r.states) points.emplace_back(s[0], s[1]);
