@@ -15,30 +15,6 @@
 namespace hb {
 namespace {
 
-// BRIDGE until the lead's VehicleSpec (plant, max_turn_rate, reverse) is merged: the fields where
-// they exist, else the single integrator's.
-template <class V>
-std::string plantOf(const V& v) {
-  if constexpr (requires { v.plant; })
-    return v.plant;
-  else
-    return "single_integrator";
-}
-template <class V>
-double turnRateOf(const V& v) {
-  if constexpr (requires { v.maxTurnRate; })
-    return v.maxTurnRate;
-  else
-    return 0.0;
-}
-template <class V>
-bool reverseOf(const V& v) {
-  if constexpr (requires { v.reverse; })
-    return v.reverse;
-  else
-    return true;
-}
-
 std::vector<ParameterSpec> controlParameters() {
   const PlannerSpec d;
   std::vector<ParameterSpec> p = planAndTrackParameters(false);
@@ -70,9 +46,9 @@ class OmplControlContender final : public ContenderType {
   std::optional<std::string> applies(const ContenderContext& c) const override {
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
-    if (plantOf(c.vehicle) != "unicycle")
+    if (c.vehicle.plant != "unicycle")
       return "the OMPL control planners plan for the unicycle's dynamics; the vehicle is a " +
-             plantOf(c.vehicle) + " (set vehicle: {plant: unicycle})";
+             c.vehicle.plant + " (set vehicle: {plant: unicycle})";
     return std::nullopt;
   }
   // Measured (tests/test_ompl_control.cpp): every control planner is single-threaded with all
@@ -90,8 +66,8 @@ class OmplControlContender final : public ContenderType {
     // plan_turn_rate: the planner needs finite control bounds.
     UnicycleBounds& u = b.plannerSpec.unicycle;
     u.maxSpeed = b.plannerSpec.tracker.maxSpeed;
-    u.minSpeed = reverseOf(c.vehicle) ? -u.maxSpeed : 0.0;
-    const double w = turnRateOf(c.vehicle);
+    u.minSpeed = c.vehicle.reverse ? -u.maxSpeed : 0.0;
+    const double w = c.vehicle.maxTurnRate;
     u.maxTurnRate = w > 0 && std::isfinite(w) ? w : p.number("plan_turn_rate");
     return b;
   }

@@ -258,6 +258,39 @@ TEST(OmplControl, ContendersAreRegisteredReproducibleAndRefuseOtherPlants) {
   }
 }
 
+TEST(OmplControl, ContenderPlansWithTheUnicyclesBounds) {
+  // On a unicycle the contender builds a control spec with the vehicle's bounds: the speed the
+  // tracker drives at, v >= 0 without reverse, and plan_turn_rate where the turn rate is
+  // unbounded.
+  const Map m = loadMap("paper_ex52");
+  ContenderContext c;
+  c.map = &m.env;
+  c.fields = &m.fields;
+  c.vehicle.plant = "unicycle";
+  c.vehicle.maxSpeed = 2.0;
+  c.vehicle.reverse = false;
+  ParameterValues v;
+  v.set("plan_turn_rate", 3.0);
+  const ContenderBuild a = buildContender("ompl-control:SST", v, c);
+  EXPECT_EQ(a.plannerSpec.family, PlannerFamily::kControl);
+  EXPECT_EQ(a.plannerSpec.name, "SST");
+  EXPECT_EQ(a.plannerSpec.unicycle.minSpeed, 0.0);
+  EXPECT_EQ(a.plannerSpec.unicycle.maxSpeed, 2.0);
+  EXPECT_EQ(a.plannerSpec.unicycle.maxTurnRate, 3.0);
+  c.vehicle.reverse = true;
+  c.vehicle.maxTurnRate = 5.0;
+  v.set("max_speed", 1.5);
+  const ContenderBuild b = buildContender("ompl-control:RRT", v, c);
+  EXPECT_EQ(b.plannerSpec.unicycle.minSpeed, -1.5);
+  EXPECT_EQ(b.plannerSpec.unicycle.maxSpeed, 1.5);
+  EXPECT_EQ(b.plannerSpec.unicycle.maxTurnRate, 5.0);
+  EXPECT_NO_THROW(validate(b.plannerSpec));
+  // The geometric planners' objective does not apply to a control path.
+  ParameterValues bad;
+  bad.setChoice("objective", "length");
+  EXPECT_THROW(buildContender("ompl-control:RRT", bad, c), ParameterError);
+}
+
 // Not a check: the success counts and planning times of planners/README.md (run with
 // --gtest_also_run_disabled_tests --gtest_filter='*SuccessRates'; about a minute).
 TEST(OmplControl, DISABLED_SuccessRates) {
