@@ -86,7 +86,7 @@ double trialCost(const SuiteSpec& spec, const TrialGroup& g) {
   const NoiseSpec& noise = g.noise->spec;
   if (heldNoise(noise.kind) && noise.tau > 0)
     cost += kPerNoiseSwitch * flowCost(g) * duration / noise.tau;
-  if (g.family == "ompl") {
+  if (g.family == "ompl" || g.family == "ompl-control") {
     const PlannerSpec& p = g.problem->plannerSpec;
     const double plans = 1.0 + (p.replanPeriod > 0 ? duration / p.replanPeriod : 0.0);
     const double plan = stopsAtFirstSolution(p.name) ? kPerFeasiblePlan

@@ -327,7 +327,7 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
         plan.skipped.push_back({env.spec->name, c.name, s.name, n.spec.kind, reason});
         continue;
       }
-      g.repeats = (n.random() || g.family == "ompl") ? spec.trials : 1;
+      g.repeats = (n.random() || g.problem->planning) ? spec.trials : 1;  // planners draw
       trials += plannedTrials(spec, g);
       if (trials > limits::kMaxSuiteTrials)
         failAt(spec, s.line, "start_sets." + s.name,

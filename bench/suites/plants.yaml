@@ -56,6 +56,11 @@ contenders:
   - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
      lookahead: 0.1, environments: [paper_ex52-si, paper_ex52-uni, paper_ex52-uni-heading,
                                     paper_ex52-di]}
+  # OMPL's control planners plan for the unicycle's own dynamics and bounds (unicycle cells only).
+  - {name: ompl-control-rrt, controller: "ompl-control:RRT", plan_time: 2, plan_iterations: 10000,
+     lookahead: 0.1, environments: [paper_ex52-uni, paper_ex52-uni-heading, forest20-uni]}
+  - {name: ompl-control-sst, controller: "ompl-control:SST", plan_time: 2, plan_iterations: 3000,
+     lookahead: 0.1, environments: [paper_ex52-uni, paper_ex52-uni-heading, forest20-uni]}
 start_sets:
   - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 2}
   - {name: grid, kind: grid, size: [4, 3], margin: 0.1}
