@@ -36,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
 from plot_common import (  # noqa: E402
-    ARC_COLUMNS, InputError, cell_float, cell_int, check_result_dir,
+    ARC_COLUMNS, InputError, read_header, cell_float, cell_int, check_result_dir,
     figures_dir, make_parser, read_json, read_numeric_csv, read_rows)
 from plot_env import (  # noqa: E402  (check-env --json loader, map drawing)
     CP_STYLE, draw_bounds, draw_obstacles, draw_target, frame, load_env,
@@ -214,7 +214,11 @@ def load_arc(path):
     ok = np.isfinite(arc["x1"]) & np.isfinite(arc["x2"])
     if not ok.any():
         raise InputError(f"{path}: no row with a finite state x1, x2")
-    return {"x1": arc["x1"][ok], "x2": arc["x2"][ok]}
+    out = {"x1": arc["x1"][ok], "x2": arc["x2"][ok]}
+    # A unicycle's arc also names its heading (arc.csv column theta): drawn along the path.
+    if "theta" in read_header(path, ()):
+        out["theta"] = read_numeric_csv(path, ("theta",))["theta"][ok]
+    return out
 
 
 def arc_key(path):
@@ -519,6 +523,15 @@ def outcome_style(outcome):
     return OUTCOME_MARKERS.get(outcome, OTHER_OUTCOME)
 
 
+def draw_headings(ax, arc, colour, count=12):
+    """The unicycle's heading at `count` points spread along its path, as arrows."""
+    n = len(arc["x1"])
+    idx = np.unique(np.linspace(0, n - 1, min(count, n)).astype(int))
+    ax.quiver(arc["x1"][idx], arc["x2"][idx], np.cos(arc["theta"][idx]),
+              np.sin(arc["theta"][idx]), color=colour, angles="xy", scale_units="width",
+              scale=25, width=0.004, zorder=5)
+
+
 def draw_trajectory_panel(ax, env, arcs, d):
     rings = draw_map(ax, env)
     rank = {c: i for i, c in enumerate(d["contenders"])}
@@ -529,6 +542,8 @@ def draw_trajectory_panel(ax, env, arcs, d):
         # thicker, so that they show around the later ones.
         lw = max(3.0 - 0.6 * rank.get(arc["contender"], len(rank)), 1.0)
         ax.plot(arc["x1"], arc["x2"], "-", color=colour, lw=lw, alpha=0.9, zorder=4)
+        if "theta" in arc:
+            draw_headings(ax, arc, colour)
         ax.plot(arc["x1"][0], arc["x2"][0], "o", color="k", ms=3, zorder=6)
         ax.plot(arc["x1"][-1], arc["x2"][-1], ls="", color=colour, mec="k", mew=0.7,
                 zorder=8, **outcome_style(arc["outcome"]))

@@ -9,6 +9,9 @@
 //   description: "..."          # optional
 //   vehicle: {max_speed: 2}     # optional: the speed bound (m/s) of every contender's vehicle,
 //                               # over each map's own `vehicle:`; absent everywhere: unbounded
+//                               # plant: single_integrator | unicycle | double_integrator, with
+//                               # its bounds and realiser (plants/vehicle_spec.hpp); max_speed is
+//                               # required in suites
 //   environments:               # required, >= 1
 //     - {name: ex51, example: "5.1"}                       # a paper example, or
 //     - {name: paper_ex52, file: ../../environments/maps/paper_ex52.yaml,
@@ -43,6 +46,9 @@
 //     - {kind: binary, tau: 0.1}
 //     - {kind: separatrix}
 //     - {kind: mode-aware, tau: 0.01}                # only for contenders with a jump set
+//     - {kind: gaussian, tau: 0.01, heading_eps: 0.05, velocity_eps: 0.05}
+//       # the plant's further noise channels (rad, m/s), applied in the cells whose plant has
+//       # them; a channel no cell's plant has is refused
 //   eps: [0.001, 0.01, 0.05]    # required: a list > 0, or {start: a, stop: b, step: h}
 //   trials: 4                   # repeats per start for random noise and planners (default 1)
 //   horizon: 20                 # default 20
