@@ -140,7 +140,8 @@ TEST(SuiteLoaderLimits, PlannerBudgetsAreBounded) {
             "  - {name: rrt, controller: \"ompl:RRTConnect\", plan_iterations: "
             "2000000}"),
        6, "contenders[0].plan_iterations", "in [0, 1000000]"},
-      {with(hybrid, planner + "resolution: 1e-300}"), 6, "contenders[0].resolution", "in [1e-06, 1)"},
+      {with(hybrid, planner + "resolution: 1e-300}"), 6, "contenders[0].resolution",
+       "in [1e-06, 1)"},
       {with(hybrid, planner + "replan_period: 0.001}") + "horizon: 1000\n", 6,
        "contenders[0].replan_period", "plans per trial"},
   };
@@ -263,6 +264,16 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"horizon_huge.yaml", ":14: horizon"},
                       std::pair{"name_dotdot.yaml", ":13: start_sets[0].name"},
                       std::pair{"total_trials_huge.yaml", ":10: start_sets.random"}));
+
+INSTANTIATE_TEST_SUITE_P(
+    Plants, SuiteFixture,
+    ::testing::Values(std::pair{"plant_unknown.yaml",
+                                ":5: environments[0].vehicle.plant: unknown plant 'car'"},
+                      std::pair{"plant_wrong_key.yaml", ":5: environments[0].vehicle.max_accel"},
+                      std::pair{"plant_look_ahead_zero.yaml", "vehicle.look_ahead: must be > 0"},
+                      std::pair{"plant_turn_rate_nan.yaml", "vehicle.max_turn_rate"},
+                      std::pair{"plant_heading_noise_on_di.yaml", ":9: noise[0].heading_eps"},
+                      std::pair{"plant_negative_accel.yaml", "vehicle.max_accel"}));
 
 }  // namespace
 }  // namespace hb

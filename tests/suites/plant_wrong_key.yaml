@@ -1,0 +1,13 @@
+# Issue 11: a key the unicycle does not read
+name: plants_bad
+seed: 1
+environments:
+  - {name: ex52, file: ../../environments/maps/paper_ex52.yaml, vehicle: {plant: unicycle, max_speed: 2, max_accel: 4}}
+contenders:
+  - {name: sb, controller: single-barrier}
+noise:
+  - {kind: zero}
+eps: [0.01]
+goal_radius: 0.25
+start_sets:
+  - {name: pts, kind: points, points: [[0, 1]]}
