@@ -53,7 +53,8 @@ ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps) 
     for (int i = next++; i < n; i = next++) {
       TrialSpec spec = base_;
       const StartPoint& s = starts_[static_cast<std::size_t>(i / perStart)];
-      spec.start = s.x;
+      // A planar start (a saddle start, a decision point) becomes the plant's state at rest.
+      spec.start = s.x.size() == problem_.plant->stateDim() ? s.x : problem_.startState(s.x);
       spec.mode = s.mode;
       spec.noise.kind = noiseKind;
       spec.noise.eps = eps;

@@ -256,7 +256,7 @@ Command addMargins(CLI::App& app) {
     if (!out->empty()) checkOutputFile(*out);
     inputsValidated();
     const RobustnessMargins m =
-        computeMargins(*problem.controller, marginOptionsFor(problem, *resolution));
+        computeMargins(*problem.workspaceController, marginOptionsFor(problem, *resolution));
     const HysteresisParameters& h = o->hysteresis;
     nlohmann::json j = {{"example", o->example},
                         {"mu", h.mu},
@@ -300,7 +300,7 @@ Command addSets(CLI::App& app) {
     if ((c1 + 1) * (c2 + 1) > limits::kMaxSetsCells)
       throw UsageError("--spacing: " + formatNumber((c1 + 1) * (c2 + 1)) +
                        " grid points, more than the limit " + limits::text(limits::kMaxSetsCells));
-    const Controller& c = *lp.problem.controller;
+    const Controller& c = *lp.problem.workspaceController;
     // V_q by controller type; on maps with K blade pairs, columns 1 and 2 are the two extreme
     // modes (every pair excluding its first blade, and every pair its second).
     if (!c.hasModeLyapunov())
@@ -492,7 +492,7 @@ namespace {
 // The equilibria of the problem's closed-loop field u(y) on its map, in every mode (at most 8),
 // as JSON: position, kind, eigenvalues (real, imaginary), whether the mode jumps there.
 nlohmann::json contenderEquilibria(const LoadedProblem& lp) {
-  const Controller& c = *lp.problem.controller;
+  const Controller& c = *lp.problem.workspaceController;
   const auto& hazards = lp.problem.hazards;
   auto free = [&hazards](const Eigen::Vector2d& y) {
     Vec v(2);
