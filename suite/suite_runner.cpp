@@ -89,7 +89,9 @@ std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions
   } catch (const fs::filesystem_error& e) {
     throw UsageError("--out: cannot create " + o.out.string() + ": " + e.code().message());
   }
-  auto journal = std::make_unique<TrialJournal>(o.out / "journal.csv");
+  // Inputs changed (and --on-change restart): the old journal is discarded before it is read,
+  // so one written by an older hybridbench, in other columns, does not stop the restart.
+  auto journal = std::make_unique<TrialJournal>(o.out / "journal.csv", !changed.empty());
   if (!changed.empty()) {
     std::fprintf(stderr, "%s: %s: starting over (--on-change restart)\n", o.out.c_str(),
                  changed.c_str());

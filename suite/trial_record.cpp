@@ -146,7 +146,7 @@ std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::pat
   return out;
 }
 
-TrialJournal::TrialJournal(const std::filesystem::path& file) : file_(file) {
+TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : file_(file) {
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));
   // One writer per directory, locked before anything is read or cut: a second run on it would
@@ -156,6 +156,9 @@ TrialJournal::TrialJournal(const std::filesystem::path& file) : file_(file) {
     fd_ = -1;
     throw std::runtime_error(file.string() + ": another hybridbench run is writing this directory");
   }
+  // Discarded unread: a journal of other inputs may be in an older format (its columns) too.
+  if (discard && ::ftruncate(fd_, 0) != 0)
+    throw std::runtime_error(file.string() + ": cannot truncate: " + std::strerror(errno));
   records_ = read(file);
   // Cut a torn tail so the next append starts on a line of its own.
   std::ifstream in(file, std::ios::binary);

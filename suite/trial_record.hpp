@@ -50,7 +50,8 @@ class TrialJournal {
  public:
   // Opens (creating if needed) DIR/journal.csv, cuts a torn last line, reads every record.
   // Throws std::runtime_error naming the file and line for a malformed complete line.
-  explicit TrialJournal(const std::filesystem::path& file);
+  // With `discard` the file is emptied (under the lock) instead of read: the run starts over.
+  explicit TrialJournal(const std::filesystem::path& file, bool discard = false);
   ~TrialJournal();
   TrialJournal(const TrialJournal&) = delete;
   TrialJournal& operator=(const TrialJournal&) = delete;

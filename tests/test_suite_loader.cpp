@@ -265,6 +265,34 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"name_dotdot.yaml", ":13: start_sets[0].name"},
                       std::pair{"total_trials_huge.yaml", ":10: start_sets.random"}));
 
+// A result directory whose journal an older hybridbench wrote (other columns): refused as a
+// change of inputs, and with --on-change restart discarded before it is read, not an error.
+TEST(SuiteResultDirectory, AnOlderJournalIsRefusedThenRestarted) {
+  const fs::path out = fs::temp_directory_path() / ("hb_old_journal_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  {
+    std::ofstream j(out / "journal.csv");
+    j << "env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome\n"
+      << "ex51,hybrid,hybrid,pts,p0,zero,0,0,1,0.5,1,reached\n";
+  }
+  const std::string suite = kFixtures + "tiny_ex51.yaml";
+  const RunOutput refused = runSuite(suite, out);
+  EXPECT_EQ(refused.code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("without an inputs.json"), std::string::npos) << refused.err;
+  const std::string cmd = std::string(HB_BINARY) + " run " + suite +
+                          " --no-progress --on-change restart --out " + out.string() +
+                          " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream t(out / "trials.csv");
+  std::string header, row;
+  std::getline(t, header);
+  std::getline(t, row);
+  EXPECT_NE(header.find("plant,start_state,final_state"), std::string::npos) << header;
+  EXPECT_NE(row.find("single_integrator"), std::string::npos) << row;
+  fs::remove_all(out);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Plants, SuiteFixture,
     ::testing::Values(std::pair{"plant_unknown.yaml",
