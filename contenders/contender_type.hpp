@@ -12,13 +12,14 @@
 
 #include "contenders/contender_errors.hpp"
 #include "contenders/map_fields.hpp"
+#include "contenders/map_fields3d.hpp"
 #include "contenders/parameters.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
 #include "environments/environment_spec.hpp"
-#include "plants/vehicle_spec.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"
+#include "plants/vehicle_spec.hpp"
 
 namespace hb {
 
@@ -27,6 +28,10 @@ namespace hb {
 struct ContenderContext {
   const EnvironmentSpec* map = nullptr;
   const MapFields* fields = nullptr;
+  // A 3-D map (`dimension: 3`): then map and fields are null and these are set. A contender
+  // that has no 3-D construction says so in applies().
+  const EnvironmentSpec3d* map3d = nullptr;
+  const MapFields3d* fields3d = nullptr;
   std::string example;                               // "5.1" when map is null
   std::shared_ptr<const DecisionBoundary> boundary;  // the example's M
   std::vector<Vec> targets;                          // the example's targets

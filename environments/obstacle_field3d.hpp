@@ -1,0 +1,41 @@
+// ObstacleField3d: the signed clearance of a ball-shaped vehicle (radius r >= 0) from the
+// obstacles of a 3-D map - spheres, rotated boxes, cylinders, capsules and triangle meshes - its
+// gradient and the nearest obstacle point: the d(x) of the barrier V = 1/2|x - x_t|^2 + B(d(x))
+// in R^3, and of the region distances d̄_q of the 3-D hybrid controller. World frame, metres.
+//
+// Definition as in 2-D (environments/obstacle_distance.hpp): clearance = min over obstacles of
+// sd_O(x) - r, sd_O > 0 outside, < 0 inside (|sd_O| the distance to O's boundary). FCL 0.7
+// computes the distances natively in 3-D (no extrusion): sphere, box, cylinder and capsule are
+// FCL primitives whose distance to a radius-0 query sphere is a closed form inside FCL; a mesh
+// is a BVHModel<OBBRSS> of its triangles (the distance to its surface), its inside decided by a
+// closed mesh's winding number. Inside a primitive the depth comes from its closed form.
+//
+// Thread safety: const queries, callable from many threads at once; no heap allocation per
+// query through clearance().
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "environments/distance_field3d.hpp"
+#include "environments/environment_spec3d.hpp"
+
+namespace hb {
+
+class ObstacleField3d final : public DistanceField3d {
+ public:
+  // Throws std::invalid_argument for a negative vehicle radius or an obstacle without its data
+  // (a mesh without triangles).
+  ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius);
+  Clearance3d clearance(const Eigen::Vector3d& x) const override;   // via the broadphase
+  Clearance3d clearanceBruteForce(const Eigen::Vector3d& x) const;  // every obstacle, for tests
+  int size() const;
+  double vehicleRadius() const;
+  const std::vector<ObstacleSpec3d>& obstacles() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace hb
