@@ -6,6 +6,7 @@ add_library(hb_environments
   environment_loader.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp
+  obstacle_field3d.cpp
   barrier_widths.cpp
   support_pairs.cpp
   vehicle_reader.cpp
