@@ -6,6 +6,7 @@ add_library(hb_analysis
   contour_grid.cpp
   contours.cpp
   critical_points.cpp
+  critical_points_nd.cpp
   equilibria.cpp
   map_margins.cpp
   newton_projector.cpp
