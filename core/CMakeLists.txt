@@ -5,6 +5,7 @@ add_library(hb_core
   integrator.cpp
   limits.cpp
   noise_model.cpp
+  stable_manifold_adversary.cpp
   simulator.cpp)
 target_include_directories(hb_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hb_core PUBLIC Eigen3::Eigen PRIVATE hb_warnings)
