@@ -184,6 +184,8 @@ std::vector<Vec> seeds(const CriticalPointOptionsNd& o) {
     for (int i = 0; i < n; ++i) x[i] = rng.uniform(o.lo[i], o.hi[i]);  // fixed draw order
     out.push_back(x);
   }
+  for (const Vec& x : o.extraSeeds)
+    if (x.size() == o.lo.size()) out.push_back(x);
   return out;
 }
 

@@ -33,6 +33,7 @@ struct CriticalPointOptionsNd {
   double gradientTolerance = 1e-10;   // relative, as CriticalPointOptions::gradientTolerance
   double hessianStep = 1e-6;          // central-difference step, relative to max(1, |x_i|)
   double degenerateTolerance = 1e-6;  // |lambda| <= this * max|lambda|: kDegenerate
+  std::vector<Vec> extraSeeds;  // tried after the grid and the random seeds (a finer local look)
 };
 
 // Critical points of v in [o.lo, o.hi] where v is finite and inDomain holds (an empty function:

@@ -1,13 +1,19 @@
-// SphereField3d: a closed-form DistanceField3d of a few balls (the clearance of a point is the
-// least |x - c_i| - r_i), for the 3-D tests that must not depend on FCL's field: an independent
-// reference for the ball's single-barrier saddle and a stand-in until ObstacleField3d is merged.
+// Closed-form DistanceField3d's for the 3-D tests that must not depend on FCL's field (an
+// independent reference, and a stand-in until ObstacleField3d is merged): SphereField3d of a few
+// balls (the clearance of a point is the least |x - c_i| - r_i) and ShapeField3d of spheres and
+// rotated boxes given as ObstacleSpec3d (the standard signed distances), minus a vehicle radius.
 #pragma once
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <stdexcept>
+
 #include "environments/distance_field3d.hpp"
+#include "environments/environment_spec3d.hpp"
 
 namespace hb::test {
 
@@ -38,5 +44,63 @@ class SphereField3d final : public DistanceField3d {
  private:
   std::vector<Ball> balls_;
 };
+
+class ShapeField3d final : public DistanceField3d {
+ public:
+  ShapeField3d(std::vector<ObstacleSpec3d> shapes, double vehicleRadius)
+      : shapes_(std::move(shapes)), r_(vehicleRadius) {
+    for (const auto& s : shapes_)
+      if (s.kind != ObstacleKind3d::kSphere && s.kind != ObstacleKind3d::kBox)
+        throw std::invalid_argument("ShapeField3d: spheres and boxes only");
+  }
+  Clearance3d clearance(const Eigen::Vector3d& x) const override {
+    Clearance3d best;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < static_cast<int>(shapes_.size()); ++i) {
+      Clearance3d c = one(shapes_[i], x);
+      c.distance -= r_;
+      c.obstacle = i;
+      if (c.distance < best.distance) best = c;
+    }
+    return best;
+  }
+
+ private:
+  static Clearance3d one(const ObstacleSpec3d& s, const Eigen::Vector3d& x) {
+    Clearance3d c;
+    if (s.kind == ObstacleKind3d::kSphere) {
+      const Eigen::Vector3d r = x - s.center;
+      c.gradient = r.norm() > 0 ? Eigen::Vector3d(r.normalized()) : Eigen::Vector3d::UnitX();
+      c.distance = r.norm() - s.radius;
+      c.nearest = s.center + s.radius * c.gradient;
+      return c;
+    }
+    const Eigen::Matrix3d rot = s.rotation.toRotationMatrix();
+    const Eigen::Vector3d p = rot.transpose() * (x - s.center);
+    const Eigen::Vector3d q = p.cwiseAbs() - s.halfExtents;
+    const Eigen::Vector3d sign = p.unaryExpr([](double v) { return v < 0 ? -1.0 : 1.0; });
+    Eigen::Vector3d local;
+    if ((q.array() > 0).any()) {
+      const Eigen::Vector3d out = q.cwiseMax(0.0);
+      c.distance = out.norm();
+      local = out.cwiseProduct(sign) / c.distance;
+    } else {
+      Eigen::Index i = 0;
+      c.distance = q.maxCoeff(&i);
+      local = Eigen::Vector3d::Zero();
+      local[i] = sign[i];
+    }
+    c.gradient = rot * local;
+    c.nearest = x - c.distance * c.gradient;
+    return c;
+  }
+  std::vector<ObstacleSpec3d> shapes_;
+  double r_;
+};
+
+inline std::shared_ptr<const DistanceField3d> makeShapeField(std::vector<ObstacleSpec3d> shapes,
+                                                             double vehicleRadius) {
+  return std::make_shared<ShapeField3d>(std::move(shapes), vehicleRadius);
+}
 
 }  // namespace hb::test

@@ -1,0 +1,61 @@
+// The two-region hybrid construction of Section IV in R^3 (contenders/README.md, "3-D"): the map
+// fields with a pair of blocking walls at every saddle of the single barrier (built over any
+// DistanceField3d factory: FCL's ObstacleField3d in buildMapFields3d, closed forms in tests), the
+// numerical trap check of both V_q, and the two-mode HybridLyapunovController with
+// V_q = BarrierLyapunov3d on the complement of O_q. Metres, the map's world frame.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contenders/map_fields3d.hpp"
+#include "controllers/hybrid_lyapunov_controller.hpp"
+#include "core/closed_loop.hpp"
+
+namespace hb {
+
+// Makes the distance field of a set of obstacles for a vehicle ball of the given radius.
+using DistanceField3dFactory = std::function<std::shared_ptr<const DistanceField3d>(
+    std::vector<ObstacleSpec3d> obstacles, double vehicleRadius)>;
+
+// buildMapFields3d over `makeField` (map_fields3d.hpp): a single barrier width (the map's
+// barrier_width, else 1 m; no per-obstacle widths in 3-D), the critical points of the single
+// barrier (criticalPoints3d), and per saddle the walls of contenders/blocking_walls3d.hpp: edge
+// at depth min(|s - a|, half the obstacle's depth along -b) inside the anchor obstacle, half-width
+// the edge's inside half-width (insideHalfWidth, depth = thickness), thickness 1e-3 workspace
+// diagonals, length 1.2 diagonals + 3 widths.
+MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
+                                 const DistanceField3dFactory& makeField);
+
+// Critical points of the single-barrier V (mode -1) or of V_q (mode 0, 1) in the workspace's
+// free space (resp. in O_q): findCriticalPointsNd with a 16^3 grid, 200 random seeds and an 8^3
+// grid of extra seeds in the cube of side 2 w around every saddle of the single barrier (where
+// the walls change V most). Deterministic.
+std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
+                                              const MapFields3d& fields, int mode = -1);
+
+// The numerical trap check: V_q may have no critical point in O_q other than the minimum at the
+// target (each listed in `critical`), and O_1, O_2 must cover the free space (checked at the
+// 24^3 cell centres of the workspace, `uncovered` counts the free ones in neither region).
+struct HybridValidity3d {
+  bool valid = true;
+  std::vector<std::string> reasons;  // one sentence each
+  std::array<std::vector<CriticalPointNd>, 2> critical;
+  int uncovered = 0;
+};
+HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec3d& env, const MapFields3d& fields);
+
+// The map's controller parameters, falling back to the given defaults where the map is silent.
+HysteresisParameters mapHysteresis3d(const EnvironmentSpec3d& env,
+                                     const HysteresisParameters& defaults);
+
+// The two-mode hybrid controller of the construction (no check): V_q = BarrierLyapunov3d on
+// fields.regionComplement[q]. Throws std::invalid_argument for impossible parameters.
+std::shared_ptr<const Controller> makeHybrid3d(const EnvironmentSpec3d& env,
+                                               const MapFields3d& fields,
+                                               const HysteresisParameters& hysteresis);
+
+}  // namespace hb
