@@ -1,11 +1,13 @@
 // The hybrid controller of Sanfelice et al.: on Example 5.1 the two-target controller of
 // Section III (modes = targets, V_q = |x - A_q|^2); on maps the two-region barrier construction
 // of Section IV / Example 5.2 with blocking blades at every saddle (contenders/
-// hybrid_construction.hpp). Hysteresis parameters mu, lambda, gamma as in the paper.
+// hybrid_construction.hpp); on 3-D maps the two-mode construction with blocking walls
+// (contenders/hybrid_construction3d.hpp). Hysteresis parameters mu, lambda, gamma as in the paper.
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
 #include "contenders/hybrid_construction.hpp"
+#include "contenders/hybrid_construction3d.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 
 namespace hb {
@@ -35,6 +37,13 @@ class HybridContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d) {
+      const HybridValidity3d v = checkHybridConstruction3d(*c.map3d, *c.fields3d);
+      if (!v.valid)
+        return "the two-region construction does not apply to " + c.map3d->file + ": " +
+               v.reasons.front();
+      return std::nullopt;
+    }
     if (!c.map) return std::nullopt;
     const HybridValidity v = checkHybridConstruction(*c.map, *c.fields);
     if (!v.trap.empty()) return c.map->file + ": " + v.trap;
@@ -45,12 +54,16 @@ class HybridContender final : public ContenderType {
   }
   void validate(const Parameters& p) const override { check(resolve(p, nullptr)); }
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
-    const HysteresisParameters h = resolve(p, c.map);
+    const HysteresisParameters h = c.map3d ? resolve3d(p, *c.map3d) : resolve(p, c.map);
     check(h);
     ContenderBuild b;
     b.resolved = {{"mu", formatNumber(h.mu)},
                   {"lambda", formatNumber(h.lambda)},
                   {"gamma", formatNumber(h.gamma)}};
+    if (c.map3d) {  // a 3-D map: the two-region construction with blocking walls
+      b.controller = makeHybrid3d(*c.map3d, *c.fields3d, h);
+      return b;
+    }
     if (c.map) {
       b.controller = makeBladeHybrid(*c.map, *c.fields, h);
       return b;
@@ -66,6 +79,13 @@ class HybridContender final : public ContenderType {
   static HysteresisParameters resolve(const Parameters& p, const EnvironmentSpec* map) {
     HysteresisParameters h;
     if (map) h = mapHysteresis(*map, h);
+    if (p.given("mu")) h.mu = p.number("mu");
+    if (p.given("lambda")) h.lambda = p.number("lambda");
+    if (p.given("gamma")) h.gamma = p.number("gamma");
+    return h;
+  }
+  static HysteresisParameters resolve3d(const Parameters& p, const EnvironmentSpec3d& map) {
+    HysteresisParameters h = mapHysteresis3d(map, HysteresisParameters{});
     if (p.given("mu")) h.mu = p.number("mu");
     if (p.given("lambda")) h.lambda = p.number("lambda");
     if (p.given("gamma")) h.gamma = p.number("gamma");

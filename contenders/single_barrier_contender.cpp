@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "contenders/builtin_contenders.hpp"
+#include "controllers/barrier_lyapunov3d.hpp"
 #include "controllers/gradient_controller.hpp"
 
 namespace hb {
@@ -24,11 +25,13 @@ class SingleBarrierContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d) return std::nullopt;
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
     return std::nullopt;
   }
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
+    if (c.map3d) return build3d(c, p);
     const MapFields& f = *c.fields;
     auto v = std::make_shared<BarrierLyapunov>(c.map->target, f.barrierClearance, f.barrier);
     auto obstacles = f.obstacles;
@@ -37,6 +40,23 @@ class SingleBarrierContender final : public ContenderType {
       const Clearance k = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
       d.resize(2);
       d << k.gradient.x(), k.gradient.y();
+    };
+    ContenderBuild b;
+    b.controller = std::make_shared<GradientController>("single-barrier", v,
+                                                        ownSpeedLimit(p, c.vehicle), escape);
+    return b;
+  }
+
+ private:
+  // R^3: the same V over the map's 3-D obstacle field (one barrier width).
+  static ContenderBuild build3d(const ContenderContext& c, const Parameters& p) {
+    const MapFields3d& f = *c.fields3d;
+    auto v = std::make_shared<BarrierLyapunov3d>(c.map3d->target, f.obstacles, f.barrier);
+    auto obstacles = f.obstacles;
+    auto escape = [obstacles](const Vec& y, Vec& d) {
+      const Clearance3d k = obstacles->clearance(Eigen::Vector3d(y[0], y[1], y[2]));
+      d.resize(3);
+      d << k.gradient.x(), k.gradient.y(), k.gradient.z();
     };
     ContenderBuild b;
     b.controller = std::make_shared<GradientController>("single-barrier", v,
