@@ -77,13 +77,16 @@ MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
     const Eigen::Vector3d n = sideDirection(c, b);
     const ObstacleSpec3d& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
     const auto body = makeField({o}, 0.0);
-    // Edge depth: at most the saddle's distance from a (the walls then stay nearer than the
-    // obstacle along the ray a + t b from t = depth sin(theta) / (1 - sin(theta)) < |s - a| on),
-    // at most half the body's depth along -b (room for the edge's half-width).
-    const double depth =
-        std::min((point(c.position) - a).norm(), 0.5 * depthAlong(*body, a, b, diag));
+    // Edge depth: the saddle's distance from a (the walls then stay nearer than the obstacle
+    // along the ray a + t b from t = depth sin(theta) / (1 - sin(theta)) < |s - a| on), at most
+    // half the body's depth along -b (room for the edge's half-width). The edge must lie deeper
+    // than the band where the two walls, inflated by the vehicle radius r, overlap: r/sin(theta).
+    const double theta = M_PI / 2 - 2 * h;
+    const double inside = thickness + env.vehicleRadius / std::sin(theta);
+    const double depth = std::min(std::max((point(c.position) - a).norm(), 1.5 * inside),
+                                  0.5 * depthAlong(*body, a, b, diag));
     const Eigen::Vector3d edge = a - depth * b;
-    const double halfWidth = insideHalfWidth(*body, edge, b.cross(n), diag, thickness);
+    const double halfWidth = insideHalfWidth(*body, edge, b.cross(n), diag, inside);
     if (!(halfWidth > 0)) continue;  // a body too thin to hold the edge: reported by the check
     const auto w = blockingWalls3d(o.name, o.line, edge, b, n, h, length, halfWidth, thickness);
     for (int q = 0; q < 2; ++q) f.walls[static_cast<std::size_t>(q)].push_back(w[q]);

@@ -24,9 +24,10 @@ using DistanceField3dFactory = std::function<std::shared_ptr<const DistanceField
 // buildMapFields3d over `makeField` (map_fields3d.hpp): a single barrier width (the map's
 // barrier_width, else 1 m; no per-obstacle widths in 3-D), the critical points of the single
 // barrier (criticalPoints3d), and per saddle the walls of contenders/blocking_walls3d.hpp: edge
-// at depth min(|s - a|, half the obstacle's depth along -b) inside the anchor obstacle, half-width
-// the edge's inside half-width (insideHalfWidth, depth = thickness), thickness 1e-3 workspace
-// diagonals, length 1.2 diagonals + 3 widths.
+// at depth min(max(|s - a|, 1.5 m_in), half the obstacle's depth along -b) inside the anchor
+// obstacle, half-width the edge's inside half-width (insideHalfWidth at depth m_in = thickness +
+// r / sin(theta), r the vehicle radius: the inflated walls overlap within r / sin(theta) of their
+// edge), thickness 1e-3 workspace diagonals, length 1.2 diagonals + 3 widths.
 MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
                                  const DistanceField3dFactory& makeField);
 

@@ -100,6 +100,17 @@ TEST(HybridConstruction3d, TrapCheckFindsOnlyTheTarget) {
   }
 }
 
+TEST(HybridConstruction3d, AVehicleBallKeepsTheConstructionValid) {
+  EnvironmentSpec3d e = ballMap();
+  e.obstacles[0].radius = 0.2;
+  e.vehicleRadius = 0.01;
+  const World w(e);
+  ASSERT_EQ(w.fields.walls[0].size(), 1u);
+  const HybridValidity3d v = checkHybridConstruction3d(w.env, w.fields);
+  for (const auto& r : v.reasons) ADD_FAILURE() << r;
+  EXPECT_EQ(v.uncovered, 0);
+}
+
 TEST(HybridConstruction3d, WallsShareNoFreePoint) {
   // Dense samples around the apex: no free point lies in both walls.
   const World& w = ex52();
