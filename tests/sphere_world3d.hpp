@@ -1,0 +1,156 @@
+// Test helpers for the 3-D baselines (tests/test_*3d*.cpp): a closed-form DistanceField3d of
+// spheres (the vehicle ball's clearance |x - c| - r - r_v, gradient (x - c)/|x - c|), the
+// ObstaclePiece3d list of a sphere map, a ball map, and a zero-noise closed-loop run on the
+// speed-bounded single integrator with goal, collision and leaving-the-bounds terminal sets.
+// Independent of FCL (environments/obstacle_field3d.hpp) so the controllers are tested against
+// an exact field.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "controllers/obstacle_pieces3d.hpp"
+#include "core/closed_loop.hpp"
+#include "core/noise_model.hpp"
+#include "core/simulator.hpp"
+#include "core/single_integrator.hpp"
+#include "core/terminal_set.hpp"
+#include "environments/distance_field3d.hpp"
+#include "environments/environment_spec3d.hpp"
+
+namespace hb::test3d {
+
+class SphereField3d final : public DistanceField3d {
+ public:
+  SphereField3d(std::vector<ObstacleSpec3d> spheres, double vehicleRadius)
+      : s_(std::move(spheres)), rv_(vehicleRadius) {}
+  Clearance3d clearance(const Eigen::Vector3d& x) const override {
+    Clearance3d c;
+    c.distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      const Eigen::Vector3d d = x - s_[i].center;
+      const double n = d.norm(), h = n - s_[i].radius - rv_;
+      if (h < c.distance) {
+        c.distance = h;
+        c.gradient = n > 0 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::UnitX();
+        c.nearest = s_[i].center + s_[i].radius * c.gradient;
+        c.obstacle = static_cast<int>(i);
+      }
+    }
+    return c;
+  }
+
+ private:
+  std::vector<ObstacleSpec3d> s_;
+  double rv_;
+};
+
+inline ObstacleSpec3d sphere(const char* name, Eigen::Vector3d c, double r) {
+  ObstacleSpec3d o;
+  o.name = name;
+  o.kind = ObstacleKind3d::kSphere;
+  o.center = c;
+  o.radius = r;
+  return o;
+}
+
+// Example 5.2 lifted to a ball: a ball of radius 1 at the origin, target (3, 0, 0), bounds
+// [-4, 4]^3, vehicle radius 0.1; or with `forest` four more balls.
+inline EnvironmentSpec3d ballMap(bool forest = false) {
+  EnvironmentSpec3d e;
+  e.name = forest ? "forest3d_test" : "ball3d_test";
+  e.boundsLo = Eigen::Vector3d::Constant(-4);
+  e.boundsHi = Eigen::Vector3d::Constant(4);
+  e.target = Eigen::Vector3d(3, 0, 0);
+  e.vehicleRadius = 0.1;
+  e.obstacles = {sphere("ball", Eigen::Vector3d::Zero(), 1.0)};
+  if (forest) {
+    e.obstacles.push_back(sphere("b1", Eigen::Vector3d(0.5, 2.2, 0.3), 0.5));
+    e.obstacles.push_back(sphere("b2", Eigen::Vector3d(-0.3, -1.5, 2.0), 0.6));
+    e.obstacles.push_back(sphere("b3", Eigen::Vector3d(1.0, -0.6, -2.4), 0.5));
+    e.obstacles.push_back(sphere("b4", Eigen::Vector3d(-2.4, 1.0, -1.0), 0.4));
+  }
+  return e;
+}
+
+inline std::shared_ptr<const DistanceField3d> field(const EnvironmentSpec3d& e) {
+  return std::make_shared<SphereField3d>(e.obstacles, e.vehicleRadius);
+}
+
+inline std::vector<ObstaclePiece3d> pieces(const EnvironmentSpec3d& e) {
+  std::vector<ObstaclePiece3d> out;
+  for (const ObstacleSpec3d& o : e.obstacles) {
+    ObstaclePiece3d p;
+    p.field = std::make_shared<SphereField3d>(std::vector<ObstacleSpec3d>{o}, e.vehicleRadius);
+    boundingBall(o, p.centre, p.radius);
+    p.radius += e.vehicleRadius;
+    out.push_back(p);
+  }
+  return out;
+}
+
+class Collision3d final : public TerminalSet {
+ public:
+  explicit Collision3d(std::shared_ptr<const DistanceField3d> f) : f_(std::move(f)) {}
+  double value(const Vec& x) const override {
+    return f_->clearance(Eigen::Vector3d(x[0], x[1], x[2])).distance;
+  }
+  Outcome outcome() const override { return Outcome::kCollision; }
+
+ private:
+  std::shared_ptr<const DistanceField3d> f_;
+};
+
+class BoxExit3d final : public TerminalSet {
+ public:
+  BoxExit3d(Eigen::Vector3d lo, Eigen::Vector3d hi) : lo_(lo), hi_(hi) {}
+  double value(const Vec& x) const override {
+    double m = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) m = std::min({m, x[i] - lo_[i], hi_[i] - x[i]});
+    return m;  // > 0 inside
+  }
+  Outcome outcome() const override { return Outcome::kLeftWorkspace; }
+
+ private:
+  Eigen::Vector3d lo_, hi_;
+};
+
+inline Vec v3(double a, double b, double c) {
+  Vec v(3);
+  v << a, b, c;
+  return v;
+}
+
+// A zero-noise run on x' = sat(u), |x'| <= maxSpeed, recording the arc.
+inline SimulationResult run(const EnvironmentSpec3d& e, const std::shared_ptr<const Controller>& c,
+                            const Vec& x0, double maxSpeed = 1.0, double horizon = 60.0) {
+  const ClosedLoop loop(std::make_shared<SingleIntegrator>(3, maxSpeed), c);
+  const GoalBalls goal({v3(e.target.x(), e.target.y(), e.target.z())}, 0.05);
+  const Collision3d collision(field(e));
+  const BoxExit3d exit(e.boundsLo, e.boundsHi);
+  SimulationOptions o;
+  o.horizon = horizon;
+  ZeroNoise noise;
+  return Simulator(o).run(loop, noise, x0, 0, {&goal, &collision, &exit}, 1);
+}
+
+// Generic starts: behind and around the ball, off the obstacle-target axis.
+inline std::vector<Vec> genericStarts() {
+  return {v3(-3, 0.3, 0.2),  v3(-2.5, -1, 1.2),  v3(-3, 1.5, -1),
+          v3(0.2, 2.5, 2.2), v3(-1.8, -2.6, -2), v3(2, -2.5, 1)};
+}
+
+// The largest speed along a recorded arc: |x_{k+1} - x_k| / (t_{k+1} - t_k) over flow steps.
+inline double maxArcSpeed(const SimulationResult& r) {
+  double v = 0.0;
+  const auto& s = r.arc.samples();
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    const double dt = s[k].t - s[k - 1].t;
+    if (dt > 1e-9) v = std::max(v, (s[k].x - s[k - 1].x).norm() / dt);
+  }
+  return v;
+}
+
+}  // namespace hb::test3d
