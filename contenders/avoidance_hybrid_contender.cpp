@@ -7,6 +7,7 @@
 
 #include "contenders/builtin_contenders.hpp"
 #include "controllers/avoidance_hybrid_controller.hpp"
+#include "controllers/avoidance_hybrid_controller3d.hpp"
 
 namespace hb {
 namespace {
@@ -38,11 +39,13 @@ class AvoidanceHybridContender final : public ContenderType {
                    "stop going round beyond this clearance (> activation_distance)"),
           exitCos,
           positive("escape_speed", "m/s", d.escapeSpeed,
-                   "speed out of an obstacle a noisy measurement falls into")};
+                   "speed out of an obstacle a noisy measurement falls into"),
+          auxiliaryAngle()};
     }();
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d) return avoidanceHybrid3dApplies(*c.map3d);
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return avoidanceHybridApplies(*c.map);
   }
@@ -50,6 +53,7 @@ class AvoidanceHybridContender final : public ContenderType {
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
     const AvoidanceHybridParameters q = parameters(p);
     check(q);
+    if (c.map3d) return build3d(c, p, q);
     // applies() used the default distances; the given ones may not fit the map.
     if (auto why = avoidanceHybridApplies(*c.map, q)) throw NotApplicable(name(), *why);
     ContenderBuild b;
@@ -58,6 +62,33 @@ class AvoidanceHybridContender final : public ContenderType {
   }
 
  private:
+  static ParameterSpec auxiliaryAngle() {
+    ParameterSpec s = below(above(realParameter("auxiliary_angle", "deg", 30.0,
+                                                "3-D maps: angle of the avoidance modes' "
+                                                "auxiliary points from the target, seen from "
+                                                "the obstacle's centre"),
+                                  0),
+                            90);
+    s.grid = true;
+    return s;
+  }
+  ContenderBuild build3d(const ContenderContext& c, const Parameters& p,
+                         const AvoidanceHybridParameters& base) const {
+    AvoidanceHybrid3dParameters q;
+    q.base = base;
+    q.auxiliaryAngle = p.number("auxiliary_angle");
+    try {
+      hb::validate(q);
+    } catch (const std::invalid_argument& e) {
+      throw fieldError(e);
+    }
+    if (auto why = avoidanceHybrid3dApplies(*c.map3d, q)) throw NotApplicable(name(), *why);
+    if (!c.fields3d || !c.fields3d->obstacles)
+      throw NotApplicable(name(), "the 3-D map has no obstacle field");
+    ContenderBuild b;
+    b.controller = makeAvoidanceHybrid3d(*c.map3d, c.fields3d->obstacles, q);
+    return b;
+  }
   static AvoidanceHybridParameters parameters(const Parameters& p) {
     AvoidanceHybridParameters q;
     q.gain = p.number("gain");

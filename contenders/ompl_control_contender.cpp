@@ -44,6 +44,10 @@ class OmplControlContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d)
+      return std::string(
+          "the OMPL control planners plan the planar unicycle's controls; a 3-D "
+          "map has no control-planner construction (use an ompl: planner)");
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
     if (c.vehicle.plant != "unicycle")

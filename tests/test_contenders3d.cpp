@@ -1,0 +1,79 @@
+// The 3-D branches of the baseline contenders (contenders/*_contender.cpp) on a 3-D ball map
+// given as ContenderContext::map3d / fields3d (the obstacle field a closed-form sphere field
+// here): navigation-function, avoidance-hybrid and ompl:<planner> apply and build 3-D
+// controllers (or a 3-D planning context) that reach the target; the contenders without a 3-D
+// construction refuse with a reason; non-sphere 3-D maps are refused by the sphere-world ones.
+#include <gtest/gtest.h>
+
+#include "contenders/contender_registry.hpp"
+#include "planners/plan_supervisor3d.hpp"
+#include "tests/sphere_world3d.hpp"
+
+namespace hb {
+namespace {
+
+using namespace hb::test3d;
+
+struct Context3d {
+  EnvironmentSpec3d map = ballMap();
+  MapFields3d fields;
+  ContenderContext c;
+  Context3d() {
+    fields.obstacles = field(map);
+    c.map3d = &map;
+    c.fields3d = &fields;
+  }
+};
+
+TEST(Contenders3d, SphereWorldContendersBuildControllersThatReachTheTarget) {
+  Context3d k;
+  for (const std::string name : {"navigation-function", "avoidance-hybrid"}) {
+    const ContenderType& t = ContenderRegistry::global().get(name);
+    EXPECT_FALSE(t.applies(k.c)) << name;
+    const ContenderBuild b = buildContender(name, ParameterValues{}, k.c);
+    ASSERT_TRUE(b.controller) << name;
+    const SimulationResult r = run(k.map, b.controller, v3(-3, 0.4, -0.3), 1.0, 60.0);
+    EXPECT_EQ(r.outcome, Outcome::kReached) << name;
+    EXPECT_GT(r.minTerminalValue[1], 0.0) << name;
+  }
+}
+
+TEST(Contenders3d, OmplContenderBuildsA3dPlanningContext) {
+  Context3d k;
+  ParameterValues v;
+  v.set("plan_iterations", 2000);
+  const ContenderBuild b = buildContender("ompl:RRTConnect", v, k.c);
+  ASSERT_TRUE(b.planning3d);
+  EXPECT_FALSE(b.planning);
+  EXPECT_EQ(b.planning3d->goal, k.map.target);
+  const GoalBalls goal({v3(3, 0, 0)}, 0.05);
+  const Collision3d collision(field(k.map));
+  SimulationOptions o;
+  o.horizon = 60;
+  ZeroNoise noise;
+  PlanRecord rec;
+  const SimulationResult r =
+      runPlanAndTrack3d(b.planning3d, b.plannerSpec, std::make_shared<SingleIntegrator>(3, 1.0),
+                        noise, v3(-3, 0.1, 0), {&goal, &collision}, o, 5, &rec);
+  EXPECT_EQ(r.outcome, Outcome::kReached);
+  EXPECT_EQ(rec.status, "exact");
+}
+
+TEST(Contenders3d, ContendersWithoutA3dConstructionRefuseWithAReason) {
+  Context3d k;
+  const auto why = ContenderRegistry::global().get("ompl-control:RRT").applies(k.c);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("3-D"), std::string::npos);
+  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
+  box.kind = ObstacleKind3d::kBox;
+  box.halfExtents = Eigen::Vector3d::Constant(0.3);
+  k.map.obstacles.push_back(box);
+  for (const std::string name : {"navigation-function", "avoidance-hybrid"}) {
+    const auto r = ContenderRegistry::global().get(name).applies(k.c);
+    ASSERT_TRUE(r) << name;
+    EXPECT_NE(r->find("'crate' is not a sphere"), std::string::npos) << *r;
+  }
+}
+
+}  // namespace
+}  // namespace hb
