@@ -1,5 +1,6 @@
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)  # Debian libassimp-dev: 3-D map meshes (OBJ, STL)
 
 add_library(hb_environments
   blocking_blade.cpp
@@ -7,6 +8,7 @@ add_library(hb_environments
   multi_target_environment.cpp
   obstacle_distance.cpp
   obstacle_field3d.cpp
+  triangle_mesh3d.cpp
   barrier_widths.cpp
   support_pairs.cpp
   vehicle_reader.cpp
@@ -14,3 +16,4 @@ add_library(hb_environments
 target_link_libraries(hb_environments PUBLIC hb_geometry hb_plants hb_core yaml-cpp PRIVATE hb_warnings)
 # FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.
 target_link_libraries(hb_environments PRIVATE fcl)
+target_link_libraries(hb_environments PRIVATE assimp::assimp)

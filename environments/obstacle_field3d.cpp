@@ -327,7 +327,8 @@ Candidate meshCandidate(const Entry& e, const fcl::CollisionObjectd& probe, cons
   // A point exactly on a triangle is contact for FCL (no distance, no nearest point): then x is
   // its own nearest point.
   const bool contact = !(result.min_distance > 0.0) || !std::isfinite(result.min_distance);
-  c.nearest = contact ? x : Vec3(result.nearest_points[0]);
+  // FCL 0.7 returns mesh-shape nearest points in the mesh's own frame (primitives': world).
+  c.nearest = contact ? x : Vec3(e.object->getTransform() * result.nearest_points[0]);
   const double d = (x - c.nearest).norm();
   c.signedDistance = inside ? -d : d;
   const int tri =

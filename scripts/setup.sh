@@ -9,6 +9,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libassimp-dev   # 3-D map meshes (OBJ, STL)
   libssl-dev
   python3-matplotlib python3-numpy sqlite3
   slurm-wlm munge
