@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
+#include "contenders/fcl_pieces3d.hpp"
 #include "controllers/cbf_qp_controller.hpp"
+#include "controllers/cbf_qp_controller3d.hpp"
 
 namespace hb {
 namespace {
@@ -51,6 +53,7 @@ class CbfQpContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d) return std::nullopt;  // every 3-D shape: one FCL field per obstacle
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return std::nullopt;
   }
@@ -58,6 +61,7 @@ class CbfQpContender final : public ContenderType {
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
     const CbfQpParameters q = parameters(p, c.vehicle);
     check(q);
+    if (c.map3d) return build3d(c, q);
     ContenderBuild b;
     b.controller = makeCbfQp(*c.map, q);
     b.resolved = {{"alpha", formatNumber(q.alpha)}};
@@ -69,6 +73,25 @@ class CbfQpContender final : public ContenderType {
   }
 
  private:
+  // R^3: K = k I (the anisotropic kxx, kxy, kyy are planar), one constraint per obstacle.
+  static ContenderBuild build3d(const ContenderContext& c, const CbfQpParameters& q) {
+    if (q.kxx || q.kxy || q.kyy)
+      throw ParameterError("kxx", "the full gain K is planar; on a 3-D map give k (K = k I)");
+    CbfQp3dParameters q3;
+    q3.alpha = q.alpha;
+    q3.k = q.k.value_or(1.0);
+    q3.escapeSpeed = q.escapeSpeed;
+    try {
+      hb::validate(q3);
+    } catch (const std::invalid_argument& e) {
+      throw fieldError(e);
+    }
+    ContenderBuild b;
+    b.controller =
+        std::make_shared<CbfQpController3d>(c.map3d->target, fclObstaclePieces3d(*c.map3d), q3);
+    b.resolved = {{"alpha", formatNumber(q3.alpha)}, {"k", formatNumber(q3.k)}};
+    return b;
+  }
   static CbfQpParameters parameters(const Parameters& p, const VehicleSpec& vehicle) {
     CbfQpParameters q;
     q.alpha = p.number("alpha");

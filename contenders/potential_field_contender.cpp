@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
+#include "contenders/fcl_pieces3d.hpp"
 #include "controllers/potential_field.hpp"
+#include "controllers/potential_field3d.hpp"
 
 namespace hb {
 namespace {
@@ -34,6 +36,10 @@ class PotentialFieldContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
+    if (c.map3d) {
+      if (!c.fields3d || !c.fields3d->obstacles) return std::string("the 3-D map has no field");
+      return std::nullopt;  // every 3-D shape: one FCL field per obstacle
+    }
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return std::nullopt;
   }
@@ -45,7 +51,9 @@ class PotentialFieldContender final : public ContenderType {
     ContenderBuild b;
     try {
       q.validate();
-      b.controller = makePotentialField(*c.map, q);
+      b.controller = c.map3d ? makePotentialField3d(c.map3d->target, fclObstaclePieces3d(*c.map3d),
+                                                    c.fields3d->obstacles, q)
+                             : makePotentialField(*c.map, q);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "contenders/contender_registry.hpp"
+#include "controllers/cbf_qp_controller3d.hpp"
+#include "controllers/potential_field3d.hpp"
 #include "planners/plan_supervisor3d.hpp"
 #include "tests/sphere_world3d.hpp"
 
@@ -27,7 +29,8 @@ struct Context3d {
 
 TEST(Contenders3d, SphereWorldContendersBuildControllersThatReachTheTarget) {
   Context3d k;
-  for (const std::string name : {"navigation-function", "avoidance-hybrid"}) {
+  for (const std::string name :
+       {"navigation-function", "avoidance-hybrid", "cbf-qp", "potential-field"}) {
     const ContenderType& t = ContenderRegistry::global().get(name);
     EXPECT_FALSE(t.applies(k.c)) << name;
     const ContenderBuild b = buildContender(name, ParameterValues{}, k.c);
@@ -36,6 +39,35 @@ TEST(Contenders3d, SphereWorldContendersBuildControllersThatReachTheTarget) {
     EXPECT_EQ(r.outcome, Outcome::kReached) << name;
     EXPECT_GT(r.minTerminalValue[1], 0.0) << name;
   }
+}
+
+TEST(Contenders3d, FclPiecesGiveTheClosedFormController) {
+  // cbf-qp and potential-field query one FCL ObstacleField3d per obstacle: on spheres their u
+  // equals the controllers' on the closed-form sphere fields.
+  Context3d k;
+  k.map = ballMap(true);
+  const auto cbf = buildContender("cbf-qp", ParameterValues{}, k.c).controller;
+  const auto ref =
+      std::make_shared<CbfQpController3d>(k.map.target, pieces(k.map), CbfQp3dParameters{});
+  const auto pf = buildContender("potential-field", ParameterValues{}, k.c).controller;
+  const auto pfRef =
+      makePotentialField3d(k.map.target, pieces(k.map), field(k.map), PotentialFieldParameters{});
+  int n = 0;
+  for (double x = -3.5; x <= 3.5; x += 0.5)
+    for (double y = -3.5; y <= 3.5; y += 0.7)
+      for (double z = -3.5; z <= 3.5; z += 0.9) {
+        const Vec q = v3(x, y, z);
+        if (field(k.map)->clearance(Eigen::Vector3d(x, y, z)).distance < 0.02) continue;
+        Vec a(3), b(3);
+        cbf->control(q, 0, a);
+        ref->control(q, 0, b);
+        EXPECT_LT((a - b).norm(), 1e-8 * (1 + b.norm())) << q.transpose();
+        pf->control(q, 0, a);
+        pfRef->control(q, 0, b);
+        EXPECT_LT((a - b).norm(), 1e-8 * (1 + b.norm())) << q.transpose();
+        ++n;
+      }
+  EXPECT_GT(n, 1000);
 }
 
 TEST(Contenders3d, OmplContenderBuildsA3dPlanningContext) {
