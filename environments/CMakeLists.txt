@@ -5,6 +5,7 @@ find_package(assimp REQUIRED)  # Debian libassimp-dev: 3-D map meshes (OBJ, STL)
 add_library(hb_environments
   blocking_blade.cpp
   environment_loader.cpp
+  environment_loader3d.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp
   obstacle_field3d.cpp

@@ -271,6 +271,10 @@ ObstacleSpec Reader::obstacle(const Field& f, const EnvironmentSpec& spec) const
   } else if (type == "polygon") {
     checkKeys(view, kPolygonKeys, " for a polygon");
     ob.kind = ObstacleKind::kPolygon;
+  } else if (type == "sphere" || type == "cylinder" || type == "capsule" || type == "mesh") {
+    fail(typeField, "\"" + type +
+                        "\" is a 3-D obstacle type: this map has dimension 2 (a 3-D map says "
+                        "dimension: 3)");
   } else {
     fail(typeField, "unknown obstacle type \"" + type + "\" (allowed: circle, box, polygon)");
   }
@@ -495,7 +499,14 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
     fail(Field{root, "(root)", 1},
          "must be a map with keys " + joinKeys(kTopKeys) + " (got " + describe(root) + ")");
   }
-  const MapView view = map(rootField);
+  MapView view = map(rootField);
+  if (const Field* d = view.find("dimension")) {
+    // `dimension: 2` is allowed (3-D maps are read by loadEnvironment3d, environment_loader3d.hpp)
+    // but left out of the listed keys, so the 2-D messages stay as they were.
+    if (integer(*d) != 2) fail(*d, "must be 2 for a 2-D map (got " + d->node.Scalar() + ")");
+    view.order.erase(std::find(view.order.begin(), view.order.end(), "dimension"));
+    view.members.erase("dimension");
+  }
   checkKeys(view, kTopKeys, "");
   EnvironmentSpec spec;
   spec.name = name(required(view, "name"));

@@ -3,7 +3,8 @@
 // exact position (STL repeats every vertex per facet), so `closed` means what it says: every
 // edge shared by exactly two triangles that traverse it in opposite directions (a consistently
 // oriented watertight surface, on which inside/outside is defined). Closed meshes are oriented
-// outward (positive enclosed volume). Metres, the obstacle's own frame.
+// outward (positive enclosed volume). Metres, the obstacle's own frame. assimp 5.2 (Debian) stores
+// coordinates as float: vertices carry ~1e-7 relative rounding (a file's 0.1 is 0.100000001).
 #pragma once
 
 #include <cstddef>

@@ -271,7 +271,10 @@ std::string YamlReader::name(const Field& f) const {
 
 Point2 YamlReader::point(const Field& f) const {
   if (!f.node.IsSequence() || f.node.size() != 2) {
-    fail(f, "must be a point [x, y] (got " + describe(f.node) + ")");
+    // A 3-element point in a 2-D file: say which dimension is expected.
+    const bool threeD = f.node.IsSequence() && f.node.size() == 3;
+    fail(f, "must be a point [x, y] (got " + describe(f.node) +
+                (threeD ? "; 3-D points need a map with dimension: 3)" : ")"));
   }
   const std::vector<Field> xy = list(f);
   return Point2(number(xy[0]), number(xy[1]));

@@ -267,7 +267,7 @@ TEST(Refusals, WrongTypes) {
                 "maps/x.yaml:5: obstacles[0].radius: must be a number (got 1/(20*sqrt(2)))");
   expectRefusal(kHead + "  - {name: a, type: circle, center: [1, 0, 2], radius: 1}\n",
                 "maps/x.yaml:5: obstacles[0].center: must be a point [x, y] (got a list of 3 "
-                "items)");
+                "items; 3-D points need a map with dimension: 3)");
   expectRefusal("name: t\nbounds: {lo: [0, 0], hi: [1, 1]}\ntarget: 3\n",
                 "maps/x.yaml:3: target: must be a point [x, y] (got 3)");
   expectRefusal("name: [a]\n", "maps/x.yaml:1: name: must be a string (got a list of 1 item)");

@@ -1,0 +1,458 @@
+// 3-D environment files (see environment_loader3d.hpp for the format): the 2-D loader's reader
+// conventions (yaml_fields.hpp) with 3-D points, rotations, primitives and mesh files; the
+// start/target freedom check runs ObstacleField3d on what was read.
+#include "environments/environment_loader3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+#include "environments/map_limits.hpp"
+#include "environments/obstacle_field3d.hpp"
+#include "environments/triangle_mesh3d.hpp"
+#include "environments/vehicle_reader.hpp"
+
+namespace hb {
+namespace {
+
+namespace lim = map_limits;
+using Vec3 = Eigen::Vector3d;
+
+const std::vector<std::string> kTopKeys = {"name",      "description",    "dimension", "bounds",
+                                           "target",    "vehicle_radius", "vehicle",   "controller",
+                                           "obstacles", "starts"};
+const std::vector<std::string> kBoundsKeys = {"lo", "hi"};
+const std::vector<std::string> kSphereKeys = {"name", "type", "center", "radius"};
+const std::vector<std::string> kBoxKeys = {"name",         "type",     "center",    "size",
+                                           "half_extents", "rotation", "quaternion"};
+const std::vector<std::string> kRodKeys = {"name",   "type",     "center",    "radius",
+                                           "length", "rotation", "quaternion"};
+const std::vector<std::string> kMeshKeys = {"name",     "type",       "file", "center",
+                                            "rotation", "quaternion", "scale"};
+const std::vector<std::string> kRotationKeys = {"axis", "angle"};
+const std::vector<std::string> kStartKeys = {"name", "position"};
+const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma"};
+
+std::string formatPoint3(const Vec3& p) {
+  return "[" + formatValue(p.x()) + ", " + formatValue(p.y()) + ", " + formatValue(p.z()) + "]";
+}
+
+bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+// The radius of a ball around the obstacle's centre that contains it.
+double boundingRadius(const ObstacleSpec3d& o) {
+  switch (o.kind) {
+    case ObstacleKind3d::kSphere:
+      return o.radius;
+    case ObstacleKind3d::kBox:
+      return o.halfExtents.norm();
+    case ObstacleKind3d::kCylinder:
+      return std::hypot(o.radius, 0.5 * o.length);
+    case ObstacleKind3d::kCapsule:
+      return o.radius + 0.5 * o.length;
+    case ObstacleKind3d::kMesh:
+      break;
+  }
+  double r = 0;
+  for (const Vec3& v : o.mesh->vertices) r = std::max(r, v.norm());
+  return r;
+}
+
+class Reader3d : public YamlReader {
+ public:
+  Reader3d(std::string file, std::filesystem::path folder)
+      : YamlReader(std::move(file)), folder_(std::move(folder)) {}
+
+  EnvironmentSpec3d environment(const YAML::Node& root) const;
+
+ private:
+  Vec3 position(const Field& f) const;
+  double size(const Field& f) const;
+  double inRange(const Field& f, double lo, double hi, const std::string& what) const;
+  std::vector<Field> boundedList(const Field& f, std::size_t max, const std::string& what) const;
+  void bounds(const Field& f, EnvironmentSpec3d& spec) const;
+  ObstacleSpec3d obstacle(const Field& f, const EnvironmentSpec3d& spec) const;
+  Eigen::Quaterniond rotation(const MapView& view) const;
+  void box(const MapView& view, const Field& f, ObstacleSpec3d& ob) const;
+  void mesh(const MapView& view, ObstacleSpec3d& ob) const;
+  NamedStart3d start(const Field& f, const EnvironmentSpec3d& spec) const;
+  void controller(const Field* f, const Field& root, const EnvironmentSpec3d& spec,
+                  MapControllerParameters& out) const;
+  void requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const;
+  void requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
+                   const ObstacleField3d& field, const std::string& what) const;
+
+  std::filesystem::path folder_;
+};
+
+Vec3 Reader3d::position(const Field& f) const {
+  if (f.node.IsSequence() && f.node.size() == 2) {
+    fail(f, "must be a point [x, y, z] (got a 2-D point [x, y]: this map has dimension 3)");
+  }
+  if (!f.node.IsSequence() || f.node.size() != 3) {
+    fail(f, "must be a point [x, y, z] (got " + describe(f.node) + ")");
+  }
+  const std::vector<Field> xyz = list(f);
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) {
+    p[k] = number(xyz[static_cast<std::size_t>(k)]);
+    if (std::abs(p[k]) > lim::kMaxCoordinate) {
+      fail(xyz[static_cast<std::size_t>(k)],
+           "coordinates must lie in [-" + formatValue(lim::kMaxCoordinate) + ", " +
+               formatValue(lim::kMaxCoordinate) + "] m (got " + formatValue(p[k]) + ")");
+    }
+  }
+  return p;
+}
+
+double Reader3d::inRange(const Field& f, double lo, double hi, const std::string& what) const {
+  const double v = number(f);
+  if (v < lo || v > hi) {
+    fail(f, "must be in [" + formatValue(lo) + ", " + formatValue(hi) + "]" + what + " (got " +
+                formatValue(v) + ")");
+  }
+  return v;
+}
+
+double Reader3d::size(const Field& f) const {
+  positive(f);
+  return inRange(f, lim::kMinSize, lim::kMaxSize, " m");
+}
+
+std::vector<Field> Reader3d::boundedList(const Field& f, std::size_t max,
+                                         const std::string& what) const {
+  if (f.node.IsSequence() && f.node.size() > max) {
+    fail(f, "at most " + std::to_string(max) + " " + what + " (got " +
+                std::to_string(f.node.size()) + ")");
+  }
+  return list(f);
+}
+
+void Reader3d::bounds(const Field& f, EnvironmentSpec3d& spec) const {
+  const MapView view = map(f);
+  checkKeys(view, kBoundsKeys, "");
+  spec.boundsLo = position(required(view, "lo"));
+  spec.boundsHi = position(required(view, "hi"));
+  for (int k = 0; k < 3; ++k) {
+    const std::string i = "[" + std::to_string(k) + "]";
+    if (!(spec.boundsLo[k] < spec.boundsHi[k])) {
+      fail(f, "lo" + i + " = " + formatValue(spec.boundsLo[k]) + " must be < hi" + i + " = " +
+                  formatValue(spec.boundsHi[k]));
+    }
+    if (spec.boundsHi[k] - spec.boundsLo[k] < lim::kMinExtent) {
+      fail(f, "hi" + i + " - lo" + i + " = " + formatValue(spec.boundsHi[k] - spec.boundsLo[k]) +
+                  " must be >= " + formatValue(lim::kMinExtent) + " m");
+    }
+  }
+}
+
+void Reader3d::requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const {
+  if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
+    fail(f, formatPoint3(p) + " lies outside bounds " + formatPoint3(spec.boundsLo) + " - " +
+                formatPoint3(spec.boundsHi));
+  }
+}
+
+void Reader3d::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
+                           const ObstacleField3d& field, const std::string& what) const {
+  const Clearance3d c = field.clearance(p);
+  if (c.distance > 0) return;
+  const ObstacleSpec3d& o = spec.obstacles[static_cast<std::size_t>(c.obstacle)];
+  fail(f, what + " " + formatPoint3(p) + " is inside obstacle '" + o.name + "' (line " +
+              std::to_string(o.line) + "; clearance " + formatValue(c.distance) +
+              " with vehicle_radius " + formatValue(spec.vehicleRadius) + ")");
+}
+
+// `rotation: {axis, angle}` (radians) or `quaternion: [w, x, y, z]`, either normalised here;
+// identity when neither is given.
+Eigen::Quaterniond Reader3d::rotation(const MapView& view) const {
+  const Field* r = view.find("rotation");
+  const Field* q = view.find("quaternion");
+  if (r && q) fail(*q, "give rotation or quaternion, not both");
+  if (r) {
+    const MapView rv = map(*r);
+    checkKeys(rv, kRotationKeys, " for a rotation");
+    const Field axisField = required(rv, "axis");
+    const Vec3 axis = position(axisField);
+    if (!(axis.norm() > 0)) fail(axisField, "rotation axis must not be zero");
+    const double maxAngle = lim::kMaxAngleDeg * std::numbers::pi / 180;
+    const double angle = inRange(required(rv, "angle"), -maxAngle, maxAngle, " rad");
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+  }
+  if (q) {
+    if (!q->node.IsSequence() || q->node.size() != 4)
+      fail(*q, "must be a quaternion [w, x, y, z] (got " + describe(q->node) + ")");
+    const std::vector<Field> c = list(*q);
+    Eigen::Quaterniond out(number(c[0]), number(c[1]), number(c[2]), number(c[3]));
+    const double n = out.norm();
+    if (!(n > 1e-12) || !std::isfinite(n))
+      fail(*q, "quaternion must be non-zero and finite (norm " + formatValue(n) + ")");
+    return out.normalized();
+  }
+  return Eigen::Quaterniond::Identity();
+}
+
+void Reader3d::box(const MapView& view, const Field& f, ObstacleSpec3d& ob) const {
+  const Field* full = view.find("size");
+  const Field* half = view.find("half_extents");
+  if (!full && !half) fail(f, "a box needs size or half_extents");
+  if (full && half) fail(*half, "give size or half_extents, not both");
+  const Field& g = full ? *full : *half;
+  if (!g.node.IsSequence() || g.node.size() != 3) {
+    fail(g, std::string("must be ") + (full ? "full sizes" : "half extents") + " [x, y, z] (got " +
+                describe(g.node) + ")");
+  }
+  const std::vector<Field> s = list(g);
+  for (int k = 0; k < 3; ++k) ob.halfExtents[k] = size(s[static_cast<std::size_t>(k)]);
+  if (full) ob.halfExtents /= 2;
+}
+
+void Reader3d::mesh(const MapView& view, ObstacleSpec3d& ob) const {
+  const Field fileField = required(view, "file");
+  const std::string name = text(fileField);
+  if (name.empty()) fail(fileField, "must name a mesh file");
+  double scale = 1.0;
+  if (const Field* s = view.find("scale")) scale = inRange(*s, 1e-6, 1e6, "");
+  const std::filesystem::path p(name);
+  const std::string path = p.is_absolute() ? name : (folder_ / p).string();
+  TriangleMesh m;
+  try {
+    m = readTriangleMesh3d(path, scale);
+  } catch (const MeshError& e) {
+    fail(fileField, e.what());
+  }
+  if (!m.closed) {
+    fail(fileField, "mesh " + name +
+                        " is not closed (every edge must be shared by exactly two triangles, "
+                        "consistently oriented): inside tests need a watertight mesh");
+  }
+  if (!(std::abs(sixSignedVolume(m)) > 0)) fail(fileField, "mesh " + name + " encloses no volume");
+  double extent = 0;
+  for (const Vec3& v : m.vertices) extent = std::max(extent, v.cwiseAbs().maxCoeff());
+  if (extent > lim::kMaxSize)
+    fail(fileField, "mesh " + name + " extends " + formatValue(extent) +
+                        " m from its origin (at most " + formatValue(lim::kMaxSize) + ")");
+  ob.mesh = std::make_shared<const TriangleMesh>(std::move(m));
+}
+
+ObstacleSpec3d Reader3d::obstacle(const Field& f, const EnvironmentSpec3d& spec) const {
+  const MapView view = map(f);
+  ObstacleSpec3d ob;
+  ob.line = f.line;
+  const Field typeField = required(view, "type");
+  const std::string type = text(typeField);
+  if (type == "sphere") {
+    checkKeys(view, kSphereKeys, " for a sphere");
+    ob.kind = ObstacleKind3d::kSphere;
+  } else if (type == "box") {
+    checkKeys(view, kBoxKeys, " for a box");
+    ob.kind = ObstacleKind3d::kBox;
+  } else if (type == "cylinder" || type == "capsule") {
+    checkKeys(view, kRodKeys, " for a " + type);
+    ob.kind = type == "cylinder" ? ObstacleKind3d::kCylinder : ObstacleKind3d::kCapsule;
+  } else if (type == "mesh") {
+    checkKeys(view, kMeshKeys, " for a mesh");
+    ob.kind = ObstacleKind3d::kMesh;
+  } else if (type == "circle" || type == "polygon") {
+    fail(typeField, "\"" + type +
+                        "\" is a 2-D obstacle type: this map has dimension 3 (allowed: sphere, "
+                        "box, cylinder, capsule, mesh)");
+  } else {
+    fail(typeField,
+         "unknown obstacle type \"" + type + "\" (allowed: sphere, box, cylinder, capsule, mesh)");
+  }
+  ob.name = name(required(view, "name"));
+  ob.center = position(required(view, "center"));
+  if (ob.kind != ObstacleKind3d::kSphere) ob.rotation = rotation(view);
+  switch (ob.kind) {
+    case ObstacleKind3d::kSphere:
+      ob.radius = size(required(view, "radius"));
+      break;
+    case ObstacleKind3d::kBox:
+      box(view, f, ob);
+      break;
+    case ObstacleKind3d::kCylinder:
+    case ObstacleKind3d::kCapsule:
+      ob.radius = size(required(view, "radius"));
+      ob.length = size(required(view, "length"));
+      break;
+    case ObstacleKind3d::kMesh:
+      mesh(view, ob);
+      break;
+  }
+  const Vec3 nearest = ob.center.cwiseMax(spec.boundsLo).cwiseMin(spec.boundsHi);
+  if ((nearest - ob.center).norm() > boundingRadius(ob)) {
+    fail(f, "obstacle '" + ob.name + "' lies wholly outside bounds " + formatPoint3(spec.boundsLo) +
+                " - " + formatPoint3(spec.boundsHi));
+  }
+  return ob;
+}
+
+NamedStart3d Reader3d::start(const Field& f, const EnvironmentSpec3d& spec) const {
+  const MapView view = map(f);
+  checkKeys(view, kStartKeys, "");
+  NamedStart3d s;
+  s.line = f.line;
+  s.name = name(required(view, "name"));
+  const Field pos = required(view, "position");
+  s.position = position(pos);
+  requireInBounds(pos, s.position, spec);
+  return s;
+}
+
+// The 2-D maps' controller ranges (environment_loader.cpp): mu > 1, lambda > 0, mu - lambda > 1,
+// gamma > 0, and a barrier width (given or the default) within the workspace-diagonal fractions.
+void Reader3d::controller(const Field* f, const Field& root, const EnvironmentSpec3d& spec,
+                          MapControllerParameters& out) const {
+  const double diag = (spec.boundsHi - spec.boundsLo).norm();
+  const double lo = lim::kMinBarrierFraction * diag, hi = lim::kMaxBarrierFraction * diag;
+  const auto g4 = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  const std::string range = "[" + g4(lo) + ", " + g4(hi) + "] m (" +
+                            formatValue(lim::kMinBarrierFraction) + "-" +
+                            formatValue(lim::kMaxBarrierFraction) + " workspace diagonals)";
+  const bool given = f && !f->node.IsNull();
+  const MapView view = given ? map(*f) : MapView{root, {}, {}};
+  if (given) checkKeys(view, kControllerKeys, "");
+  if (const Field* w = view.find("barrier_width")) {
+    out.barrierWidth = positive(*w);
+    if (*out.barrierWidth < lo || *out.barrierWidth > hi)
+      fail(*w, "must be in " + range + " (got " + formatValue(*out.barrierWidth) + ")");
+  } else if (lim::kDefaultBarrierWidth < lo || lim::kDefaultBarrierWidth > hi) {
+    fail(Field{root.node, "controller.barrier_width", given ? f->line : root.line},
+         "missing, and the default " + formatValue(lim::kDefaultBarrierWidth) + " is outside " +
+             range + ": give one");
+  }
+  if (const Field* m = view.find("mu")) {
+    out.mu = number(*m);
+    if (*out.mu <= 1) fail(*m, "must be > 1 (got " + m->node.Scalar() + ")");
+    inRange(*m, 1, lim::kMaxMu, "");
+  }
+  if (const Field* l = view.find("lambda")) {
+    out.lambda = positive(*l);
+    inRange(*l, 0, lim::kMaxMu, "");
+    if (out.mu && *out.mu - *out.lambda <= 1) {
+      fail(*l, "mu - lambda must be > 1 (mu " + formatValue(*out.mu) + ", lambda " +
+                   formatValue(*out.lambda) + ")");
+    }
+  }
+  if (const Field* g = view.find("gamma")) {
+    out.gamma = positive(*g);
+    inRange(*g, 0, lim::kMaxGamma, "");
+  }
+}
+
+template <typename Item>
+void checkUniqueNames(const std::vector<Item>& items, const std::vector<Field>& fields,
+                      const std::string& file) {
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const int line = lineOf(fields[i].node["name"], fields[i].line);
+    auto [it, fresh] = seen.emplace(items[i].name, line);
+    if (fresh) continue;
+    throw FileError(file, line, fields[i].path + ".name",
+                    "duplicate name \"" + items[i].name + "\" (first at line " +
+                        std::to_string(it->second) + ")");
+  }
+}
+
+EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
+  const Field rootField{root, "", 1};
+  const MapView view = map(rootField);
+  checkKeys(view, kTopKeys, "");
+  EnvironmentSpec3d spec;
+  spec.name = name(required(view, "name"));
+  if (const Field* d = view.find("description")) spec.description = text(*d);
+  bounds(required(view, "bounds"), spec);
+  const Field targetField = required(view, "target");
+  spec.target = position(targetField);
+  spec.targetLine = targetField.line;
+  requireInBounds(targetField, spec.target, spec);
+  if (const Field* v = view.find("vehicle_radius")) {
+    spec.vehicleRadius = nonNegative(*v);
+    inRange(*v, 0, (spec.boundsHi - spec.boundsLo).norm(), " (up to the workspace diagonal)");
+  }
+  const auto items = [&](const char* key, std::size_t max, const char* what) {
+    const Field* f = view.find(key);
+    return f ? boundedList(*f, max, what) : std::vector<Field>{};
+  };
+  const std::vector<Field> obstacleFields = items("obstacles", lim::kMaxObstacles, "obstacles");
+  std::size_t triangles = 0;
+  for (const Field& item : obstacleFields) {
+    spec.obstacles.push_back(obstacle(item, spec));
+    if (spec.obstacles.back().mesh) triangles += spec.obstacles.back().mesh->triangles.size();
+    if (triangles > 4 * kMaxMeshTriangles)
+      fail(item, "the map's meshes have more than " + std::to_string(4 * kMaxMeshTriangles) +
+                     " triangles in all");
+  }
+  checkUniqueNames(spec.obstacles, obstacleFields, file());
+  const std::vector<Field> startFields = items("starts", lim::kMaxStarts, "starts");
+  for (const Field& item : startFields) spec.starts.push_back(start(item, spec));
+  checkUniqueNames(spec.starts, startFields, file());
+  if (const Field* v = view.find("vehicle")) spec.vehicle = readVehicle(*this, *v, false);
+  controller(view.find("controller"), rootField, spec, spec.controller);
+
+  // Freedom of the target and the starts, by the same field the contenders use.
+  const ObstacleField3d field(spec.obstacles, spec.vehicleRadius);
+  requireFree(targetField, spec.target, spec, field, "target");
+  for (std::size_t i = 0; i < spec.starts.size(); ++i) {
+    const Field pos{startFields[i].node["position"], startFields[i].path + ".position",
+                    lineOf(startFields[i].node["position"], startFields[i].line)};
+    requireFree(pos, spec.starts[i].position, spec, field, "start '" + spec.starts[i].name + "'");
+  }
+  return spec;
+}
+
+}  // namespace
+
+int mapDimensionOf(const YAML::Node& root, const std::string& fileName) {
+  if (!root.IsMap()) return 2;  // the 2-D loader gives the message
+  const YamlReader reader(fileName);
+  const MapView view = reader.map(Field{root, "", 1});
+  const Field* d = view.find("dimension");
+  if (!d) return 2;
+  const int n = reader.integer(*d);
+  if (n != 2 && n != 3) {
+    reader.fail(*d, "must be 2 or 3 (got " + std::to_string(n) + ")");
+  }
+  return n;
+}
+
+int mapDimension(const std::string& file) {
+  return mapDimensionOf(parseYaml(readTextFile(file), file), file);
+}
+
+EnvironmentSpec3d parseEnvironment3d(const std::string& yamlText, const std::string& fileName) {
+  const YAML::Node root = parseYaml(yamlText, fileName);
+  if (!root.IsMap()) {
+    throw FileError(fileName, 1, "(root)", "must be a map with keys " + joinKeys(kTopKeys));
+  }
+  if (mapDimensionOf(root, fileName) != 3) {
+    const int line = root["dimension"] ? lineOf(root["dimension"], 1) : 1;
+    throw FileError(fileName, line, "dimension",
+                    "a 3-D map needs `dimension: 3` (this map has dimension 2)");
+  }
+  try {
+    const std::filesystem::path folder = std::filesystem::path(fileName).parent_path();
+    EnvironmentSpec3d spec = Reader3d(fileName, folder).environment(root);
+    spec.file = fileName;
+    return spec;
+  } catch (const YAML::Exception& e) {
+    throw FileError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(yaml)", e.msg);
+  }
+}
+
+EnvironmentSpec3d loadEnvironment3d(const std::string& file) {
+  return parseEnvironment3d(readTextFile(file), file);
+}
+
+}  // namespace hb

@@ -1,0 +1,5 @@
+name: bad
+bounds: {lo: [-2, -2], hi: [2, 2]}
+target: [1.5, 0]
+starts:
+  - {name: s, position: [0, 0, 1]}

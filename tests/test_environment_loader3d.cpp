@@ -1,0 +1,147 @@
+// 3-D map files: the shipped 3-D maps load with free targets and starts, the format's parts
+// (rotations, sizes, meshes, controller) arrive as written, the dimension key is read, and every
+// fixture of tests/maps3d/ is refused with one line `FILE:LINE: FIELD: reason`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "environments/environment_loader.hpp"
+#include "environments/environment_loader3d.hpp"
+#include "environments/obstacle_field3d.hpp"
+
+namespace hb {
+namespace {
+
+const std::string kSource = HB_SOURCE_DIR;
+const std::string kMaps = kSource + "/environments/maps/";
+const std::string kBad = kSource + "/tests/maps3d/";
+
+TEST(EnvironmentLoader3d, ShippedMapsLoadWithFreeTargetAndStarts) {
+  for (const char* name : {"ball_ex52_3d", "sphere_forest_3d", "room_3d", "mesh_3d"}) {
+    const std::string file = kMaps + name + ".yaml";
+    ASSERT_EQ(mapDimension(file), 3) << name;
+    const EnvironmentSpec3d spec = loadEnvironment3d(file);
+    EXPECT_EQ(spec.name, name);
+    EXPECT_GE(spec.starts.size(), 3u) << name;
+    EXPECT_FALSE(spec.obstacles.empty()) << name;
+    const ObstacleField3d field(spec.obstacles, spec.vehicleRadius);
+    EXPECT_GT(field.clearance(spec.target).distance, 0) << name;
+    for (const NamedStart3d& s : spec.starts) {
+      EXPECT_GT(field.clearance(s.position).distance, 0) << name << " " << s.name;
+    }
+  }
+}
+
+TEST(EnvironmentLoader3d, TwoDimensionalMapsKeepDimensionTwo) {
+  EXPECT_EQ(mapDimension(kMaps + "paper_ex52.yaml"), 2);
+  EXPECT_NO_THROW(
+      parseEnvironment("name: t\ndimension: 2\nbounds: {lo: [0, 0], hi: [1, 1]}\n"
+                       "target: [0.5, 0.5]\n",
+                       "maps/t.yaml"));
+}
+
+TEST(EnvironmentLoader3d, SphereForestIsASphereWorld) {
+  const EnvironmentSpec3d spec = loadEnvironment3d(kMaps + "sphere_forest_3d.yaml");
+  ASSERT_GE(spec.obstacles.size(), 8u);
+  for (std::size_t i = 0; i < spec.obstacles.size(); ++i) {
+    const ObstacleSpec3d& a = spec.obstacles[i];
+    EXPECT_EQ(a.kind, ObstacleKind3d::kSphere);
+    for (int k = 0; k < 3; ++k) {  // inside the box
+      EXPECT_GE(a.center[k] - a.radius, spec.boundsLo[k]);
+      EXPECT_LE(a.center[k] + a.radius, spec.boundsHi[k]);
+    }
+    for (std::size_t j = i + 1; j < spec.obstacles.size(); ++j) {
+      const ObstacleSpec3d& b = spec.obstacles[j];
+      EXPECT_GT((a.center - b.center).norm(), a.radius + b.radius) << a.name << " " << b.name;
+    }
+  }
+}
+
+TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
+  const EnvironmentSpec3d room = loadEnvironment3d(kMaps + "room_3d.yaml");
+  const ObstacleSpec3d& crate = room.obstacles[2];
+  EXPECT_EQ(crate.name, "crate");
+  EXPECT_EQ(crate.kind, ObstacleKind3d::kBox);
+  EXPECT_NEAR((crate.halfExtents - Eigen::Vector3d(0.4, 0.3, 0.5)).norm(), 0, 1e-15);
+  EXPECT_NEAR(crate.rotation.angularDistance(
+                  Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))),
+              0, 1e-12);
+  EXPECT_EQ(crate.line, 12);
+  EXPECT_DOUBLE_EQ(room.vehicleRadius, 0.1);
+  EXPECT_DOUBLE_EQ(*room.controller.barrierWidth, 0.5);
+
+  const EnvironmentSpec3d m = loadEnvironment3d(kMaps + "mesh_3d.yaml");
+  const ObstacleSpec3d& ico = m.obstacles[0];
+  ASSERT_EQ(ico.kind, ObstacleKind3d::kMesh);
+  ASSERT_TRUE(ico.mesh);
+  EXPECT_EQ(ico.mesh->triangles.size(), 20u);
+  EXPECT_TRUE(ico.mesh->closed);
+  EXPECT_TRUE(ico.mesh->convex);
+  for (const auto& v : ico.mesh->vertices) EXPECT_NEAR(v.norm(), 0.8, 1e-7);  // scaled (assimp reads floats)
+  // The field sees the mesh: the centre is inside, at depth the inradius.
+  const ObstacleField3d field(m.obstacles, 0.0);
+  const double inradius = 0.8 * 0.7946544722917661;  // of a regular icosahedron, R = 1
+  EXPECT_NEAR(field.clearance(Eigen::Vector3d::Zero()).distance, -inradius, 1e-7);
+  EXPECT_EQ(m.obstacles[1].kind, ObstacleKind3d::kCapsule);
+  EXPECT_DOUBLE_EQ(m.obstacles[1].length, 1.2);
+}
+
+struct Refusal {
+  const char* fixture;
+  int line;
+  const char* field;
+  const char* reason;  // a part of the reason
+};
+
+const Refusal kRefusals[] = {
+    {"circle_in_3d", 6, "obstacles[0].type", "2-D obstacle type"},
+    {"point_2d_in_3d", 6, "obstacles[0].center", "2-D point"},
+    {"start_2d", 6, "starts[0].position", "2-D point"},
+    {"start_in_obstacle", 8, "starts[0].position", "inside obstacle 'ball'"},
+    {"target_in_obstacle", 4, "target", "inside obstacle 'post'"},
+    {"start_outside_bounds", 6, "starts[0].position", "outside bounds"},
+    {"mesh_missing", 6, "obstacles[0].file", "not found"},
+    {"mesh_empty", 6, "obstacles[0].file", "empty"},
+    {"mesh_not_closed", 6, "obstacles[0].file", "not closed"},
+    {"mesh_nan", 6, "obstacles[0].file", "non-finite"},
+    {"zero_axis", 6, "obstacles[0].rotation.axis", "must not be zero"},
+    {"zero_quaternion", 6, "obstacles[0].quaternion", "non-zero"},
+    {"nan_radius", 6, "obstacles[0].radius", ""},
+    {"dimension_4", 2, "dimension", "must be 2 or 3"},
+    {"coordinate_too_large", 6, "obstacles[0].center[2]", "coordinates must lie"},
+    {"box_both_sizes", 6, "obstacles[0].half_extents", "not both"},
+    {"duplicate_name", 7, "obstacles[1].name", "duplicate"},
+    {"sphere_3d_in_2d", 5, "obstacles[0].type", "3-D obstacle type"},
+    {"start_3d_in_2d", 5, "starts[0].position", "dimension: 3"},
+};
+
+// Loads a map file as the CLI would: by its dimension.
+void loadAny(const std::string& file) {
+  if (mapDimension(file) == 3) {
+    loadEnvironment3d(file);
+  } else {
+    loadEnvironment(file);
+  }
+}
+
+TEST(EnvironmentLoader3d, EveryFixtureIsRefusedWithFileLineFieldReason) {
+  for (const Refusal& r : kRefusals) {
+    const std::string file = kBad + r.fixture + ".yaml";
+    std::string message = "(accepted)";
+    try {
+      loadAny(file);
+    } catch (const FileError& e) {
+      message = e.what();
+    }
+    const std::string head = file + ":" + std::to_string(r.line) + ": " + r.field + ": ";
+    EXPECT_EQ(message.rfind(head, 0), 0u) << r.fixture << ": " << message;
+    EXPECT_NE(message.find(r.reason, head.size()), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_GT(message.size(), head.size()) << message;
+  }
+}
+
+}  // namespace
+}  // namespace hb
