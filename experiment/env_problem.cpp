@@ -40,7 +40,8 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   for (const CriticalPoint& c : fields.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Vec s = toVec(c.position);
-    p.saddles.push_back({s, std::make_shared<HyperplaneBoundary>(s, toVec(c.unstableDirection))});
+    p.saddles.push_back(
+        {s, std::make_shared<HyperplaneBoundary>(s, toVec(c.unstableDirection)), {}, {}});
   }
   if (!p.saddles.empty()) p.boundary = p.saddles.front().boundary;
   // The body's clearance: the contender's field when it sees the map as it is, else the map's own

@@ -45,6 +45,8 @@ void attachPlant(Problem& p, const VehicleSpec& vehicle) {
 }
 
 Vec Problem::decisionPoint(const Vec& x) const {
+  // The single integrator decides from its own state, in the plane or in space (3-D maps).
+  if (realiser && realiser->isIdentity()) return x;
   Vec z(2);
   if (realiser && x.size() == plant->stateDim()) {
     realiser->decisionPoint(x, z);
@@ -89,13 +91,18 @@ Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle) {
   return p;
 }
 
-std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) const {
-  if (saddles.empty()) return boundary;
+const Problem::SaddleBoundary* Problem::saddleFor(const Vec& start) const {
+  if (saddles.empty()) return nullptr;
   const Vec z = decisionPoint(start);
   const SaddleBoundary* best = &saddles.front();
   for (const SaddleBoundary& s : saddles)
     if ((s.saddle - z).norm() < (best->saddle - z).norm()) best = &s;
-  return best->boundary;
+  return best;
+}
+
+std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) const {
+  const SaddleBoundary* s = saddleFor(start);
+  return s ? s->boundary : boundary;
 }
 
 Problem makeExample(const std::string& example, const ControllerSpec& spec,

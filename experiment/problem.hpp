@@ -13,8 +13,10 @@
 #include "core/noise_model.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/environment_spec.hpp"
+#include "environments/environment_spec3d.hpp"
 #include "environments/multi_target_environment.hpp"
 #include "planners/ompl_planner.hpp"
+#include "planners/ompl_planner3d.hpp"
 #include "planners/planner_spec.hpp"
 #include "plants/realiser.hpp"
 #include "plants/vehicle_spec.hpp"
@@ -45,6 +47,8 @@ struct Problem {
   // The map as the contender sees it: obstacles inflated by the realiser's look-ahead distance
   // (the map itself when that is 0). Null for the paper's examples.
   std::shared_ptr<const EnvironmentSpec> contenderMap;
+  // A 3-D map's problem (experiment/env_problem3d.hpp): the map; null on 2-D problems.
+  std::shared_ptr<const EnvironmentSpec3d> map3d;
   std::shared_ptr<const DecisionBoundary> boundary;
   // Further terminal sets besides the goal (collision, left_workspace); hazards[0], if present,
   // is the collision set whose minimum along the arc is the trial's minimum clearance.
@@ -54,12 +58,20 @@ struct Problem {
   struct SaddleBoundary {
     Vec saddle;
     std::shared_ptr<const DecisionBoundary> boundary;
+    // 3-D maps: an orthonormal basis (columns) of the saddle's unstable subspace (a plane for a
+    // ball's saddle in R^3), which the Theorem 2.6 adversary attacks across the stable curve;
+    // `boundary` is then the hyperplane normal to the first column. Empty on 2-D maps.
+    Eigen::MatrixXd unstable;
+    Vec stable;  // 3-D maps: the stable curve's unit tangent at the saddle; empty on 2-D maps
   };
   std::vector<SaddleBoundary> saddles;
   // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it and the
   // planner spec. `controller` and `system` are then a template (a tracker of the one-point path
   // at the target) for validation; runTrial builds a fresh tracker, closed loop and plan.
   std::shared_ptr<const PlanningContext> planning;
+  // The same on a 3-D map (planners/ompl_planner3d.hpp); then `planning` is null.
+  std::shared_ptr<const PlanningContext3d> planning3d;
+  bool plansPaths() const { return planning || planning3d; }
   PlannerSpec plannerSpec;
   std::string family;  // the contender's (ContenderType::family)
   // The contender's parameters as used, defaults and map values resolved.
@@ -68,6 +80,8 @@ struct Problem {
   // The decision boundary a trial from `start` (a plant state) is attacked at: the one of the
   // saddle nearest its decision point.
   std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;
+  // The saddle nearest the decision point of `start`, or null when the problem has none.
+  const SaddleBoundary* saddleFor(const Vec& start) const;
   // z = Z(x): the workspace point the contender decides from (m).
   Vec decisionPoint(const Vec& x) const;
   // The plant state at rest whose decision point is z0 (m), facing the vehicle's

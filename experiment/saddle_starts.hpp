@@ -1,6 +1,8 @@
 // Saddle starts: the points a saddle-start set (and `--start saddle<i>_s<k>`) puts next to each
 // decision boundary of a Problem - the saddle itself and `count` offsets on each side along the
-// stable-manifold tangent (`_s<k>`) and across it (`_u<k>`), spaced radius / count (metres).
+// stable-manifold tangent (`_s<k>`) and across it (`_u<k>`), spaced radius / count (metres). On
+// 3-D maps the stable manifold is a curve and the unstable subspace a plane: `_s<k>` along the
+// curve's tangent, `_u<k>` and `_v<k>` along the plane's two basis vectors.
 #pragma once
 
 #include <string>

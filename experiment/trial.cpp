@@ -1,5 +1,8 @@
 #include "experiment/trial.hpp"
 
+#include "core/stable_manifold_adversary.hpp"
+#include "planners/plan_supervisor3d.hpp"
+
 #include <algorithm>
 
 #include "core/errors.hpp"
@@ -102,7 +105,7 @@ void checkWork(const Problem& problem, const TrialSpec& spec) {
         over(arcSampleBound(s, spec.noise), limits::kMaxArcSamples) +
         " samples (steps / --record-every + 2 jumps + 2 noise switches); raise --record-every");
   const double period = problem.plannerSpec.replanPeriod;
-  if (problem.planning && period > 0 && s.horizon / period > limits::kMaxReplans)
+  if (problem.plansPaths() && period > 0 && s.horizon / period > limits::kMaxReplans)
     throw UsageError("--horizon / --replan-period: plans per trial " +
                      over(s.horizon / period, limits::kMaxReplans));
 }
@@ -135,6 +138,17 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (s.maxJumps < 0) throw UsageError("--max-jumps: must be >= 0");
   if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
   checkWork(problem, spec);
+  if (problem.planning3d) {
+    const PlanningContext3d& c = *problem.planning3d;
+    const Point3 p = spec.start.head<3>();
+    if ((p.array() < c.lo.array()).any() || (p.array() > c.hi.array()).any())
+      throw UsageError("--start: outside the map's bounds");
+    const double d = c.obstacles->clearance(p).distance;
+    if (d <= problem.plannerSpec.clearanceMargin)
+      throw UsageError("--start: in collision for the planner (clearance " + formatNumber(d) +
+                       " <= clearance margin " + formatNumber(problem.plannerSpec.clearanceMargin) +
+                       " beyond the vehicle radius)");
+  }
   if (problem.planning) {
     const Vec z = problem.decisionPoint(spec.start);
     const Point2 p(z[0], z[1]);
@@ -154,6 +168,14 @@ void validate(const Problem& problem, const TrialSpec& spec) {
 }
 
 std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec) {
+  // 3-D maps: the saddle's unstable subspace is a plane, and the adversary attacks it across
+  // the stable curve (core/stable_manifold_adversary.hpp); a hyperplane would leave the second
+  // unstable direction free.
+  const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
+  if (spec.noise.kind == "separatrix" && spec.noise.eps > 0 && saddle &&
+      saddle->unstable.cols() > 0)
+    return std::make_unique<StableManifoldAdversary>(spec.noise.eps, saddle->saddle,
+                                                     saddle->unstable);
   const Vec z0 = problem.decisionPoint(spec.start);
   auto workspace = makeNoise(spec.noise, problem.boundaryFor(spec.start), z0);
   if (!problem.realiser || problem.realiser->isIdentity()) return workspace;
@@ -190,9 +212,26 @@ TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   return r;
 }
 
+// A 3-D map's plan-and-track trial (planners/plan_supervisor3d.hpp).
+TrialResult runPlannerTrial3d(const Problem& problem, const TrialSpec& spec) {
+  TrialResult r;
+  r.goalRadius = spec.goalRadius;
+  r.initialMode = 0;
+  const GoalBalls goal(problem.environment.targets, spec.goalRadius);
+  std::vector<const TerminalSet*> terminals{&goal};
+  for (const auto& h : problem.hazards) terminals.push_back(h.get());
+  auto noise = makeTrialNoise(problem, spec);
+  PlanRecord record;
+  r.sim = runPlanAndTrack3d(problem.planning3d, problem.plannerSpec, problem.plant, *noise,
+                            spec.start, terminals, spec.simulation, spec.seed, &record);
+  r.plan = record;
+  return r;
+}
+
 }  // namespace
 
 TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
+  if (problem.planning3d) return runPlannerTrial3d(problem, spec);
   if (problem.planning) return runPlannerTrial(problem, spec);
   TrialResult r;
   r.goalRadius = spec.goalRadius;

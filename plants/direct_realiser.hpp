@@ -10,7 +10,7 @@ namespace hb {
 class DirectRealiser final : public Realiser {
  public:
   std::string name() const override { return "direct"; }
-  void decisionPoint(const Vec& y, Vec& z) const override { z = y.head(2); }
+  void decisionPoint(const Vec& y, Vec& z) const override { z = y; }  // plane or space
   void realise(const Vec& /*y*/, const Vec& w, Vec& u) const override { u = w; }
   Vec startState(const Vec& z0, double /*heading*/) const override { return z0; }
   bool isIdentity() const override { return true; }

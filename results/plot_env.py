@@ -31,6 +31,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
+import plot_3d  # noqa: E402  (3-D maps: their view and section)
 from plot_common import (  # noqa: E402
     C_COLOUR, C_EDGE, D_COLOUR, D_EDGE, MODES, InputError, check_result_dir,
     figures_dir, is_num, jump_rows, load_runs, load_sets, load_summary,
@@ -986,6 +987,11 @@ def parse_args(argv):
 def run(args):
     result_dir = args.result_dir
     check_result_dir(result_dir)
+    # A 3-D map (check-env's JSON has dimension 3): its 3-D view and section (plot_3d.py).
+    if plot_3d.is_3d(read_json(result_dir / "env.json")):
+        env = plot_3d.load_env3d(result_dir / "env.json")
+        plot_3d.plot_map3d(env, figures_dir(result_dir), args.dpi)
+        return
     # Load everything before drawing so a malformed input fails fast and
     # leaves no half-written figure set behind.
     env = load_env(result_dir / "env.json")

@@ -38,6 +38,8 @@ import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
 from plot_common import (  # noqa: E402
     ARC_COLUMNS, InputError, read_header, cell_float, cell_int, check_result_dir,
     figures_dir, make_parser, read_json, read_numeric_csv, read_rows)
+import plot_3d  # noqa: E402  (3-D maps: load_env3d, 3-D views and the section)
+from plot_3d import load_env3d  # noqa: E402
 from plot_env import (  # noqa: E402  (check-env --json loader, map drawing)
     CP_STYLE, draw_bounds, draw_obstacles, draw_target, frame, load_env,
     obstacle_handles, saddles, target_handle)
@@ -190,7 +192,8 @@ def parse_tolerance(r, path, n):
 def load_envs(result_dir, names):
     envs = {}
     for name in names:
-        envs[name] = load_env(result_dir / "envs" / f"{name}.json")
+        path = result_dir / "envs" / f"{name}.json"
+        envs[name] = load_env3d(path) if plot_3d.is_3d(read_json(path)) else load_env(path)
     return envs
 
 
@@ -215,6 +218,9 @@ def load_arc(path):
     if not ok.any():
         raise InputError(f"{path}: no row with a finite state x1, x2")
     out = {"x1": arc["x1"][ok], "x2": arc["x2"][ok]}
+    # A 3-D map's arc (the single integrator in R^3) has x3 too.
+    if "x3" in read_header(path, ()):
+        out["x3"] = read_numeric_csv(path, ("x3",))["x3"][ok]
     # A unicycle's arc also names its heading (arc.csv column theta): drawn along the path.
     if "theta" in read_header(path, ()):
         out["theta"] = read_numeric_csv(path, ("theta",))["theta"][ok]
@@ -567,6 +573,10 @@ def plot_trajectories(env_name, d, out_dir, dpi):
         note(f"trajectories_{env_name}.png: drawing the first {MAX_TRAJECTORY_PANELS} "
              f"of {len(keys)} (noise, eps) pairs")
         keys = keys[:MAX_TRAJECTORY_PANELS]
+    if env.get("dimension") == 3:
+        return plot_3d.plot_trajectories3d(env_name, env, arcs, keys, d["colours"],
+                                           d["contenders"], outcome_style, out_dir, dpi,
+                                           PNG_METADATA, safe_name)
     ncols = min(len(keys), 2 if len(keys) <= 4 else 3)
     nrows = math.ceil(len(keys) / ncols)
     lx, ly = env["hi"][0] - env["lo"][0], env["hi"][1] - env["lo"][1]
@@ -636,7 +646,19 @@ def draw_success_cells(ax, cells, size, norm):
     return pc
 
 
+def plot_section(env_name, d, out_dir, dpi):
+    """3-D maps: the section through target and saddle (plot_3d.py)."""
+    env = d["envs"][env_name]
+    if env.get("dimension") != 3:
+        return None
+    return plot_3d.plot_section3d(env_name, env, d["arcs"].get(env_name, []), d["colours"],
+                                  d["contenders"], out_dir, dpi, PNG_METADATA, safe_name)
+
+
 def plot_success_map(env_name, d, out_dir, dpi):
+    if d["envs"][env_name].get("dimension") == 3:
+        note(f"successmap_{env_name}.png skipped: a 3-D grid (see the success table)")
+        return None
     grid = [t for t in d["trials"] if t["env"] == env_name and t["start_set"] == "grid"]
     if not grid:
         note(f"successmap_{env_name}.png skipped: no trials with start_set grid")
@@ -866,6 +888,12 @@ CAPTIONS = {
                    "Fraction of trials on {env} reaching the target from each start of the "
                    "grid start set, per contender, pooled over all noise models and ε "
                    "(red 0, green 1), obstacles underneath."),
+    "section": ("{env}: the section through the target and the saddle",
+                "The plane of {env} through the target and the first saddle of the "
+                "single-barrier V (spanned by target → saddle and the saddle's first unstable "
+                "direction): V's level sets with the single barrier's arcs, and per mode q the "
+                "hybrid controller's C_c^q (blue) and D_c^q (orange) from V_1, V_2 and "
+                "(μ, λ), the wall W_q (violet) and the hybrid's arcs projected onto the plane."),
     "tolerance": ("noise tolerance",
                   "Measured noise tolerance ε\\* per map and start set, bars grouped by noise "
                   "model with one per contender: hatched bars with an arrow are lower bounds "
@@ -883,7 +911,7 @@ def run(args):
     figures = []
     for env in d["env_names"]:
         for kind, plot in (("success", plot_success), ("trajectories", plot_trajectories),
-                           ("successmap", plot_success_map)):
+                           ("successmap", plot_success_map), ("section", plot_section)):
             name = plot(env, d, out_dir, args.dpi)
             if name:
                 alt, caption = CAPTIONS[kind]

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/env_report.hpp"
+#include "experiment/env_report3d.hpp"
 #include "experiment/result_writer.hpp"
 
 namespace hb::results {
@@ -33,6 +34,14 @@ nlohmann::json exampleJson(const SuiteEnvironment& e) {
 void writeEnvironments(const SuitePlan& plan, const fs::path& dir) {
   fs::create_directories(dir / "envs");
   for (const auto& env : plan.envs) {
+    if (env->map3d) {
+      writeFileAtomically(dir / "envs" / (env->spec->name + ".json"),
+                          envJson3d(*env->map3d, *env->fields3d,
+                                    mapHysteresis3d(*env->map3d, HysteresisParameters{}))
+                                  .dump(2) +
+                              "\n");
+      continue;
+    }
     if (!env->map) {
       writeFileAtomically(dir / "envs" / (env->spec->name + ".json"),
                           exampleJson(*env->spec).dump(2) + "\n");

@@ -1,6 +1,8 @@
 // Input identity of a suite run (see input_identity.hpp).
 #include "suite/input_identity.hpp"
 
+#include "environments/environment_loader3d.hpp"
+
 #include <openssl/evp.h>
 
 #include <array>
@@ -56,8 +58,16 @@ InputIdentity identifyInputs(const SuiteSpec& spec, const fs::path& program) {
   InputIdentity id;
   id.commit = HB_GIT_COMMIT;
   id.files.push_back({"suite", spec.file, sha256Hex(spec.text)});
-  for (const SuiteEnvironment& e : spec.environments)
-    if (!e.file.empty()) id.files.push_back({"map " + e.name, e.file, sha256Hex(readFile(e.file))});
+  for (const SuiteEnvironment& e : spec.environments) {
+    if (e.file.empty()) continue;
+    id.files.push_back({"map " + e.name, e.file, sha256Hex(readFile(e.file))});
+    // A 3-D map's mesh files are inputs too (a mesh edited between a kill and a resume).
+    if (mapDimension(e.file) != 3) continue;
+    for (const ObstacleSpec3d& o : loadEnvironment3d(e.file).obstacles)
+      if (o.mesh && !o.mesh->file.empty())
+        id.files.push_back(
+            {"mesh " + e.name + "/" + o.name, o.mesh->file, sha256Hex(readFile(o.mesh->file))});
+  }
   const fs::path exe = program.empty() ? selfExecutable() : program;
   id.files.push_back({"program", exe.string(), sha256Hex(readFile(exe))});
   return id;

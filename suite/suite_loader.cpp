@@ -86,6 +86,7 @@ class SuiteReader : public YamlReader {
                                                std::vector<ParameterValues> in) const;
   bool skipPolicy(const Field& f) const;
   SuiteStartSet startSet(const Field& f) const;
+  Vec startPoint(const Field& f) const;
   SuiteNoise noise(const Field& f, double adversaryThreshold, double randomThreshold) const;
   std::vector<double> epsGrid(const Field& f) const;
   void limits(const MapView& view, SuiteSpec& s) const;
@@ -262,6 +263,16 @@ std::vector<SuiteContender> SuiteReader::contenders(const Field& f, int entry,
   return out;
 }
 
+// A start point: [x, y], or [x, y, z] for 3-D maps (planSuite checks it against each map).
+Vec SuiteReader::startPoint(const Field& f) const {
+  if (!f.node.IsSequence() || (f.node.size() != 2 && f.node.size() != 3))
+    fail(f, "must be a point [x, y] or [x, y, z] (got " + describe(f.node) + ")");
+  const std::vector<Field> xs = list(f);
+  Vec v(static_cast<Eigen::Index>(xs.size()));
+  for (std::size_t i = 0; i < xs.size(); ++i) v[static_cast<Eigen::Index>(i)] = number(xs[i]);
+  return v;
+}
+
 SuiteStartSet SuiteReader::startSet(const Field& f) const {
   const MapView view = map(f);
   checkKeys(view, kStartKeys, "");
@@ -275,7 +286,7 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
     if (const Field* n = view.find("names")) s.names = names(*n);
   } else if (kind == "points") {
     s.kind = StartSetKind::kPoints;
-    for (const Field& p : list(required(view, "points"))) s.points.push_back(point(p));
+    for (const Field& p : list(required(view, "points"))) s.points.push_back(startPoint(p));
     if (s.points.empty()) fail(required(view, "points"), "must not be empty");
   } else if (kind == "saddle") {
     s.kind = StartSetKind::kSaddle;
@@ -286,11 +297,16 @@ SuiteStartSet SuiteReader::startSet(const Field& f) const {
     s.kind = StartSetKind::kGrid;
     const Field sizeField = required(view, "size");
     const std::vector<Field> n = list(sizeField);
-    if (n.size() != 2) fail(sizeField, "must be [nx, ny] (got " + describe(sizeField.node) + ")");
-    s.size = {countAtMost(n[0], limits::kMaxGridStarts), countAtMost(n[1], limits::kMaxGridStarts)};
-    if (static_cast<double>(s.size[0]) * s.size[1] > limits::kMaxGridStarts)
-      fail(sizeField, "nx x ny = " + limits::text(static_cast<double>(s.size[0]) * s.size[1]) +
-                          " points, more than the limit " + limits::text(limits::kMaxGridStarts));
+    if (n.size() != 2 && n.size() != 3)
+      fail(sizeField, "must be [nx, ny] or, for 3-D maps, [nx, ny, nz] (got " +
+                          describe(sizeField.node) + ")");
+    s.size = {countAtMost(n[0], limits::kMaxGridStarts), countAtMost(n[1], limits::kMaxGridStarts),
+              n.size() == 3 ? countAtMost(n[2], limits::kMaxGridStarts) : 0};
+    const double points = static_cast<double>(s.size[0]) * s.size[1] *
+                          (n.size() == 3 ? s.size[2] : std::max(1, s.size[1]));
+    if (points > limits::kMaxGridStarts)
+      fail(sizeField, "the grid has " + limits::text(points) + " points (3-D maps count nz), " +
+                          "more than the limit " + limits::text(limits::kMaxGridStarts));
     if (const Field* m = view.find("margin")) s.margin = nonNegative(*m);
   } else if (kind == "random") {
     s.kind = StartSetKind::kRandom;

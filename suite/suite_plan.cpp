@@ -10,6 +10,7 @@
 #include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/environment_loader3d.hpp"
 #include "experiment/trial.hpp"
 
 namespace hb {
@@ -79,8 +80,30 @@ std::vector<NamedPoint> boundaryStarts(const Problem& p, const SuiteStartSet& s)
   return out;
 }
 
+// A 3-D map's grid: nx x ny x nz cell centres (nz = ny unless given), named g<i>_<j>_<k>.
+std::vector<NamedPoint> gridStarts3d(const Problem& p, const SuiteStartSet& s,
+                                     const StartFilter& ok) {
+  std::vector<NamedPoint> out;
+  const Vec& lo = p.environment.region.lo;
+  const Vec& hi = p.environment.region.hi;
+  const std::array<int, 3> n{s.size[0], s.size[1], s.size[2] > 0 ? s.size[2] : s.size[1]};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::array<int, 3> idx{i, j, k};
+        Vec x(3);
+        for (int a = 0; a < 3; ++a)
+          x[a] = lo[a] + s.margin + (idx[a] + 0.5) / n[a] * (hi[a] - lo[a] - 2 * s.margin);
+        if (ok(x))
+          out.push_back(
+              {"g" + std::to_string(i) + "_" + std::to_string(j) + "_" + std::to_string(k), x});
+      }
+  return out;
+}
+
 std::vector<NamedPoint> gridStarts(const Problem& p, const SuiteStartSet& s,
                                    const StartFilter& ok) {
+  if (p.environment.region.lo.size() == 3) return gridStarts3d(p, s, ok);
   std::vector<NamedPoint> out;
   const Vec& lo = p.environment.region.lo;
   const Vec& hi = p.environment.region.hi;
@@ -107,9 +130,9 @@ std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironme
   const long long maxTries = 50LL * s.count + 1000;
   long long tries = 0;
   for (; tries < maxTries && static_cast<int>(out.size()) < s.count; ++tries) {
-    const double a = rng.uniform(lo[0], hi[0]);
-    const double b = rng.uniform(lo[1], hi[1]);
-    const Vec x = vec2(a, b);
+    // One draw per coordinate, in order (sequenced statements: the 2-D sets stay as they were).
+    Vec x(lo.size());
+    for (Eigen::Index c = 0; c < lo.size(); ++c) x[c] = rng.uniform(lo[c], hi[c]);
     if (ok(x)) out.push_back({"r" + std::to_string(out.size()), x});
   }
   if (static_cast<int>(out.size()) < s.count)
@@ -123,10 +146,16 @@ std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironme
 std::vector<NamedPoint> namedStarts(const SuiteSpec& spec, const SuiteEnvironmentData& env,
                                     const SuiteStartSet& s) {
   std::vector<NamedPoint> out;
-  if (!env.map) return out;
-  for (const NamedStart& n : env.map->starts)
-    if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
-      out.push_back({n.name, vec2(n.position.x(), n.position.y())});
+  if (env.map3d) {
+    for (const NamedStart3d& n : env.map3d->starts)
+      if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
+        out.push_back({n.name, Vec(n.position)});
+  }
+  if (!env.map && !env.map3d) return out;
+  if (env.map)
+    for (const NamedStart& n : env.map->starts)
+      if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
+        out.push_back({n.name, vec2(n.position.x(), n.position.y())});
   for (const std::string& want : s.names)
     if (std::none_of(out.begin(), out.end(), [&](const NamedPoint& p) { return p.name == want; }))
       failAt(spec, s.line, "start_sets." + s.name,
@@ -142,8 +171,13 @@ std::vector<NamedPoint> startsFor(const SuiteSpec& spec, const SuiteEnvironmentD
       return namedStarts(spec, env, s);
     case StartSetKind::kPoints: {
       std::vector<NamedPoint> out;
-      for (std::size_t i = 0; i < s.points.size(); ++i)
-        out.push_back({"p" + std::to_string(i), vec2(s.points[i].x(), s.points[i].y())});
+      for (std::size_t i = 0; i < s.points.size(); ++i) {
+        if (s.points[i].size() != env.dimension())
+          failAt(spec, s.line, "start_sets." + s.name + ".points[" + std::to_string(i) + "]",
+                 "has " + std::to_string(s.points[i].size()) + " coordinates; map '" +
+                     env.spec->name + "' is " + std::to_string(env.dimension()) + "-D");
+        out.push_back({"p" + std::to_string(i), s.points[i]});
+      }
       return out;
     }
     case StartSetKind::kSaddle: {
@@ -182,6 +216,7 @@ std::optional<VehicleSpec> vehicleOverride(const SuiteSpec& spec, const SuiteEnv
 }
 
 VehicleSpec vehicleOf(const SuiteSpec& spec, const SuiteEnvironmentData& env) {
+  if (env.map3d) return vehicleOverride(spec, *env.spec).value_or(env.map3d->vehicle);
   return vehicleOverride(spec, *env.spec).value_or(env.map ? env.map->vehicle : VehicleSpec{});
 }
 
@@ -192,6 +227,9 @@ std::shared_ptr<const Problem> buildProblem(const SuiteSpec& suite, const SuiteC
                                             const SuiteEnvironmentData& env, std::string& reason) {
   const std::string field = "contenders[" + std::to_string(c.entry) + "]";
   try {
+    if (env.map3d)
+      return std::make_shared<Problem>(makeMap3dProblem(*env.map3d, *env.fields3d, c.controller,
+                                                        vehicleOverride(suite, *env.spec)));
     if (!env.map)
       return std::make_shared<Problem>(makeExample51(c.controller, vehicleOf(suite, env)));
     return std::make_shared<Problem>(
@@ -247,6 +285,13 @@ void checkNoiseChannels(const SuiteSpec& spec, const SuitePlan& plan) {
     }
 }
 
+// "x, y" or "x, y, z".
+std::string formatPoint(const Vec& x) {
+  std::string out;
+  for (Eigen::Index i = 0; i < x.size(); ++i) out += (i ? ", " : "") + formatNumber(x[i]);
+  return out;
+}
+
 // Every start of a group must be a valid trial start for its contender (e.g. outside the
 // planner's clearance margin); a bad named start or point is the suite file's error.
 void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
@@ -255,8 +300,8 @@ void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
     for (const auto& h : g.problem->hazards)
       if (h->value(x0) <= 0)
         failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
-               "start '" + s.name + "' (" + formatNumber(s.x[0]) + ", " + formatNumber(s.x[1]) +
-                   ") on '" + g.env->spec->name + "' is " +
+               "start '" + s.name + "' (" + formatPoint(s.x) + ") on '" + g.env->spec->name +
+                   "' is " +
                    (h->outcome() == Outcome::kCollision ? "inside an obstacle"
                                                         : "outside the workspace"));
     TrialSpec t;
@@ -281,6 +326,12 @@ std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteSpec& spec,
                                                           const SuiteEnvironment& e) {
   auto d = std::make_unique<SuiteEnvironmentData>();
   d->spec = &e;
+  if (e.example.empty() && mapDimension(e.file) == 3) {
+    // 3-D maps have no realiser inflation: the single integrator decides from its own state.
+    d->map3d = loadEnvironment3d(e.file);
+    d->fields3d = std::make_shared<MapFields3d>(buildMapFields3d(*d->map3d));
+    return d;
+  }
   if (e.example.empty()) {
     d->map = loadEnvironment(e.file);
     auto fields = std::make_shared<MapFields>(buildMapFields(*d->map));
@@ -327,7 +378,7 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
         plan.skipped.push_back({env.spec->name, c.name, s.name, n.spec.kind, reason});
         continue;
       }
-      g.repeats = (n.random() || g.problem->planning) ? spec.trials : 1;  // planners draw
+      g.repeats = (n.random() || g.problem->plansPaths()) ? spec.trials : 1;  // planners draw
       trials += plannedTrials(spec, g);
       if (trials > limits::kMaxSuiteTrials)
         failAt(spec, s.line, "start_sets." + s.name,

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "experiment/env_problem.hpp"
+#include "experiment/env_problem3d.hpp"
 #include "experiment/saddle_starts.hpp"
 #include "suite/suite_spec.hpp"
 
@@ -22,8 +23,11 @@ namespace hb {
 
 struct SuiteEnvironmentData {
   const SuiteEnvironment* spec = nullptr;
-  std::optional<EnvironmentSpec> map;  // empty for a paper example
+  std::optional<EnvironmentSpec> map;  // empty for a paper example and a 3-D map
   std::shared_ptr<const MapFields> fields;
+  std::optional<EnvironmentSpec3d> map3d;  // a `dimension: 3` map file
+  std::shared_ptr<const MapFields3d> fields3d;
+  int dimension() const { return map3d ? 3 : 2; }
 };
 
 struct TrialGroup {

@@ -33,11 +33,12 @@
 //     # on a contender: inapplicable: skip | refuse (over the suite's)
 //   start_sets:                 # required, >= 1
 //     - {name: named, kind: named}                # the map's starts (or names: [a, b])
-//     - {name: pts, kind: points, points: [[0, 1], [0.5, 0.5]]}
+//     - {name: pts, kind: points, points: [[0, 1], [0.5, 0.5]]}   # [x, y, z] on 3-D maps
 //     - {name: saddle, kind: saddle, radius: 0.01, count: 2}  # the saddles of the single-barrier
 //                                                             # V (Example 5.1: points on M);
 //                                                             # saddles: N keeps the first N
 //     - {name: grid, kind: grid, size: [6, 4], margin: 0.1}   # free-space points of a grid
+//                               # (3-D maps: size [nx, ny, nz]; [nx, ny] takes nz = ny)
 //     - {name: random, kind: random, count: 10}               # free-space points, seeded
 //   noise:                      # required, >= 1
 //     - {kind: zero}            # run once, at eps = 0
@@ -84,16 +85,16 @@
 #include <string>
 #include <vector>
 
+#include "core/simulator.hpp"
 #include "experiment/noise_factory.hpp"
 #include "experiment/problem.hpp"
-#include "core/simulator.hpp"
 
 namespace hb {
 
 struct SuiteEnvironment {
   std::string name;
-  std::string example;  // "5.1", or empty for a map file
-  std::string file;     // resolved path of the map file
+  std::string example;                 // "5.1", or empty for a map file
+  std::string file;                    // resolved path of the map file
   std::optional<VehicleSpec> vehicle;  // this entry's `vehicle:`, over the suite's and the map's
   int line = 0;
 };
@@ -114,14 +115,14 @@ enum class StartSetKind { kNamed, kPoints, kSaddle, kGrid, kRandom };
 struct SuiteStartSet {
   std::string name;
   StartSetKind kind = StartSetKind::kNamed;
-  std::vector<std::string> names;  // named: empty = all of the map's starts
-  std::vector<Point2> points;      // points
-  double radius = 0.01;            // saddle: offsets up to radius (m)
-  int count = 2;                   // saddle: offsets per side; random: number of points
-  int saddles = 0;                 // saddle: at most this many saddles (0 = all), in the
-                                   // order `hybridbench saddles` lists them
-  std::array<int, 2> size{5, 5};   // grid
-  double margin = 0.0;             // grid: inset from the bounds (m)
+  std::vector<std::string> names;    // named: empty = all of the map's starts
+  std::vector<Vec> points;           // points: [x, y] on 2-D maps, [x, y, z] on 3-D maps
+  double radius = 0.01;              // saddle: offsets up to radius (m)
+  int count = 2;                     // saddle: offsets per side; random: number of points
+  int saddles = 0;                   // saddle: at most this many saddles (0 = all), in the
+                                     // order `hybridbench saddles` lists them
+  std::array<int, 3> size{5, 5, 0};  // grid: nx, ny and, on 3-D maps, nz (0: nz = ny)
+  double margin = 0.0;               // grid: inset from the bounds (m)
   std::vector<std::string> environments;
   int line = 0;
 };

@@ -1,4 +1,7 @@
 #include "bench/cli/commands.hpp"
+
+#include "bench/cli/map3d_commands.hpp"
+#include "environments/environment_loader3d.hpp"
 #include "experiment/env_report.hpp"
 
 #include <algorithm>
@@ -107,7 +110,7 @@ Command addSimulate(CLI::App& app) {
     writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, *problem.plant));
     nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
                                    o->controller.kind, o->trial, r);
-    if (lp.env)
+    if (lp.env || lp.env3d)
       s["env"] = o->env;
     else
       s["example"] = o->example;
@@ -293,6 +296,10 @@ Command addSets(CLI::App& app) {
     checkOutputFile(*out);
     o->controller.kind = "hybrid";
     const LoadedProblem lp = loadProblem(*cmd, *o);
+    if (lp.env3d)
+      throw UsageError(
+          "--env: sets samples planar maps; for a 3-D map `check-env --json` "
+          "reports V, V_1, V_2 on its section through the target and the saddle");
     const Box& b = lp.problem.environment.region;
     // Grid points per axis, counted in floating point: the cast to int comes after the check.
     const double c1 = std::round((b.hi[0] - b.lo[0]) / *spacing);
@@ -477,6 +484,14 @@ void printCritical(const char* label, const std::vector<CriticalPoint>& points) 
         c.unstableDirection.y());
 }
 
+int mapDimensionOrThrow(const std::string& path) {
+  try {
+    return mapDimension(path);
+  } catch (const EnvironmentError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 EnvironmentSpec loadEnvOrThrow(const std::string& path) {
   try {
     return loadEnvironment(path);
@@ -537,6 +552,12 @@ Command addSaddles(CLI::App& app) {
                   "Vehicle speed bound (m/s) the contender is built for; default the map's");
   cmd->footer(contendersHelp());
   return [cmd, o, json, modes, contender] {
+    if (mapDimensionOrThrow(o->env) == 3) {
+      if (!contender->empty() || *modes)
+        throw UsageError(std::string(contender->empty() ? "--modes" : "--contender") +
+                         ": 2-D maps only (this map is 3-D)");
+      return saddles3d(o->env, *json);
+    }
     if (!contender->empty()) {
       o->controller.kind = *contender;
       const LoadedProblem lp = loadProblem(*cmd, *o);
@@ -658,6 +679,7 @@ Command addCheckEnv(CLI::App& app) {
   cmd->add_option("file", *file, "Environment file (YAML)")->required();
   cmd->add_flag("--json", *json, "Print the report as JSON (geometry, regions, critical points)");
   return [file, json] {
+    if (mapDimensionOrThrow(*file) == 3) return checkEnv3d(*file, *json);
     const EnvironmentSpec env = loadEnvOrThrow(*file);
     const MapFields fields = buildMapFields(env);
     checkFreeSpace(env, fields);

@@ -6,15 +6,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/cli/options.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/saddle_starts.hpp"
-#include "bench/cli/options.hpp"
 
 namespace hb {
 
 struct LoadedProblem {
   Problem problem;
   std::optional<EnvironmentSpec> env;
+  std::optional<EnvironmentSpec3d> env3d;  // a `dimension: 3` map: then env is empty
 };
 
 LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o);

@@ -94,6 +94,8 @@ void BM_Map_Trial20s(benchmark::State& state, const char* map, bool hybrid) {
 BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_single, "paper_ex52", false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Map_Trial20s, paper_hybrid, "paper_ex52", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Map_Trial20s, forest_single, "forest20", false)
+    ->Unit(benchmark::kMillisecond);  // beside bench_3d.cpp's 3-D forest
 BENCHMARK_CAPTURE(BM_Map_Trial20s, forest_hybrid, "forest20", true)->Unit(benchmark::kMillisecond);
 
 }  // namespace
