@@ -4,6 +4,7 @@
 #include "environments/environment_loader3d.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -217,6 +218,10 @@ void Reader3d::mesh(const MapView& view, ObstacleSpec3d& ob) const {
   const Field fileField = required(view, "file");
   const std::string name = text(fileField);
   if (name.empty()) fail(fileField, "must name a mesh file");
+  std::string ext = std::filesystem::path(name).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".obj" && ext != ".stl")
+    fail(fileField, "mesh file must be .obj or .stl (got \"" + clipped(name) + "\")");
   double scale = 1.0;
   if (const Field* s = view.find("scale")) scale = inRange(*s, 1e-6, 1e6, "");
   const std::filesystem::path p(name);

@@ -79,7 +79,8 @@ TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
   EXPECT_EQ(ico.mesh->triangles.size(), 20u);
   EXPECT_TRUE(ico.mesh->closed);
   EXPECT_TRUE(ico.mesh->convex);
-  for (const auto& v : ico.mesh->vertices) EXPECT_NEAR(v.norm(), 0.8, 1e-7);  // scaled (assimp reads floats)
+  for (const auto& v : ico.mesh->vertices)
+    EXPECT_NEAR(v.norm(), 0.8, 1e-7);  // scaled (assimp reads floats)
   // The field sees the mesh: the centre is inside, at depth the inradius.
   const ObstacleField3d field(m.obstacles, 0.0);
   const double inradius = 0.8 * 0.7946544722917661;  // of a regular icosahedron, R = 1
@@ -106,6 +107,7 @@ const Refusal kRefusals[] = {
     {"mesh_empty", 6, "obstacles[0].file", "empty"},
     {"mesh_not_closed", 6, "obstacles[0].file", "not closed"},
     {"mesh_nan", 6, "obstacles[0].file", "non-finite"},
+    {"mesh_wrong_extension", 6, "obstacles[0].file", ".obj or .stl"},
     {"zero_axis", 6, "obstacles[0].rotation.axis", "must not be zero"},
     {"zero_quaternion", 6, "obstacles[0].quaternion", "non-zero"},
     {"nan_radius", 6, "obstacles[0].radius", ""},

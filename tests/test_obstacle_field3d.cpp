@@ -14,6 +14,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "environments/obstacle_field3d.hpp"
@@ -273,6 +274,25 @@ TEST(ObstacleField3d, BroadphaseEqualsBruteForceAndClosedFormOverManyObstacles) 
     }
     report(r > 0 ? "forest r=0.35" : "forest r=0", err);
   }
+}
+
+TEST(ObstacleField3d, ConcurrentQueriesGiveTheSerialAnswers) {
+  std::mt19937_64 rng(9);
+  const ObstacleField3d field(forest(rng, 40), 0.1);
+  std::uniform_real_distribution<double> u(-11.0, 11.0);
+  std::vector<Vec3> points(2000);
+  for (Vec3& x : points) x = Vec3(u(rng), u(rng), u(rng));
+  std::vector<double> serial;
+  for (const Vec3& x : points) serial.push_back(field.clearance(x).distance);
+  std::vector<std::vector<double>> out(4);
+  std::vector<std::thread> threads;
+  for (auto& o : out) {
+    threads.emplace_back([&field, &points, &o] {
+      for (const Vec3& x : points) o.push_back(field.clearance(x).distance);
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& o : out) EXPECT_EQ(o, serial);
 }
 
 TEST(ObstacleField3d, VehicleRadiusShiftsTheClearance) {

@@ -12,10 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiment/env_problem.hpp"
 #include "core/errors.hpp"
-#include "experiment/trial.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/environment_loader3d.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/trial.hpp"
 #include "planners/ompl_planner.hpp"
 #include "tests/cli_run.hpp"
 
@@ -45,7 +46,8 @@ std::string mapPath(const std::string& name) {
 std::vector<std::string> shippedMaps() {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps"))
-    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+    if (e.path().extension() == ".yaml" && mapDimension(e.path().string()) == 2)
+      out.push_back(e.path().string());  // 3-D maps: their own tests
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -5,10 +5,11 @@
 
 #include <filesystem>
 
-#include "experiment/env_problem.hpp"
 #include "bench/cli/problem_loader.hpp"
-#include "experiment/trial.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/environment_loader3d.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/trial.hpp"
 #include "planners/path_tracker.hpp"
 #include "tests/test_systems.hpp"
 
@@ -119,6 +120,7 @@ TrialSpec trialFrom(const Vec& start, const std::string& noise, double eps, std:
 TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
   for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (e.path().extension() != ".yaml") continue;
+    if (mapDimension(e.path().string()) != 2) continue;  // 3-D maps: their own tests
     const MapProblem m = plannerProblem(e.path().string(), "RRTConnect", budget(5000));
     for (const NamedStart& s : m.env.starts) {
       const TrialSpec t = trialFrom(vec2(s.position.x(), s.position.y()), "zero", 0.0, 1);
