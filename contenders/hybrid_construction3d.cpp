@@ -1,6 +1,10 @@
 #include "contenders/hybrid_construction3d.hpp"
 
 #include <algorithm>
+
+#include "contenders/map_fields.hpp"  // criticalSearchSeeds
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -108,7 +112,13 @@ std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
   CriticalPointOptionsNd o;
   o.lo = vec3(env.boundsLo);
   o.hi = vec3(env.boundsHi);
-  if (mode >= 0) {
+  // The fuzz harnesses' coarse search (contenders/map_fields.hpp, setCriticalSearchSeeds): the
+  // same code in milliseconds; results then differ from the real search's.
+  if (const auto coarse = criticalSearchSeeds()) {
+    o.gridPerAxis = std::max(2, coarse->first / 2);
+    o.randomSeeds = coarse->second;
+  }
+  if (mode >= 0 && !criticalSearchSeeds()) {
     const double w = fields.barrier.width();
     constexpr int kLocal = 8;
     for (const CriticalPointNd& c : fields.singleBarrierCritical) {

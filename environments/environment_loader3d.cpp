@@ -230,7 +230,9 @@ void Reader3d::mesh(const MapView& view, ObstacleSpec3d& ob) const {
   try {
     m = readTriangleMesh3d(path, scale);
   } catch (const MeshError& e) {
-    fail(fileField, e.what());
+    // Every refusal names the mesh file, whether or not the reader's message does.
+    const std::string why = e.what();
+    fail(fileField, why.find(path) == std::string::npos ? "mesh " + name + ": " + why : why);
   }
   if (!m.closed) {
     fail(fileField, "mesh " + name +

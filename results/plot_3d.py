@@ -22,6 +22,7 @@ Runs on Debian's /usr/bin/python3 (matplotlib 3.6, numpy).
 """
 
 import math
+import warnings
 
 import numpy as np
 from matplotlib.lines import Line2D
@@ -29,6 +30,9 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: F401  (register
 
 import plot_common
 from plot_common import C_COLOUR, D_COLOUR, C_EDGE, D_EDGE, InputError, is_num, read_json
+
+# The section's grids mark the outside of the workspace as NaN; contour() says so once per call.
+warnings.filterwarnings("ignore", message="Warning: converting a masked element to nan.")
 
 OBSTACLE_FACE, OBSTACLE_EDGE = "0.6", "0.25"
 WALL_FACE = "#b2abd2"
@@ -308,16 +312,14 @@ def plot_section3d(env_name, env, arcs, colours, contenders, out_dir, dpi, metad
 
 
 def plot_map3d(env, out_dir, dpi, metadata=None):
-    """map.png of a 3-D map: the obstacles in a 3-D view, the blocking walls W_1, W_2 faint,
-    the saddles of V, the target and the named starts; and, beside it, the section through the
+    """map.png of a 3-D map: the obstacles in a 3-D view (the blocking walls W_q, which reach
+    beyond the workspace, only in the section figure), the saddles of V, the target and the
+    named starts; and, beside it, the section through the
     target and the saddle with V's level sets (section.png draws C_c^q and D_c^q)."""
     import matplotlib.pyplot as plt
     fig = plt.figure(figsize=(13, 5.6))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     draw_map3d(ax, env)
-    for q, walls in sorted(env["walls"].items()):
-        for w in walls:
-            draw_obstacle(ax, w, colour=WALL_FACE, alpha=0.15)
     for s in env.get("starts", []):
         p = s["position"]
         ax.plot([p[0]], [p[1]], [p[2]], ">", color="#1565c0", ms=7)

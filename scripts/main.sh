@@ -3,7 +3,8 @@
 # default suite bench/suites/paper.yaml into results/paper/ (tables, report.md, figures), after
 # the paper's Examples 5.1 and 5.2 into results/example51/ and results/example52/ and a report of
 # every shipped map into results/maps/, the baselines suite bench/suites/baselines.yaml into
-# results/baselines/ and the plants suite bench/suites/plants.yaml into results/plants/. A run that is interrupted resumes where it stopped; one
+# results/baselines/, the plants suite bench/suites/plants.yaml into results/plants/ and the 3-D
+# suite bench/suites/3d.yaml into results/3d/. A run that is interrupted resumes where it stopped; one
 # whose inputs changed since (suite, maps, program: results/paper/inputs.json) starts over.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,3 +19,5 @@ build/bench/hybridbench run bench/suites/baselines.yaml --out results/baselines 
 build/bench/hybridbench plot results/baselines
 build/bench/hybridbench run bench/suites/plants.yaml --out results/plants --on-change restart
 build/bench/hybridbench plot results/plants
+build/bench/hybridbench run bench/suites/3d.yaml --out results/3d --on-change restart
+build/bench/hybridbench plot results/3d

@@ -156,6 +156,24 @@ BadInput badSuite(const std::string& name, const std::string& from, const std::s
           {{"suite.yaml", suite(from, to)}, {"map.yaml", kMap}},
           mentions};
 }
+// A 3-D map (issue 12): Example 5.2 lifted to a ball; `extra` obstacles appended.
+std::string map3d(const std::string& extra = "") {
+  return "name: b\ndimension: 3\nbounds: {lo: [-1, -1.5, -1.5], hi: [4, 1.5, 1.5]}\n"
+         "target: [3, 0, 0]\nobstacles:\n  - {name: ball, type: sphere, center: [1, 0, 0], "
+         "radius: 0.3}\n" +
+         extra;
+}
+BadInput badMap3d(const std::string& name, const std::string& extra,
+                  std::map<std::string, std::string> files, const std::string& mentions) {
+  files["map.yaml"] = map3d(extra);
+  return {name, {"check-env", "map.yaml"}, std::move(files), mentions};
+}
+const std::string kOpenCube =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n";  // no y = 1 sides
+const std::string kMeshObstacle =
+    "  - {name: rock, type: mesh, file: rock.obj, center: [2, 1, 0]}\n";
+
 // simulate on Example 5.1 with extra options.
 BadInput badSimulate(const std::string& name, std::vector<std::string> extra,
                      const std::string& mentions) {
@@ -172,18 +190,19 @@ std::vector<BadInput> catalogue() {
       badSimulate("MaxSpeedNegative", {"--max-speed", "-1"}, "--max-speed"),
       badSimulate("MaxSpeedNaN", {"--max-speed", "nan"}, "--max-speed"),
       badSimulate("MaxSpeedInfinite", {"--max-speed", "inf"}, "--max-speed"),
-      badMap("MapVehicleSpeedNegative", "target: [3, 0]", "target: [3, 0]\nvehicle: {max_speed: -1}",
-             ":4: vehicle.max_speed"),
+      badMap("MapVehicleSpeedNegative", "target: [3, 0]",
+             "target: [3, 0]\nvehicle: {max_speed: -1}", ":4: vehicle.max_speed"),
       badMap("MapVehicleSpeedNaN", "target: [3, 0]", "target: [3, 0]\nvehicle: {max_speed: .nan}",
              ":4: vehicle.max_speed"),
       badMap("MapVehicleSpeedHuge", "target: [3, 0]", "target: [3, 0]\nvehicle: {max_speed: 1e300}",
              ":4: vehicle.max_speed"),
       badMap("MapVehicleUnknownKey", "target: [3, 0]", "target: [3, 0]\nvehicle: {speed: 1}",
              ":4: vehicle.speed"),
-      badSuite("SuiteVehicleSpeedZero", "goal_radius: 0.05", "goal_radius: 0.05\nvehicle: {max_speed: 0}",
-               ":13: vehicle.max_speed"),
+      badSuite("SuiteVehicleSpeedZero", "goal_radius: 0.05",
+               "goal_radius: 0.05\nvehicle: {max_speed: 0}", ":13: vehicle.max_speed"),
       badSuite("SuiteVehicleSpeedInfinite", "file: map.yaml}",
-               "file: map.yaml, vehicle: {max_speed: .inf}}", ":4: environments[0].vehicle.max_speed"),
+               "file: map.yaml, vehicle: {max_speed: .inf}}",
+               ":4: environments[0].vehicle.max_speed"),
       badSuite("ContenderFasterThanVehicle", "controller: single-barrier}",
                "controller: single-barrier, max_speed: 3}\nvehicle: {max_speed: 1}",
                "contenders[0].max_speed"),
@@ -319,6 +338,34 @@ std::vector<BadInput> catalogue() {
                              10) +
                      std::string(500, '\x90'),
                  "map.yaml"),
+
+      // ---- 3-D maps (issue 12) ----
+      badMap3d("Map3dWithACircle", "  - {name: c, type: circle, center: [2, 1], radius: 0.1}\n", {},
+               "circle"),
+      badMap3d("Map3dPlanarPoint", "  - {name: s, type: sphere, center: [2, 1], radius: 0.1}\n", {},
+               "center"),
+      badMap3d("Map3dMeshMissing", kMeshObstacle, {}, "rock.obj"),
+      badMap3d("Map3dMeshEmpty", kMeshObstacle, {{"rock.obj", ""}}, "rock.obj"),
+      badMap3d("Map3dMeshNotClosed", kMeshObstacle, {{"rock.obj", kOpenCube}}, "closed"),
+      badMap3d("Map3dMeshNaNVertex", kMeshObstacle,
+               {{"rock.obj",
+                 "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\n"
+                 "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n"}},
+               "rock.obj"),
+      badMap3d("Map3dZeroRotationAxis",
+               "  - {name: bx, type: box, center: [2, 1, 0], half_extents: [0.1, 0.1, 0.1], "
+               "rotation: {axis: [0, 0, 0], angle: 1}}\n",
+               {}, "axis"),
+      {"Map3dPlanarStart",
+       {"simulate", "--env", "map.yaml", "--start", "0,0.5", "--out", "out"},
+       {{"map.yaml", map3d()}},
+       "--start"},
+      {"Map3dSetsRefused",
+       {"sets", "--env", "map.yaml", "--out", "out"},
+       {{"map.yaml", map3d()}},
+       "--env"},
+      badSuite("SuiteSpatialPointOnAPlanarMap", "points: [[0, 0.3]]", "points: [[0, 0.3, 0]]",
+               "points[0]"),
 
       // ---- suite files ----
       badSuite("SuiteRandomCountOverflow", "{name: pts, kind: points, points: [[0, 0.3]]}",

@@ -129,7 +129,7 @@ TEST(SuiteFile, ErrorsNameTheFileLineFieldAndReason) {
       {replaced("{kind: separatrix}", "{kind: pink}"), "bad.yaml:10: noise[0].kind: unknown noise"},
       {replaced("eps: [0.01, 0.02]", "eps: [0.02, 0.01]"), "bad.yaml:11: eps: must be strictly"},
       {replaced("eps: [0.01, 0.02]", "eps: [0.01, .nan]"), "eps[1]: must be a finite number"},
-      {replaced("points: [[0, 1]]", "points: [[0, 1, 2]]"),
+      {replaced("points: [[0, 1]]", "points: [[0, 1, 2, 3]]"),
        "start_sets[0].points[0]: must be a point"},
       {replaced("example: \"5.1\"", "file: nowhere.yaml"), "environments[0].file: no such file"},
       {replaced("{name: hybrid, controller: hybrid}",

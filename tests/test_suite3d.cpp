@@ -146,6 +146,33 @@ TEST(Suite3d, AStartPointOfTheWrongDimensionIsRefused) {
   }
 }
 
+TEST(Suite3d, AThreeDimensionalPointOnAPlanarMapIsRefused) {
+  const fs::path dir = tempDir("points2d");
+  write(dir / "s.yaml", R"(name: s
+seed: 1
+environments:
+  - {name: ex51, example: "5.1"}
+contenders:
+  - {name: hybrid, controller: hybrid}
+start_sets:
+  - {name: pts, kind: points, points: [[0, 1, 2]]}
+noise:
+  - {kind: zero}
+eps: [0.01]
+goal_radius: 0.05
+)");
+  const SuiteSpec spec = loadSuite((dir / "s.yaml").string());
+  try {
+    planSuite(spec);
+    FAIL() << "a 3-D point on a 2-D map was accepted";
+  } catch (const FileError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("s.yaml:8: start_sets.pts.points[0]: has 3 coordinates"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("is 2-D"), std::string::npos) << m;
+  }
+}
+
 int run(const std::string& args) {
   const int rc = std::system((std::string(HB_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;

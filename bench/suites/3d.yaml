@@ -19,6 +19,9 @@ environments:
   - {name: mesh_3d, file: ../../environments/maps/mesh_3d.yaml}
 contenders:
   - {name: hybrid, controller: hybrid}
+  # The same construction with the wider hysteresis of Example 5.1 (mu 2, lambda 0.7) instead of
+  # the maps' own (ball_ex52_3d: the paper's mu 1.1, lambda 0.09, a jump margin near 2 mm).
+  - {name: hybrid-mu2, controller: hybrid, mu: 2, lambda: 0.7}
   - {name: avoidance-hybrid, controller: avoidance-hybrid}
   - {name: single-barrier, controller: single-barrier}
   - {name: cbf-qp, controller: cbf-qp, alpha: 1, k: 1}
@@ -36,7 +39,7 @@ noise:
   - {kind: binary, tau: 0.1}
   - {kind: separatrix}
   - {kind: mode-aware, tau: 0.01}
-eps: [0.005, 0.02, 0.05, 0.2]
+eps: [0.001, 0.002, 0.005, 0.02, 0.05, 0.2]
 trials: 2
 horizon: 20
 goal_radius: 0.25
