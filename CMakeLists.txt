@@ -44,10 +44,36 @@ if(HB_SANITIZE)
                                                -fno-sanitize-recover=undefined)
   target_link_options(hb_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+# clang source-based coverage (tests/coverage: the per-library table of tests/README.md).
+option(HB_COVERAGE "Instrument for clang source-based coverage (-fprofile-instr-generate)" OFF)
+if(HB_COVERAGE)
+  target_compile_options(hb_warnings INTERFACE -fprofile-instr-generate -fcoverage-mapping)
+  target_link_options(hb_warnings INTERFACE -fprofile-instr-generate)
+endif()
 if(HB_FUZZ)
   target_compile_options(hb_warnings INTERFACE -fsanitize=fuzzer-no-link
     -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
+
+# Precompiled headers: nearly every unit includes Eigen and the standard library (100 000 to
+# 230 000 preprocessed lines a unit), the CLI units CLI11, the planners OMPL, the tests
+# GoogleTest; with them each target parses these once (tests/README.md, "CI budget"). On by
+# default for clang only: GCC 12 checks libstdc++ code inlined from a precompiled header as if it
+# were not a system header and reports std::string false positives (-Wstringop-overflow,
+# -Warray-bounds; GCC bugs 105329, 105651) that -Werror turns into errors. HB_PCH=OFF builds
+# without, which also checks that every file includes what it uses.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  option(HB_PCH "Precompile the heavy third-party headers" ON)
+else()
+  option(HB_PCH "Precompile the heavy third-party headers" OFF)
+endif()
+set(HB_PCH_COMMON <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <map> <memory>
+                  <optional> <stdexcept> <string> <utility> <vector> <Eigen/Core> <Eigen/Geometry>)
+function(hb_precompile target)
+  if(HB_PCH)
+    target_precompile_headers(${target} PRIVATE ${HB_PCH_COMMON} ${ARGN})
+  endif()
+endfunction()
 
 add_subdirectory(core)
 add_subdirectory(geometry)

@@ -18,3 +18,4 @@ add_library(hb_analysis
   zero_set_distance.cpp)
 target_link_libraries(hb_analysis PUBLIC hb_controllers hb_environments hb_geometry hb_core
                                   PRIVATE hb_warnings)
+hb_precompile(hb_analysis)

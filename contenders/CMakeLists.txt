@@ -4,3 +4,4 @@ file(GLOB HB_CONTENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(hb_contenders ${HB_CONTENDER_SOURCES})
 target_link_libraries(hb_contenders PUBLIC hb_planners hb_analysis hb_controllers hb_environments hb_core
                                     PRIVATE hb_warnings)
+hb_precompile(hb_contenders)

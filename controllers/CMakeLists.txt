@@ -15,3 +15,4 @@ add_library(hb_controllers
   navigation_function.cpp
   potential_field.cpp)
 target_link_libraries(hb_controllers PUBLIC hb_core hb_environments PRIVATE hb_warnings)
+hb_precompile(hb_controllers)

@@ -9,3 +9,4 @@ add_library(hb_core
   simulator.cpp)
 target_include_directories(hb_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hb_core PUBLIC Eigen3::Eigen PRIVATE hb_warnings)
+hb_precompile(hb_core)

@@ -18,3 +18,4 @@ target_link_libraries(hb_environments PUBLIC hb_geometry hb_plants hb_core yaml-
 # FCL stays out of the public headers (ObstacleField uses a pimpl): link it privately.
 target_link_libraries(hb_environments PRIVATE fcl)
 target_link_libraries(hb_environments PRIVATE assimp::assimp)
+hb_precompile(hb_environments)

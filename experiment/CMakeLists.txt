@@ -6,3 +6,4 @@ add_library(hb_experiment ${HB_EXPERIMENT_SOURCES})
 target_link_libraries(hb_experiment PUBLIC hb_contenders hb_planners hb_analysis hb_controllers hb_environments hb_core
                                            nlohmann_json::nlohmann_json Threads::Threads
                                     PRIVATE hb_warnings)
+hb_precompile(hb_experiment <nlohmann/json.hpp>)

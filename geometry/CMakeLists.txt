@@ -10,3 +10,4 @@ add_library(hb_geometry
   polygon_clipping.cpp
   segment.cpp)
 target_link_libraries(hb_geometry PUBLIC hb_core Eigen3::Eigen PRIVATE hb_warnings)
+hb_precompile(hb_geometry)

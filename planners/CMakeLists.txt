@@ -6,6 +6,8 @@ if(HB_PLANNERS_SOURCES)
   target_include_directories(hb_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
   target_link_libraries(hb_planners PUBLIC hb_controllers hb_environments hb_core ${OMPL_LIBRARIES}
                                     PRIVATE hb_warnings)
+  hb_precompile(hb_planners <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>
+                            <ompl/base/ScopedState.h> <ompl/geometric/PathGeometric.h>)
 else()
   add_library(hb_planners INTERFACE)
 endif()

@@ -8,3 +8,4 @@ add_library(hb_plants
   vehicle_spec.cpp)
 target_include_directories(hb_plants PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hb_plants PUBLIC hb_core PRIVATE hb_warnings)
+hb_precompile(hb_plants)

@@ -13,7 +13,7 @@ PACKAGES=(
   libssl-dev
   python3-matplotlib python3-numpy sqlite3
   slurm-wlm munge
-  clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14   # CI's sanitizer + fuzzing build
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14 lld-14   # CI's sanitizer + fuzzing build
 )
 
 missing=()

@@ -12,5 +12,6 @@ endif()
 file(GLOB HB_SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hb_suite ${HB_SUITE_SOURCES})
 target_link_libraries(hb_suite PUBLIC hb_experiment PRIVATE fcl OpenSSL::Crypto hb_warnings)
+hb_precompile(hb_suite <nlohmann/json.hpp>)
 target_compile_definitions(hb_suite PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             HB_GIT_COMMIT="${HB_GIT_COMMIT}")

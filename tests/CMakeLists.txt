@@ -1,50 +1,45 @@
 include(GoogleTest)
 
-# ctest -j starts the tests of highest COST first. A fresh tree (CI) has no
-# Testing/Temporary/CTestCostData.txt yet, so without these the longest tests would start in glob
-# order, the last ones alone at the end. Roughly the longest test of the file under ASan, in s
-# (tests/README.md); every test of the file gets it.
-set(HB_TEST_COST_test_trap_search 170)
-set(HB_TEST_COST_test_suite 130)
-set(HB_TEST_COST_test_cli 110)
-set(HB_TEST_COST_test_map_validation 70)
-set(HB_TEST_COST_test_replanning 60)
-set(HB_TEST_COST_test_blade_hybrid 60)
-set(HB_TEST_COST_test_tolerance_targets 50)
-set(HB_TEST_COST_test_input_identity 45)
-set(HB_TEST_COST_test_support_pairs 50)
-set(HB_TEST_COST_test_potential_field 40)
-set(HB_TEST_COST_test_planner 40)
-
-# One test executable per file tests/test_<unit>.cpp, linked against every project library.
+# Two test executables hold every tests/test_<unit>.cpp (one file per unit): hb_allocation_tests
+# the files that assert "no heap allocation", linked with the counting operator new of
+# allocation_counter.cpp; hb_tests all others, which keep the sanitizers' operator new and its
+# new/delete mismatch checks. Two links instead of one per unit file: in the sanitizer tree each
+# link of the whole stack cost about as much as compiling a unit (tests/README.md, "CI budget").
 # HB_SANITIZE_BUILD (tests/sanitizer_build.hpp): the few sweeps reduced under the sanitizers.
-file(GLOB HB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(src ${HB_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE hb_cli GTest::gtest_main GTest::gmock Threads::Threads
-                                        hb_warnings)
-  target_compile_definitions(${name} PRIVATE
+set(HB_ALLOCATION_TEST_SOURCES test_allocation.cpp test_avoidance_hybrid.cpp test_cbf_qp.cpp
+                               test_obstacle_distance.cpp)
+file(GLOB HB_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} test_*.cpp)
+list(REMOVE_ITEM HB_TEST_SOURCES ${HB_ALLOCATION_TEST_SOURCES})
+add_executable(hb_tests ${HB_TEST_SOURCES})
+add_executable(hb_allocation_tests ${HB_ALLOCATION_TEST_SOURCES} allocation_counter.cpp)
+foreach(t hb_tests hb_allocation_tests)
+  target_link_libraries(${t} PRIVATE hb_cli GTest::gtest_main GTest::gmock Threads::Threads
+                                     hb_warnings)
+  target_compile_definitions(${t} PRIVATE
     HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HB_BINARY="$<TARGET_FILE:hybridbench>"
     HB_SANITIZE_BUILD=$<BOOL:${HB_SANITIZE}>)
-  set(cost 0)
-  if(DEFINED HB_TEST_COST_${name})
-    set(cost ${HB_TEST_COST_${name}})
-  endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${cost})
+  hb_precompile(${t} <gtest/gtest.h> <gmock/gmock.h>)
+  # Every TEST is one ctest test; test_properties.cmake labels each `unit` or `sweep` and gives
+  # the long tests a COST, reading the discovered lists ${t}_TESTS.
+  # NO_PRETTY_VALUES: parameterised tests keep their gtest names (pointers in a printed value
+  # would rename them from build to build).
+  gtest_discover_tests(${t} TEST_LIST ${t}_TESTS DISCOVERY_TIMEOUT 120 NO_PRETTY_VALUES
+                       PROPERTIES TIMEOUT 600)
 endforeach()
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_SOURCE_DIR}/test_properties.cmake)
 
 # The whole Example 5.1 pipeline through the executable and the plotting script.
 add_test(NAME example51_pipeline
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example51_pipeline.sh $<TARGET_FILE:hybridbench>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300 COST 35)
+set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300 COST 35 LABELS e2e)
 
 # The suite plotting script on a tiny hand-written result directory (figures, report, errors).
 add_test(NAME plot_suite_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300)
+set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300 LABELS e2e)
 
 # A real one-node SLURM cluster (Debian's slurm-wlm and munge, started and stopped by the
 # script): the smoke suite as 3 array tasks plus the merge job, byte-identical to a local run.

@@ -1,26 +1,12 @@
-// Counts the test executable's heap allocations: replaces the global operator new / delete, so
-// include it from exactly one file of a test executable (each tests/test_*.cpp is its own).
-// g_allocations is read before and after the code that must not allocate.
+// Counts the heap allocations of the process it is linked into: allocation_counter.cpp replaces
+// the global operator new / delete. It is linked into hb_allocation_tests only (the test files
+// that assert "no allocation", tests/CMakeLists.txt), so that the other tests keep the
+// sanitizers' own operator new with its new/delete mismatch checks.
+// Read allocationCount() before and after the code that must not allocate.
 #pragma once
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+namespace hb::testing {
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
+long allocationCount();
 
-// noinline: once inlined into callers, GCC 12 pairs malloc/free with new/delete and warns
-// (-Wmismatched-new-delete) although the replacement pair is consistent.
-__attribute__((noinline)) void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((noinline)) void operator delete(void* p) noexcept {
-  std::free(p);
-}
-__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+}  // namespace hb::testing

@@ -27,10 +27,10 @@ long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, 
   SimulationOptions o;
   o.horizon = horizon;
   o.recordArc = false;
-  const long before = g_allocations.load();
+  const long before = hb::testing::allocationCount();
   auto model = makeNoise(n, p.boundary, x0);
   const SimulationResult r = Simulator(o).run(*p.system, *model, x0, 0, {}, 3);
-  const long used = g_allocations.load() - before;
+  const long used = hb::testing::allocationCount() - before;
   EXPECT_GE(r.stats.steps, 100 * horizon);
   return used;
 }

@@ -463,7 +463,7 @@ TEST(AvoidanceHybridControl, AllocatesNothing) {
   Vec u(2), y = v2(2.5, 3.2);
   ModeCandidates out;
   double sink = 0;
-  const long before = g_allocations.load();
+  const long before = hb::testing::allocationCount();
   for (int i = 0; i < 1000; ++i) {
     y[0] += 1e-4;
     for (int q = 0; q < 3; ++q) {
@@ -472,7 +472,7 @@ TEST(AvoidanceHybridControl, AllocatesNothing) {
       c.jumpModes(y, q, out);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(hb::testing::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

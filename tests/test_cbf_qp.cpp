@@ -256,12 +256,12 @@ TEST(CbfQp, ControlAllocatesNothing) {
   Vec y(2), u(2);
   y << 3.0, -0.1;       // by a tree
   c->control(y, 0, u);  // FCL's one-time static tables
-  const long before = g_allocations.load();
+  const long before = hb::testing::allocationCount();
   for (int i = 0; i < 200; ++i) {
     y[0] = 2.9 + 0.001 * i;
     c->control(y, 0, u);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(hb::testing::allocationCount() - before, 0);
 }
 
 // ---- Reis, Aguiar, Tabuada 2021 on reis_disk (disk (2, 0), r = 1, target (4, 0)) ----

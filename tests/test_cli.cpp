@@ -410,7 +410,7 @@ const std::vector<LimitCase>& limitCases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue13, CliLimits, ::testing::ValuesIn(limitCases()));
+INSTANTIATE_TEST_SUITE_P(Limits, CliLimits, ::testing::ValuesIn(limitCases()));
 
 TEST(CliErrors, PlanBenchNamesItsOwnTimeOption) {
   const CliRun r = runStderr("plan-bench --env " + paperMap() + " --time -1 --out " +

@@ -29,27 +29,9 @@
 
 #include "environments/obstacle_distance.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
 // Counts heap allocations of the whole binary (FCL's shared library included) for the
-// allocation test. GCC 12 flags free() in a replaced operator delete once it inlines the
-// replaced operator new into callers (-Wmismatched-new-delete); the pair is consistent.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#pragma GCC diagnostic pop
+// allocation test.
+#include "allocation_counter.hpp"
 
 namespace hb {
 namespace {
@@ -520,17 +502,17 @@ TEST(ObstacleDistance, QueriesDoNotAllocate) {
   for (Point2& p : points) p = Point2(u(rng), u(rng));
   (void)f.query(points[0]);  // first use initialises FCL's static lookup tables
   double sum = 0;
-  const long before = g_allocations.load();
+  const long before = hb::testing::allocationCount();
   for (const Point2& p : points) sum += f.query(p).distance;
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(hb::testing::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
   // queryBruteForce goes through the public fcl::distance, which allocates twice per polygon
   // (it fits the probe's OBBRSS with std::vectors); query does not.
   const ObstacleField poly({pentagon()}, 0.0);
   (void)poly.queryBruteForce(points[0]);
-  const long beforeBrute = g_allocations.load();
+  const long beforeBrute = hb::testing::allocationCount();
   (void)poly.queryBruteForce(points[1]);
-  EXPECT_EQ(g_allocations.load() - beforeBrute, 2);
+  EXPECT_EQ(hb::testing::allocationCount() - beforeBrute, 2);
 }
 
 // A query cut off at a clearance: where the filtered clearance is below the cutoff it is

@@ -242,6 +242,13 @@ RunOutput runSuite(const std::string& suite, const fs::path& out) {
 
 class SuiteFixture : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
+// Test names from the fixture file (random_count_overflow.yaml -> random_count_overflow): ctest
+// names that stay the same from run to run (the default printer would print the pointers).
+std::string fixtureName(const ::testing::TestParamInfo<SuiteFixture::ParamType>& info) {
+  const std::string f = info.param.first;
+  return f.substr(0, f.find('.'));
+}
+
 TEST_P(SuiteFixture, OneLineExitTwoNoResultDirectory) {
   const std::string file = kFixtures + GetParam().first;
   const fs::path out = fs::temp_directory_path() /
@@ -257,13 +264,14 @@ TEST_P(SuiteFixture, OneLineExitTwoNoResultDirectory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue13, SuiteFixture,
+    Limits, SuiteFixture,
     ::testing::Values(std::pair{"random_count_overflow.yaml", ":13: start_sets[0].count"},
                       std::pair{"trials_huge.yaml", ":14: trials"},
                       std::pair{"grid_huge.yaml", ":13: start_sets[0].size"},
                       std::pair{"horizon_huge.yaml", ":14: horizon"},
                       std::pair{"name_dotdot.yaml", ":13: start_sets[0].name"},
-                      std::pair{"total_trials_huge.yaml", ":10: start_sets.random"}));
+                      std::pair{"total_trials_huge.yaml", ":10: start_sets.random"}),
+    fixtureName);
 
 // A result directory whose journal an older hybridbench wrote (other columns): refused as a
 // change of inputs, and with --on-change restart discarded before it is read, not an error.
@@ -301,7 +309,8 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"plant_look_ahead_zero.yaml", "vehicle.look_ahead: must be > 0"},
                       std::pair{"plant_turn_rate_nan.yaml", "vehicle.max_turn_rate"},
                       std::pair{"plant_heading_noise_on_di.yaml", ":9: noise[0].heading_eps"},
-                      std::pair{"plant_negative_accel.yaml", "vehicle.max_accel"}));
+                      std::pair{"plant_negative_accel.yaml", "vehicle.max_accel"}),
+    fixtureName);
 
 }  // namespace
 }  // namespace hb

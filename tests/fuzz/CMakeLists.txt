@@ -14,6 +14,6 @@ foreach(h ${HB_FUZZ_HARNESSES})
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay.sh $<TARGET_FILE:fuzz_${h}>
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
   set_tests_properties(fuzz_replay_${h} PROPERTIES
-    LABELS fuzz_regressions TIMEOUT 600
+    LABELS fuzz TIMEOUT 600
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
 endforeach()

@@ -1,0 +1,67 @@
+# Read by ctest (TEST_INCLUDE_FILES, after gtest_discover_tests' lists of the tests of hb_tests
+# and hb_allocation_tests): labels and scheduling costs per test, which gtest_discover_tests can only give
+# per executable. Every TEST is `unit` but for the sweeps below.
+#
+# `sweep`: a long test that repeats code the unit tests already run, over every shipped map, many
+# seeds, starts or random maps, or once more through the executable (the smoke suite again with
+# one thread, in shards, killed and resumed). The README's test command runs them (GCC Release);
+# CI's sanitizer step does not: tests/README.md, "CI budget", has the line coverage per library
+# under the sanitizers with and without them. A pattern that matches no test stops ctest, so a
+# renamed test cannot slip back into the sanitizer step unnoticed.
+set(hb_sweeps
+  "^TrapSearch\\.TheExecutableRefusesTheTrapInOneLine$"
+  "^TrapSearch\\.EveryShippedMapPasses$"
+  "^SmokeSuite\\.(TwoShardsMergedGiveTheSameFiles|AKilledRunResumesWithoutLosingOrDuplicatingTrials)$"
+  "^SmokeSuite\\.(OneThreadGivesTheSameFiles|ASecondRunOnTheSameDirectoryIsRefusedWhileTheFirstRuns)$"
+  "^SmokeSuite\\.(ThePlotStepDrawsItsFiguresAndReport|TheOmplLogBecomesADatabaseWithOneRowPerTrial)$"
+  "^CliEnv\\.CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid$"
+  "^ToleranceTargets\\.HybridSurvivesTheAdversariesUpToItsMargins$"
+  "^SupportPairs\\.SameAsEveryPairOnRandomMaps$"
+  "^AcceptedEdges\\.CheckEnvFinishesOnDegenerateButValidInput$"
+  "^Replanning\\.HomotopySwitchesFromTheSaddleStarts$"
+  "^BladeHybrid\\.RunsOnEveryShippedMap$"
+  "^PotentialFieldTrap\\.StartGridSucceedsOnlyInPartAndFailuresEndAtTheMinimum$"
+  "^PlannerPaths\\.(RRTConnectPathsAreCollisionFreeOnEveryMap|EveryPlannerGivesValidPathsOnPaperAndForest)$"
+  "^PlanAndTrack\\.ZeroNoiseReachesTheTargetOnEveryShippedMap$"
+  "^CbfQpMaps\\.NeverCollidesOnClutterAndForest$"
+  "^ReisEquilibrium\\.EveryNoiseModelOnTheStartGrid$"
+)
+
+# COST: ctest -j starts the tests of highest cost first. A fresh tree (CI) has no
+# Testing/Temporary/CTestCostData.txt, so without these the longest tests would start in name
+# order, some of them alone at the end. The values are about the test's seconds under the
+# sanitizers (tests/README.md, "CI budget"); the sweeps, longest in the Release build, go first.
+set(hb_costs
+  "^TrapSearch\\.FindsTheNotchTrapWithoutACriticalPoint$=75"
+  "^SmokeSuite\\.EveryContenderFamilyAndNoiseModelRan$=55"
+  "^InputIdentityTest\\.(MergeRefusesShards|OnChangeRestart|RecordsTheSuite)=40"
+  "^PlannerDeterminism\\.SameSeedSamePathSequentialAndConcurrent$=40"
+  "^CliEnv\\.CheckEnvReportsPerObstacleWidthsOnlyWhereObstaclesAreClose$=35"
+  "^Suite3d\\.OneAndTwoThreadsWriteTheSameTrials$=35"
+  "^PlannerPaths\\.ClearanceObjectiveGivesValidPaths$=30"
+  "^NavigationFunction\\.(Below|Above)TheThreshold=30"
+  "^Cli\\.MarginsJson$=30"
+)
+
+set(hb_unmatched ${hb_sweeps})
+foreach(hb_test IN LISTS hb_tests_TESTS hb_allocation_tests_TESTS)
+  set(hb_label unit)
+  foreach(hb_pattern IN LISTS hb_sweeps)
+    if(hb_test MATCHES "${hb_pattern}")
+      set(hb_label sweep)
+      set_tests_properties("${hb_test}" PROPERTIES COST 100)
+      list(REMOVE_ITEM hb_unmatched "${hb_pattern}")
+    endif()
+  endforeach()
+  set_tests_properties("${hb_test}" PROPERTIES LABELS ${hb_label})
+  foreach(hb_entry IN LISTS hb_costs)
+    string(REGEX MATCH "^(.*)=([0-9]+)$" hb_ignored "${hb_entry}")
+    if(hb_test MATCHES "${CMAKE_MATCH_1}")
+      set_tests_properties("${hb_test}" PROPERTIES COST ${CMAKE_MATCH_2})
+    endif()
+  endforeach()
+endforeach()
+if(hb_tests_TESTS AND hb_unmatched)
+  message(FATAL_ERROR "tests/test_properties.cmake: no test matches the sweep pattern(s) "
+                      "${hb_unmatched}: a test was renamed or removed; update the list")
+endif()
