@@ -52,7 +52,9 @@ std::string cat(const Parts&... parts) {
   return s;
 }
 
-std::string quoted(const std::string& s) {
+// Not "quoted": std::quoted (found by argument-dependent lookup once <iomanip> is in, as with the
+// precompiled headers) takes a non-const string better.
+std::string inQuotes(const std::string& s) {
   std::string q = "'";
   q += s;
   q += '\'';
@@ -142,20 +144,20 @@ bool isFiniteReal(const std::string& v) {
 std::string checkValue(const std::string& v, const std::string& type, const OmplLogEnum* e,
                        const std::string& where) {
   require(v.find(';') == std::string::npos && !hasLineBreak(v), where,
-          cat("value ", quoted(v), " contains ';' or a line break"));
+          cat("value ", inQuotes(v), " contains ';' or a line break"));
   if (v.empty()) return v;
   if (type == "BOOLEAN") require(v == "0" || v == "1", where, "BOOLEAN must be 0 or 1");
-  if (type == "INTEGER") require(isInteger(v), where, cat(quoted(v), " is not an integer"));
+  if (type == "INTEGER") require(isInteger(v), where, cat(inQuotes(v), " is not an integer"));
   if (type == "REAL")
     require(
         v == "nan" || v == "inf" || isFiniteReal(v), where,
-        cat(quoted(v), " is not a C-locale number, nan or inf (the parser keeps -inf as text)"));
+        cat(inQuotes(v), " is not a C-locale number, nan or inf (the parser keeps -inf as text)"));
   if (type != "ENUM") return v;
   const auto n = static_cast<long long>(e->values.size());
   if (isInteger(v) && v[0] != '-' && v.size() < 18 && std::stoll(v) < n) return v;
   const auto it = std::find(e->values.begin(), e->values.end(), v);
   require(it != e->values.end(), where,
-          cat(quoted(v), " is neither an index nor a value of enum ", quoted(e->name)));
+          cat(inQuotes(v), " is neither an index nor a value of enum ", inQuotes(e->name)));
   return std::to_string(it - e->values.begin());
 }
 
@@ -175,7 +177,7 @@ void checkStartTime(const std::string& t) {
   bool ok = t.size() == shape.size();
   for (std::size_t i = 0; ok && i < t.size(); ++i)
     ok = shape[i] == 'd' ? std::isdigit(static_cast<unsigned char>(t[i])) != 0 : t[i] == shape[i];
-  require(ok, "start time", cat(quoted(t), " is not YYYY-MM-DD HH:MM:SS"));
+  require(ok, "start time", cat(inQuotes(t), " is not YYYY-MM-DD HH:MM:SS"));
 }
 
 void checkFreeText(const std::string& text, const std::string& where) {
@@ -217,16 +219,16 @@ void checkHeader(const OmplLogExperiment& x) {
 void checkEnums(const OmplLogExperiment& x) {
   std::map<std::string, int> seen;
   for (const OmplLogEnum& e : x.enums) {
-    const std::string where = cat("enum ", quoted(e.name));
+    const std::string where = cat("enum ", inQuotes(e.name));
     checkColumn(e.name, where);
     require(!isOneOf(lower(e.name), kEnumColumns), where, "name is a column of the enums table");
     require(seen[lower(e.name)]++ == 0, where, "declared twice");
     require(!e.values.empty(), where, "no values");
     for (const std::string& v : e.values) {
       require(!v.empty() && v.find('|') == std::string::npos && !hasLineBreak(v), where,
-              cat("value ", quoted(v), " is empty or contains '|' or a line break"));
+              cat("value ", inQuotes(v), " is empty or contains '|' or a line break"));
       require(std::count(e.values.begin(), e.values.end(), v) == 1, where,
-              cat("value ", quoted(v), " repeats"));
+              cat("value ", inQuotes(v), " repeats"));
     }
   }
 }
@@ -236,10 +238,10 @@ std::vector<std::string> experimentPropertyLines(const OmplLogExperiment& x) {
   std::vector<std::string> lines;
   std::map<std::string, int> seen;
   for (const auto& [name, type, value] : x.properties) {
-    const std::string where = cat("experiment property ", quoted(name));
+    const std::string where = cat("experiment property ", inQuotes(name));
     const std::string column = experimentColumn(name, where);
     require(seen[lower(column)]++ == 0, where, "declared twice");
-    require(isType(type), where, cat("unknown type ", quoted(type)));
+    require(isType(type), where, cat("unknown type ", inQuotes(type)));
     const OmplLogEnum* e = type == "ENUM" ? findEnum(x, column) : nullptr;
     require(type != "ENUM" || e, where, "no enum of that name");
     require(!value.empty(), where, "empty value (the parser cannot read it)");
@@ -271,15 +273,15 @@ std::vector<const OmplLogEnum*> checkRunProperties(const OmplLogExperiment& x,
   std::vector<const OmplLogEnum*> enums;
   std::map<std::string, int> seen;
   for (const OmplLogProperty& prop : p.runProperties) {
-    const std::string w = cat(where, ": property ", quoted(prop.name));
+    const std::string w = cat(where, ": property ", inQuotes(prop.name));
     const std::string column = runColumn(prop.name, w);
     require(seen[lower(column)]++ == 0, w, "declared twice");
-    require(isType(prop.type), w, cat("unknown type ", quoted(prop.type)));
+    require(isType(prop.type), w, cat("unknown type ", inQuotes(prop.type)));
     enums.push_back(prop.type == "ENUM" ? findEnum(x, column) : nullptr);
     require(prop.type != "ENUM" || enums.back(), w, "no enum of that name");
     const auto [it, fresh] = all.emplace(lower(column), std::pair{column, prop.type});
     require(fresh || it->second == std::pair{column, prop.type}, w,
-            cat("another planner has column ", quoted(it->second.first), " of type ",
+            cat("another planner has column ", inQuotes(it->second.first), " of type ",
                 it->second.second));
   }
   return enums;
@@ -289,7 +291,7 @@ void appendCommon(std::string& out, const OmplLogPlanner& p, const std::string& 
   appendLine(out, std::to_string(p.common.size()), " common properties");
   for (const auto& [key, value] : p.common) {
     require(!key.empty() && !hasLineBreak(key) && !hasLineBreak(value), where,
-            cat("common property ", quoted(key), " is empty or has a line break"));
+            cat("common property ", inQuotes(key), " is empty or has a line break"));
     out += key;
     appendLine(out, " = ", value);
   }
@@ -306,7 +308,7 @@ void appendRuns(std::string& out, const OmplLogPlanner& p,
                 " properties"));
     for (std::size_t k = 0; k < run.size(); ++k) {
       const OmplLogProperty& prop = p.runProperties[k];
-      out += checkValue(run[k], prop.type, enums[k], cat(w, ": property ", quoted(prop.name)));
+      out += checkValue(run[k], prop.type, enums[k], cat(w, ": property ", inQuotes(prop.name)));
       out += "; ";
     }
     out += '\n';
@@ -315,7 +317,7 @@ void appendRuns(std::string& out, const OmplLogPlanner& p,
 
 void appendPlanner(std::string& out, const OmplLogExperiment& x, const OmplLogPlanner& p,
                    ColumnTypes& columns) {
-  const std::string where = cat("planner ", quoted(p.name));
+  const std::string where = cat("planner ", inQuotes(p.name));
   require(!p.name.empty() && !hasLineBreak(p.name), where, "empty or has a line break");
   const std::vector<const OmplLogEnum*> enums = checkRunProperties(x, p, columns, where);
   appendLine(out, p.name, "");
@@ -389,7 +391,7 @@ std::string formatOmplLog(const OmplLogExperiment& x) {
   std::map<std::string, int> names;
   for (const OmplLogPlanner& p : x.planners) {
     // Planners of one name and settings are merged by the parser into one plannerConfigs row.
-    require(names[p.name]++ == 0, cat("planner ", quoted(p.name)), "appears twice");
+    require(names[p.name]++ == 0, cat("planner ", inQuotes(p.name)), "appears twice");
     appendPlanner(out, x, p, columns);
   }
   return out;

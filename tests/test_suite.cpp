@@ -237,6 +237,29 @@ TEST_F(SmokeSuite, TwoShardsMergedGiveTheSameFiles) {
             2);
 }
 
+// The shard and merge path on a small suite of several groups, so that it also runs under the
+// sanitizers (the smoke suite's version above is a sweep: tests/test_properties.cmake).
+TEST(SuiteShards, TwoShardsMergedGiveTheSameFilesAsOneRun) {
+  const std::string suite = std::string(HB_SOURCE_DIR) + "/tests/suites/shards_ex51.yaml";
+  const fs::path one = tempDir("small_one"), a = tempDir("small_shard0"),
+                 b = tempDir("small_shard1"), m = tempDir("small_merged");
+  ASSERT_EQ(runBinary("run " + suite + " --out " + one.string() + " --threads 2 --no-progress").code,
+            0);
+  ASSERT_EQ(runBinary("run " + suite + " --out " + a.string() + " --shard 0/2 --no-progress").code,
+            0);
+  ASSERT_EQ(runBinary("run " + suite + " --out " + b.string() + " --shard 1/2 --no-progress").code,
+            0);
+  EXPECT_LT(readFile(a / "trials.csv").size(), readFile(one / "trials.csv").size());
+  const RunResult r = runBinary("merge " + a.string() + " " + b.string() + " --out " + m.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"trials.csv", "summary.csv", "tolerance.csv", "summary.md"})
+    EXPECT_EQ(readFile(m / f), readFile(one / f)) << f;
+  const RunResult other =
+      runBinary("run " + suite + " --out " + a.string() + " --shard 1/2 --no-progress");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("holds shard 0/2"), std::string::npos) << other.err;
+}
+
 long journalLines(const fs::path& f) {
   const std::string s = readFile(f);
   return std::count(s.begin(), s.end(), '\n');
