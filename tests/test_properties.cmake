@@ -25,6 +25,8 @@ set(hb_sweeps
   "^PlanAndTrack\\.ZeroNoiseReachesTheTargetOnEveryShippedMap$"
   "^CbfQpMaps\\.NeverCollidesOnClutterAndForest$"
   "^ReisEquilibrium\\.EveryNoiseModelOnTheStartGrid$"
+  # the same closed-form check for other (mu, lambda): the first instance stays a unit test
+  "^MuLambda/Example51Margins\\.MatchApolloniusCircles/[1-9][0-9]*$"
 )
 
 # COST: ctest -j starts the tests of highest cost first. A fresh tree (CI) has no

@@ -2,7 +2,8 @@
 """Writes the seed corpus of the fuzz harnesses from the shipped files (see README.md here).
 
 corpus/map:   environments/maps/*.yaml and tests/maps/*.yaml
-corpus/suite: bench/suites/*.yaml and tests/suites/*.yaml
+corpus/suite: tests/suites/*.yaml, and bench/suites/*.yaml cut to fuzz size (fuzz_seed_suite):
+              without their comments and without their entries on the maps in HEAVY_MAPS
 corpus/cli:   the command lines of README.md and scripts/*.sh, one argument per line, with
               paths inside the harness's sandbox (maps and suites under their source paths)
 
@@ -13,6 +14,7 @@ fuzzing stays); re-running only adds what is missing.
 import glob
 import hashlib
 import os
+import re
 import shlex
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -22,6 +24,11 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 # in CI), and a 1000-obstacle map costs seconds per execution under the sanitizers.
 MAX_SEED_BYTES = 16384
 MAP = "environments/maps/paper_ex52.yaml"
+# Maps whose planning costs seconds per execution under the sanitizers even with the coarse
+# critical-point search (the hybrid construction's trap search on forest20, the 3-D hybrid's walls
+# on mesh_3d: 5.5 s of the 3-D suite's 12.8 s). A shipped suite enters the corpus without its
+# entries on them; the same maps stay in corpus/map, and the unit tests plan the whole suites.
+HEAVY_MAPS = ("forest20.yaml", "mesh_3d.yaml")
 CLI_LINES = [
     "--help",
     "simulate --help",
@@ -73,13 +80,48 @@ def put(harness, data):
             f.write(data)
 
 
+def fuzz_seed_suite(text):
+    """A shipped suite without comment lines and without its environment entries on HEAVY_MAPS
+    (an entry: a "  - " line under environments: with its continuation lines), nor the names of
+    those entries in the contenders' environment lists."""
+    out, entry, section, dropped = [], [], None, []
+    def flush():
+        if entry and any(m in line for line in entry for m in HEAVY_MAPS):
+            dropped.append(re.search(r"name:\s*([\w.-]+)", entry[0]).group(1))
+        elif entry:
+            out.extend(entry)
+        entry.clear()
+    for line in text.splitlines(keepends=True):
+        if line.lstrip().startswith("#"):
+            continue
+        if not line.startswith(" "):
+            flush()
+            section = line.split(":", 1)[0]
+            out.append(line)
+        elif section == "environments" and line.startswith("  - "):
+            flush()
+            entry.append(line)
+        elif section == "environments" and entry:
+            entry.append(line)
+        else:
+            out.append(line)
+    flush()
+    result = "".join(out)
+    for name in dropped:
+        n = re.escape(name) + r"(?![\w-])"
+        result = re.sub(r",\s*" + n, "", result)
+        result = re.sub(r"(?<![\w-])" + n + r"\s*,\s*", "", result)
+    return result
+
+
 def main():
     for pattern in ("environments/maps/*.yaml", "tests/maps/*.yaml"):
         for p in sorted(glob.glob(os.path.join(ROOT, pattern))):
             put("map", open(p, "rb").read())
-    for pattern in ("bench/suites/*.yaml", "tests/suites/*.yaml"):
-        for p in sorted(glob.glob(os.path.join(ROOT, pattern))):
-            put("suite", open(p, "rb").read())
+    for p in sorted(glob.glob(os.path.join(ROOT, "bench/suites/*.yaml"))):
+        put("suite", fuzz_seed_suite(open(p).read()).encode())
+    for p in sorted(glob.glob(os.path.join(ROOT, "tests/suites/*.yaml"))):
+        put("suite", open(p, "rb").read())
     for line in CLI_LINES:
         put("cli", ("\n".join(shlex.split(line)) + "\n").encode())
 
