@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Writes the seed corpus of the fuzz harnesses from the shipped files (see README.md here).
 
-corpus/map:   environments/maps/*.yaml and tests/maps/*.yaml
+corpus/map:   environments/maps/*.yaml and tests/maps/*.yaml but HEAVY_MAP_SEEDS
 corpus/suite: tests/suites/*.yaml, and bench/suites/*.yaml cut to fuzz size (fuzz_seed_suite):
               without their comments and without their entries on the maps in HEAVY_MAPS
 corpus/cli:   the command lines of README.md and scripts/*.sh, one argument per line, with
@@ -29,6 +29,11 @@ MAP = "environments/maps/paper_ex52.yaml"
 # on mesh_3d: 5.5 s of the 3-D suite's 12.8 s). A shipped suite enters the corpus without its
 # entries on them; the same maps stay in corpus/map, and the unit tests plan the whole suites.
 HEAVY_MAPS = ("forest20.yaml", "mesh_3d.yaml")
+# Map seeds left out of corpus/map for the same reason: the trap maps, whose trap search (even
+# the coarse one) cost 2.9 s (the cup) and 1.5 s (the notch) per execution under the sanitizers,
+# against 0.1-1 s for the others; their mutations took most of fuzz_map's 20 000 runs. The unit
+# tests (test_trap_search.cpp, test_blade_hybrid.cpp) search them under the sanitizers.
+HEAVY_MAP_SEEDS = ("bad_trap.yaml", "notch_trap.yaml")
 CLI_LINES = [
     "--help",
     "simulate --help",
@@ -117,7 +122,8 @@ def fuzz_seed_suite(text):
 def main():
     for pattern in ("environments/maps/*.yaml", "tests/maps/*.yaml"):
         for p in sorted(glob.glob(os.path.join(ROOT, pattern))):
-            put("map", open(p, "rb").read())
+            if os.path.basename(p) not in HEAVY_MAP_SEEDS:
+                put("map", open(p, "rb").read())
     for p in sorted(glob.glob(os.path.join(ROOT, "bench/suites/*.yaml"))):
         put("suite", fuzz_seed_suite(open(p).read()).encode())
     for p in sorted(glob.glob(os.path.join(ROOT, "tests/suites/*.yaml"))):
