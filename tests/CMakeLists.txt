@@ -20,12 +20,10 @@ foreach(t hb_tests hb_allocation_tests)
     HB_BINARY="$<TARGET_FILE:hybridbench>"
     HB_SANITIZE_BUILD=$<BOOL:${HB_SANITIZE}>)
   hb_precompile(${t} <gtest/gtest.h> <gmock/gmock.h>)
-  # Under the sanitizers the test units themselves build at -O0 (the libraries they test stay at
-  # the tree's -O2): half their compile time, the larger part of that tree's build, and ASan's
-  # most precise mode for the test code.
-  if(HB_SANITIZE)
-    target_compile_options(${t} PRIVATE -O0)
-  endif()
+  # The test units build at their tree's optimisation level: at -O0 they halved the sanitizer
+  # tree's test compile time, but the inline functions and templates of the library headers they
+  # instantiate are then -O0 copies, which the linker may keep for the library too (a 3-D
+  # construction test ran 9x slower); tests/README.md, "CI budget".
   # Every TEST is one ctest test; test_properties.cmake labels each `unit` or `sweep` and gives
   # the long tests a COST, reading the discovered lists ${t}_TESTS.
   # NO_PRETTY_VALUES: parameterised tests keep their gtest names (pointers in a printed value
