@@ -31,7 +31,14 @@ foreach(t hb_tests hb_allocation_tests)
   gtest_discover_tests(${t} TEST_LIST ${t}_TESTS DISCOVERY_TIMEOUT 120 NO_PRETTY_VALUES
                        PROPERTIES TIMEOUT 600)
 endforeach()
+# test_properties.cmake also needs the executables and their working directory (its batches).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_executables.cmake CONTENT
+"set(hb_tests_EXECUTABLE [==[$<TARGET_FILE:hb_tests>]==])
+set(hb_allocation_tests_EXECUTABLE [==[$<TARGET_FILE:hb_allocation_tests>]==])
+set(hb_tests_WORKING_DIRECTORY [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/test_executables.cmake
              ${CMAKE_CURRENT_SOURCE_DIR}/test_properties.cmake)
 
 # The whole Example 5.1 pipeline through the executable and the plotting script.
