@@ -4,6 +4,8 @@ add_library(hb_core
   hybrid_arc.cpp
   integrator.cpp
   limits.cpp
+  input_file.cpp
+  utf8.cpp
   noise_model.cpp
   stable_manifold_adversary.cpp
   simulator.cpp)

@@ -181,10 +181,14 @@ Eigen::Quaterniond Reader3d::rotation(const MapView& view) const {
     checkKeys(rv, kRotationKeys, " for a rotation");
     const Field axisField = required(rv, "axis");
     const Vec3 axis = position(axisField);
-    if (!(axis.norm() > 0)) fail(axisField, "rotation axis must not be zero");
+    const double largest = axis.cwiseAbs().maxCoeff();
+    if (!(largest > 0)) fail(axisField, "rotation axis must not be zero");
     const double maxAngle = lim::kMaxAngleDeg * std::numbers::pi / 180;
     const double angle = inRange(required(rv, "angle"), -maxAngle, maxAngle, " rad");
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+    // Scaled to its largest component first: the squares of a tiny axis ([1e-160] * 3) are
+    // subnormal and its norm inexact, which left a quaternion of norm 1.0014.
+    const Vec3 unit = (axis / largest).normalized();
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, unit)).normalized();
   }
   if (q) {
     if (!q->node.IsSequence() || q->node.size() != 4)

@@ -6,30 +6,58 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <system_error>
+#include <string>
 #include <utility>
 
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 
+#include "core/input_file.hpp"
 #include "environments/yaml_fields.hpp"  // kMaxFileBytes
 
 namespace hb {
 namespace {
 
-void checkFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw MeshError("mesh file not found: " + path);
-  if (!fs::is_regular_file(st)) throw MeshError("mesh file is not a regular file: " + path);
-  const auto bytes = fs::file_size(path, ec);
-  if (ec) throw MeshError("cannot read mesh file " + path + ": " + ec.message());
-  if (bytes == 0) throw MeshError("mesh file is empty: " + path);
-  if (bytes > kMaxFileBytes)
-    throw MeshError("mesh file is larger than " + std::to_string(kMaxFileBytes) + " bytes");
+// The mesh file's bytes, read as every input file is (core/input_file.hpp: a regular file within
+// the size limit, never blocking).
+std::string readMeshBytes(const std::string& path) {
+  std::string bytes;
+  try {
+    bytes = readInputFile(path, kMaxFileBytes);
+  } catch (const InputFileError& e) {
+    if (!std::filesystem::exists(path)) throw MeshError("mesh file not found: " + path);
+    throw MeshError("mesh file " + path + ": " + e.reason());
+  }
+  if (bytes.empty()) throw MeshError("mesh file is empty: " + path);
+  return bytes;
 }
+
+// The file system assimp sees while it imports one mesh: that one file, from memory, and nothing
+// else. A format may name other files (an OBJ's `mtllib`, textures, a glTF's buffers); assimp
+// opens them through this, so they are never read: an OBJ imports without its materials (only
+// the triangles are used), a format that needs its other files fails to import. Nothing the
+// mesh names can block (a FIFO) or be huge (a sparse 1 GiB file).
+class SingleFileIOSystem : public Assimp::IOSystem {
+ public:
+  SingleFileIOSystem(std::string path, std::string bytes)
+      : path_(std::move(path)), bytes_(std::move(bytes)) {}
+
+  bool Exists(const char* file) const override { return file != nullptr && path_ == file; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!Exists(file) || mode == nullptr || mode[0] != 'r') return nullptr;
+    return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(bytes_.data()),
+                                      bytes_.size());
+  }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+
+ private:
+  std::string path_;
+  std::string bytes_;
+};
 
 // Collects the triangles of `node` and its children, welding vertices by exact position.
 class Welder {
@@ -134,8 +162,8 @@ void classifyTriangleMesh(TriangleMesh& mesh) {
 
 TriangleMesh readTriangleMesh3d(const std::string& path, double scale) {
   if (!(scale > 0) || !std::isfinite(scale)) throw MeshError("scale must be finite and > 0");
-  checkFile(path);
   Assimp::Importer importer;
+  importer.SetIOHandler(new SingleFileIOSystem(path, readMeshBytes(path)));  // owned by importer
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     throw MeshError("cannot parse mesh file " + path + ": " + importer.GetErrorString());

@@ -3,12 +3,18 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <istream>
+#include <limits>
+#include <streambuf>
+
+#include <yaml-cpp/eventhandler.h>
+
+#include "core/input_file.hpp"
+#include "core/utf8.hpp"
 
 namespace hb {
 
@@ -120,45 +126,201 @@ std::string formatPoint(const Point2& p) {
   return out;
 }
 
+namespace {
+
+FileError syntaxError(const std::string& file, const YAML::Mark& mark, const std::string& what) {
+  return FileError(file, mark.line >= 0 ? mark.line + 1 : 0, "(syntax)", what);
+}
+
+// The bytes YAML 1.2 does not allow in a text (UTF-8 only; c-printable: no C0 control but tab, LF
+// and CR), and a CR that ends a line on its own, which yaml-cpp reads as no line break at all.
+// Refused with their line, before yaml-cpp reads them.
+void checkCharacters(const std::string& text, const std::string& file) {
+  if (const std::size_t bad = firstInvalidUtf8(text); bad != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n');
+    throw FileError(file, static_cast<int>(line), "(syntax)",
+                    "not valid UTF-8 (YAML text is Unicode; paths and names become JSON)");
+  }
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+    } else if (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+      throw FileError(file, line, "(syntax)",
+                      "a line ends in CR alone (line breaks must be LF or CR LF)");
+    } else if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", c);
+      throw FileError(file, line, "(syntax)",
+                      std::string("control character ") + code + " (YAML text cannot hold one)");
+    }
+  }
+}
+
+// Counts '[' and '{' anywhere in the text (also inside strings and comments: a bound, not a
+// parse). yaml-cpp's scanner holds every unclosed one as a pending key before it parses anything:
+// 4 MiB of '[' took 1 GB. Under kMaxFlowBrackets that stays under 25 MB.
+void checkFlowBrackets(const std::string& text, const std::string& file) {
+  std::size_t brackets = 0;
+  int line = 1;
+  for (const char c : text) {
+    if (c == '\n') ++line;
+    if ((c == '[' || c == '{') && ++brackets > kMaxFlowBrackets) {
+      throw FileError(file, line, "(syntax)",
+                      "more than " + std::to_string(kMaxFlowBrackets) +
+                          " '[' and '{' in one file (the limit for an input file)");
+    }
+  }
+}
+
+// A first pass over yaml-cpp's parse events, in memory bounded by the text: one document, lists
+// and maps nested at most kMaxYamlDepth deep, values of at most kMaxScalarBytes, at most
+// kMaxYamlNodes nodes with every alias counted as the whole node it names (so a chain of aliases
+// cannot make a tree of 10^9 nodes from a few lines).
+class YamlSizeCheck : public YAML::EventHandler {
+ public:
+  explicit YamlSizeCheck(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw syntaxError(file_, mark, "a second YAML document (a file holds one; remove '---')");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = sizes_.find(anchor);
+    add(mark, it == sizes_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    if (value.size() > kMaxScalarBytes) {
+      throw syntaxError(file_, mark,
+                        "a value longer than " + std::to_string(kMaxScalarBytes) +
+                            " bytes (the limit for one value)");
+    }
+    leaf(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  void add(const YAML::Mark& mark, std::size_t n) {
+    nodes_ += n;  // n <= kMaxYamlNodes: no overflow before the check
+    if (nodes_ > kMaxYamlNodes) {
+      throw syntaxError(file_, mark,
+                        "more than " + std::to_string(kMaxYamlNodes) +
+                            " values, lists and maps (aliases counted in full; the limit for an "
+                            "input file)");
+    }
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    if (open_.size() >= kMaxYamlDepth) {
+      throw syntaxError(file_, mark,
+                        "lists and maps nested deeper than " + std::to_string(kMaxYamlDepth));
+    }
+    open_.push_back({anchor, nodes_ - 1});
+  }
+  void close() {
+    const Open o = open_.back();
+    open_.pop_back();
+    if (o.anchor != YAML::NullAnchor) sizes_[o.anchor] = nodes_ - o.nodesBefore;
+  }
+
+  struct Open {
+    YAML::anchor_t anchor;
+    std::size_t nodesBefore;
+  };
+  const std::string& file_;
+  int documents_ = 0;
+  std::size_t nodes_ = 0;
+  std::vector<Open> open_;
+  std::map<YAML::anchor_t, std::size_t> sizes_;
+};
+
+// An istream over a string without copying it (the text may be 16 MiB).
+class StringViewBuf : public std::streambuf {
+ public:
+  explicit StringViewBuf(const std::string& s) {
+    char* p = const_cast<char*>(s.data());  // read only: the get area is never written
+    setg(p, p, p + s.size());
+  }
+};
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  // The checks that bound yaml-cpp's memory and time come first; the tree is built only after.
+  checkCharacters(text, file);
+  checkFlowBrackets(text, file);
   try {
+    StringViewBuf buf(text);
+    std::istream in(&buf);
+    YAML::Parser parser(in);
+    YamlSizeCheck check(file);
+    while (parser.HandleNextDocument(check)) {
+    }
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw FileError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(syntax)", e.msg);
+    throw syntaxError(file, e.mark, e.msg);
   }
 }
 
 std::string readTextFile(const std::string& path, std::size_t maxBytes) {
-  // Checked before opening: opening a FIFO blocks until a writer comes, and /dev/stdin can block
-  // or never end. Only regular files are input files.
-  std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-    throw FileError(path, 0, "(file)", "not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, 0, "(file)", std::string("cannot open: ") + std::strerror(errno));
-  // Read in chunks and stop past the limit, so a huge (or endless, e.g. /dev/zero) input is
-  // refused without holding it.
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > maxBytes) {
-      throw FileError(
-          path, 0, "(file)",
-          "larger than " + std::to_string(maxBytes) + " bytes (the limit for this file)");
-    }
+  try {
+    return readInputFile(path, maxBytes);
+  } catch (const InputFileError& e) {
+    throw FileError(path, 0, "(file)", e.reason());
   }
-  if (in.bad()) throw FileError(path, 0, "(file)", "read error");
-  return text;
 }
 
+namespace {
+
+// A plain scalar that is a decimal integer as YAML 1.2's core schema reads it: an optional sign
+// and digits, leading zeros included (`010` is ten, not yaml-cpp's octal eight). 0x and 0o forms
+// are not accepted; nothing else is either.
+bool decimalInteger(const YAML::Node& node, long long& v) {
+  if (!node.IsScalar() || isQuoted(node)) return false;
+  const std::string& s = node.Scalar();
+  const std::size_t digits = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  if (digits == s.size()) return false;
+  for (std::size_t i = digits; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  const std::size_t from = s[0] == '+' ? 1 : 0;  // from_chars takes '-' but not '+'
+  const auto [end, ec] = std::from_chars(s.data() + from, s.data() + s.size(), v);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+}  // namespace
+
 int YamlReader::integer(const Field& f) const {
-  int v = 0;
-  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<int>::decode(f.node, v)) {
+  long long v = 0;
+  if (!decimalInteger(f.node, v) || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max()) {
     fail(f, "must be an integer (got " + describe(f.node) + ")");
   }
-  return v;
+  return static_cast<int>(v);
+}
+
+std::uint64_t YamlReader::unsignedInteger(const Field& f, std::uint64_t max) const {
+  long long v = 0;
+  if (!decimalInteger(f.node, v) || v < 0 || static_cast<unsigned long long>(v) > max)
+    fail(f,
+         "must be an integer in [0, " + std::to_string(max) + "] (got " + describe(f.node) + ")");
+  return static_cast<std::uint64_t>(v);
 }
 
 bool YamlReader::boolean(const Field& f) const {
@@ -239,10 +401,7 @@ double YamlReader::nonNegative(const Field& f) const {
 }
 
 int YamlReader::count(const Field& f) const {
-  int v = 0;
-  if (!f.node.IsScalar() || isQuoted(f.node) || !YAML::convert<int>::decode(f.node, v)) {
-    fail(f, "must be an integer (got " + describe(f.node) + ")");
-  }
+  const int v = integer(f);
   if (v < 1) fail(f, "must be >= 1 (got " + f.node.Scalar() + ")");
   return v;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,16 @@ namespace hb {
 // Input files (maps, suites) larger than this are refused unread: yaml-cpp holds a tree many
 // times the text's size.
 inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+// Checked by parseYaml before yaml-cpp builds a tree (which takes about 500 bytes a node): at most
+// this many values, lists and maps, aliases counted as the whole node they name ...
+inline constexpr std::size_t kMaxYamlNodes = 120000;
+// ... each value at most this many bytes (a name is at most 64; a description a paragraph) ...
+inline constexpr std::size_t kMaxScalarBytes = 65536;
+// ... lists and maps nested at most this deep ...
+inline constexpr std::size_t kMaxYamlDepth = 64;
+// ... and at most this many '[' and '{' characters in the text: yaml-cpp's scanner holds each
+// unclosed one before it parses anything.
+inline constexpr std::size_t kMaxFlowBrackets = 100000;
 // Longest name (map, obstacle, start, contender, ...): names become file names.
 inline constexpr std::size_t kMaxNameLength = 64;
 
@@ -71,7 +82,11 @@ std::string describe(const YAML::Node& node);
 std::string formatValue(double v);  // %.10g
 std::string formatPoint(const Point2& p);
 
-// Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message).
+// Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message). Refused
+// first, in memory bounded whatever the text: control characters (YAML 1.2 allows tab, LF and CR
+// only) and lines ending in CR alone, more than kMaxFlowBrackets brackets, a second document,
+// nesting deeper than kMaxYamlDepth, more than kMaxYamlNodes nodes, a value longer than
+// kMaxScalarBytes.
 YAML::Node parseYaml(const std::string& text, const std::string& file);
 // Reads a whole file; failure to open or read, a path that is not a regular file (a directory,
 // FIFO or device: /dev/stdin would block), or a file longer than maxBytes, becomes
@@ -97,7 +112,9 @@ class YamlReader {
   double number(const Field& f) const;
   double positive(const Field& f) const;
   double nonNegative(const Field& f) const;
-  int count(const Field& f) const;     // integer >= 1
+  int count(const Field& f) const;  // integer >= 1
+  // A decimal integer in [0, max], read exactly (not through a double).
+  std::uint64_t unsignedInteger(const Field& f, std::uint64_t max) const;
   int integer(const Field& f) const;   // any integer
   bool boolean(const Field& f) const;  // true | false
   std::string text(const Field& f) const;

@@ -4,6 +4,8 @@
 #include "planners/plan_supervisor3d.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/limits.hpp"
@@ -112,6 +114,27 @@ void checkWork(const Problem& problem, const TrialSpec& spec) {
 
 }  // namespace
 
+namespace {
+
+// A start far out (1e300) can overflow the controller's V: the start was then in neither its
+// flow set nor its jump set (h_C = +inf) and the run ended in no_solution at t = 0, an outcome no
+// shipped controller gives otherwise. Refused instead, in the mode the trial starts in.
+void requireFiniteFlowAtStart(const Problem& problem, const TrialSpec& spec) {
+  const int q = spec.mode >= 0 ? spec.mode : problem.controller->initialMode(spec.start);
+  Vec xdot(spec.start.size());
+  problem.system->flowMap(spec.start, q, spec.start, xdot);
+  const double c = problem.system->flowSetValue(spec.start, q);
+  const double d = problem.system->jumpSetValue(spec.start, q);
+  const bool overflow = !xdot.allFinite() || std::isnan(c) || std::isnan(d) ||
+                        (c == std::numeric_limits<double>::infinity() && d > 0);
+  if (overflow)
+    throw UsageError(
+        "--start: the closed loop is not finite there (the controller's values "
+        "overflow; a start that far out is outside what it can steer)");
+}
+
+}  // namespace
+
 void validate(const Problem& problem, const TrialSpec& spec) {
   validate(spec.noise);
   checkChannels(problem, spec.noise);
@@ -123,6 +146,7 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (spec.mode < -1 || spec.mode >= problem.system->numModes())
     throw UsageError("--mode: must be between 1 and " + std::to_string(problem.system->numModes()) +
                      " (got " + std::to_string(spec.mode + 1) + ")");
+  requireFiniteFlowAtStart(problem, spec);
   requirePositive("--goal-radius", spec.goalRadius);
   if (spec.goalRadius <= spec.noise.eps)
     throw UsageError("--goal-radius: must exceed --eps (" + formatNumber(spec.noise.eps) +

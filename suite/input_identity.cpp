@@ -6,13 +6,15 @@
 #include <openssl/evp.h>
 
 #include <array>
-#include <fstream>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
+#include "environments/yaml_fields.hpp"  // kMaxFileBytes
 
 #ifndef HB_GIT_COMMIT
 #define HB_GIT_COMMIT "unknown"
@@ -24,10 +26,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+// Input files as every input is read (core/input_file.hpp); maps and meshes within the map
+// limit, the program within 2 GiB.
+std::string readFile(const fs::path& p, std::size_t maxBytes = kMaxFileBytes) {
+  try {
+    return readInputFile(p.string(), maxBytes);
+  } catch (const InputFileError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 fs::path selfExecutable() {
@@ -69,7 +75,7 @@ InputIdentity identifyInputs(const SuiteSpec& spec, const fs::path& program) {
             {"mesh " + e.name + "/" + o.name, o.mesh->file, sha256Hex(readFile(o.mesh->file))});
   }
   const fs::path exe = program.empty() ? selfExecutable() : program;
-  id.files.push_back({"program", exe.string(), sha256Hex(readFile(exe))});
+  id.files.push_back({"program", exe.string(), sha256Hex(readFile(exe, std::size_t{1} << 31))});
   return id;
 }
 

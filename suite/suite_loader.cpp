@@ -147,7 +147,10 @@ SuiteEnvironment SuiteReader::environment(const Field& f) const {
   } else {
     const fs::path p = text(*file);
     e.file = (p.is_absolute() ? p : fs::path(this->file()).parent_path() / p).lexically_normal();
-    if (!fs::is_regular_file(e.file)) fail(*file, "no such file: " + e.file);
+    std::error_code ec;
+    const fs::file_status st = fs::status(e.file, ec);
+    if (!fs::exists(st)) fail(*file, "no such file: " + e.file);
+    if (!fs::is_regular_file(st)) fail(*file, "not a regular file: " + e.file);
   }
   if (const Field* v = view.find("vehicle")) e.vehicle = vehicle(*v);
   return e;
@@ -374,6 +377,14 @@ std::vector<double> SuiteReader::epsGrid(const Field& f) const {
       fail(f, std::to_string(items.size()) + " values, more than the limit " +
                   std::to_string(limits::kMaxSuiteEps));
     for (const Field& item : items) eps.push_back(positive(item));
+    // Trial keys and result rows print eps with 10 significant digits: two values that print
+    // alike would be one cell, and the run would fail after writing its journal.
+    for (std::size_t i = 1; i < eps.size(); ++i) {
+      if (eps[i] > eps[i - 1] && formatNumber(eps[i]) == formatNumber(eps[i - 1])) {
+        fail(items[i], "prints as " + formatNumber(eps[i]) +
+                           ", like the eps before it (results name eps by 10 significant digits)");
+      }
+    }
   }
   if (eps.empty()) fail(f, "needs at least one eps > 0");
   for (std::size_t i = 1; i < eps.size(); ++i)
@@ -545,10 +556,8 @@ SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
   SuiteSpec s;
   s.name = plainName(required(view, "name"));
   const Field seedField = required(view, "seed");
-  const double seed = nonNegative(seedField);
-  if (seed != std::floor(seed) || seed > 9.007199254740992e15)
-    fail(seedField, "must be an integer in [0, 2^53]");
-  s.seed = static_cast<std::uint64_t>(seed);
+  // Read exactly: through a double, 2^53 + 1 became 2^53 without a word.
+  s.seed = unsignedInteger(seedField, std::uint64_t{1} << 53);
   if (const Field* d = view.find("description")) s.description = text(*d);
 
   std::vector<Field> items = list(required(view, "environments"));

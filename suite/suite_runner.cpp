@@ -41,6 +41,9 @@ void checkOutDir(const fs::path& out) {
   const fs::file_status st = fs::status(out, ec);
   if (fs::exists(st) && !fs::is_directory(st))
     throw UsageError("--out: " + out.string() + " exists and is not a directory");
+  // An existing directory must take new files too (read-only mount, immutable, /proc/self).
+  if (fs::exists(st) && ::access(out.c_str(), W_OK | X_OK) != 0)
+    throw UsageError("--out: cannot write in " + out.string());
   if (fs::exists(st)) return;
   fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   while (!fs::exists(parent, ec) && parent.has_parent_path() && parent != parent.parent_path())

@@ -1,17 +1,19 @@
 // The catalogue of bad inputs: command lines, map files and suite files that must each be refused
 // the same way - exit code 2, exactly one line of output under 200 characters that names the
 // option (or the file and field), and nothing written (no file or directory appears in the
-// working directory the command ran in). Every entry of the issue tracker's reports of odd input
-// is here, with the common mistakes a new user makes.
+// working directory the command ran in). Every reported case of odd input is here, with the
+// common mistakes a new user makes.
 //
 // Each case runs `hybridbench` in a fresh directory holding only the case's files, as an argument
 // vector (fork + exec: no shell), so arguments with quotes, control bytes or binary garbage reach
 // the program exactly.
 #include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -40,6 +42,7 @@ struct BadInput {
   std::vector<std::string> args;             // after the program name
   std::map<std::string, std::string> files;  // written into the case's directory first
   std::string mentions;                      // the message must contain this (option or field)
+  std::vector<std::string> fifos = {};       // FIFOs made in the case's directory first
 };
 
 // gtest prints a failing case by its name, not as bytes.
@@ -156,7 +159,7 @@ BadInput badSuite(const std::string& name, const std::string& from, const std::s
           {{"suite.yaml", suite(from, to)}, {"map.yaml", kMap}},
           mentions};
 }
-// A 3-D map (issue 12): Example 5.2 lifted to a ball; `extra` obstacles appended.
+// A 3-D map: Example 5.2 lifted to a ball; `extra` obstacles appended.
 std::string map3d(const std::string& extra = "") {
   return "name: b\ndimension: 3\nbounds: {lo: [-1, -1.5, -1.5], hi: [4, 1.5, 1.5]}\n"
          "target: [3, 0, 0]\nobstacles:\n  - {name: ball, type: sphere, center: [1, 0, 0], "
@@ -180,6 +183,122 @@ BadInput badSimulate(const std::string& name, std::vector<std::string> extra,
   std::vector<std::string> args = {"simulate", "--example", "5.1", "--out", "out"};
   args.insert(args.end(), extra.begin(), extra.end());
   return {name, args, {}, mentions};
+}
+
+// n nested anchors, each a list of ten aliases of the one before: 10^n nodes from n lines.
+std::string aliasChain(int n) {
+  std::string s = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < n; ++i) {
+    s += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) s += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    s += "]\n";
+  }
+  return s;
+}
+
+std::string replacedAll(std::string s, char from, char to) {
+  std::replace(s.begin(), s.end(), from, to);
+  return s;
+}
+
+std::string nestedMaps(int depth) {
+  std::string s;
+  for (int i = 0; i < depth; ++i) s += std::string(static_cast<std::size_t>(i), ' ') + "a:\n";
+  return s;
+}
+
+// A suite run on kMap with extra options after `run suite.yaml --out out`.
+BadInput badRun(const std::string& name, std::vector<std::string> extra,
+                const std::string& mentions) {
+  std::vector<std::string> args = {"run", "suite.yaml", "--out", "out", "--no-progress"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return {name, args, {{"suite.yaml", kSuite}, {"map.yaml", kMap}}, mentions};
+}
+
+// The families of the input probe: files that are not regular files, YAML that would exhaust
+// memory, values that parse but mean nothing, and command-line values that are empty or not text.
+std::vector<BadInput> probeCases() {
+  const std::string nul("name: m\0x", 9);
+  return {
+      // ---- files that are not regular files ----
+      {"MapFileIsAFifo",
+       {"check-env", "map.yaml"},
+       {},
+       "not a regular file (a FIFO)",
+       {"map.yaml"}},
+      {"MapFileIsADirectory", {"check-env", "."}, {}, "not a regular file (a directory)"},
+      {"SuiteFileIsAFifo", {"run", "suite.yaml", "--out", "out"}, {}, "(a FIFO)", {"suite.yaml"}},
+      {"SuiteMapIsAFifo",
+       {"run", "suite.yaml", "--out", "out", "--no-progress"},
+       {{"suite.yaml", kSuite}},
+       "environments[0].file: not a regular file",
+       {"map.yaml"}},
+      [] {
+        BadInput b = badMap3d("MeshFileIsAFifo", kMeshObstacle, {}, "(a FIFO)");
+        b.fifos = {"rock.obj"};
+        return b;
+      }(),
+      // ---- YAML that would hold the machine ----
+      badMapText("MapNulByte", edited(kMap, "name: m", nul), "control character 0x00"),
+      badMapText("MapCrOnlyLineEnds", replacedAll(kMap, '\n', '\r'), "CR alone"),
+      badMapText("MapSecondDocument", kMap + "---\nname: x\n", "second YAML document"),
+      badMapText("MapNotUtf8", edited(kMap, "name: m", "name: m\xff"), "not valid UTF-8"),
+      badMapText("MapDeepFlowNesting", kMap + "x: " + std::string(70, '[') + std::string(70, ']'),
+                 "nested deeper than 64"),
+      badMapText("MapDeepBlockNesting", nestedMaps(70), "nested deeper than 64"),
+      badMapText("MapAliasChain", kMap + aliasChain(7), "aliases counted in full"),
+      badMapText("MapTooManyBrackets", kMap + "x: " + std::string(100001, '['), "'[' and '{'"),
+      badMapText("MapValueTooLong", edited(kMap, "name: m", "name: " + std::string(70000, 'm')),
+                 "a value longer than 65536 bytes"),
+      badMap("MapCountInHex", "starts:\n  - {name: s, position: [0, 0.2]}",
+             "start_regions:\n  - {name: r, lo: [0, 0.2], hi: [0.1, 0.3], count: 0x10}",
+             "count: must be an integer"),
+      // ---- suites: values the run would refuse ----
+      badSuite("SuiteSeedAbove2To53", "seed: 1", "seed: 9007199254740993", "seed"),
+      badSuite("SuiteSeedInHex", "seed: 1", "seed: 0x10", "seed"),
+      badSuite("SuiteSeedFraction", "seed: 1", "seed: 1.5", "seed"),
+      badSuite("SuiteEpsPrintAlike", "eps: [0.01, 0.02]", "eps: [0.01, 0.010000000001]",
+               "prints as 0.01"),
+      badSuite("SuiteNulByte", "name: s", nul, "control character 0x00"),
+      badSuite("SuiteMapPathNotUtf8", "file: map.yaml", "file: \"map\xff.yaml\"",
+               "not valid UTF-8"),
+      badSuite("SuiteSecondDocument", "goal_radius: 0.05", "goal_radius: 0.05\n---\nname: t",
+               "second YAML document"),
+      badSuite("SuiteAliasChain", "goal_radius: 0.05", "goal_radius: 0.05\n" + aliasChain(7),
+               "aliases counted in full"),
+      // ---- command-line values ----
+      badSimulate("SimulateEpsEmpty", {"--eps", ""}, "--eps: empty value"),
+      badSimulate("SimulateMaxSpeedEmpty", {"--max-speed", ""}, "--max-speed: empty value"),
+      badSimulate("SimulateSigmaEmpty", {"--sigma", ""}, "--sigma: empty value"),
+      badSimulate("SimulateEnvEmpty", {"--env", ""}, "--env: empty value"),
+      badSimulate("SimulateTauEmpty", {"--tau", ""}, "--tau: empty value"),
+      badSimulate("SimulateStartTrailingComma", {"--start", "1,2,"}, "--start: an empty item"),
+      badSimulate("SimulateStartEmptyItem", {"--start", "1,,2"}, "--start: an empty item"),
+      badSimulate("SimulateParamTwice", {"--param", "speed=1", "--param", "speed=2"},
+                  "--param: speed is given twice"),
+      badSimulate("SimulateOutNotUtf8", {"--out", "o\xff"}, "--out: not valid UTF-8"),
+      badSimulate("SimulateOutWithNewline", {"--out", "a\nb"}, "--out: holds a control character"),
+      badSimulate("SimulateStartWhereVIsNotFinite", {"--start", "1e300,1e300"}, "--start"),
+      badRun("RunThreadsEmpty", {"--threads", ""}, "--threads: empty value"),
+      {"RunOutNotWritable",
+       {"run", "suite.yaml", "--out", "/proc/self", "--no-progress"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--out: cannot write in /proc/self"},
+      {"RunSuitePathNotUtf8", {"run", "s\xff.yaml", "--out", "out"}, {}, "not valid UTF-8"},
+      {"SlurmTimeEmpty",
+       {"slurm", "suite.yaml", "--out", "out", "--shards", "2", "--time", ""},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--time: empty value"},
+      {"SlurmOutEmpty",
+       {"slurm", "suite.yaml", "--out", "", "--shards", "2"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}},
+       "--out: empty value"},
+      {"MarginsOutEmpty", {"margins", "--out", ""}, {}, "--out: empty value"},
+      {"ToleranceControllerListEmptyItem",
+       {"tolerance", "--example", "5.1", "--controller", "hybrid,", "--out", "out"},
+       {},
+       "--controller: an empty item"},
+  };
 }
 
 std::vector<BadInput> catalogue() {
@@ -339,7 +458,7 @@ std::vector<BadInput> catalogue() {
                      std::string(500, '\x90'),
                  "map.yaml"),
 
-      // ---- 3-D maps (issue 12) ----
+      // ---- 3-D maps ----
       badMap3d("Map3dWithACircle", "  - {name: c, type: circle, center: [2, 1], radius: 0.1}\n", {},
                "circle"),
       badMap3d("Map3dPlanarPoint", "  - {name: s, type: sphere, center: [2, 1], radius: 0.1}\n", {},
@@ -410,6 +529,7 @@ std::vector<BadInput> catalogue() {
        {{"suite.yaml", kSuite}, {"map.yaml", map("center: [1, 0]", "center: [1e200, 0]")}},
        "center"},
   };
+  for (BadInput& b : probeCases()) c.push_back(std::move(b));
   return c;
 }
 
@@ -425,6 +545,7 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
     fs::create_directories((dir / name).parent_path());
     std::ofstream(dir / name, std::ios::binary) << text;
   }
+  for (const std::string& name : in.fifos) ASSERT_EQ(::mkfifo((dir / name).c_str(), 0600), 0);
   const std::set<std::string> before = listing(dir);
   const Result r = runIn(dir, in.args);
   EXPECT_EQ(r.code, 2) << r.out;
@@ -444,8 +565,8 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   fs::remove_all(dir);
 }
 
-TEST(BadInputCatalogueSize, HoldsAtLeastSixtyCases) {
-  EXPECT_GE(catalogue().size(), 60u);
+TEST(BadInputCatalogueSize, HoldsAtLeastHundredCases) {
+  EXPECT_GE(catalogue().size(), 100u);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BadInputCatalogue, ::testing::ValuesIn(catalogue()),

@@ -456,15 +456,15 @@ TEST(CliErrors, SetsOutExistingDirectoryIsRefusedBeforeComputing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
 }
 
-TEST(CliErrors, ControlBytesAreEscapedAndLongMessagesCut) {
+TEST(CliErrors, ControlBytesAndNonUtf8ValuesAreRefusedAndLongMessagesCut) {
   const fs::path d = tempDir("ctl");
-  // ESC [ 3 1 m, a newline and a bell inside an option value.
+  // ESC [ 3 1 m, a newline and a bell inside an option value: refused before use, and the
+  // message does not echo them.
   CliRun r =
       runStderr("simulate --controller \"$(printf 'x\\033[31m\\ny\\a')\" --out " + d.string());
-  expectOneLine(r, "--controller");
-  EXPECT_NE(r.out.find("\\x1b[31m"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\\x07"), std::string::npos) << r.out;
-  // A 3000-byte value of binary garbage (every byte but NUL) still gives one short line.
+  expectOneLine(r, "--controller: holds a control character");
+  EXPECT_EQ(r.out.find('\033'), std::string::npos) << r.out;
+  // A 3000-byte value of binary garbage (every byte but NUL): not UTF-8, one short line.
   const fs::path garbage = tempDir("ctl_value");
   fs::create_directories(garbage);
   {
@@ -473,6 +473,9 @@ TEST(CliErrors, ControlBytesAreEscapedAndLongMessagesCut) {
     for (int i = 0; i < 3000; ++i) f.put(static_cast<char>(1 + (i * 37) % 255));
   }
   r = runStderr("simulate --noise \"$(cat " + (garbage / "v").string() + ")\" --out " + d.string());
+  expectOneLine(r, "--noise: not valid UTF-8");
+  // A long printable value is echoed cut, so the line stays short.
+  r = runStderr("simulate --noise " + std::string(3000, 'z') + " --out " + d.string());
   expectOneLine(r, "--noise");
   EXPECT_EQ(r.out.substr(r.out.size() - 4), "...\n") << r.out;
   EXPECT_FALSE(fs::exists(d));

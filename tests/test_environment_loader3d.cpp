@@ -59,6 +59,22 @@ TEST(EnvironmentLoader3d, SphereForestIsASphereWorld) {
   }
 }
 
+// A tiny axis is a direction like any other: its squares are subnormal, so it is scaled before
+// it is normalised, and the rotation is a unit quaternion about the same axis.
+TEST(EnvironmentLoader3d, TinyRotationAxesGiveUnitQuaternions) {
+  for (const char* axis : {"[1e-160, 1e-160, 1e-160]", "[0, 0, 1e-300]", "[1e-170, 2e-170, 0]"}) {
+    const std::string text =
+        "name: b\ndimension: 3\nbounds: {lo: [-3, -3, -3], hi: [3, 3, 3]}\ntarget: [2.5, 0, 0]\n"
+        "obstacles:\n  - {name: crate, type: box, center: [0, 0, 0], size: [1, 1, 1], "
+        "rotation: {axis: " +
+        std::string(axis) + ", angle: 0.5}}\n";
+    const EnvironmentSpec3d spec = parseEnvironment3d(text, "tiny.yaml");
+    const Eigen::Quaterniond q = spec.obstacles[0].rotation;
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15) << axis;
+    EXPECT_NEAR(Eigen::AngleAxisd(q).angle(), 0.5, 1e-14) << axis;
+  }
+}
+
 TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
   const EnvironmentSpec3d room = loadEnvironment3d(kMaps + "room_3d.yaml");
   const ObstacleSpec3d& crate = room.obstacles[2];

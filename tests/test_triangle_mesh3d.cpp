@@ -1,6 +1,9 @@
 // Triangle meshes of 3-D maps: reading OBJ and STL through assimp (welding, closedness,
 // convexity, orientation, refusals), and a mesh obstacle in ObstacleField3d against the fcl::Boxd
 // primitive at the same pose (distance, inside sign, nearest point, gradient).
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -8,6 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -63,6 +69,41 @@ TEST(TriangleMesh3d, RefusesBadFiles) {
   EXPECT_NE(reason(kDir).find("not a regular file"), std::string::npos);
   EXPECT_NE(reason(kDir + "cube.obj", 0.0).find("scale"), std::string::npos);
   EXPECT_NE(reason(kDir + "cube.obj", -1.0).find("scale"), std::string::npos);
+}
+
+// The files a mesh names (an OBJ's mtllib, textures) are never opened: a FIFO would block the
+// import until a writer came, a sparse 1 GiB file would be read whole. The mesh imports without
+// its materials, the same triangles as without the line.
+TEST(TriangleMesh3d, FilesTheMeshNamesAreNeverOpened) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("hb_mesh_mtllib_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  ASSERT_EQ(::mkfifo((d / "fifo.mtl").c_str(), 0600), 0);
+  {
+    std::ofstream big(d / "huge.mtl", std::ios::binary);
+    big.seekp((std::streamoff{1} << 30) - 1);
+    big.put('\n');  // sparse: 1 GiB long, no blocks
+  }
+  std::ifstream cube(kDir + "cube.obj");
+  const std::string body((std::istreambuf_iterator<char>(cube)), std::istreambuf_iterator<char>());
+  const TriangleMesh plain = readTriangleMesh3d(kDir + "cube.obj");
+  for (const char* mtl : {"fifo.mtl", "huge.mtl", "missing.mtl", "/dev/zero"}) {
+    const fs::path obj = d / "named.obj";
+    std::ofstream(obj) << "mtllib " << mtl << "\nusemtl skin\n" << body;
+    const TriangleMesh m = readTriangleMesh3d(obj.string());
+    EXPECT_EQ(m.vertices, plain.vertices) << mtl;
+    EXPECT_EQ(m.triangles, plain.triangles) << mtl;
+  }
+  // The mesh file itself as a FIFO: refused at once.
+  try {
+    readTriangleMesh3d((d / "fifo.mtl").string());
+    ADD_FAILURE() << "a FIFO was read as a mesh";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file (a FIFO)"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(d);
 }
 
 // The cube mesh stretched to half extents h, against the box primitive at the same pose.

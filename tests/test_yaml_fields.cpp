@@ -53,10 +53,12 @@ TEST(ReadTextFile, RefusesMissingFile) {
 TEST(ReadTextFile, RefusesDirectoriesDevicesAndFifosWithoutBlocking) {
   const fs::path d = tempDir();
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
-  EXPECT_EQ(refusal((d / "fifo").string()), "not a regular file");  // open() would block here
-  EXPECT_EQ(refusal(d.string()), "not a regular file");
-  EXPECT_EQ(refusal("/dev/zero"), "not a regular file");  // would never reach end of file
-  EXPECT_EQ(refusal("/dev/null"), "not a regular file");
+  // a blocking open() would wait here for a writer
+  EXPECT_EQ(refusal((d / "fifo").string()), "not a regular file (a FIFO)");
+  EXPECT_EQ(refusal(d.string()), "not a regular file (a directory)");
+  // would never reach end of file
+  EXPECT_EQ(refusal("/dev/zero"), "not a regular file (a character device)");
+  EXPECT_EQ(refusal("/dev/null"), "not a regular file (a character device)");
   fs::remove_all(d);
 }
 

@@ -36,19 +36,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& s) {
+// A comma-separated list of an option; an empty item ("a,,b", "a,") is refused, not skipped.
+std::vector<std::string> splitList(const std::string& option, const std::string& s) {
   std::vector<std::string> out;
-  std::string item;
-  for (char c : s) {
-    if (c == ',') {
-      if (!item.empty()) out.push_back(item);
-      item.clear();
-    } else {
-      item += c;
-    }
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = s.find(',', from);
+    out.push_back(s.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+    if (out.back().empty()) throw UsageError(option + ": an empty item in '" + s + "'");
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
   }
-  if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 EnvironmentSpec loadEnvOrThrow(const std::string& path);
@@ -172,7 +170,7 @@ Command addPlanBench(CLI::App& app) {
       return m;
     };
     std::vector<std::string> names;
-    for (std::string n : splitList(*planners)) {
+    for (std::string n : splitList("--planners", *planners)) {
       if (n.rfind("ompl:", 0) == 0) n.erase(0, 5);
       PlannerSpec check = *spec;
       check.name = n;
@@ -188,12 +186,12 @@ Command addPlanBench(CLI::App& app) {
     }
     if (names.empty()) throw UsageError("--planners: empty list");
     const double worst = static_cast<double>(*runs) * static_cast<double>(names.size()) *
-                         static_cast<double>(splitList(*envs).size()) * spec->timeBudget;
+                         static_cast<double>(splitList("--env", *envs).size()) * spec->timeBudget;
     if (worst > limits::kMaxBenchSeconds)
       throw UsageError("--runs / --time: runs x planners x maps x time = " + formatNumber(worst) +
                        " s, more than the limit " + limits::text(limits::kMaxBenchSeconds) + " s");
     std::vector<BenchmarkProblem> problems;
-    for (const std::string& file : splitList(*envs)) {
+    for (const std::string& file : splitList("--env", *envs)) {
       const EnvironmentSpec env = loadEnvOrThrow(file);
       const MapFields fields = buildMapFields(env);
       checkFreeSpace(env, fields);
@@ -397,8 +395,8 @@ Command addTolerance(CLI::App& app) {
     o->trial.seed = parseSeed("--seed", o->seed);
     checkProblemOptions(*o);
     validate(*sweep, o->trial.goalRadius);
-    const auto controllerList = splitList(*controllers);
-    const auto noiseList = splitList(*noises);
+    const auto controllerList = splitList("--controller", *controllers);
+    const auto noiseList = splitList("--noise", *noises);
     if (controllerList.empty()) throw UsageError("--controller: empty list");
     if (noiseList.empty()) throw UsageError("--noise: empty list");
     // Validate everything before running anything.
@@ -753,6 +751,7 @@ int runCli(int argc, char** argv, const ExtraCommands& extra) {
                                                            {"plan-bench", addPlanBench(app)},
                                                            {"contenders", addContenders(app)}};
   for (const auto& [n, add] : extra) commands.emplace_back(n, add(app));
+  refuseUnusableValues(app);
   if (const std::string problem = commandProblem(argc, argv, commands); !problem.empty()) {
     printError("", problem);
     return 2;

@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/limits.hpp"
+#include "core/utf8.hpp"
 #include "experiment/env_problem.hpp"
 #include "plants/plant_registry.hpp"
 
@@ -82,9 +83,9 @@ std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptio
     if (cmd.count(vehicleFlag(k)) > 0) keys.push_back(k);
   if (cmd.count("--forward-only") > 0) keys.push_back("reverse");
   if (const auto why = checkVehicle(v, keys))
-    throw UsageError((why->first == "reverse" ? std::string("--forward-only")
-                                              : vehicleFlag(why->first)) +
-                     ": " + why->second);
+    throw UsageError(
+        (why->first == "reverse" ? std::string("--forward-only") : vehicleFlag(why->first)) + ": " +
+        why->second);
   return v;
 }
 
@@ -168,9 +169,12 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
 
 Vec parseVector(const std::string& option, const std::string& text) {
   std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', from);
+    const std::string item =
+        text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (item.empty()) throw UsageError(option + ": an empty item in '" + text + "'");
     double v = 0;
     const char* b = item.data();
     const char* e = b + item.size();
@@ -180,12 +184,40 @@ Vec parseVector(const std::string& option, const std::string& text) {
       throw UsageError(option + ": '" + item + "' is not a number");
     requireFinite(option, v);
     values.push_back(v);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
   }
-  if (values.empty() || static_cast<int>(values.size()) > kMaxStateDim)
+  if (static_cast<int>(values.size()) > kMaxStateDim)
     throw UsageError(option + ": expected comma-separated numbers, got '" + text + "'");
   Vec out(static_cast<int>(values.size()));
   for (std::size_t i = 0; i < values.size(); ++i) out[static_cast<int>(i)] = values[i];
   return out;
+}
+
+namespace {
+
+// Why a command-line value cannot be used, or "" when it can.
+std::string valueProblem(const std::string& value) {
+  // CLI11 reads "" as 0 for a number and as no file for a path: `--max-speed ""` ran unbounded,
+  // `--env ""` ran Example 5.1.
+  if (value.empty()) return "empty value";
+  // Values become paths and names in JSON and CSV results and in SLURM scripts: a byte that is
+  // not UTF-8 ended a run with a JSON library error after its journal was written, a newline
+  // broke the generated batch script.
+  if (firstInvalidUtf8(value) != std::string::npos)
+    return "not valid UTF-8 (at byte " + std::to_string(firstInvalidUtf8(value)) + ")";
+  for (const char c : value)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character";
+  return "";
+}
+
+}  // namespace
+
+void refuseUnusableValues(CLI::App& app) {
+  const CLI::Validator usable([](std::string& value) { return valueProblem(value); }, "", "USABLE");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_type_size_max() > 0) opt->check(usable);
+  for (CLI::App* sub : app.get_subcommands({})) refuseUnusableValues(*sub);
 }
 
 std::uint64_t parseSeed(const std::string& option, const std::string& text) {
@@ -293,11 +325,16 @@ void contenderSpec(const CLI::App& cmd, CommonOptions& o) {
   }
   if (cmd.get_option_no_throw("--no-simplify") && cmd.count("--no-simplify") > 0)
     v.set("simplify", o.planner.simplify ? 1.0 : 0.0);
+  std::vector<std::string> named;
   for (const std::string& entry : o.params) {
     const std::size_t eq = entry.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
       throw UsageError("--param: expected NAME=VALUE (got '" + entry + "')");
     const std::string name = entry.substr(0, eq), text = entry.substr(eq + 1);
+    // A repeated name is refused: the last one used to win without a word.
+    if (std::find(named.begin(), named.end(), name) != named.end())
+      throw UsageError("--param: " + name + " is given twice");
+    named.push_back(name);
     double x = 0;
     const char* b = text.data();
     const char* e = b + text.size();

@@ -60,6 +60,10 @@ void addPlannerOptions(CLI::App& app, PlannerSpec& p);
 
 // Vector from "a,b,..."; throws UsageError naming `option` when malformed or not finite.
 Vec parseVector(const std::string& option, const std::string& text);
+// Adds to every option of `app` and its subcommands that takes a value a check that refuses an
+// empty value, one that is not UTF-8 and one with a control character ("--eps: empty value"),
+// before any command runs.
+void refuseUnusableValues(CLI::App& app);
 
 // A seed: an integer in [0, 2^64 - 1] written in decimal digits (no sign, no exponent);
 // throws UsageError naming `option` otherwise. CLI11 would wrap "-1" to 2^64 - 1 silently.
