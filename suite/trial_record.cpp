@@ -13,6 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+#include "suite/input_identity.hpp"
+
 namespace hb {
 
 namespace {
@@ -41,10 +44,29 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-// The journal holds the trials.csv columns followed by the timing columns.
+// The journal holds the trials.csv columns followed by the timing columns and the checksum.
 const std::string& journalColumns() {
-  static const std::string c = trialColumns() + ",planning_time,simplification_time,wall_time";
+  static const std::string c =
+      trialColumns() + ",planning_time,simplification_time,wall_time,checksum";
   return c;
+}
+
+// A row's checksum: 16 hex digits (64 bits) of the SHA-256 of its other fields, enough to tell
+// any edit from a row as written; `sha256sum` reproduces it, so a reader can check a row by hand.
+std::string rowChecksum(const std::string& fields) {
+  return sha256Hex(fields).substr(0, 16);
+}
+
+// The fields of a complete row (its checksum cut off) once the checksum matches them. `where` is
+// FILE:LINE. A changed row is refused rather than parsed: its numbers would silently become
+// results.
+std::string verifiedFields(const std::string& line, const std::string& where) {
+  const std::size_t comma = line.rfind(',');
+  if (comma == std::string::npos) throw UsageError(where + ": checksum: missing");
+  std::string fields = line.substr(0, comma);
+  if (line.compare(comma + 1, std::string::npos, rowChecksum(fields)) != 0)
+    throw UsageError(where + ": checksum: does not match the row (changed after it was written)");
+  return fields;
 }
 
 TrialRecord parseRecord(const std::string& line) {
@@ -77,8 +99,9 @@ TrialRecord parseRecord(const std::string& line) {
   return r;
 }
 
-std::string journalRow(const TrialRecord& r) {
-  return trialRow(r) + "," + timingRow(r) + "\n";
+// A record's fields in the journal, without the checksum.
+std::string journalFields(const TrialRecord& r) {
+  return trialRow(r) + "," + timingRow(r);
 }
 
 }  // namespace
@@ -130,18 +153,20 @@ std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::pat
   while (std::getline(in, line)) {
     ++lineNo;
     if (in.eof()) break;  // no newline after it: a torn last line
+    const std::string where = file.string() + ":" + std::to_string(lineNo);
     if (lineNo == 1) {
-      if (line != journalColumns())
-        throw std::runtime_error(file.string() + ":1: not a hybridbench trial journal");
+      if (line != journalColumns()) throw UsageError(where + ": not a hybridbench trial journal");
       continue;
     }
+    const std::string fields = verifiedFields(line, where);
+    TrialRecord r;
     try {
-      TrialRecord r = parseRecord(line);
-      out.emplace(r.key(), std::move(r));
+      r = parseRecord(fields);
     } catch (const std::exception& e) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(lineNo) +
-                               ": malformed journal line: " + e.what());
+      throw UsageError(where + ": malformed journal line: " + e.what());
     }
+    const std::string key = r.key();
+    out.emplace(key, std::move(r));
   }
   return out;
 }
@@ -159,7 +184,13 @@ TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : fi
   // Discarded unread: a journal of other inputs may be in an older format (its columns) too.
   if (discard && ::ftruncate(fd_, 0) != 0)
     throw std::runtime_error(file.string() + ": cannot truncate: " + std::strerror(errno));
-  records_ = read(file);
+  try {
+    records_ = read(file);
+  } catch (...) {  // a refused journal is not held: the destructor does not run
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
   // Cut a torn tail so the next append starts on a line of its own.
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -185,8 +216,9 @@ void TrialJournal::append(const std::vector<TrialRecord>& batch) {
   // Keep what the file holds (numbers rounded to their printed form), so results made from this
   // run's memory equal results made later from the file (resume, merge).
   for (const TrialRecord& r : batch) {
-    const std::string row = journalRow(r);
-    if (records_.emplace(r.key(), parseRecord(row.substr(0, row.size() - 1))).second) text += row;
+    const std::string fields = journalFields(r);
+    if (records_.emplace(r.key(), parseRecord(fields)).second)
+      text += fields + "," + rowChecksum(fields) + "\n";
   }
   std::size_t done = 0;
   while (done < text.size()) {

@@ -6,6 +6,11 @@
 // leaves at most a torn last line, which the next run cuts off before appending; every complete
 // line is a finished trial and is never run again. trials.csv is made from the journal, sorted,
 // so its bytes do not depend on completion order (threads, shards).
+//
+// Each row ends with a checksum column: the first 16 hex digits of the SHA-256 of the row before
+// it (",checksum" and the newline excluded). A complete row whose checksum does not match was
+// changed after it was written (edited by hand, damaged) and is refused with its file and line;
+// results are never made from it. A torn last line (no newline) is not checked: it is cut.
 #pragma once
 
 #include <cstdint>
@@ -49,7 +54,8 @@ std::string timingRow(const TrialRecord& r);
 class TrialJournal {
  public:
   // Opens (creating if needed) DIR/journal.csv, cuts a torn last line, reads every record.
-  // Throws std::runtime_error naming the file and line for a malformed complete line.
+  // Throws UsageError `FILE:LINE: ...` for a complete line that is malformed or fails its
+  // checksum (before anything is cut), std::runtime_error when the file is locked.
   // With `discard` the file is emptied (under the lock) instead of read: the run starts over.
   explicit TrialJournal(const std::filesystem::path& file, bool discard = false);
   ~TrialJournal();
@@ -63,7 +69,7 @@ class TrialJournal {
   // Discards every record (the file keeps its lock and restarts with its header).
   void clear();
 
-  // Reads a journal without opening it for writing (merge).
+  // Reads a journal without opening it for writing (merge); throws as the constructor does.
   static std::map<std::string, TrialRecord> read(const std::filesystem::path& file);
 
  private:

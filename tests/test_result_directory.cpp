@@ -1,0 +1,236 @@
+// Result directories that no command damages. Journal rows: a row changed after it was written
+// (its checksum) is refused on resume and on merge naming the file and line; a torn last line is
+// still cut and its trial run again.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli_run.hpp"
+#include "suite/input_identity.hpp"
+
+namespace hb {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run;
+using testing::slurp;
+
+// Three noise models on one map and contender: three trial groups, one per shard of three, each
+// keeping its arcs at every eps; the separatrix group bisects (its journal holds probe rows).
+// About a second in all.
+const char* kSuite = R"(name: merge
+seed: 5
+environments:
+  - {name: ex52, file: map.yaml}
+contenders:
+  - {name: sb, controller: single-barrier}
+start_sets:
+  - {name: pts, kind: points, points: [[0, 0.02], [0, -0.3]]}
+noise:
+  - {kind: zero}
+  - {kind: separatrix}
+  - {kind: uniform, tau: 0.01}
+eps: [0.01, 0.05]
+trials: 2
+horizon: 8
+goal_radius: 0.1
+arcs: {start_sets: [pts], eps: all}
+)";
+
+fs::path baseDir() {
+  return fs::temp_directory_path() / ("hb_test_result_dir_" + std::to_string(::getpid()));
+}
+
+// Every entry under `root` (not following symlinks): a directory, a link's target or the bytes.
+std::map<std::string, std::string> snapshot(const fs::path& root) {
+  std::map<std::string, std::string> s;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string name = fs::relative(e.path(), root).string();
+    if (e.is_symlink())
+      s[name] = "-> " + fs::read_symlink(e.path()).string();
+    else if (e.is_directory())
+      s[name] = "<dir>";
+    else
+      s[name] = slurp(e.path());
+  }
+  return s;
+}
+
+long lines(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
+// The fields of a CSV line (no quoting in the journal).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+std::string joined(const std::vector<std::string>& f) {
+  std::string s;
+  for (std::size_t i = 0; i < f.size(); ++i) s += (i ? "," : "") + f[i];
+  return s;
+}
+
+// A journal row as the runner writes it: the fields and their checksum (journal.csv format).
+std::string signedRow(const std::vector<std::string>& f) {
+  const std::string body = joined(f);
+  return body + "," + sha256Hex(body).substr(0, 16) + "\n";
+}
+
+// The lines of a journal file (the header first), without their newlines.
+std::vector<std::string> journalLines(const fs::path& file) {
+  std::vector<std::string> out;
+  std::istringstream in(slurp(file));
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The suite, its map and its three shards are made once; each test works on copies of the
+// shards, so a merge that did write into one cannot spoil the next test.
+class ResultDirectory : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(baseDir());
+    fs::create_directories(baseDir() / "shards");
+    fs::copy_file(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml",
+                  baseDir() / "map.yaml");
+    std::ofstream(baseDir() / "suite.yaml") << kSuite;
+    for (int i = 0; i < 3; ++i) {
+      const auto r = run("run " + suite() + " --no-progress --shard " + std::to_string(i) +
+                         "/3 --out " + (baseDir() / "shards" / ("s" + std::to_string(i))).string());
+      ASSERT_EQ(r.code, 0) << r.out;
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(baseDir()); }
+
+  void SetUp() override {
+    dir_ = baseDir() / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy(baseDir() / "shards", dir_, fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string suite() { return (baseDir() / "suite.yaml").string(); }
+  fs::path shard(int i) const { return dir_ / ("s" + std::to_string(i)); }
+  // The shard of the most trials (the groups are dealt by estimated cost, not in plan order).
+  int busiest() const {
+    int best = 0;
+    for (int i = 1; i < 3; ++i)
+      if (lines(slurp(shard(i) / "journal.csv")) > lines(slurp(shard(best) / "journal.csv")))
+        best = i;
+    return best;
+  }
+  // `run` resuming shard i into its directory.
+  std::string resume(int i) const {
+    return "run " + suite() + " --no-progress --shard " + std::to_string(i) + "/3 --out " +
+           shard(i).string();
+  }
+  testing::CliRun merge(const fs::path& out) const {
+    return run("merge " + shard(0).string() + " " + shard(1).string() + " " + shard(2).string() +
+               " --out " + out.string());
+  }
+  // The merge into `out` is refused: exit 2, one line naming --out and `reason`, and nothing
+  // under the test's directory changed (the shards, their arcs, `out` itself).
+  void expectRefused(const fs::path& out, const std::string& reason) const {
+    const auto before = snapshot(dir_);
+    const auto r = merge(out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_EQ(r.out.rfind("hybridbench merge: error: --out: ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+    EXPECT_EQ(snapshot(dir_), before) << "merge --out " << out << " wrote: " << r.out;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ResultDirectory, TheShardsKeepArcsAndOneBisects) {
+  std::string tolerance;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(fs::is_directory(shard(i) / "arcs")) << i;  // else the merge tests miss arcs
+    tolerance += slurp(shard(i) / "tolerance.csv");
+  }
+  // Probe rows in a journal: the resume and merge tests check that they stay accepted.
+  EXPECT_NE(tolerance.find(",bisected,"), std::string::npos) << tolerance;
+}
+
+// ---- journal rows -----------------------------------------------------------------------------
+
+TEST_F(ResultDirectory, JournalRowsCarryTheirChecksum) {
+  const std::vector<std::string> rows = journalLines(shard(1) / "journal.csv");
+  ASSERT_GT(rows.size(), 1u);
+  EXPECT_EQ(fields(rows[0]).back(), "checksum");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::vector<std::string> f = fields(rows[i]);
+    f.pop_back();
+    EXPECT_EQ(signedRow(f), rows[i] + "\n") << "line " << i + 1;
+  }
+}
+
+// Line 3 of the journal with its time field changed, the checksum left as it was.
+void editRow(const fs::path& journal) {
+  std::vector<std::string> rows = journalLines(journal);
+  ASSERT_GT(rows.size(), 3u);
+  std::vector<std::string> f = fields(rows[2]);
+  f.at(13) = f.at(13) == "1.5" ? "2.5" : "1.5";
+  rows[2] = joined(f);
+  std::string text;
+  for (const std::string& r : rows) text += r + "\n";
+  std::ofstream(journal, std::ios::binary | std::ios::trunc) << text;
+}
+
+TEST_F(ResultDirectory, AHandEditedJournalRowIsRefused) {
+  const int i = busiest();
+  const fs::path journal = shard(i) / "journal.csv";
+  editRow(journal);
+  const auto before = snapshot(dir_);
+  for (const std::string& cmd :
+       {resume(i), "merge " + shard(0).string() + " " + shard(1).string() + " " +
+                       shard(2).string() + " --out " + (dir_ / "merged").string()}) {
+    const auto r = run(cmd);
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find(journal.string() + ":3: checksum: does not match the row"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(snapshot(dir_), before) << cmd;
+  }
+}
+
+TEST_F(ResultDirectory, ATornJournalTailIsStillCutAndRunAgain) {
+  const int i = busiest();
+  const fs::path journal = shard(i) / "journal.csv";
+  const std::string trials = slurp(shard(i) / "trials.csv");
+  const std::vector<std::string> rows = journalLines(journal);
+  ASSERT_GT(rows.size(), 3u);
+  // The last two rows lost, the first of them half written (a kill -9 mid-append), and once
+  // whole but for its newline.
+  for (const std::size_t keep : {rows[rows.size() - 2].size() / 2, rows[rows.size() - 2].size()}) {
+    std::string text;
+    for (std::size_t i = 0; i + 2 < rows.size(); ++i) text += rows[i] + "\n";
+    std::ofstream(journal, std::ios::binary | std::ios::trunc)
+        << text << rows[rows.size() - 2].substr(0, keep);
+    const auto r = run(resume(i));
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("(2 run now"), std::string::npos) << r.out;
+    EXPECT_EQ(slurp(shard(i) / "trials.csv"), trials);
+    EXPECT_EQ(journalLines(journal).size(), rows.size());
+  }
+}
+
+}  // namespace
+}  // namespace hb
