@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "analysis/success_rate.hpp"
 
@@ -32,15 +33,41 @@ std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, d
   return c;
 }
 
-ToleranceSearch replayTolerance(const SuiteSpec& spec, const TrialGroup& g,
-                                const RecordMap& records) {
+namespace {
+
+// The replay of replayTolerance, telling `visit` every probe it reaches (the first one whose
+// trials are not all recorded included): what recordableKeys needs to know of the bisection.
+template <class Visit>
+ToleranceSearch replay(const SuiteSpec& spec, const TrialGroup& g, const RecordMap& records,
+                       Visit&& visit) {
   ToleranceSearch search(spec.eps, spec.toleranceResolution, spec.toleranceMaxSteps);
   while (const auto probe = search.nextProbe()) {
+    visit(*probe);
     const auto c = cellCount(spec, g, *probe, records);
     if (!c) break;
     search.record(*probe, meetsThreshold(c->successes, c->trials, g.noise->threshold));
   }
   return search;
+}
+
+}  // namespace
+
+ToleranceSearch replayTolerance(const SuiteSpec& spec, const TrialGroup& g,
+                                const RecordMap& records) {
+  return replay(spec, g, records, [](double) {});
+}
+
+std::set<std::string> recordableKeys(const SuiteSpec& spec, const TrialGroup& g,
+                                     const RecordMap& records) {
+  std::set<std::string> keys;
+  const auto add = [&](double eps) {
+    for (const TrialTask& t : groupTasks(spec, g, eps)) keys.insert(t.key);
+  };
+  // The runner runs the whole grid before any probe, so every grid eps may be recorded even
+  // where the replay stops at an incomplete one.
+  for (double eps : g.zeroNoise() ? std::vector<double>{0.0} : spec.eps) add(eps);
+  if (!g.zeroNoise()) replay(spec, g, records, add);
+  return keys;
 }
 
 namespace results {

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, d
 // probe whose trials are all recorded. done() is false when a probe is still to be run.
 ToleranceSearch replayTolerance(const SuiteSpec& spec, const TrialGroup& g,
                                 const RecordMap& records);
+
+// The keys of every trial a run of `g` can have recorded so far: the whole eps grid (eps 0 for
+// zero noise) and each bisection probe the search replayed over `records` reaches, the last one
+// perhaps in part. A journal row outside them is not one of the plan's trials.
+std::set<std::string> recordableKeys(const SuiteSpec& spec, const TrialGroup& g,
+                                     const RecordMap& records);
 
 // The pieces the result writers share (suite/csv_results, markdown_summary, ompl_export,
 // manifest); not an interface for callers outside suite/.

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -69,7 +70,8 @@ std::string changedInputs(const SuiteSpec& spec, const RunOptions& o, const Inpu
 // DIR belongs to one suite with one set of inputs (suite.yaml, inputs.json) and one shard. A
 // change of inputs refuses the run, or with --on-change restart discards the old trials (under
 // the journal's lock, so a run still writing the directory is never cut).
-std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions& o) {
+std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions& o,
+                                         const std::vector<const TrialGroup*>& groups) {
   checkOutDir(o.out);
   const InputIdentity now = identifyInputs(spec, o.program);
   const std::string changed = changedInputs(spec, o, now);
@@ -92,6 +94,9 @@ std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions
   // Inputs changed (and --on-change restart): the old journal is discarded before it is read,
   // so one written by an older hybridbench, in other columns, does not stop the restart.
   auto journal = std::make_unique<TrialJournal>(o.out / "journal.csv", !changed.empty());
+  // Checked before the directory's files are rewritten: a refused resume leaves it as it was.
+  checkJournalKeys(spec, groups, journal->records(), journal->lines(), o.out / "journal.csv",
+                   mine.substr(0, mine.size() - 1));
   if (!changed.empty()) {
     std::fprintf(stderr, "%s: %s: starting over (--on-change restart)\n", o.out.c_str(),
                  changed.c_str());
@@ -280,15 +285,35 @@ long runTasks(const SuiteSpec& spec, const std::vector<TrialTask>& tasks, TrialJ
 
 }  // namespace
 
+void checkJournalKeys(const SuiteSpec& spec, const std::vector<const TrialGroup*>& groups,
+                      const std::map<std::string, TrialRecord>& records,
+                      const std::map<std::string, int>& lines, const fs::path& file,
+                      const std::string& shard) {
+  std::set<std::string> planned;
+  for (const TrialGroup* g : groups) planned.merge(recordableKeys(spec, *g, records));
+  const std::string* first = nullptr;  // the unplanned row of the lowest line
+  int line = 0;
+  for (const auto& [key, r] : records) {
+    if (planned.count(key)) continue;
+    const auto at = lines.find(key);
+    const int n = at == lines.end() ? 0 : at->second;
+    if (!first || n < line) first = &key, line = n;
+  }
+  const std::string of = shard == "0/1" ? "this suite" : "shard " + shard + " of this suite";
+  if (first)
+    throw UsageError(file.string() + ":" + std::to_string(line) + ": key: not a trial of " + of +
+                     ": " + *first);
+}
+
 RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& o) {
   const auto t0 = Clock::now();
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     throw UsageError("--shard: must be I/N with 0 <= I < N");
-  const std::unique_ptr<TrialJournal> journalFile = prepareDir(spec, o);
+  const std::vector<const TrialGroup*> mine = shardGroups(spec, plan, o.shard, o.shards);
+  const std::unique_ptr<TrialJournal> journalFile = prepareDir(spec, o, mine);
   TrialJournal& journal = *journalFile;
   RunReport report;
   report.trialsResumed = static_cast<long>(journal.records().size());
-  const std::vector<const TrialGroup*> mine = shardGroups(spec, plan, o.shard, o.shards);
   Progress progress(o.progress);
 
   std::vector<TrialTask> tasks;

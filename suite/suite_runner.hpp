@@ -9,6 +9,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "suite/suite_plan.hpp"
 #include "suite/trial_record.hpp"
@@ -38,8 +41,16 @@ struct RunReport {
 TrialRecord runSuiteTrial(const SuiteSpec& spec, const TrialTask& task,
                           const std::filesystem::path& dir);
 
-// Throws UsageError when DIR holds another shard's results, or results of other inputs (unless
-// restartOnChange), or --out cannot be a directory.
+// Throws UsageError `FILE:LINE: key: ...` for the first row (by line) of a journal whose trial is
+// not one that `groups` can have recorded (recordableKeys in result_aggregation.hpp): a row the
+// plan never runs, which would count as resumed and enter the results. `shard` is "I/N".
+void checkJournalKeys(const SuiteSpec& spec, const std::vector<const TrialGroup*>& groups,
+                      const std::map<std::string, TrialRecord>& records,
+                      const std::map<std::string, int>& lines, const std::filesystem::path& file,
+                      const std::string& shard);
+
+// Throws UsageError when DIR holds another shard's results, rows outside this shard's plan, or
+// results of other inputs (unless restartOnChange), or --out cannot be a directory.
 RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOptions& options);
 
 }  // namespace hb

@@ -144,8 +144,8 @@ std::string timingRow(const TrialRecord& r) {
          num(r.wallTime);
 }
 
-std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::path& file) {
-  std::map<std::string, TrialRecord> out;
+JournalRows TrialJournal::read(const std::filesystem::path& file) {
+  JournalRows out;
   std::ifstream in(file, std::ios::binary);
   if (!in) return out;
   std::string line;
@@ -166,7 +166,7 @@ std::map<std::string, TrialRecord> TrialJournal::read(const std::filesystem::pat
       throw UsageError(where + ": malformed journal line: " + e.what());
     }
     const std::string key = r.key();
-    out.emplace(key, std::move(r));
+    if (out.records.emplace(key, std::move(r)).second) out.lines.emplace(key, lineNo);
   }
   return out;
 }
@@ -184,13 +184,16 @@ TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : fi
   // Discarded unread: a journal of other inputs may be in an older format (its columns) too.
   if (discard && ::ftruncate(fd_, 0) != 0)
     throw std::runtime_error(file.string() + ": cannot truncate: " + std::strerror(errno));
+  JournalRows rows;
   try {
-    records_ = read(file);
+    rows = read(file);
   } catch (...) {  // a refused journal is not held: the destructor does not run
     ::close(fd_);
     fd_ = -1;
     throw;
   }
+  records_ = std::move(rows.records);
+  lines_ = std::move(rows.lines);
   // Cut a torn tail so the next append starts on a line of its own.
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -207,6 +210,7 @@ void TrialJournal::clear() {
   if (::ftruncate(fd_, 0) != 0)
     throw std::runtime_error(file_.string() + ": cannot truncate: " + std::strerror(errno));
   records_.clear();
+  lines_.clear();
   append({});
 }
 

@@ -51,6 +51,12 @@ std::string trialRow(const TrialRecord& r);
 // timings.csv columns after the id: planning_time, simplification_time, wall_time.
 std::string timingRow(const TrialRecord& r);
 
+// A journal as read: the records by key, and the line each one is on (the header is line 1).
+struct JournalRows {
+  std::map<std::string, TrialRecord> records;
+  std::map<std::string, int> lines;
+};
+
 class TrialJournal {
  public:
   // Opens (creating if needed) DIR/journal.csv, cuts a torn last line, reads every record.
@@ -63,6 +69,8 @@ class TrialJournal {
   TrialJournal& operator=(const TrialJournal&) = delete;
 
   const std::map<std::string, TrialRecord>& records() const { return records_; }
+  // The line of each record read when the journal was opened (appended ones are not listed).
+  const std::map<std::string, int>& lines() const { return lines_; }
   bool contains(const std::string& key) const { return records_.count(key) > 0; }
   // Appends the batch with one write() and fsync(); duplicates of recorded keys are dropped.
   void append(const std::vector<TrialRecord>& batch);
@@ -70,12 +78,13 @@ class TrialJournal {
   void clear();
 
   // Reads a journal without opening it for writing (merge); throws as the constructor does.
-  static std::map<std::string, TrialRecord> read(const std::filesystem::path& file);
+  static JournalRows read(const std::filesystem::path& file);
 
  private:
   std::filesystem::path file_;
   int fd_ = -1;
   std::map<std::string, TrialRecord> records_;
+  std::map<std::string, int> lines_;
 };
 
 }  // namespace hb

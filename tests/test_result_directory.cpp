@@ -1,6 +1,6 @@
-// Result directories that no command damages. Journal rows: a row changed after it was written
-// (its checksum) is refused on resume and on merge naming the file and line; a torn last line is
-// still cut and its trial run again.
+// Result directories that no command damages. Journal rows: a row whose key is not a trial of the
+// plan, and a row changed after it was written (its checksum), are refused on resume and on merge
+// naming the file and line; a torn last line is still cut and its trial run again.
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -65,6 +65,20 @@ std::map<std::string, std::string> snapshot(const fs::path& root) {
   return s;
 }
 
+// The entries that differ between two snapshots, by name (empty: the same bytes everywhere).
+std::string changes(const std::map<std::string, std::string>& before,
+                    const std::map<std::string, std::string>& after) {
+  std::string out;
+  for (const auto& [name, bytes] : before)
+    if (!after.count(name))
+      out += " removed " + name;
+    else if (after.at(name) != bytes)
+      out += " changed " + name;
+  for (const auto& [name, bytes] : after)
+    if (!before.count(name)) out += " added " + name;
+  return out;
+}
+
 long lines(const std::string& s) {
   return std::count(s.begin(), s.end(), '\n');
 }
@@ -96,6 +110,10 @@ std::vector<std::string> journalLines(const fs::path& file) {
   std::istringstream in(slurp(file));
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
+}
+
+void append(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary | std::ios::app) << text;
 }
 
 // The suite, its map and its three shards are made once; each test works on copies of the
@@ -152,7 +170,7 @@ class ResultDirectory : public ::testing::Test {
     EXPECT_EQ(lines(r.out), 1) << r.out;
     EXPECT_EQ(r.out.rfind("hybridbench merge: error: --out: ", 0), 0u) << r.out;
     EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
-    EXPECT_EQ(snapshot(dir_), before) << "merge --out " << out << " wrote: " << r.out;
+    EXPECT_EQ(changes(before, snapshot(dir_)), "") << "merge --out " << out << " wrote: " << r.out;
   }
 
   fs::path dir_;
@@ -181,6 +199,60 @@ TEST_F(ResultDirectory, JournalRowsCarryTheirChecksum) {
   }
 }
 
+// The shard's journal with one more row, a copy of its line `from` with field `field` set to
+// `value` and signed anew (a valid row of another key). Returns the new row's line number.
+long addRowOfAnotherKey(const fs::path& journal, std::size_t from, std::size_t field,
+                        const std::string& value) {
+  std::vector<std::string> f = fields(journalLines(journal).at(from));
+  f.pop_back();
+  f.at(field) = value;
+  append(journal, signedRow(f));
+  return lines(slurp(journal));
+}
+
+TEST_F(ResultDirectory, JournalRowOutsideThePlanIsRefusedOnResume) {
+  const int i = busiest();
+  const fs::path journal = shard(i) / "journal.csv";
+  const long line = addRowOfAnotherKey(journal, 1, 7, "99");  // repeat 99: not planned
+  const auto before = snapshot(dir_);
+  const auto r = run(resume(i));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find(journal.string() + ":" + std::to_string(line) +
+                       ": key: not a trial of shard " + std::to_string(i) + "/3 of this suite: "),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("resumed"), std::string::npos) << r.out;
+  EXPECT_EQ(changes(before, snapshot(dir_)), "");
+}
+
+TEST_F(ResultDirectory, JournalRowOutsideThePlanIsRefusedOnMerge) {
+  const fs::path journal = shard(2) / "journal.csv";
+  const long line = addRowOfAnotherKey(journal, 1, 4, "p7");  // a start the set does not have
+  const auto before = snapshot(dir_);
+  const auto r = merge(dir_ / "merged");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find(journal.string() + ":" + std::to_string(line) + ": key: "),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(changes(before, snapshot(dir_)), "");  // no merged directory either
+}
+
+TEST_F(ResultDirectory, JournalRowOfAnotherShardIsRefusedOnMerge) {
+  // A valid row of the plan, but of shard 0's group, in shard 1's journal.
+  const std::string row = journalLines(shard(0) / "journal.csv").at(1) + "\n";
+  append(shard(1) / "journal.csv", row);
+  const long line = lines(slurp(shard(1) / "journal.csv"));
+  const auto r = merge(dir_ / "merged");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("journal.csv:" + std::to_string(line) +
+                       ": key: not a trial of shard 1/3 of this suite"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
+}
+
 // Line 3 of the journal with its time field changed, the checksum left as it was.
 void editRow(const fs::path& journal) {
   std::vector<std::string> rows = journalLines(journal);
@@ -207,7 +279,7 @@ TEST_F(ResultDirectory, AHandEditedJournalRowIsRefused) {
     EXPECT_NE(r.out.find(journal.string() + ":3: checksum: does not match the row"),
               std::string::npos)
         << r.out;
-    EXPECT_EQ(snapshot(dir_), before) << cmd;
+    EXPECT_EQ(changes(before, snapshot(dir_)), "") << cmd;
   }
 }
 

@@ -18,6 +18,7 @@
 #include "environments/yaml_fields.hpp"
 #include "suite/input_identity.hpp"
 #include "bench/cli/slurm_command.hpp"
+#include "suite/shard_assignment.hpp"
 #include "suite/suite_results.hpp"
 #include "suite/suite_runner.hpp"
 
@@ -113,6 +114,21 @@ ShardDir readShardDir(const std::string& d) {
   return s;
 }
 
+// The shards' journals combined. Each row must be a trial its shard can have run: a row of
+// another key (added by hand, or another suite's) is refused with its file and line.
+RecordMap readJournals(const SuiteSpec& spec, const SuitePlan& plan,
+                       const std::vector<ShardDir>& shards) {
+  RecordMap records;
+  for (const ShardDir& s : shards) {
+    const fs::path file = s.dir / "journal.csv";
+    const JournalRows rows = TrialJournal::read(file);
+    checkJournalKeys(spec, shardGroups(spec, plan, s.index, s.count), rows.records, rows.lines,
+                     file, std::to_string(s.index) + "/" + std::to_string(s.count));
+    for (const auto& [k, r] : rows.records) records.emplace(k, r);
+  }
+  return records;
+}
+
 }  // namespace
 
 Command addRun(CLI::App& app) {
@@ -196,9 +212,7 @@ Command addMerge(CLI::App& app) {
     const InputIdentity now = identifyInputs(spec);
     if (const auto diff = shards.front().inputs.differenceTo(now))
       throw UsageError("merge: " + *diff + " since the shards ran");
-    RecordMap records;
-    for (const ShardDir& s : shards)
-      for (auto& [k, r] : TrialJournal::read(s.dir / "journal.csv")) records.emplace(k, r);
+    const RecordMap records = readJournals(spec, plan, shards);
     const fs::path out = o->out;
     std::error_code ec;
     if (fs::exists(out, ec) && !fs::is_directory(out, ec))
