@@ -171,6 +171,14 @@ JournalRows TrialJournal::read(const std::filesystem::path& file) {
   return out;
 }
 
+bool TrialJournal::isLocked(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;  // no journal: nothing can hold its lock
+  const bool locked = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // drops the shared lock if it was taken
+  return locked;
+}
+
 TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : file_(file) {
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));

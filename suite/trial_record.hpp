@@ -79,6 +79,9 @@ class TrialJournal {
 
   // Reads a journal without opening it for writing (merge); throws as the constructor does.
   static JournalRows read(const std::filesystem::path& file);
+  // True when a run (or merge) holds the journal's lock: it is writing that directory now.
+  // Takes and drops a shared lock on a read-only descriptor, so it writes nothing.
+  static bool isLocked(const std::filesystem::path& file);
 
  private:
   std::filesystem::path file_;

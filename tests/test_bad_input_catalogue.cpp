@@ -174,6 +174,20 @@ const std::string kOpenCube =
 const std::string kMeshObstacle =
     "  - {name: rock, type: mesh, file: rock.obj, center: [2, 1, 0]}\n";
 
+// Two shard directories a/ and b/ of kSuite as a run leaves them (their inputs.json lists no
+// files: the merge cases below are refused before the inputs are compared), with `extra` files.
+BadInput badMerge(const std::string& name, const std::string& out,
+                  std::map<std::string, std::string> extra, const std::string& mentions) {
+  for (const std::string d : {"a", "b"}) {
+    extra[d + "/suite.yaml"] = kSuite;
+    extra[d + "/source.txt"] = "suite.yaml\n";
+    extra[d + "/shard.txt"] = d == "a" ? "0/2\n" : "1/2\n";
+    extra[d + "/inputs.json"] = "{\"commit\": \"x\", \"inputs\": []}\n";
+    extra[d + "/journal.csv"] = "";
+  }
+  return {name, {"merge", "a", "b", "--out", out}, std::move(extra), mentions};
+}
+
 // simulate on Example 5.1 with extra options.
 BadInput badSimulate(const std::string& name, std::vector<std::string> extra,
                      const std::string& mentions) {
@@ -296,6 +310,14 @@ std::vector<BadInput> catalogue() {
        "--on-change"},
       {"RunSuiteMissing", {"run", "nope.yaml", "--out", "out"}, {}, "nope.yaml"},
       {"MergeMissingShards", {"merge", "a", "b", "--out", "merged"}, {}, "a: not a suite result"},
+      badMerge("MergeOutIsAShard", "b", {}, "--out: b is the shard directory b"),
+      badMerge("MergeOutIsAShardSpelledOtherwise", "./a/../a/", {}, "is the shard directory a"),
+      badMerge("MergeOutInsideAShard", "a/merged", {}, "--out: a/merged is inside the shard"),
+      badMerge("MergeOutIsARunDirectory", "c", {{"c/shard.txt", "0/1\n"}, {"c/journal.csv", ""}},
+               "--out: c holds shard 0/1"),
+      badMerge("MergeOutHoldsAJournal", "c", {{"c/journal.csv", "x\n"}},
+               "--out: c holds the journal of another run"),
+      badMerge("MergeOutNotEmpty", "c", {{"c/notes.txt", "mine\n"}}, "--out: c is not empty"),
       {"PlotNotAResultDirectory", {"plot", "."}, {}, "trials.csv"},
 
       // ---- map files ----

@@ -1,4 +1,8 @@
-// Result directories that no command damages. Journal rows: a row whose key is not a trial of the
+// Result directories that no command damages: `merge --out` refuses every directory it must not
+// write (one of its shards, by any path; a directory inside one; a run's directory of any suite;
+// a directory another run holds; one with a journal of another run) before it writes anything,
+// with one line and exit 2, leaving every shard byte-identical, arcs included; re-running the
+// same merge into its own directory works. Journal rows: a row whose key is not a trial of the
 // plan, and a row changed after it was written (its checksum), are refused on resume and on merge
 // naming the file and line; a torn last line is still cut and its trial run again.
 #include <fcntl.h>
@@ -184,6 +188,90 @@ TEST_F(ResultDirectory, TheShardsKeepArcsAndOneBisects) {
   }
   // Probe rows in a journal: the resume and merge tests check that they stay accepted.
   EXPECT_NE(tolerance.find(",bisected,"), std::string::npos) << tolerance;
+}
+
+TEST_F(ResultDirectory, MergeOutIsNoneOfItsShards) {
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE("--out s" + std::to_string(i));
+    expectRefused(shard(i), "is the shard directory");
+    // Another spelling of the same directory: relative with `..`, and with a trailing slash.
+    expectRefused(dir_ / "s0" / ".." / ("s" + std::to_string(i)) / "", "is the shard directory");
+  }
+}
+
+TEST_F(ResultDirectory, MergeOutThroughASymlinkToAShardIsRefused) {
+  fs::create_directory_symlink(shard(1), dir_ / "link");
+  expectRefused(dir_ / "link", "is the shard directory");
+  expectRefused(dir_ / "link" / "merged", "is inside the shard directory");
+}
+
+TEST_F(ResultDirectory, MergeOutInsideAShardIsRefused) {
+  expectRefused(shard(2) / "merged", "is inside the shard directory");
+  expectRefused(shard(0) / "arcs", "is inside the shard directory");
+}
+
+TEST_F(ResultDirectory, MergeOutIsNoRunDirectoryOfAnotherSuite) {
+  const fs::path other = dir_ / "other";
+  const auto r = run("run " + std::string(HB_SOURCE_DIR) + "/tests/suites/tiny_ex51.yaml " +
+                     "--no-progress --out " + other.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  expectRefused(other, "holds shard 0/1 of a suite run");
+}
+
+TEST_F(ResultDirectory, MergeOutIsNoShardOfThisSuiteNotMerged) {
+  // A copy of shard 1 (a shard of this very suite and inputs, but not an input of this merge).
+  fs::copy(shard(1), dir_ / "copy", fs::copy_options::recursive);
+  expectRefused(dir_ / "copy", "holds shard 1/3 of a suite run");
+}
+
+TEST_F(ResultDirectory, MergeOutIsNoDirectoryALiveRunHolds) {
+  // What a run holds while it writes: the lock on its journal (taken before shard.txt is
+  // written, so both a whole shard directory and one with just the journal).
+  fs::copy(shard(1), dir_ / "live", fs::copy_options::recursive);
+  fs::create_directories(dir_ / "starting");
+  std::ofstream(dir_ / "starting" / "journal.csv") << "";
+  std::vector<int> fds;
+  for (const char* d : {"live", "starting"}) {
+    fds.push_back(::open((dir_ / d / "journal.csv").c_str(), O_RDONLY | O_CLOEXEC));
+    ASSERT_GE(fds.back(), 0);
+    ASSERT_EQ(::flock(fds.back(), LOCK_EX | LOCK_NB), 0);
+  }
+  expectRefused(dir_ / "live", "is being written by a running hybridbench");
+  expectRefused(dir_ / "starting", "is being written by a running hybridbench");
+  for (int fd : fds) ::close(fd);
+}
+
+TEST_F(ResultDirectory, MergeOutIsNoDirectoryOfOtherFiles) {
+  fs::create_directories(dir_ / "journal_only");
+  std::ofstream(dir_ / "journal_only" / "journal.csv") << "a,b\n1,2\n";
+  expectRefused(dir_ / "journal_only", "holds the journal of another run");
+  fs::create_directories(dir_ / "notes");
+  std::ofstream(dir_ / "notes" / "notes.txt") << "mine\n";
+  expectRefused(dir_ / "notes", "is not empty and not a merge's");
+}
+
+TEST_F(ResultDirectory, MergeRunsAgainIntoItsOwnDirectory) {
+  const fs::path merged = dir_ / "merged", empty = dir_ / "empty";
+  const auto shards = snapshot(shard(0));
+  auto r = merge(merged);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::is_regular_file(merged / "merged.txt"));
+  EXPECT_FALSE(fs::exists(merged / "shard.txt"));  // not a shard: no run resumes it as one
+  EXPECT_TRUE(fs::is_directory(merged / "arcs"));
+  const std::string trials = slurp(merged / "trials.csv");
+  r = merge(merged);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(merged / "trials.csv"), trials);
+  // An empty directory made beforehand is a new one.
+  fs::create_directories(empty);
+  r = merge(empty);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(empty / "trials.csv"), trials);
+  EXPECT_EQ(changes(shards, snapshot(shard(0))), "");
+  // A merge's directory is not a shard to merge.
+  r = run("merge " + merged.string() + " --out " + (dir_ / "again").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("a merge's result directory"), std::string::npos) << r.out;
 }
 
 // ---- journal rows -----------------------------------------------------------------------------

@@ -100,18 +100,103 @@ struct ShardDir {
   InputIdentity inputs;
 };
 
+// What merge leaves in its --out: the mark that it made the directory (a shard's has shard.txt).
+constexpr const char* kMergedMark = "merged.txt";
+
+std::string firstLine(const fs::path& p) {
+  const std::string text = readAll(p);
+  return text.substr(0, text.find('\n'));
+}
+
 ShardDir readShardDir(const std::string& d) {
   ShardDir s;
   s.dir = d;
+  if (fs::is_regular_file(s.dir / kMergedMark) && !fs::exists(s.dir / "shard.txt"))
+    throw UsageError(d + ": a merge's result directory, not a shard of a run");
   for (const char* f : {"suite.yaml", "source.txt", "shard.txt", "inputs.json", "journal.csv"})
     if (!fs::is_regular_file(s.dir / f))
       throw UsageError(d + ": not a suite result directory (no " + f + ")");
-  std::string shardText = readAll(s.dir / "shard.txt");
-  shardText = shardText.substr(0, shardText.find('\n'));
-  std::tie(s.index, s.count) = parseShard(shardText);
+  std::tie(s.index, s.count) = parseShard(firstLine(s.dir / "shard.txt"));
   s.inputs =
       InputIdentity::fromJson(readAll(s.dir / "inputs.json"), (s.dir / "inputs.json").string());
   return s;
+}
+
+// The shard directories named, each a shard of the same suite and inputs, every shard once.
+std::vector<ShardDir> readShardDirs(const std::vector<std::string>& dirs) {
+  std::vector<ShardDir> shards;
+  std::set<int> seen;
+  for (const std::string& d : dirs) {
+    shards.push_back(readShardDir(d));
+    const ShardDir& s = shards.back();
+    const ShardDir& first = shards.front();
+    if (readAll(s.dir / "suite.yaml") != readAll(first.dir / "suite.yaml"))
+      throw UsageError(d + ": holds another suite's results than " + dirs.front());
+    if (s.count != first.count)
+      throw UsageError(d + ": a shard of " + std::to_string(s.count) + ", not of " +
+                       std::to_string(first.count));
+    if (const auto diff = first.inputs.differenceTo(s.inputs))
+      throw UsageError(d + ": ran on other inputs than " + dirs.front() + ": " + *diff);
+    if (!seen.insert(s.index).second)
+      throw UsageError(d + ": shard " + std::to_string(s.index) + " given twice");
+  }
+  const int count = shards.front().count;
+  if (static_cast<int>(seen.size()) != count)
+    throw UsageError("merge: got " + std::to_string(seen.size()) + " of " + std::to_string(count) +
+                     " shards");
+  return shards;
+}
+
+// The shard that `out` is, or lies inside. Paths are compared as the directories they name
+// (symlinks resolved, then device and inode: fs::equivalent), so no spelling of a shard's path
+// - relative, through a symlink, with `..` - gets past.
+const ShardDir* enclosingShard(const fs::path& out, const std::vector<ShardDir>& shards) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(out, ec), ec);
+  if (ec) p = fs::absolute(out, ec).lexically_normal();
+  for (;; p = p.parent_path()) {
+    for (const ShardDir& s : shards)
+      if (fs::equivalent(p, s.dir, ec)) return &s;
+    if (p == p.parent_path()) return nullptr;
+  }
+}
+
+// merge writes only into a new (or empty) directory or one an earlier merge made (kMergedMark;
+// its inputs are compared once they are known): never into a shard it reads or a directory
+// inside one, a run's directory of any suite (shard.txt, journal.csv), or one a live run or
+// merge holds (the journal's lock). All before anything is written, so a refusal leaves every
+// directory as it was.
+void checkMergeOut(const fs::path& out, const std::vector<ShardDir>& shards) {
+  const std::string o = "--out: " + out.string();
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw UsageError(o + " exists and is not a directory");
+  if (const ShardDir* s = enclosingShard(out, shards))
+    throw UsageError(o + (fs::equivalent(out, s->dir, ec) ? " is" : " is inside") +
+                     " the shard directory " + s->dir.string() + " being merged");
+  if (!fs::exists(st)) return;
+  if (TrialJournal::isLocked(out / "journal.csv"))
+    throw UsageError(o + " is being written by a running hybridbench (its journal is locked)");
+  if (fs::exists(out / "shard.txt"))
+    throw UsageError(o + " holds shard " + firstLine(out / "shard.txt") +
+                     " of a suite run; use a new --out");
+  if (fs::exists(out / kMergedMark)) return;
+  if (fs::exists(out / "journal.csv"))
+    throw UsageError(o + " holds the journal of another run; use a new --out");
+  if (!fs::is_empty(out, ec))
+    throw UsageError(o + " is not empty and not a merge's; use a new --out");
+}
+
+// An earlier merge's --out is reused only for the same inputs (the same suite, maps, program).
+void checkMergeOutInputs(const fs::path& out, const InputIdentity& now) {
+  if (!fs::exists(out / "journal.csv")) return;
+  if (!fs::is_regular_file(out / "inputs.json"))
+    throw UsageError("--out: " + out.string() + " holds trials of unknown inputs; use a new --out");
+  const InputIdentity was =
+      InputIdentity::fromJson(readAll(out / "inputs.json"), (out / "inputs.json").string());
+  if (const auto diff = was.differenceTo(now))
+    throw UsageError("--out: " + out.string() + " holds results of other inputs: " + *diff);
 }
 
 // The shards' journals combined. Each row must be a trial its shard can have run: a row of
@@ -127,6 +212,32 @@ RecordMap readJournals(const SuiteSpec& spec, const SuitePlan& plan,
     for (const auto& [k, r] : rows.records) records.emplace(k, r);
   }
   return records;
+}
+
+// The merge's files in `out`: its mark first (so an interrupted merge can be run again into the
+// same directory), then, under the journal's lock, the inputs, arcs and the combined journal.
+void writeMerged(const fs::path& out, const std::vector<ShardDir>& shards, const std::string& text,
+                 const std::string& source, const InputIdentity& now, const RecordMap& records) {
+  try {
+    fs::create_directories(out);
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError("--out: cannot create " + out.string() + ": " + e.code().message());
+  }
+  std::string mark;
+  for (int i = 0; i < shards.front().count; ++i)
+    mark += (i ? " " : "") + std::to_string(i) + "/" + std::to_string(shards.front().count);
+  writeFileAtomically(out / kMergedMark, mark + "\n");
+  TrialJournal journal(out / "journal.csv", true);  // rewritten whole: the shards' union
+  writeFileAtomically(out / "inputs.json", now.toJson());
+  for (const ShardDir& s : shards)
+    if (fs::exists(s.dir / "arcs"))
+      fs::copy(s.dir / "arcs", out / "arcs",
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  writeFileAtomically(out / "suite.yaml", text);
+  writeFileAtomically(out / "source.txt", source + "\n");
+  std::vector<TrialRecord> all;
+  for (const auto& [k, r] : records) all.push_back(r);
+  journal.append(all);
 }
 
 }  // namespace
@@ -183,29 +294,12 @@ Command addMerge(CLI::App& app) {
   cmd->add_option("dirs", o->dirs, "Shard result directories")->required();
   cmd->add_option("--out", o->out, "Merged result directory")->required();
   return [o] {
-    std::vector<ShardDir> shards;
-    std::set<int> seen;
-    for (const std::string& d : o->dirs) {
-      shards.push_back(readShardDir(d));
-      const ShardDir& s = shards.back();
-      const ShardDir& first = shards.front();
-      if (readAll(s.dir / "suite.yaml") != readAll(first.dir / "suite.yaml"))
-        throw UsageError(d + ": holds another suite's results than " + o->dirs.front());
-      if (s.count != first.count)
-        throw UsageError(d + ": a shard of " + std::to_string(s.count) + ", not of " +
-                         std::to_string(first.count));
-      if (const auto diff = first.inputs.differenceTo(s.inputs))
-        throw UsageError(d + ": ran on other inputs than " + o->dirs.front() + ": " + *diff);
-      if (!seen.insert(s.index).second)
-        throw UsageError(d + ": shard " + std::to_string(s.index) + " given twice");
-    }
+    const std::vector<ShardDir> shards = readShardDirs(o->dirs);
+    const fs::path out = o->out;
+    checkMergeOut(out, shards);
     const int count = shards.front().count;
-    if (static_cast<int>(seen.size()) != count)
-      throw UsageError("merge: got " + std::to_string(seen.size()) + " of " +
-                       std::to_string(count) + " shards");
     const std::string text = readAll(shards.front().dir / "suite.yaml");
-    std::string source = readAll(shards.front().dir / "source.txt");
-    source = source.substr(0, source.find('\n'));
+    const std::string source = firstLine(shards.front().dir / "source.txt");
     const SuiteSpec spec = asUsage([&] { return parseSuite(text, source); });
     const SuitePlan plan = asUsage([&] { return planSuite(spec); });
     // The merged files are computed from the maps on disk now: they must be the shards' maps.
@@ -213,39 +307,9 @@ Command addMerge(CLI::App& app) {
     if (const auto diff = shards.front().inputs.differenceTo(now))
       throw UsageError("merge: " + *diff + " since the shards ran");
     const RecordMap records = readJournals(spec, plan, shards);
-    const fs::path out = o->out;
-    std::error_code ec;
-    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
-      throw UsageError("--out: " + out.string() + " exists and is not a directory");
-    if (fs::exists(out / "journal.csv")) {  // a merge again: only onto the same inputs
-      if (!fs::is_regular_file(out / "inputs.json"))
-        throw UsageError("--out: " + out.string() +
-                         " holds trials of unknown inputs; use a new --out");
-      const InputIdentity was =
-          InputIdentity::fromJson(readAll(out / "inputs.json"), (out / "inputs.json").string());
-      if (const auto diff = was.differenceTo(now))
-        throw UsageError("--out: " + out.string() + " holds results of other inputs: " + *diff);
-    }
+    checkMergeOutInputs(out, now);
     inputsValidated();
-    try {
-      fs::create_directories(out);
-    } catch (const fs::filesystem_error& e) {
-      throw UsageError("--out: cannot create " + out.string() + ": " + e.code().message());
-    }
-    for (const ShardDir& s : shards)
-      if (fs::exists(s.dir / "arcs"))
-        fs::copy(s.dir / "arcs", out / "arcs",
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-    writeFileAtomically(out / "suite.yaml", text);
-    writeFileAtomically(out / "source.txt", source + "\n");
-    writeFileAtomically(out / "shard.txt", "0/1\n");
-    writeFileAtomically(out / "inputs.json", now.toJson());
-    {
-      TrialJournal journal(out / "journal.csv");
-      std::vector<TrialRecord> all;
-      for (auto& [k, r] : records) all.push_back(r);
-      journal.append(all);
-    }
+    writeMerged(out, shards, text, source, now, records);
     std::vector<const TrialGroup*> groups;
     for (const TrialGroup& g : plan.groups) groups.push_back(&g);
     ResultContext ctx;
