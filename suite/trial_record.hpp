@@ -6,6 +6,11 @@
 // leaves at most a torn last line, which the next run cuts off before appending; every complete
 // line is a finished trial and is never run again. trials.csv is made from the journal, sorted,
 // so its bytes do not depend on completion order (threads, shards).
+//
+// Each row ends with a checksum column: the first 16 hex digits of the SHA-256 of the row before
+// it (",checksum" and the newline excluded). A complete row whose checksum does not match was
+// changed after it was written (edited by hand, damaged) and is refused with its file and line;
+// results are never made from it. A torn last line (no newline) is not checked: it is cut.
 #pragma once
 
 #include <cstdint>
@@ -46,10 +51,17 @@ std::string trialRow(const TrialRecord& r);
 // timings.csv columns after the id: planning_time, simplification_time, wall_time.
 std::string timingRow(const TrialRecord& r);
 
+// A journal as read: the records by key, and the line each one is on (the header is line 1).
+struct JournalRows {
+  std::map<std::string, TrialRecord> records;
+  std::map<std::string, int> lines;
+};
+
 class TrialJournal {
  public:
   // Opens (creating if needed) DIR/journal.csv, cuts a torn last line, reads every record.
-  // Throws std::runtime_error naming the file and line for a malformed complete line.
+  // Throws UsageError `FILE:LINE: ...` for a complete line that is malformed or fails its
+  // checksum (before anything is cut), std::runtime_error when the file is locked.
   // With `discard` the file is emptied (under the lock) instead of read: the run starts over.
   explicit TrialJournal(const std::filesystem::path& file, bool discard = false);
   ~TrialJournal();
@@ -57,19 +69,25 @@ class TrialJournal {
   TrialJournal& operator=(const TrialJournal&) = delete;
 
   const std::map<std::string, TrialRecord>& records() const { return records_; }
+  // The line of each record read when the journal was opened (appended ones are not listed).
+  const std::map<std::string, int>& lines() const { return lines_; }
   bool contains(const std::string& key) const { return records_.count(key) > 0; }
   // Appends the batch with one write() and fsync(); duplicates of recorded keys are dropped.
   void append(const std::vector<TrialRecord>& batch);
   // Discards every record (the file keeps its lock and restarts with its header).
   void clear();
 
-  // Reads a journal without opening it for writing (merge).
-  static std::map<std::string, TrialRecord> read(const std::filesystem::path& file);
+  // Reads a journal without opening it for writing (merge); throws as the constructor does.
+  static JournalRows read(const std::filesystem::path& file);
+  // True when a run (or merge) holds the journal's lock: it is writing that directory now.
+  // Takes and drops a shared lock on a read-only descriptor, so it writes nothing.
+  static bool isLocked(const std::filesystem::path& file);
 
  private:
   std::filesystem::path file_;
   int fd_ = -1;
   std::map<std::string, TrialRecord> records_;
+  std::map<std::string, int> lines_;
 };
 
 }  // namespace hb
