@@ -17,6 +17,8 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
+#include "environments/yaml_fields.hpp"  // kMaxFileBytes
 #include "experiment/result_writer.hpp"
 #include "experiment/trial.hpp"
 #include "suite/input_identity.hpp"
@@ -30,9 +32,14 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// A result directory's record (suite.yaml, shard.txt, inputs.json, ...), read as every input is
+// (core/input_file.hpp): a FIFO or a huge file planted there is refused, not waited on.
 std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return readInputFile(p.string(), kMaxFileBytes);
+  } catch (const InputFileError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // --out must be a directory we can create or use; say so with the option's name, not as a raw
@@ -45,6 +52,11 @@ void checkOutDir(const fs::path& out) {
   // An existing directory must take new files too (read-only mount, immutable, /proc/self).
   if (fs::exists(st) && ::access(out.c_str(), W_OK | X_OK) != 0)
     throw UsageError("--out: cannot write in " + out.string());
+  // A FIFO or directory planted as the journal is refused before it is sized or opened.
+  const fs::path journal = out / "journal.csv";
+  const fs::file_status js = fs::status(journal, ec);
+  if (fs::exists(js) && !fs::is_regular_file(js))
+    throw UsageError("--out: " + journal.string() + ": not a regular file");
   if (fs::exists(st)) return;
   fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   while (!fs::exists(parent, ec) && parent.has_parent_path() && parent != parent.parent_path())

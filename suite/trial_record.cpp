@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "suite/input_identity.hpp"
 
 namespace hb {
@@ -144,15 +146,32 @@ std::string timingRow(const TrialRecord& r) {
          num(r.wallTime);
 }
 
+namespace {
+
+// A journal's bytes, read as every input is (core/input_file.hpp: a regular file, never
+// blocking); "" when there is none yet.
+std::string journalText(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return "";
+  try {
+    return readInputFile(file.string(), kMaxJournalBytes);
+  } catch (const InputFileError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace
+
 JournalRows TrialJournal::read(const std::filesystem::path& file) {
   JournalRows out;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return out;
-  std::string line;
+  const std::string text = journalText(file);
   int lineNo = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t from = 0; from < text.size();) {
+    const std::size_t end = text.find('\n', from);
+    if (end == std::string::npos) break;  // no newline after it: a torn last line
+    const std::string line = text.substr(from, end - from);
+    from = end + 1;
     ++lineNo;
-    if (in.eof()) break;  // no newline after it: a torn last line
     const std::string where = file.string() + ":" + std::to_string(lineNo);
     if (lineNo == 1) {
       if (line != journalColumns()) throw UsageError(where + ": not a hybridbench trial journal");
@@ -180,8 +199,16 @@ bool TrialJournal::isLocked(const std::filesystem::path& file) {
 }
 
 TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : file_(file) {
-  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // O_RDWR | O_NONBLOCK: a FIFO planted as journal.csv opens at once (O_WRONLY would wait for a
+  // reader) and is refused by the check below; only a regular file is a journal.
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | O_NONBLOCK | O_NOCTTY, 0644);
   if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw UsageError(file.string() + ": not a regular file");
+  }
   // One writer per directory, locked before anything is read or cut: a second run on it would
   // repeat trials and could cut the first one's append as a torn tail.
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -203,8 +230,7 @@ TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : fi
   records_ = std::move(rows.records);
   lines_ = std::move(rows.lines);
   // Cut a torn tail so the next append starts on a line of its own.
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = journalText(file);
   const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (keep != text.size()) std::filesystem::resize_file(file, keep);
   if (::lseek(fd_, 0, SEEK_END) == 0) append({});  // a new journal starts with its header

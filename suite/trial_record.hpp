@@ -13,6 +13,8 @@
 // results are never made from it. A torn last line (no newline) is not checked: it is cut.
 #pragma once
 
+#include <cstddef>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -20,6 +22,9 @@
 #include <vector>
 
 namespace hb {
+
+// A journal larger than this is refused unread (1e6 trials, the suite limit, take about 250 MB).
+inline constexpr std::size_t kMaxJournalBytes = std::size_t{1} << 30;
 
 struct TrialRecord {
   std::string env, contender, family, startSet, start, noise;

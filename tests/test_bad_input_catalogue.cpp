@@ -252,6 +252,11 @@ std::vector<BadInput> probeCases() {
         b.fifos = {"rock.obj"};
         return b;
       }(),
+      {"RunJournalIsAFifo",
+       {"run", "suite.yaml", "--out", "out", "--no-progress"},
+       {{"suite.yaml", kSuite}, {"map.yaml", kMap}, {"out/keep", ""}},
+       "journal.csv: not a regular file",
+       {"out/journal.csv"}},
       // ---- YAML that would hold the machine ----
       badMapText("MapNulByte", edited(kMap, "name: m", nul), "control character 0x00"),
       badMapText("MapCrOnlyLineEnds", replacedAll(kMap, '\n', '\r'), "CR alone"),

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "core/limits.hpp"
 #include "experiment/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
@@ -34,10 +35,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A result directory's record (suite.yaml, shard.txt, inputs.json, ...), read as every input is
+// (core/input_file.hpp): a FIFO or a huge file planted there is refused, not waited on.
 std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw UsageError(p.string() + ": cannot open");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return readInputFile(p.string(), kMaxFileBytes);
+  } catch (const InputFileError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // File errors of suites and maps are usage errors: one line, exit 2, nothing written.
