@@ -41,22 +41,22 @@ SADDLE_STYLE = dict(marker="o", mfc="white", mec="k", mew=1.4, ms=8)
 
 def _vec(v, n, path, key):
     if not (isinstance(v, list) and len(v) == n and all(is_num(x) for x in v)):
-        raise InputError(f"{path}: key '{key}' is not a list of {n} numbers")
+        raise InputError(path, f"key '{key}' is not a list of {n} numbers")
     return np.array(v, float)
 
 
 def _grid(section, key, nv, nu, path):
     rows = section.get(key)
     if not (isinstance(rows, list) and len(rows) == nv):
-        raise InputError(f"{path}: key 'section.{key}' is not {nv} rows")
+        raise InputError(path, f"key 'section.{key}' is not {nv} rows")
     out = np.full((nv, nu), np.nan)
     for j, r in enumerate(rows):
         if not (isinstance(r, list) and len(r) == nu):
-            raise InputError(f"{path}: key 'section.{key}[{j}]' is not {nu} values")
+            raise InputError(path, f"key 'section.{key}[{j}]' is not {nu} values")
         for i, v in enumerate(r):
             if v is not None:
                 if not is_num(v):
-                    raise InputError(f"{path}: key 'section.{key}[{j}][{i}]' is not a number")
+                    raise InputError(path, f"key 'section.{key}[{j}][{i}]' is not a number")
                 out[j, i] = v
     return out
 
@@ -65,11 +65,12 @@ def is_3d(raw):
     return isinstance(raw, dict) and raw.get("dimension") == 3
 
 
-def load_env3d(path):
-    """A 3-D map report (experiment/env_report3d.hpp) as a dict of arrays."""
-    e = read_json(path)
+def load_env3d(path, raw=None):
+    """A 3-D map report (experiment/env_report3d.hpp) as a dict of arrays;
+    `raw` is the file's JSON when the caller has read it already."""
+    e = read_json(path) if raw is None else raw
     if not is_3d(e):
-        raise InputError(f"{path}: not a 3-D map report (dimension != 3)")
+        raise InputError(path, "not a 3-D map report (dimension != 3)")
     b = e.get("bounds") or {}
     env = {"name": e.get("name", path.stem), "dimension": 3,
            "lo": _vec(b.get("lo"), 3, path, "bounds.lo"),
@@ -82,7 +83,7 @@ def load_env3d(path):
     for i, o in enumerate(env["obstacles"]):
         if not isinstance(o, dict) or o.get("type") not in (
                 "sphere", "box", "cylinder", "capsule", "mesh"):
-            raise InputError(f"{path}: key 'obstacles[{i}].type' is not a 3-D obstacle type")
+            raise InputError(path, f"key 'obstacles[{i}].type' is not a 3-D obstacle type")
         _vec(o.get("center"), 3, path, f"obstacles[{i}].center")
         _vec(o.get("quaternion"), 4, path, f"obstacles[{i}].quaternion")
     cps = (e.get("critical_points") or {}).get("single_barrier") or []
@@ -95,7 +96,7 @@ def load_env3d(path):
         v = np.array(s.get("v") or [], float)
         axes = s.get("axes") or []
         if len(axes) != 2 or u.size < 3 or v.size < 3:
-            raise InputError(f"{path}: key 'section' needs two axes and u, v of >= 3 values")
+            raise InputError(path, "key 'section' needs two axes and u, v of >= 3 values")
         env["section"] = {
             "origin": _vec(s.get("origin"), 3, path, "section.origin"),
             "a": _vec(axes[0], 3, path, "section.axes[0]"),

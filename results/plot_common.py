@@ -1,19 +1,25 @@
 """Helpers shared by the plotting scripts in results/ (plot_example51.py,
-plot_env.py and plot_suite.py); not a script itself.
+plot_env.py, plot_suite.py and their module plot_3d.py); not a script itself.
 
 It holds what the scripts do the same way:
 
-  - the command line: the RESULT_DIR / --dpi parser, main() with its one-line
-    "PROG: error: ..." report, note() for "PROG: note: ..." on stderr;
-  - input loading and validation, raising InputError with a message that
-    names the file (and key): CSV headers and all-numeric CSVs, JSON files
-    and typed keys (need), the grid of sets.csv, the runs/<name>/ directories
-    with their arc.csv and summary.json;
-  - CSV rows read as text (read_rows) and cells parsed with errors that
-    name file, line and column (cell_float, cell_int);
+  - the command line: the RESULT_DIR / --dpi parser and main(), which runs
+    a script and turns every InputError (and every OSError) into ONE line on
+    stderr, "PROG: FILE: reason", under 200 characters, with exit status 2
+    (error_line); note() for "PROG: note: ..." on stderr, printed once the
+    run has succeeded;
+  - the one reader of input files (read_text: missing, dangling symlink, a
+    directory, unreadable, not UTF-8, NUL bytes), and on top of it CSV files
+    with their header and rows (read_csv, read_rows, read_numeric_csv, cells
+    parsed by cell_float / cell_int naming line and column), JSON files
+    (read_json: no NaN, no Infinity) and typed keys (need), the grid of
+    sets.csv, the runs/<name>/ directories with their arc.csv and
+    summary.json; every error raises InputError(file, reason);
+  - output written under temporary names and renamed into place only when
+    the whole script succeeded (save, write_text), so that a failure leaves
+    no half-written figure or report;
   - drawing helpers: the flow / jump set colours, shading and boundaries of
-    {h <= 0}, the mode-coloured trajectory, jump rows, run styles, and
-    saving a figure.
+    {h <= 0}, the mode-coloured trajectory, jump rows, run styles.
 
 Importing it selects matplotlib's headless Agg backend, so import it before
 matplotlib.pyplot.  The scripts run on Debian's /usr/bin/python3
@@ -22,8 +28,11 @@ matplotlib.pyplot.  The scripts run on Debian's /usr/bin/python3
 
 import argparse
 import csv
+import io
 import json
 import math
+import os
+import stat
 import sys
 from pathlib import Path
 
@@ -43,107 +52,334 @@ ARC_COLUMNS = ("t", "j", "x1", "x2", "q", "y1", "y2", "e1", "e2")
 C_COLOUR, D_COLOUR = "#3b75af", "#ef8a3c"
 C_EDGE, D_EDGE = "#1f4e79", "#b35806"
 
+ERROR_STATUS = 2  # exit status of every bad-input error
+MAX_LINE = 199    # an error line is shorter than 200 characters
+PATH_ROOM = 80    # a longer file name keeps its end: ".../suite/trials.csv"
+VALUE_ROOM = 40   # a value quoted in a reason
+# The map loader's range (environments/map_limits.hpp): coordinates within
+# +-1e6 m, sizes (radii, lengths) up to 2e6 m.
+MAX_COORDINATE, MAX_SIZE = 1e6, 2e6
+
 
 class InputError(Exception):
-    """A required input is missing or malformed; the message names the file."""
+    """A missing or malformed input: `path` names the file (or the option),
+    `reason` says what is wrong, with line and column where they apply."""
+
+    def __init__(self, path, reason):
+        super().__init__(f"{path}: {reason}")
+        self.path, self.reason = str(path), str(reason)
+
+
+# --------------------------------------------------------------------------
+# Error lines
+# --------------------------------------------------------------------------
+
+def printable(text):
+    """text on one line: newlines, control characters and undecodable bytes
+    of file names escaped."""
+    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
+
+
+def clip(text, room):
+    text = printable(text)
+    return text if len(text) <= room else text[:room - 3] + "..."
+
+
+def clip_path(path, room=PATH_ROOM):
+    text = printable(str(path))
+    return text if len(text) <= room else "..." + text[-(room - 3):]
+
+
+def shown(value, room=VALUE_ROOM):
+    """A value quoted in a reason: its repr, clipped."""
+    return clip(repr(value), room)
+
+
+def error_line(prog, exc):
+    """The one stderr line of an InputError: "PROG: FILE: reason"."""
+    return clip(f"{prog}: {clip_path(exc.path)}: {exc.reason}", MAX_LINE)
 
 
 # --------------------------------------------------------------------------
 # Command line
 # --------------------------------------------------------------------------
 
+_NOTES = []  # "PROG: note: ..." lines, printed when the script succeeds
+
+
 def note(prog, msg):
-    print(f"{prog}: note: {msg}", file=sys.stderr)
+    """A remark for stderr (a figure skipped, an optional input absent),
+    printed at the end of a successful run; a failed run prints its error
+    line alone."""
+    _NOTES.append(f"{prog}: note: {msg}")
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse, with its errors on one line (not usage + error) and exit 2."""
+
+    def error(self, message):
+        self.exit(ERROR_STATUS, clip(f"{self.prog}: {message}", MAX_LINE) + "\n")
+
+
+def dpi_value(text):
+    try:
+        dpi = int(text, 10)
+    except ValueError:
+        dpi = 0
+    if not 10 <= dpi <= 1200:
+        raise argparse.ArgumentTypeError(f"must be an integer in 10..1200, got {shown(text)}")
+    return dpi
 
 
 def make_parser(prog, description, epilog, dir_help):
     """Parser for `PROG [--dpi DPI] RESULT_DIR`."""
-    p = argparse.ArgumentParser(prog=prog, description=description, epilog=epilog)
+    p = Parser(prog=prog, description=description, epilog=epilog)
     p.add_argument("result_dir", metavar="RESULT_DIR", type=Path, help=dir_help)
-    p.add_argument("--dpi", type=int, default=150, help="PNG resolution (default 150)")
+    p.add_argument("--dpi", type=dpi_value, default=150,
+                   help="PNG resolution, 10..1200 (default 150)")
     return p
 
 
-def main(prog, parse_args, run, argv=None, status=1, prefix="error: "):
-    """Parse, run, and report an InputError as one line on stderr,
-    "PROG: PREFIX<message>", returning `status` (plot_suite.py uses exit 2
-    and no prefix, so that its line reads "plot_suite: FILE: reason")."""
+def main(prog, parse_args, run, argv=None):
+    """Parse and run; the outputs written by run() are renamed into place
+    when it returns.  An InputError, or an OSError (an unwritable figures/,
+    a full disk), is reported as one line on stderr, "PROG: FILE: reason",
+    with exit status 2; other exceptions (bugs) keep their traceback.
+    Either way the temporary files are removed."""
     args = parse_args(argv)
     try:
         run(args)
-    except InputError as exc:
-        print(f"{prog}: {prefix}{exc}", file=sys.stderr)
-        return status
+        _commit()
+        for line in _NOTES:
+            print(line, file=sys.stderr)
+    except (InputError, OSError) as exc:
+        _discard()
+        if isinstance(exc, OSError):
+            exc = InputError(exc.filename or args.result_dir, exc.strerror or str(exc))
+        print(error_line(prog, exc), file=sys.stderr)
+        return ERROR_STATUS
+    except BaseException:
+        _discard()
+        raise
     return 0
 
 
 def check_result_dir(result_dir):
+    if not os.path.lexists(result_dir):
+        raise InputError(result_dir, "missing")
     if not result_dir.is_dir():
-        raise InputError(f"{result_dir}: not a directory")
+        raise InputError(result_dir, "not a directory")
 
 
 def figures_dir(result_dir):
     """RESULT_DIR/figures/, created if needed."""
     out_dir = result_dir / "figures"
+    if os.path.lexists(out_dir) and not out_dir.is_dir():
+        raise InputError(out_dir, "exists and is not a directory")
     out_dir.mkdir(exist_ok=True)
     return out_dir
 
 
 # --------------------------------------------------------------------------
-# Input loading and validation
+# Output: temporary files, renamed into place at the end
 # --------------------------------------------------------------------------
 
-def read_header(path, columns=()):
-    """The CSV's column names, checked to include `columns`."""
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
-    with path.open(newline="") as f:
-        header = next(csv.reader(f), None)
-    if not header:
-        raise InputError(f"{path}: empty file")
-    header = [h.strip() for h in header]
-    missing = [c for c in columns if c not in header]
-    if missing:
-        raise InputError(f"{path}: header lacks column(s) {', '.join(missing)}")
-    return header
+_PENDING = []  # (temporary file, final file) of this run
 
 
-def read_numeric_csv(path, columns):
-    """All-numeric CSV -> {column: float array}; extra columns are ignored.
-    'inf' / '-inf' / 'nan' are accepted (sets.csv uses them)."""
-    header = read_header(path, columns)
+def _staged(path):
+    """A temporary name next to path, renamed to path when the script succeeds."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    _PENDING.append((tmp, path))
+    return tmp
+
+
+def _commit():
+    for tmp, path in _PENDING:
+        os.replace(tmp, path)
+        print(f"wrote {path}")
+    _PENDING.clear()
+
+
+def _discard():
+    for tmp, _ in _PENDING:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+    _PENDING.clear()
+
+
+def write_text(path, text):
+    """Write a text output (UTF-8), renamed into place at the end."""
+    _staged(path).write_text(text, encoding="utf-8")
+
+
+# --------------------------------------------------------------------------
+# Input: the one reader, CSV and JSON on top of it
+# --------------------------------------------------------------------------
+
+def present(path):
+    """Whether an optional input is there (a dangling symlink is, and then
+    fails to read, rather than passing for an absent file)."""
+    return os.path.lexists(path)
+
+
+def read_text(path):
+    """The whole file as text; InputError when it is missing, a dangling
+    symlink, a directory or not a regular file, unreadable, not UTF-8, or
+    holds a NUL byte."""
     try:
-        # loadtxt (C parser in numpy >= 1.23) because arcs can be long.
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2,
-                          usecols=[header.index(c) for c in columns])
-    except ValueError as exc:
-        raise InputError(f"{path}: malformed numeric data ({exc})") from None
-    if data.shape[0] == 0:
-        raise InputError(f"{path}: no data rows")
-    return {c: data[:, i] for i, c in enumerate(columns)}
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise InputError(path, "dangling symlink" if os.path.islink(path)
+                         else "missing") from None
+    except OSError as exc:
+        raise InputError(path, f"cannot read ({exc.strerror})") from None
+    if stat.S_ISDIR(mode):
+        raise InputError(path, "is a directory, not a file")
+    if not stat.S_ISREG(mode):
+        raise InputError(path, "not a regular file")
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise InputError(path, f"cannot read ({exc.strerror})") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise InputError(path, f"line {line}: not UTF-8 (byte 0x{data[exc.start]:02x})") \
+            from None
+    if "\0" in text:
+        line = text.count("\n", 0, text.index("\0")) + 1
+        raise InputError(path, f"line {line}: NUL byte (a binary file?)")
+    return text
+
+
+def read_csv(path, columns=()):
+    """A CSV file whose header holds `columns` -> (header, [(line number,
+    fields)]), every row with as many fields as the header; blank lines are
+    skipped.  Cells stay text: parse them with cell_float / cell_int."""
+    reader = csv.reader(io.StringIO(read_text(path), newline=""))
+    try:
+        header = next(reader, None)
+        if header is None:
+            raise InputError(path, "empty file")
+        header = [h.strip() for h in header]
+        if not any(header):
+            raise InputError(path, "line 1: empty header")
+        missing = [c for c in columns if c not in header]
+        if missing:
+            plural = "s" if len(missing) > 1 else ""
+            more = f" and {len(missing) - 4} more" if len(missing) > 4 else ""
+            raise InputError(path, f"line 1: header lacks column{plural} "
+                             f"{', '.join(missing[:4])}{more}")
+        twice = [c for c in columns if header.count(c) > 1]
+        if twice:
+            raise InputError(path, f"line 1: header has column {shown(twice[0])} twice")
+        rows = []
+        for fields in reader:
+            if not fields:
+                continue  # a blank line (e.g. a trailing one) is no row
+            if len(fields) != len(header):
+                raise InputError(path, f"line {reader.line_num}: {len(fields)} fields, "
+                                 f"header has {len(header)}")
+            rows.append((reader.line_num, fields))
+    except csv.Error as exc:
+        raise InputError(path, f"line {reader.line_num}: malformed CSV ({exc})") from None
+    return header, rows
+
+
+def read_rows(path, columns):
+    """CSV with a header containing `columns` -> [(line number, {column:
+    text})] (see read_csv)."""
+    header, rows = read_csv(path, columns)
+    return [(n, dict(zip(header, fields))) for n, fields in rows]
+
+
+def read_numeric_csv(path, columns, optional=(), finite=()):
+    """Numeric CSV -> {column: float array} of `columns` and of those of
+    `optional` the header has; other columns are ignored.  'inf' / '-inf' /
+    'nan' are accepted (sets.csv uses them) except in the `finite` columns.
+    Key "line" holds each row's line number, for messages (row_error)."""
+    header, rows = read_csv(path, columns)
+    if not rows:
+        raise InputError(path, "no data rows")
+    out = {"line": np.array([n for n, _ in rows])}
+    for col in list(columns) + [c for c in optional if c in header]:
+        i = header.index(col)
+        try:
+            out[col] = np.array([float(fields[i]) for _, fields in rows])
+        except ValueError:
+            for n, fields in rows:
+                try:
+                    float(fields[i])
+                except ValueError:
+                    raise InputError(path, f"line {n}: column '{col}': malformed number "
+                                     f"{shown(fields[i].strip())}") from None
+    for col in finite:
+        row_error(path, out, ~np.isfinite(out[col]), f"column '{col}': non-finite value")
+    return out
+
+
+def row_error(path, table, bad, reason):
+    """InputError naming the first row of read_numeric_csv's `table` where
+    the boolean array `bad` holds, if any."""
+    if np.any(bad):
+        raise InputError(path, f"line {table['line'][np.argmax(bad)]}: {reason}")
+
+
+def _json_constant(name):
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def _json_float(text):
+    val = float(text)
+    if not math.isfinite(val):
+        raise ValueError(f"number {clip(text, VALUE_ROOM)} is out of range")
+    return val
+
+
+def _json_int(text):
+    if len(text) > 300:
+        raise ValueError(f"integer {clip(text, VALUE_ROOM)} is out of range")
+    return int(text)
 
 
 def read_json(path):
-    if not path.is_file():
-        raise InputError(f"{path}: missing")
+    """A JSON file, every number in it finite (no NaN, no Infinity)."""
+    text = read_text(path)
     try:
-        with path.open() as f:
-            return json.load(f)
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: malformed JSON ({exc})") from None
+        return json.loads(text, parse_constant=_json_constant, parse_float=_json_float,
+                          parse_int=_json_int)
+    except json.JSONDecodeError as exc:
+        raise InputError(path, f"line {exc.lineno}, column {exc.colno}: malformed JSON "
+                         f"({exc.msg})") from None
+    except ValueError as exc:
+        raise InputError(path, f"malformed JSON ({exc})") from None
+    except RecursionError:
+        raise InputError(path, "malformed JSON (nested too deeply)") from None
 
 
 def is_num(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
+def is_coordinate(v):
+    return is_num(v) and abs(v) <= MAX_COORDINATE
+
+
+def is_size(v):
+    return is_num(v) and 0 < v <= MAX_SIZE
+
+
 def is_point(v):
-    return (isinstance(v, list) and len(v) == 2 and all(is_num(c) for c in v)
-            and all(math.isfinite(c) for c in v))
+    return isinstance(v, list) and len(v) == 2 and all(is_coordinate(c) for c in v)
 
 
 KINDS = {  # kind name for need() -> check of the value
     "num": is_num,
+    "size": is_size,
     "str": lambda v: isinstance(v, str),
     "bool": lambda v: isinstance(v, bool),
     "dict": lambda v: isinstance(v, dict),
@@ -159,107 +395,89 @@ def need(obj, key, kind, path, where=""):
     """Fetch obj[key] and check it is of `kind` (a key of KINDS), so errors
     name file and key; `where` prefixes the key in messages ('bounds.')."""
     label = f"{where}{key}"
-    if not isinstance(obj, dict) or key not in obj:
-        raise InputError(f"{path}: missing key '{label}'")
+    if not isinstance(obj, dict):
+        raise InputError(path, f"key '{where.rstrip('.') or '(top)'}' is not an object")
+    if key not in obj:
+        raise InputError(path, f"missing key '{label}'")
     val = obj[key]
     if not KINDS[kind](val):
-        shown = repr(val)
-        if len(shown) > 60:
-            shown = shown[:57] + "..."
-        raise InputError(f"{path}: key '{label}' has bad value {shown}")
+        raise InputError(path, f"key '{label}' has bad value {shown(val)}")
     return val
-
-
-def read_rows(path, columns):
-    """CSV with a header containing `columns` -> [(line number, {column:
-    text})], every row checked to have as many fields as the header.  Cells
-    stay text: parse them with cell_float / cell_int, which name the line."""
-    header = read_header(path, columns)
-    rows = []
-    with path.open(newline="") as f:
-        reader = csv.reader(f)
-        next(reader)
-        for lineno, fields in enumerate(reader, start=2):
-            if not fields:
-                continue  # a blank line (e.g. a trailing one) is no row
-            if len(fields) != len(header):
-                raise InputError(f"{path}: line {lineno}: {len(fields)} fields, "
-                                 f"header has {len(header)}")
-            rows.append((lineno, dict(zip(header, fields))))
-    return rows
 
 
 def _cell(row, col, path, lineno, optional):
     text = row[col].strip()
     if not text and not optional:
-        raise InputError(f"{path}: line {lineno}: column '{col}' is empty")
+        raise InputError(path, f"line {lineno}: column '{col}' is empty")
     return text
 
 
-def cell_float(row, col, path, lineno, optional=False, finite=True, minimum=None):
+def cell_float(row, col, path, lineno, optional=False, finite=True, minimum=None,
+               maximum=None):
     """Cell as a float (None when empty and `optional`); InputError naming
     file, line and column when it is not a number, not finite (if
-    `finite`) or below `minimum`."""
+    `finite`), below `minimum` or above `maximum`."""
     text = _cell(row, col, path, lineno, optional)
     if not text:
         return None
     try:
         val = float(text)
     except ValueError:
-        raise InputError(f"{path}: line {lineno}: column '{col}': malformed "
-                         f"number {text!r}") from None
+        raise InputError(path, f"line {lineno}: column '{col}': malformed number "
+                         f"{shown(text)}") from None
     if finite and not math.isfinite(val):
-        raise InputError(f"{path}: line {lineno}: column '{col}': non-finite "
-                         f"value {text!r}")
+        raise InputError(path, f"line {lineno}: column '{col}': non-finite value "
+                         f"{shown(text)}")
     if minimum is not None and val < minimum:
-        raise InputError(f"{path}: line {lineno}: column '{col}': {text} is "
+        raise InputError(path, f"line {lineno}: column '{col}': {clip(text, VALUE_ROOM)} is "
                          f"below {minimum:g}")
+    if maximum is not None and val > maximum:
+        raise InputError(path, f"line {lineno}: column '{col}': {clip(text, VALUE_ROOM)} is "
+                         f"above {maximum:g}")
     return val
 
 
 def cell_int(row, col, path, lineno, optional=False, minimum=None):
-    """Cell as an int (decimal digits only; None when empty and `optional`)."""
+    """Cell as an int (ASCII decimal digits, an optional minus sign; None
+    when empty and `optional`)."""
     text = _cell(row, col, path, lineno, optional)
     if not text:
         return None
-    try:
-        val = int(text, 10)
-    except ValueError:
-        raise InputError(f"{path}: line {lineno}: column '{col}': malformed "
-                         f"integer {text!r}") from None
+    digits = text[1:] if text.startswith("-") else text
+    if not (digits.isascii() and digits.isdigit() and len(digits) <= 30):
+        raise InputError(path, f"line {lineno}: column '{col}': malformed integer "
+                         f"{shown(text)}")
+    val = int(text)
     if minimum is not None and val < minimum:
-        raise InputError(f"{path}: line {lineno}: column '{col}': {text} is "
-                         f"below {minimum}")
+        raise InputError(path, f"line {lineno}: column '{col}': {text} is below {minimum}")
     return val
 
 
 def load_sets(path, columns):
     """sets.csv (with `columns`) -> dict of 2-D arrays indexed [x2, x1]."""
-    t = read_numeric_csv(path, columns)
-    if not np.all(np.isfinite(t["x1"]) & np.isfinite(t["x2"])):
-        raise InputError(f"{path}: non-finite grid coordinates")
+    t = read_numeric_csv(path, columns, finite=("x1", "x2"))
     x1u, x2u = np.unique(t["x1"]), np.unique(t["x2"])
     if x1u.size < 2 or x2u.size < 2 or x1u.size * x2u.size != t["x1"].size:
-        raise InputError(f"{path}: rows do not form a full regular grid "
+        raise InputError(path, "rows do not form a full regular grid "
                          f"({x1u.size} x1 values x {x2u.size} x2 values, "
                          f"{t['x1'].size} rows)")
     # Sort instead of trusting the row order (documented as x2 outer, x1
     # inner); then verify every grid node appears exactly once.
     order = np.lexsort((t["x1"], t["x2"]))
-    grid = {k: v[order].reshape(x2u.size, x1u.size) for k, v in t.items()}
+    grid = {k: t[k][order].reshape(x2u.size, x1u.size) for k in columns}
     if not (np.all(grid["x1"] == x1u[None, :]) and
             np.all(grid["x2"] == x2u[:, None])):
-        raise InputError(f"{path}: grid has duplicated or missing nodes")
+        raise InputError(path, "grid has duplicated or missing nodes")
     return grid
 
 
-def load_arc(path):
-    """arc.csv of one run: q in MODES (as int), j never decreasing."""
-    arc = read_numeric_csv(path, ARC_COLUMNS)
-    if not np.all(np.isin(arc["q"], MODES)):
-        raise InputError(f"{path}: column q has values outside {{1, 2}}")
-    if np.any(np.diff(arc["j"]) < 0):
-        raise InputError(f"{path}: jump counter j decreases")
+def load_arc(path, finite=("t", "j")):
+    """arc.csv of one run: q in MODES (as int), j never decreasing, the
+    `finite` columns finite."""
+    arc = read_numeric_csv(path, ARC_COLUMNS, finite=finite)
+    row_error(path, arc, ~np.isin(arc["q"], MODES), "column 'q': not 1 or 2")
+    row_error(path, arc, np.diff(arc["j"], prepend=arc["j"][0]) < 0,
+              "column 'j': the jump counter decreases")
     arc["q"] = arc["q"].astype(int)
     return arc
 
@@ -334,9 +552,10 @@ def run_styles(n, colours):
 
 
 def save(fig, out_dir, name, dpi, metadata=None):
-    """Write out_dir/name; metadata={'Software': None} drops the matplotlib
-    version from the PNG, so that the bytes depend on the data alone."""
+    """Write out_dir/name (renamed into place when the script succeeds);
+    metadata={'Software': None} drops the matplotlib version from the PNG,
+    so that the bytes depend on the data alone."""
     path = out_dir / name
-    fig.savefig(path, dpi=dpi, bbox_inches="tight", metadata=metadata)
+    fig.savefig(_staged(path), format=path.suffix.lstrip("."), dpi=dpi, bbox_inches="tight",
+                metadata=metadata)
     plt.close(fig)
-    print(f"wrote {path}")

@@ -35,7 +35,7 @@ import plot_3d  # noqa: E402  (3-D maps: their view and section)
 from plot_common import (  # noqa: E402
     C_COLOUR, C_EDGE, D_COLOUR, D_EDGE, MODES, InputError, check_result_dir,
     figures_dir, is_num, jump_rows, load_runs, load_sets, load_summary,
-    make_parser, mode_coloured_path, need, read_json, run_styles, save)
+    make_parser, mode_coloured_path, need, present, read_json, run_styles, save, shown)
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -82,27 +82,31 @@ def note(msg):
 # Input loading and validation (the generic part is in plot_common)
 # --------------------------------------------------------------------------
 
+def optional_list(obj, key, path):
+    """obj[key] as a list; [] when absent or null."""
+    if obj.get(key) is None:
+        return []
+    return need(obj, key, "list", path)
+
+
 def load_obstacle(o, path, where):
     kind = need(o, "type", "str", path, where)
     shape = {"name": o.get("name", "?") if isinstance(o.get("name"), str) else "?",
              "type": kind}
     if kind == "circle":
         shape["center"] = need(o, "center", "point", path, where)
-        r = need(o, "radius", "num", path, where)
-        if not r > 0:
-            raise InputError(f"{path}: key '{where}radius' must be > 0, got {r!r}")
-        shape["radius"] = float(r)
+        shape["radius"] = float(need(o, "radius", "size", path, where))
     elif kind in ("box", "polygon"):
         shape["outline"] = np.array(need(o, "outline", "outline", path, where), float)
     else:
-        raise InputError(f"{path}: key '{where}type' has unknown obstacle type {kind!r}")
+        raise InputError(path, f"key '{where}type' has unknown obstacle type {shown(kind)}")
     return shape
 
 
 def load_critical_point(c, path, where):
     kind = need(c, "kind", "str", path, where)
     if kind not in CP_KINDS:
-        raise InputError(f"{path}: key '{where}kind' has unknown kind {kind!r}")
+        raise InputError(path, f"key '{where}kind' has unknown kind {shown(kind)}")
     cp = {"kind": kind, "position": need(c, "position", "point", path, where)}
     for key in ("stable_direction", "unstable_direction"):
         if key in c:  # optional: only used for the arrows of figure 4
@@ -112,27 +116,30 @@ def load_critical_point(c, path, where):
     return cp
 
 
-def load_env(path):
-    e = read_json(path)
+def load_env(path, raw=None):
+    """env.json (check-env --json) of a 2-D map; `raw` is the file's JSON
+    when the caller has read it already."""
+    e = read_json(path) if raw is None else raw
     if not isinstance(e, dict):
-        raise InputError(f"{path}: expected a JSON object")
+        raise InputError(path, "expected a JSON object")
     bounds = need(e, "bounds", "dict", path)
     lo = need(bounds, "lo", "point", path, "bounds.")
     hi = need(bounds, "hi", "point", path, "bounds.")
     if not (hi[0] > lo[0] and hi[1] > lo[1]):
-        raise InputError(f"{path}: key 'bounds' is empty ({lo} to {hi})")
+        raise InputError(path, f"key 'bounds' is empty ({lo} to {hi})")
     env = {"name": e.get("name") if isinstance(e.get("name"), str) else path.parent.name,
            "file": e.get("file") if isinstance(e.get("file"), str) else "",
            "lo": lo, "hi": hi,
            "target": need(e, "target", "point", path),
-           "targets": [need({"t": t}, "t", "point", path, "targets.")
-                       for t in (e.get("targets") or [])],
-           "vehicle_radius": float(e.get("vehicle_radius") or 0.0)
-           if is_num(e.get("vehicle_radius", 0.0)) else 0.0}
+           "targets": [need({str(i): t}, str(i), "point", path, "targets.")
+                       for i, t in enumerate(optional_list(e, "targets", path))],
+           "vehicle_radius": 0.0}
+    if e.get("vehicle_radius"):
+        env["vehicle_radius"] = float(need(e, "vehicle_radius", "size", path))
     env["obstacles"] = [load_obstacle(o, path, f"obstacles[{i}].")
                         for i, o in enumerate(need(e, "obstacles", "list", path))]
     env["starts"] = []
-    for i, s in enumerate(e.get("starts") or []):
+    for i, s in enumerate(optional_list(e, "starts", path)):
         where = f"starts[{i}]."
         env["starts"].append({"name": need(s, "name", "str", path, where),
                               "position": need(s, "position", "point", path, where)})
@@ -141,18 +148,18 @@ def load_env(path):
     for q in MODES:
         items = wedges.get(str(q), [])
         if not isinstance(items, list):
-            raise InputError(f"{path}: key 'wedges.{q}' has bad value (not a list)")
+            raise InputError(path, f"key 'wedges.{q}' has bad value (not a list)")
         env["wedges"][q] = [np.array(need(w, "outline", "outline", path,
                                           f"wedges.{q}[{i}]."), float)
                             for i, w in enumerate(items)]
     cps = e.get("critical_points") or {}
     if not isinstance(cps, dict):
-        raise InputError(f"{path}: key 'critical_points' has bad value (not an object)")
+        raise InputError(path, "key 'critical_points' has bad value (not an object)")
     env["critical_points"] = {}
     for key in ("single_barrier", "V_1", "V_2"):
         items = cps.get(key, [])
         if not isinstance(items, list):
-            raise InputError(f"{path}: key 'critical_points.{key}' is not a list")
+            raise InputError(path, f"key 'critical_points.{key}' is not a list")
         env["critical_points"][key] = [
             load_critical_point(c, path, f"critical_points.{key}[{i}].")
             for i, c in enumerate(items)]
@@ -160,16 +167,13 @@ def load_env(path):
     env["valid"] = need(hybrid, "valid", "bool", path, "hybrid.")
     reasons = hybrid.get("reasons", [])
     if not isinstance(reasons, list):
-        raise InputError(f"{path}: key 'hybrid.reasons' is not a list")
+        raise InputError(path, "key 'hybrid.reasons' is not a list")
     env["reasons"] = [str(r) for r in reasons]
     return env
 
 
 def load_arc(path):
-    arc = plot_common.load_arc(path)
-    if not np.all(np.isfinite(arc["x1"]) & np.isfinite(arc["x2"])):
-        raise InputError(f"{path}: non-finite state x1/x2")
-    return arc
+    return plot_common.load_arc(path, finite=("t", "j", "x1", "x2"))
 
 
 def load_run(run_dir):
@@ -971,35 +975,32 @@ def plot_map(env, out_dir, dpi):
 # --------------------------------------------------------------------------
 
 def parse_args(argv):
-    p = make_parser(
+    return make_parser(
         PROG,
         description="Plot Example 5.2's Figures 4 and 5 and a map of the "
                     "environment from a result directory into RESULT_DIR/figures/.",
         epilog="Required: env.json (hybridbench check-env --json). Optional: "
                "sets.csv (hybridbench sets), runs/<name>/{arc.csv,summary.json}.",
-        dir_help="directory with env.json (and sets.csv, runs/)")
-    args = p.parse_args(argv)
-    if args.dpi <= 0:
-        p.error("--dpi must be positive")
-    return args
+        dir_help="directory with env.json (and sets.csv, runs/)").parse_args(argv)
 
 
 def run(args):
     result_dir = args.result_dir
     check_result_dir(result_dir)
     # A 3-D map (check-env's JSON has dimension 3): its 3-D view and section (plot_3d.py).
-    if plot_3d.is_3d(read_json(result_dir / "env.json")):
-        env = plot_3d.load_env3d(result_dir / "env.json")
+    raw = read_json(result_dir / "env.json")
+    if plot_3d.is_3d(raw):
+        env = plot_3d.load_env3d(result_dir / "env.json", raw)
         plot_3d.plot_map3d(env, figures_dir(result_dir), args.dpi)
         return
-    # Load everything before drawing so a malformed input fails fast and
-    # leaves no half-written figure set behind.
-    env = load_env(result_dir / "env.json")
+    # Load everything before drawing so a malformed input fails fast (and
+    # plot_common.main renames the figures into place only when all are drawn).
+    env = load_env(result_dir / "env.json", raw)
     sets_path = result_dir / "sets.csv"
-    grid = load_sets(sets_path, SETS_COLUMNS) if sets_path.exists() else None
+    grid = load_sets(sets_path, SETS_COLUMNS) if present(sets_path) else None
+    runs = load_runs(result_dir, load_run)
     if grid is None:
         note(f"{sets_path} absent: no level sets or C/D shading")
-    runs = load_runs(result_dir, load_run)
     out_dir = figures_dir(result_dir)
     plot_figure4(env, grid, runs, out_dir, args.dpi)
     plot_figure5(env, grid, runs, out_dir, args.dpi)

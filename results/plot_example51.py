@@ -16,7 +16,6 @@ optional (the figures that need them are skipped with a note on stderr).
 Must run on Debian's /usr/bin/python3 (matplotlib 3.6, numpy).
 """
 
-import csv
 import math
 import sys
 import textwrap
@@ -28,9 +27,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
 from plot_common import (  # noqa: E402
     C_COLOUR, C_EDGE, D_COLOUR, D_EDGE, MODES, InputError, boundary,
-    check_result_dir, figures_dir, jump_rows, load_runs, load_sets,
-    make_parser, mode_coloured_path, need, read_header, read_json,
-    run_styles, save, shade)
+    cell_float, cell_int, check_result_dir, figures_dir, jump_rows, load_runs,
+    load_sets, make_parser, mode_coloured_path, need, present, read_json,
+    read_rows, run_styles, save, shade)
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -79,26 +78,25 @@ def load_margins(path):
 
 
 def load_tolerance_csv(path):
-    read_header(path, TOL_COLUMNS)
     rows = []
-    with path.open(newline="") as f:
-        for lineno, r in enumerate(csv.DictReader(f), start=2):
-            try:
-                rows.append({"controller": r["controller"], "noise": r["noise"],
-                             "tau": float(r["tau"]), "eps": float(r["eps"]),
-                             "trials": int(r["trials"]),
-                             "successes": int(r["successes"])})
-            except (TypeError, ValueError):
-                raise InputError(f"{path}: malformed row at line {lineno}") from None
+    for n, r in read_rows(path, TOL_COLUMNS):
+        row = {"controller": r["controller"].strip(), "noise": r["noise"].strip(),
+               "tau": cell_float(r, "tau", path, n, minimum=0.0),
+               "eps": cell_float(r, "eps", path, n, minimum=0.0),
+               "trials": cell_int(r, "trials", path, n, minimum=1),
+               "successes": cell_int(r, "successes", path, n, minimum=0)}
+        if row["successes"] > row["trials"]:
+            raise InputError(path, f"line {n}: successes > trials")
+        rows.append(row)
     if not rows:
-        raise InputError(f"{path}: no data rows")
+        raise InputError(path, "no data rows")
     return rows
 
 
 def load_tolerance_json(path):
     data = read_json(path)
     if not isinstance(data, list):
-        raise InputError(f"{path}: expected a JSON list")
+        raise InputError(path, "expected a JSON list")
     for entry in data:
         need(entry, "controller", "str", path)
         need(entry, "noise", "str", path)
@@ -503,11 +501,11 @@ def draw_tolerance_markers(ax, groups, colours, entries):
 def load_tolerance(result_dir):
     """(groups, entries), or None when tolerance.csv is absent (optional)."""
     csv_path, json_path = result_dir / "tolerance.csv", result_dir / "tolerance.json"
-    if not csv_path.exists():
+    if not present(csv_path):
         note(f"tolerance.png skipped: {csv_path} absent")
         return None
     groups = group_tolerance(load_tolerance_csv(csv_path))
-    if not json_path.exists():
+    if not present(json_path):
         note(f"tolerance.png: {json_path} absent, no tolerance markers")
         return groups, []
     return groups, load_tolerance_json(json_path)

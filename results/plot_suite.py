@@ -36,8 +36,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import plot_common  # noqa: E402  (selects the Agg backend before pyplot)
 from plot_common import (  # noqa: E402
-    ARC_COLUMNS, InputError, read_header, cell_float, cell_int, check_result_dir,
-    figures_dir, make_parser, read_json, read_numeric_csv, read_rows)
+    ARC_COLUMNS, MAX_COORDINATE, InputError, cell_float, cell_int, check_result_dir,
+    figures_dir, make_parser, present, read_json, read_numeric_csv, read_rows, shown,
+    write_text)
 import plot_3d  # noqa: E402  (3-D maps: load_env3d, 3-D views and the section)
 from plot_3d import load_env3d  # noqa: E402
 from plot_env import (  # noqa: E402  (check-env --json loader, map drawing)
@@ -130,14 +131,14 @@ def fmt(x):
 def parse_rows(path, columns, parse, allow_empty=False):
     rows = [parse(r, path, n) for n, r in read_rows(path, columns)]
     if not rows and not allow_empty:
-        raise InputError(f"{path}: no data rows")
+        raise InputError(path, "no data rows")
     return rows
 
 
 def text_cells(r, path, n, columns):
     for col in columns:
         if not r[col].strip():
-            raise InputError(f"{path}: line {n}: column '{col}' is empty")
+            raise InputError(path, f"line {n}: column '{col}' is empty")
     return {c: r[c].strip() for c in columns}
 
 
@@ -148,10 +149,11 @@ def parse_trial(r, path, n):
     t["eps"] = cell_float(r, "eps", path, n, minimum=0.0)
     t["index"] = cell_int(r, "index", path, n, minimum=0)
     cell_int(r, "seed", path, n, minimum=0)
-    t["x0"] = (cell_float(r, "x0_1", path, n), cell_float(r, "x0_2", path, n))
+    t["x0"] = tuple(cell_float(r, c, path, n, minimum=-MAX_COORDINATE, maximum=MAX_COORDINATE)
+                    for c in ("x0_1", "x0_2"))
     t["success"] = cell_int(r, "success", path, n)
     if t["success"] not in (0, 1):
-        raise InputError(f"{path}: line {n}: column 'success' must be 0 or 1")
+        raise InputError(path, f"line {n}: column 'success' must be 0 or 1")
     for col in ("time", "path_length", "min_clearance", "plan_length"):
         t[col] = cell_float(r, col, path, n, optional=True, finite=False)
     for col in ("jumps", "plan_states", "replans", "homotopy_switches"):
@@ -166,7 +168,7 @@ def parse_summary(r, path, n):
     s["trials"] = cell_int(r, "trials", path, n, minimum=0)
     s["successes"] = cell_int(r, "successes", path, n, minimum=0)
     if s["successes"] > s["trials"]:
-        raise InputError(f"{path}: line {n}: successes > trials")
+        raise InputError(path, f"line {n}: successes > trials")
     for col in ("rate", "wilson_lo", "wilson_hi"):
         s[col] = cell_float(r, col, path, n, minimum=0.0)
     s["counts"] = {o: cell_int(r, o, path, n, minimum=0) for o in OUTCOMES}
@@ -179,8 +181,8 @@ def parse_tolerance(r, path, n):
     t = text_cells(r, path, n, ("env", "contender", "family", "start_set",
                                 "noise", "status"))
     if t["status"] not in STATUSES:
-        raise InputError(f"{path}: line {n}: column 'status': unknown status "
-                         f"{t['status']!r} (expected {', '.join(STATUSES)})")
+        raise InputError(path, f"line {n}: column 'status': unknown status "
+                         f"{shown(t['status'])} (expected {', '.join(STATUSES)})")
     t["threshold"] = cell_float(r, "threshold", path, n)
     t["eps_star"] = cell_float(r, "eps_star", path, n, minimum=0.0)
     t["eps_pass"] = cell_float(r, "eps_pass", path, n, optional=True, minimum=0.0)
@@ -193,7 +195,8 @@ def load_envs(result_dir, names):
     envs = {}
     for name in names:
         path = result_dir / "envs" / f"{name}.json"
-        envs[name] = load_env3d(path) if plot_3d.is_3d(read_json(path)) else load_env(path)
+        raw = read_json(path)
+        envs[name] = load_env3d(path, raw) if plot_3d.is_3d(raw) else load_env(path, raw)
     return envs
 
 
@@ -210,32 +213,29 @@ def contender_of(dirname, contenders):
     return dirname
 
 
-def load_arc(path):
-    """One arc: x1, x2 (rows with a non-finite state dropped: an arc that
-    ended non_finite is still drawn up to there)."""
-    arc = read_numeric_csv(path, ARC_COLUMNS)
-    ok = np.isfinite(arc["x1"]) & np.isfinite(arc["x2"])
+def load_arc(path, dimension):
+    """One arc: x1, x2 (and x3 on a 3-D map), rows with a non-finite state
+    dropped (an arc that ended non_finite is still drawn up to there); a
+    unicycle's arc also has its heading theta, drawn along the path."""
+    state = ("x1", "x2", "x3")[:dimension]
+    arc = read_numeric_csv(path, ARC_COLUMNS + state[2:], optional=("theta",))
+    ok = np.all([np.isfinite(arc[c]) for c in state], axis=0)
+    if "theta" in arc:
+        ok &= np.isfinite(arc["theta"])
     if not ok.any():
-        raise InputError(f"{path}: no row with a finite state x1, x2")
-    out = {"x1": arc["x1"][ok], "x2": arc["x2"][ok]}
-    # A 3-D map's arc (the single integrator in R^3) has x3 too.
-    if "x3" in read_header(path, ()):
-        out["x3"] = read_numeric_csv(path, ("x3",))["x3"][ok]
-    # A unicycle's arc also names its heading (arc.csv column theta): drawn along the path.
-    if "theta" in read_header(path, ()):
-        out["theta"] = read_numeric_csv(path, ("theta",))["theta"][ok]
-    return out
+        raise InputError(path, f"no row with a finite state {', '.join(state)}")
+    return {c: arc[c][ok] for c in state + ("theta",) if c in arc}
 
 
 def arc_key(path):
     """<start>__<noise>__<eps>.csv -> (start, noise, eps)."""
     parts = path.stem.split("__")
     if len(parts) != 3 or not all(parts):
-        raise InputError(f"{path}: name is not <start>__<noise>__<eps>.csv")
+        raise InputError(path, "name is not <start>__<noise>__<eps>.csv")
     try:
         eps = float(parts[2])
     except ValueError:
-        raise InputError(f"{path}: malformed eps {parts[2]!r} in the name") from None
+        raise InputError(path, f"malformed eps {shown(parts[2])} in the name") from None
     return parts[0], parts[1], eps
 
 
@@ -249,7 +249,7 @@ def load_arcs(result_dir, envs, contenders, trials):
             first[key] = t
     out = {}
     root = result_dir / "arcs"
-    for env in envs:
+    for env, env_data in envs.items():
         env_dir = root / env
         if not env_dir.is_dir():
             continue
@@ -260,7 +260,7 @@ def load_arcs(result_dir, envs, contenders, trials):
                 start_set = path.parent.name
                 start, noise, eps = arc_key(path)
                 row = match_trial(first, env, contender, start_set, start, noise, eps)
-                arc = load_arc(path)
+                arc = load_arc(path, 3 if env_data.get("dimension") == 3 else 2)
                 arc.update(contender=contender, start=start, noise=noise, eps=eps,
                            outcome=row["outcome"] if row else "unknown")
                 out.setdefault(env, []).append(arc)
@@ -279,12 +279,12 @@ def match_trial(first, env, contender, start_set, start, noise, eps):
 
 
 def load_manifest(path):
-    if not path.exists():
+    if not present(path):
         note(f"{path} absent: no run facts in the report")
         return None
     m = read_json(path)
     if not isinstance(m, dict):
-        raise InputError(f"{path}: expected a JSON object")
+        raise InputError(path, "expected a JSON object")
     return m
 
 
@@ -305,8 +305,7 @@ def load(result_dir):
     d["noises"] = ordered((r["noise"] for r in everything), NOISE_ORDER)
     d["start_sets"] = ordered((r["start_set"] for r in everything), START_SET_ORDER)
     d["envs"] = load_envs(result_dir, d["env_names"])
-    d["arcs"] = load_arcs(result_dir, d["env_names"], d["contenders"], d["trials"])
-    # Last, so that its "absent" note never precedes an error line.
+    d["arcs"] = load_arcs(result_dir, d["envs"], d["contenders"], d["trials"])
     d["manifest"] = load_manifest(result_dir / "manifest.json")
     return d
 
@@ -591,9 +590,9 @@ def plot_trajectories(env_name, d, out_dir, dpi):
                      f"({len({a['start'] for a in sel})} start(s))", fontsize=10)
     for ax in axes.flat[len(keys):]:
         ax.set_visible(False)
-    shown = {a["contender"] for a in arcs}
+    drawn = {a["contender"] for a in arcs}
     handles = [Line2D([], [], color=d["colours"].get(c, "0.3"), lw=2, label=c)
-               for c in d["contenders"] if c in shown]
+               for c in d["contenders"] if c in drawn]
     handles += [Line2D([], [], ls="", color="0.75", mec="k", label=f"end: {o}",
                        **outcome_style(o))
                 for o in ordered((a["outcome"] for a in arcs), OUTCOMES)]
@@ -864,11 +863,7 @@ def report_figures(figures):
 def write_report(d, figures, result_dir):
     lines = report_intro(d) + report_tolerance(d) + report_success(d) + \
         report_outcomes(d) + report_figures(figures)
-    path = result_dir / "report.md"
-    tmp = path.with_suffix(".md.tmp")
-    tmp.write_text("\n".join(lines).rstrip("\n") + "\n", encoding="utf-8")
-    tmp.replace(path)
-    print(f"wrote {path}")
+    write_text(result_dir / "report.md", "\n".join(lines).rstrip("\n") + "\n")
 
 
 # --------------------------------------------------------------------------
@@ -902,10 +897,8 @@ CAPTIONS = {
 
 
 def run(args):
-    if args.dpi <= 0:
-        raise InputError(f"--dpi: must be positive, got {args.dpi}")
-    # Load and check everything before drawing, so a malformed input leaves
-    # no half-written figure set behind.
+    # Load and check everything before drawing (and plot_common.main renames
+    # the outputs into place only when all are written).
     d = load(args.result_dir)
     out_dir = figures_dir(args.result_dir)
     figures = []
@@ -934,7 +927,7 @@ def parse_args(argv):
 
 
 def main(argv=None):
-    return plot_common.main(PROG, parse_args, run, argv, status=2, prefix="")
+    return plot_common.main(PROG, parse_args, run, argv)
 
 
 if __name__ == "__main__":
