@@ -29,7 +29,8 @@ from matplotlib.lines import Line2D
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: F401  (registers 3d)
 
 import plot_common
-from plot_common import C_COLOUR, D_COLOUR, C_EDGE, D_EDGE, InputError, is_num, read_json
+from plot_common import (C_COLOUR, D_COLOUR, C_EDGE, D_EDGE, MAX_COORDINATE, MAX_SIZE,
+                         InputError, is_coordinate, is_num, is_size, read_json, shown)
 
 # The section's grids mark the outside of the workspace as NaN; contour() says so once per call.
 warnings.filterwarnings("ignore", message="Warning: converting a masked element to nan.")
@@ -40,9 +41,58 @@ SADDLE_STYLE = dict(marker="o", mfc="white", mec="k", mew=1.4, ms=8)
 
 
 def _vec(v, n, path, key):
-    if not (isinstance(v, list) and len(v) == n and all(is_num(x) for x in v)):
-        raise InputError(path, f"key '{key}' is not a list of {n} numbers")
+    if not (isinstance(v, list) and len(v) == n and all(is_coordinate(x) for x in v)):
+        raise InputError(path, f"key '{key}' is not a list of {n} numbers in "
+                         f"[-{MAX_COORDINATE:g}, {MAX_COORDINATE:g}]")
     return np.array(v, float)
+
+
+def _get(obj, key, path, where, kind=dict):
+    """obj[key] (an empty `kind` when absent or null), checked to be a `kind`."""
+    v = obj.get(key)
+    if v is None:
+        return kind()
+    if not isinstance(v, kind):
+        what = "an object" if kind is dict else "a list"
+        raise InputError(path, f"key '{where}{key}' is not {what}")
+    return v
+
+
+def _size(o, key, path, where):
+    v = o.get(key)
+    if not is_size(v):
+        raise InputError(path, f"key '{where}{key}' must be a number in (0, {MAX_SIZE:g}], "
+                         f"got {shown(v)}")
+    return float(v)
+
+
+def _obstacle(o, path, where):
+    """One 3-D obstacle, with the fields draw_obstacle uses checked."""
+    if not isinstance(o, dict) or o.get("type") not in (
+            "sphere", "box", "cylinder", "capsule", "mesh"):
+        raise InputError(path, f"key '{where}type' is not a 3-D obstacle type")
+    out = {"type": o["type"], "name": o.get("name"),
+           "center": _vec(o.get("center"), 3, path, f"{where}center"),
+           "quaternion": _vec(o.get("quaternion"), 4, path, f"{where}quaternion")}
+    if not np.linalg.norm(out["quaternion"]) > 0:
+        raise InputError(path, f"key '{where}quaternion' is zero")
+    kind = o["type"]
+    if kind in ("sphere", "cylinder", "capsule"):
+        out["radius"] = _size(o, "radius", path, where)
+    if kind in ("cylinder", "capsule"):
+        out["length"] = _size(o, "length", path, where)
+    if kind == "box":
+        out["half_extents"] = _vec(o.get("half_extents"), 3, path, f"{where}half_extents")
+    if kind == "mesh":
+        verts = _get(o, "vertices", path, where, list)
+        out["vertices"] = [_vec(v, 3, path, f"{where}vertices[{i}]") for i, v in enumerate(verts)]
+        tris = _get(o, "triangles", path, where, list)
+        for i, t in enumerate(tris):
+            if not (isinstance(t, list) and len(t) == 3 and
+                    all(isinstance(k, int) and 0 <= k < len(verts) for k in t)):
+                raise InputError(path, f"key '{where}triangles[{i}]' is not 3 vertex indices")
+        out["triangles"] = tris
+    return out
 
 
 def _grid(section, key, nv, nu, path):
@@ -61,6 +111,13 @@ def _grid(section, key, nv, nu, path):
     return out
 
 
+def _axis(s, key, path):
+    v = _get(s, key, path, "section.", list)
+    if len(v) < 3 or not all(is_coordinate(x) for x in v):
+        raise InputError(path, f"key 'section.{key}' is not a list of >= 3 coordinates")
+    return np.array(v, float)
+
+
 def is_3d(raw):
     return isinstance(raw, dict) and raw.get("dimension") == 3
 
@@ -71,32 +128,40 @@ def load_env3d(path, raw=None):
     e = read_json(path) if raw is None else raw
     if not is_3d(e):
         raise InputError(path, "not a 3-D map report (dimension != 3)")
-    b = e.get("bounds") or {}
-    env = {"name": e.get("name", path.stem), "dimension": 3,
+    b = _get(e, "bounds", path, "")
+    env = {"name": e["name"] if isinstance(e.get("name"), str) else path.stem,
+           "dimension": 3,
            "lo": _vec(b.get("lo"), 3, path, "bounds.lo"),
            "hi": _vec(b.get("hi"), 3, path, "bounds.hi"),
            "target": _vec(e.get("target"), 3, path, "target"),
-           "obstacles": e.get("obstacles") or [],
-           "walls": e.get("walls") or {},
-           "hysteresis": e.get("hysteresis") or {"mu": 2.0, "lambda": 0.7},
-           "starts": [st for st in (e.get("starts") or []) if isinstance(st, dict)]}
-    for i, o in enumerate(env["obstacles"]):
-        if not isinstance(o, dict) or o.get("type") not in (
-                "sphere", "box", "cylinder", "capsule", "mesh"):
-            raise InputError(path, f"key 'obstacles[{i}].type' is not a 3-D obstacle type")
-        _vec(o.get("center"), 3, path, f"obstacles[{i}].center")
-        _vec(o.get("quaternion"), 4, path, f"obstacles[{i}].quaternion")
-    cps = (e.get("critical_points") or {}).get("single_barrier") or []
-    env["saddles"] = [_vec(c.get("position"), 3, path, "critical_points.position")
-                      for c in cps if isinstance(c, dict) and c.get("kind") == "saddle"]
+           "obstacles": [_obstacle(o, path, f"obstacles[{i}].")
+                         for i, o in enumerate(_get(e, "obstacles", path, "", list))],
+           "walls": _get(e, "walls", path, ""),
+           "starts": []}
+    if not np.all(env["hi"] > env["lo"]):
+        raise InputError(path, "key 'bounds' is empty (hi must exceed lo)")
+    hyst = _get(e, "hysteresis", path, "")
+    env["hysteresis"] = {"mu": 2.0, "lambda": 0.7}  # when the report has none
+    for k in env["hysteresis"]:
+        if k in hyst:
+            env["hysteresis"][k] = _size(hyst, k, path, "hysteresis.")
+    for i, st in enumerate(_get(e, "starts", path, "", list)):
+        if isinstance(st, dict):
+            env["starts"].append({"name": st.get("name"), "position": _vec(
+                st.get("position"), 3, path, f"starts[{i}].position")})
+    cps = _get(_get(e, "critical_points", path, ""), "single_barrier", path,
+               "critical_points.", list)
+    env["saddles"] = [_vec(c.get("position"), 3, path, f"critical_points.single_barrier[{i}]"
+                           ".position")
+                      for i, c in enumerate(cps)
+                      if isinstance(c, dict) and c.get("kind") == "saddle"]
     s = e.get("section")
     env["section"] = None
     if isinstance(s, dict):
-        u = np.array(s.get("u") or [], float)
-        v = np.array(s.get("v") or [], float)
-        axes = s.get("axes") or []
-        if len(axes) != 2 or u.size < 3 or v.size < 3:
-            raise InputError(path, "key 'section' needs two axes and u, v of >= 3 values")
+        axes = _get(s, "axes", path, "section.", list)
+        if len(axes) != 2:
+            raise InputError(path, "key 'section.axes' is not two axes")
+        u, v = _axis(s, "u", path), _axis(s, "v", path)
         env["section"] = {
             "origin": _vec(s.get("origin"), 3, path, "section.origin"),
             "a": _vec(axes[0], 3, path, "section.axes[0]"),
@@ -133,8 +198,8 @@ def draw_obstacle(ax, o, colour=OBSTACLE_FACE, alpha=0.55):
     R = rotation(np.array(o["quaternion"], float))
     kind = o["type"]
     if kind == "sphere" or kind == "capsule" or kind == "cylinder":
-        r = float(o.get("radius", 0.0))
-        half = 0.5 * float(o.get("length", 0.0))
+        r = o["radius"]
+        half = 0.5 * o.get("length", 0.0)
         th, ph = np.meshgrid(np.linspace(0, 2 * np.pi, 24), np.linspace(0, np.pi, 13))
         if kind == "sphere":
             local = np.stack([r * np.cos(th) * np.sin(ph), r * np.sin(th) * np.sin(ph),
@@ -154,9 +219,9 @@ def draw_obstacle(ax, o, colour=OBSTACLE_FACE, alpha=0.55):
         world = c + corners @ R.T
         faces = [[world[i] for i in f] for f in idx]
     else:  # mesh
-        v = np.array(o.get("vertices") or [], float).reshape(-1, 3)
+        v = np.array(o["vertices"], float).reshape(-1, 3)
         world = c + v @ R.T
-        faces = [[world[i] for i in t] for t in (o.get("triangles") or [])]
+        faces = [[world[i] for i in t] for t in o["triangles"]]
     ax.add_collection3d(Poly3DCollection(faces, facecolor=colour, edgecolor=OBSTACLE_EDGE,
                                          linewidths=0.2, alpha=alpha))
 
@@ -202,9 +267,9 @@ def plot_trajectories3d(env_name, env, arcs, keys, colours, contenders, outcome_
                     mew=0.6, **outcome_style(a["outcome"]))
         ax.set_title(f"noise {noise}, $\\varepsilon$ = {eps:g} "
                      f"({len({a['start'] for a in sel})} start(s))", fontsize=10)
-    shown = {a["contender"] for a in arcs}
+    drawn = {a["contender"] for a in arcs}
     handles = [Line2D([], [], color=colours.get(c, "0.3"), lw=2, label=c)
-               for c in contenders if c in shown]
+               for c in contenders if c in drawn]
     handles += [Line2D([], [], ls="", label="saddle of V", **SADDLE_STYLE),
                 Line2D([], [], marker="x", color="k", ls="", mew=2, label="target")]
     fig.suptitle(f"{env_name}: trajectories in 3-D of every contender from the same starts",
@@ -266,8 +331,7 @@ def plot_section3d(env_name, env, arcs, colours, contenders, out_dir, dpi, metad
     s = env["section"]
     if s is None:
         return None
-    mu = float(env["hysteresis"].get("mu", 2.0))
-    lam = float(env["hysteresis"].get("lambda", 0.7))
+    mu, lam = env["hysteresis"]["mu"], env["hysteresis"]["lambda"]
     U, W = np.meshgrid(s["u"], s["v"])
     fig, axes = plt.subplots(1, 3, figsize=(17, 5.4))
     ax = axes[0]
