@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # results/plot_suite.py on a tiny hand-written suite result directory (no binary needed):
-# every figure and report.md are written, a second run gives the same bytes, and a malformed
-# trials.csv gives one "plot_suite: FILE: reason" line on stderr and exit 2.
+# every figure and report.md are written and a second run gives the same bytes. Then bad
+# inputs, each on a fresh copy of that directory: every one must exit 2 with exactly one line
+# on stderr ("PROG: FILE: reason", under 200 characters, no traceback) and write no figure and
+# no report; a few of them go to plot_env.py and plot_example51.py, which share the reader.
 # Usage: test_plot_suite.sh [SOURCE_DIR]  (default: the repository holding this script)
 set -euo pipefail
 SRC=${1:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -98,21 +100,72 @@ md5sum "$D/report.md" "$D"/figures/*.png >"$OUT/first"
 md5sum "$D/report.md" "$D"/figures/*.png | cmp -s - "$OUT/first" ||
   { echo "second run gave different bytes"; exit 1; }
 
-# A malformed number in trials.csv: exit 2 and one line naming the file.
-sed -i '3s/,0.01,0,12,/,0.0x1,0,12,/' "$D/trials.csv"
-rc=0
-/usr/bin/python3 "$PLOT" "$D" >/dev/null 2>"$OUT/err" || rc=$?
-test "$rc" -eq 2 || { echo "malformed trials.csv: exit $rc, expected 2"; exit 1; }
-test "$(wc -l <"$OUT/err")" -eq 1 || { echo "expected one stderr line:"; cat "$OUT/err"; exit 1; }
-grep -q "^plot_suite: .*trials.csv: line 3: column 'eps': malformed number" "$OUT/err" ||
-  { echo "unexpected message:"; cat "$OUT/err"; exit 1; }
-
-# A missing column: exit 2 as well.
-cut -d, -f1-13 "$D/summary.csv" >"$OUT/s" && mv "$OUT/s" "$D/summary.csv"
-sed -i '3s/,0.0x1,0,12,/,0.01,0,12,/' "$D/trials.csv"
-rc=0
-/usr/bin/python3 "$PLOT" "$D" >/dev/null 2>"$OUT/err" || rc=$?
-test "$rc" -eq 2 || { echo "summary.csv without columns: exit $rc, expected 2"; exit 1; }
-grep -q "^plot_suite: .*summary.csv: header lacks column" "$OUT/err" ||
-  { echo "unexpected message:"; cat "$OUT/err"; exit 1; }
+# ---------------------------------------------------------------------------------------------
+# Bad inputs. GOOD is the directory above without its outputs; bad NAME SCRIPT WANT CODE copies
+# it to $C, runs the shell CODE there (it damages one input), then runs results/SCRIPT on $C.
+GOOD=$OUT/good
+cp -r "$D" "$GOOD"
+rm -rf "$GOOD/figures" "$GOOD/report.md"
+C=$OUT/case
+failures=0
+bad() {  # name, script, text the error line must contain, shell code damaging $C
+  local name=$1 script=$2 want=$3 rc=0 problem=""
+  rm -rf "$C" && mkdir -p "$(dirname "$C")" && cp -r "$GOOD" "$C"
+  (cd "$C" && eval "$4")
+  /usr/bin/python3 "$SRC/results/$script" "$C" --dpi 40 >"$OUT/out" 2>"$OUT/err" || rc=$?
+  if [ "$rc" -ne 2 ]; then problem="exit $rc, expected 2"
+  elif grep -q Traceback "$OUT/err"; then problem="a traceback"
+  elif [ "$(wc -l <"$OUT/err")" -ne 1 ]; then problem="$(wc -l <"$OUT/err") lines on stderr, expected 1"
+  elif [ "$(wc -c <"$OUT/err")" -gt 200 ]; then problem="an error line of $(($(wc -c <"$OUT/err") - 1)) bytes"
+  elif ! grep -qF -- "$want" "$OUT/err"; then problem="no '$want' in the error line"
+  elif [ -n "$(find "$C" \( -name '*.png' -o -name 'report.md' -o -name '*.tmp' \) -print)" ]; then
+    problem="output written: $(cd "$C" && find . \( -name '*.png' -o -name 'report.md' -o -name '*.tmp' \) | tr '\n' ' ')"
+  fi
+  if [ -n "$problem" ]; then
+    echo "bad input '$name': $problem; stderr:"
+    head -n 4 "$OUT/err" | cut -c1-300 | sed 's/^/  /'
+    failures=$((failures + 1))
+  fi
+}
+S=plot_suite.py
+long_header=$(for i in $(seq 1 30); do printf 'column_%02d_of_a_damaged_header,' "$i"; done)
+bad "non-UTF-8 byte in trials.csv" $S "trials.csv: line 16: not UTF-8 (byte 0xff)" \
+  "printf '\377\n' >>trials.csv"
+bad "damaged header in trials.csv" $S "trials.csv: line 1: header lacks columns id, env," \
+  "sed -i '1s/,/;/g' trials.csv"
+bad "header over 300 characters" $S "trials.csv: line 1: header lacks columns" \
+  "sed -i '1s/^.*\$/${long_header%,}/' trials.csv"
+bad "malformed number" $S "trials.csv: line 3: column 'eps': malformed number '0.0x1'" \
+  "sed -i '3s/,0.01,0,12,/,0.0x1,0,12,/' trials.csv"
+bad "missing column" $S "summary.csv: line 1: header lacks column rate" \
+  "cut -d, -f1-8,10- summary.csv >s && mv s summary.csv"
+bad "empty file" $S "trials.csv: empty file" ": >trials.csv"
+bad "NaN in a numeric column" $S "summary.csv: line 3: column 'wilson_lo': non-finite value 'nan'" \
+  "sed -i '3s/,0.21,1,/,nan,1,/' summary.csv"
+bad "a directory named trials.csv" $S "trials.csv: is a directory" \
+  "rm trials.csv && mkdir trials.csv"
+bad "missing summary.csv" $S "summary.csv: missing" "rm summary.csv"
+bad "unreadable (a dangling symlink)" $S "tolerance.csv: dangling symlink" \
+  "rm tolerance.csv && ln -s no-such-file tolerance.csv"
+bad "truncated manifest.json" $S "manifest.json: line 1, column 50: malformed JSON" \
+  "head -c 50 manifest.json >m && mv m manifest.json"
+bad "NaN in a map report" $S "envs/tiny.json: malformed JSON (NaN is not a JSON number)" \
+  "sed -i 's/\"vehicle_radius\": 0.0/\"vehicle_radius\": NaN/' envs/tiny.json"
+bad "3-D map report, radius not a number" $S "envs/tiny.json: key 'obstacles[0].radius'" \
+  "printf '%s' '{\"dimension\": 3, \"name\": \"tiny\", \"bounds\": {\"lo\": [-1, -1, -1],
+   \"hi\": [3, 1, 1]}, \"target\": [2, 0, 0], \"obstacles\": [{\"type\": \"sphere\",
+   \"center\": [1, 0, 0], \"quaternion\": [1, 0, 0, 0], \"radius\": \"x\"}]}' >envs/tiny.json"
+bad "arc with a bad number" $S "saddle0__zero__0.csv: line 3: column 'x1': malformed number" \
+  "sed -i '3s/^1,0,1.0,/1,0,1.o,/' arcs/tiny/hybrid/saddle/saddle0__zero__0.csv"
+C=$OUT/$(printf 'd%.0s' $(seq 1 120))/$(printf 'e%.0s' $(seq 1 120))
+bad "a long path, clipped" $S "e/trials.csv: line 16: not UTF-8" \
+  "printf '\377\n' >>trials.csv"
+C=$OUT/case
+bad "plot_env.py: truncated env.json" plot_env.py "env.json: line 2, column 1: malformed JSON" \
+  "printf '{\"bounds\":\n' >env.json"
+bad "plot_env.py: targets not a list" plot_env.py "env.json: key 'targets' has bad value 5" \
+  "sed 's/\"target\": \[2, 0\],/\"target\": [2, 0], \"targets\": 5,/' envs/tiny.json >env.json"
+bad "plot_example51.py: non-UTF-8 sets.csv" plot_example51.py "sets.csv: line 2: not UTF-8" \
+  "printf 'x1,x2,V1,V2,hC1,hC2,hD1,hD2\n0,0,\351\n' >sets.csv"
+[ "$failures" -eq 0 ] || { echo "$failures bad-input case(s) failed"; exit 1; }
 echo "plot_suite ok"
