@@ -88,7 +88,9 @@ foreach(hb_exe IN ITEMS hb_tests hb_allocation_tests)
   foreach(hb_suite IN LISTS hb_batch_suites)
     list(JOIN "hb_batch_${hb_suite}" ":" hb_filter)
     add_test("${hb_suite}:batch" "${${hb_exe}_EXECUTABLE}" "--gtest_filter=${hb_filter}")
-    set_tests_properties("${hb_suite}:batch" PROPERTIES LABELS unit TIMEOUT 600
+    # COST: its number of tests, so that the larger batches start before the small ones.
+    list(LENGTH "hb_batch_${hb_suite}" hb_count)
+    set_tests_properties("${hb_suite}:batch" PROPERTIES LABELS unit TIMEOUT 600 COST ${hb_count}
                          WORKING_DIRECTORY "${hb_tests_WORKING_DIRECTORY}")
     unset("hb_batch_${hb_suite}")
   endforeach()
