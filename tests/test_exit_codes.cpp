@@ -60,9 +60,11 @@ TEST(ExitCodes, CommandsWithRequiredValuesRefuseTheirAbsenceWith2) {
 }
 
 TEST(ExitCodes, CheckEnvIs0OnAUsableMapAnd3WhenTheHybridIsRefused) {
-  const std::string maps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
-  EXPECT_EQ(testing::runMeasured({"check-env", maps + "sphere_disk.yaml"}).code, 0);
-  EXPECT_EQ(testing::runMeasured({"check-env", maps + "u_trap.yaml"}).code, 3);
+  const std::string dir = std::string(HB_SOURCE_DIR);
+  EXPECT_EQ(testing::runMeasured({"check-env", dir + "/environments/maps/paper_ex52.yaml"}).code,
+            0);
+  // Two disks whose barrier supports meet: valid, but the hybrid construction is refused.
+  EXPECT_EQ(testing::runMeasured({"check-env", dir + "/tests/maps/touching_pair.yaml"}).code, 3);
 }
 
 }  // namespace

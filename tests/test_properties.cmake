@@ -55,6 +55,12 @@ if("$ENV{HB_CTEST_BATCH}" STREQUAL "1")
   set(hb_batch ON)
 endif()
 
+# The batches that take longer than their test count says (seconds under the sanitizers): a
+# fixture that builds shards, or many runs of the executable.
+set(hb_batch_costs "ResultDirectory=40" "All/BadInputCatalogue=40" "ObstacleDistance=35"
+                   "NarrowGap=26" "DistanceBetweenZeroSets=25" "Example51=22" "CliEnv=20"
+                   "Worst/InputLimits=20")
+
 set(hb_unmatched ${hb_sweeps})
 foreach(hb_exe IN ITEMS hb_tests hb_allocation_tests)
   set(hb_batch_suites "")
@@ -88,9 +94,17 @@ foreach(hb_exe IN ITEMS hb_tests hb_allocation_tests)
   foreach(hb_suite IN LISTS hb_batch_suites)
     list(JOIN "hb_batch_${hb_suite}" ":" hb_filter)
     add_test("${hb_suite}:batch" "${${hb_exe}_EXECUTABLE}" "--gtest_filter=${hb_filter}")
-    # COST: its number of tests, so that the larger batches start before the small ones.
+    # COST: a fifth of its number of tests (about their seconds under the sanitizers), so that
+    # the larger batches start before the small ones and after the long tests costed above.
     list(LENGTH "hb_batch_${hb_suite}" hb_count)
-    set_tests_properties("${hb_suite}:batch" PROPERTIES LABELS unit TIMEOUT 600 COST ${hb_count}
+    math(EXPR hb_cost "${hb_count} / 5 + 1")
+    foreach(hb_entry IN LISTS hb_batch_costs)
+      string(REGEX MATCH "^(.*)=([0-9]+)$" hb_ignored "${hb_entry}")
+      if(hb_suite STREQUAL CMAKE_MATCH_1)
+        set(hb_cost ${CMAKE_MATCH_2})
+      endif()
+    endforeach()
+    set_tests_properties("${hb_suite}:batch" PROPERTIES LABELS unit TIMEOUT 600 COST ${hb_cost}
                          WORKING_DIRECTORY "${hb_tests_WORKING_DIRECTORY}")
     unset("hb_batch_${hb_suite}")
   endforeach()

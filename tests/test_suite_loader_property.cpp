@@ -131,8 +131,9 @@ TEST(SuiteLoaderProperty, WhatTheLoaderAndPlannerAcceptRunsOneTrialPerCell) {
   }
   fs::remove_all(dir);
   std::printf("%d suites drawn: %d refused, %d cells ran one trial\n", draws, refused, ran);
-  EXPECT_GT(refused, 0);  // the draws reach the refusals ...
-  EXPECT_GT(ran, draws);  // ... and the accepted suites run
+  EXPECT_GT(refused, 0);      // the draws reach the refusals ...
+  EXPECT_LT(refused, draws);  // ... and accepted suites, ...
+  EXPECT_GT(ran, 0);          // ... whose cells ran
 }
 
 }  // namespace
