@@ -214,7 +214,7 @@ TrialJournal::TrialJournal(const std::filesystem::path& file, bool discard) : fi
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
-    throw std::runtime_error(file.string() + ": another hybridbench run is writing this directory");
+    throw UsageError(file.string() + ": another hybridbench run is writing this directory");
   }
   // Discarded unread: a journal of other inputs may be in an older format (its columns) too.
   if (discard && ::ftruncate(fd_, 0) != 0)

@@ -290,7 +290,7 @@ TEST_F(SmokeSuite, ASecondRunOnTheSameDirectoryIsRefusedWhileTheFirstRuns) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the first run finished before the second started";
-  EXPECT_NE(second.code, 0);
+  EXPECT_EQ(second.code, 2);  // bad input: a directory in use (README, "Exit codes")
   EXPECT_NE(second.err.find("another hybridbench run is writing this directory"), std::string::npos)
       << second.err;
 }
