@@ -185,10 +185,12 @@ Eigen::Quaterniond Reader3d::rotation(const MapView& view) const {
     if (!(largest > 0)) fail(axisField, "rotation axis must not be zero");
     const double maxAngle = lim::kMaxAngleDeg * std::numbers::pi / 180;
     const double angle = inRange(required(rv, "angle"), -maxAngle, maxAngle, " rad");
-    // Scaled to its largest component first: the squares of a tiny axis ([1e-160] * 3) are
-    // subnormal and its norm inexact, which left a quaternion of norm 1.0014.
-    const Vec3 unit = (axis / largest).normalized();
-    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, unit)).normalized();
+    // A tiny axis ([1e-160] * 3) is scaled to its largest component first: its squares are
+    // subnormal and its norm inexact, which left a quaternion of norm 1.0014. Other axes are
+    // normalised as given (the same bits as ever in the maps' reports).
+    const Vec3 unit =
+        axis.squaredNorm() >= 1e-200 ? axis.normalized() : Vec3((axis / largest).normalized());
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, unit));
   }
   if (q) {
     if (!q->node.IsSequence() || q->node.size() != 4)
