@@ -185,7 +185,14 @@ JournalRows TrialJournal::read(const std::filesystem::path& file) {
       throw UsageError(where + ": malformed journal line: " + e.what());
     }
     const std::string key = r.key();
-    if (out.records.emplace(key, std::move(r)).second) out.lines.emplace(key, lineNo);
+    // A run appends each trial once (a torn tail is cut before it runs again): a second row of
+    // one key was copied in by hand, and which of the two counts would be a guess.
+    if (const auto first = out.lines.find(key); first != out.lines.end()) {
+      throw UsageError(where + ": key: the trial of line " + std::to_string(first->second) +
+                       " again: " + key);
+    }
+    out.records.emplace(key, std::move(r));
+    out.lines.emplace(key, lineNo);
   }
   return out;
 }

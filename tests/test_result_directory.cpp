@@ -341,6 +341,26 @@ TEST_F(ResultDirectory, JournalRowOfAnotherShardIsRefusedOnMerge) {
   EXPECT_FALSE(fs::exists(dir_ / "merged"));
 }
 
+TEST_F(ResultDirectory, ARepeatedJournalRowIsRefusedOnResumeAndMerge) {
+  const int i = busiest();
+  const fs::path journal = shard(i) / "journal.csv";
+  append(journal, journalLines(journal).at(1) + "\n");  // line 2 again, checksum and all
+  const long line = lines(slurp(journal));
+  const auto before = snapshot(dir_);
+  for (const std::string& cmd :
+       {resume(i), "merge " + shard(0).string() + " " + shard(1).string() + " " +
+                       shard(2).string() + " --out " + (dir_ / "merged").string()}) {
+    const auto r = run(cmd);
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find(journal.string() + ":" + std::to_string(line) +
+                         ": key: the trial of line 2 again"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(changes(before, snapshot(dir_)), "") << cmd;
+  }
+}
+
 // Line 3 of the journal with its time field changed, the checksum left as it was.
 void editRow(const fs::path& journal) {
   std::vector<std::string> rows = journalLines(journal);
