@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/errors.hpp"
+
 namespace hb {
 namespace {
 
@@ -65,6 +67,14 @@ std::string readInputFile(const std::string& path, std::size_t maxBytes) {
     text.append(chunk, static_cast<std::size_t>(n));
   }
   return text;
+}
+
+std::string readInputFileOrRefuse(const std::filesystem::path& path, std::size_t maxBytes) {
+  try {
+    return readInputFile(path.string(), maxBytes);
+  } catch (const InputFileError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 bool isRegularFile(const std::string& path) {

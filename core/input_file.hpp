@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,10 @@ class InputFileError : public std::runtime_error {
 // The whole content of the regular file at `path`, of at most maxBytes bytes; InputFileError
 // otherwise.
 std::string readInputFile(const std::string& path, std::size_t maxBytes);
+
+// The same, a refusal as a UsageError ("PATH: reason", exit 2): for the files a command is given
+// or finds in a result directory.
+std::string readInputFileOrRefuse(const std::filesystem::path& path, std::size_t maxBytes);
 
 // Whether `path` names a regular file now (stat follows symlinks); false for a missing path.
 bool isRegularFile(const std::string& path);

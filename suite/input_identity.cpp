@@ -26,16 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Input files as every input is read (core/input_file.hpp); maps and meshes within the map
-// limit, the program within 2 GiB.
-std::string readFile(const fs::path& p, std::size_t maxBytes = kMaxFileBytes) {
-  try {
-    return readInputFile(p.string(), maxBytes);
-  } catch (const InputFileError& e) {
-    throw UsageError(e.what());
-  }
-}
-
 fs::path selfExecutable() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -66,16 +56,18 @@ InputIdentity identifyInputs(const SuiteSpec& spec, const fs::path& program) {
   id.files.push_back({"suite", spec.file, sha256Hex(spec.text)});
   for (const SuiteEnvironment& e : spec.environments) {
     if (e.file.empty()) continue;
-    id.files.push_back({"map " + e.name, e.file, sha256Hex(readFile(e.file))});
+    id.files.push_back(
+        {"map " + e.name, e.file, sha256Hex(readInputFileOrRefuse(e.file, kMaxFileBytes))});
     // A 3-D map's mesh files are inputs too (a mesh edited between a kill and a resume).
     if (mapDimension(e.file) != 3) continue;
     for (const ObstacleSpec3d& o : loadEnvironment3d(e.file).obstacles)
       if (o.mesh && !o.mesh->file.empty())
-        id.files.push_back(
-            {"mesh " + e.name + "/" + o.name, o.mesh->file, sha256Hex(readFile(o.mesh->file))});
+        id.files.push_back({"mesh " + e.name + "/" + o.name, o.mesh->file,
+                            sha256Hex(readInputFileOrRefuse(o.mesh->file, kMaxFileBytes))});
   }
   const fs::path exe = program.empty() ? selfExecutable() : program;
-  id.files.push_back({"program", exe.string(), sha256Hex(readFile(exe, std::size_t{1} << 31))});
+  id.files.push_back(
+      {"program", exe.string(), sha256Hex(readInputFileOrRefuse(exe, std::size_t{1} << 31))});
   return id;
 }
 

@@ -32,16 +32,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// A result directory's record (suite.yaml, shard.txt, inputs.json, ...), read as every input is
-// (core/input_file.hpp): a FIFO or a huge file planted there is refused, not waited on.
-std::string readAll(const fs::path& p) {
-  try {
-    return readInputFile(p.string(), kMaxFileBytes);
-  } catch (const InputFileError& e) {
-    throw UsageError(e.what());
-  }
-}
-
 // --out must be a directory we can create or use; say so with the option's name, not as a raw
 // filesystem error, before anything is written.
 void checkOutDir(const fs::path& out) {
@@ -71,10 +61,11 @@ void checkOutDir(const fs::path& out) {
 // What makes an existing DIR unusable for this run (empty: nothing); read-only.
 std::string changedInputs(const SuiteSpec& spec, const RunOptions& o, const InputIdentity& now) {
   const fs::path copy = o.out / "suite.yaml", inputs = o.out / "inputs.json";
-  if (fs::exists(copy) && readAll(copy) != spec.text)
+  if (fs::exists(copy) && readInputFileOrRefuse(copy, kMaxFileBytes) != spec.text)
     return "the suite file changed (" + copy.string() + " differs from " + spec.file + ")";
   if (fs::exists(inputs)) {
-    const InputIdentity was = InputIdentity::fromJson(readAll(inputs), inputs.string());
+    const InputIdentity was =
+        InputIdentity::fromJson(readInputFileOrRefuse(inputs, kMaxFileBytes), inputs.string());
     if (const auto d = was.differenceTo(now)) return *d + " since this run started";
   } else if (fs::exists(o.out / "journal.csv") && fs::file_size(o.out / "journal.csv") > 0) {
     return "it holds trials without an inputs.json (an older hybridbench): they cannot be checked";
@@ -95,8 +86,8 @@ std::unique_ptr<TrialJournal> prepareDir(const SuiteSpec& spec, const RunOptions
                      "; resume with the same inputs, use a new --out, or --on-change restart");
   const fs::path shard = o.out / "shard.txt";
   const std::string mine = std::to_string(o.shard) + "/" + std::to_string(o.shards) + "\n";
-  if (changed.empty() && fs::exists(shard) && readAll(shard) != mine) {
-    std::string theirs = readAll(shard);
+  if (changed.empty() && fs::exists(shard) && readInputFileOrRefuse(shard, kMaxFileBytes) != mine) {
+    std::string theirs = readInputFileOrRefuse(shard, kMaxFileBytes);
     theirs = theirs.substr(0, theirs.find('\n'));
     throw UsageError(o.out.string() + ": holds shard " + theirs + " of this suite, not --shard " +
                      mine.substr(0, mine.size() - 1));

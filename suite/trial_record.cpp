@@ -153,11 +153,7 @@ namespace {
 std::string journalText(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return "";
-  try {
-    return readInputFile(file.string(), kMaxJournalBytes);
-  } catch (const InputFileError& e) {
-    throw UsageError(e.what());
-  }
+  return readInputFileOrRefuse(file, kMaxJournalBytes);
 }
 
 }  // namespace

@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include "yaml_inputs.hpp"
+
 // GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
 #define HB_UNDER_ASAN 1
@@ -199,17 +201,6 @@ BadInput badSimulate(const std::string& name, std::vector<std::string> extra,
   return {name, args, {}, mentions};
 }
 
-// n nested anchors, each a list of ten aliases of the one before: 10^n nodes from n lines.
-std::string aliasChain(int n) {
-  std::string s = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
-  for (int i = 1; i < n; ++i) {
-    s += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
-    for (int k = 0; k < 10; ++k) s += (k ? ", *a" : "*a") + std::to_string(i - 1);
-    s += "]\n";
-  }
-  return s;
-}
-
 std::string replacedAll(std::string s, char from, char to) {
   std::replace(s.begin(), s.end(), from, to);
   return s;
@@ -265,7 +256,7 @@ std::vector<BadInput> probeCases() {
       badMapText("MapDeepFlowNesting", kMap + "x: " + std::string(70, '[') + std::string(70, ']'),
                  "nested deeper than 64"),
       badMapText("MapDeepBlockNesting", nestedMaps(70), "nested deeper than 64"),
-      badMapText("MapAliasChain", kMap + aliasChain(7), "aliases counted in full"),
+      badMapText("MapAliasChain", kMap + testing::aliasChain(7), "aliases counted in full"),
       badMapText("MapTooManyBrackets", kMap + "x: " + std::string(100001, '['), "'[' and '{'"),
       badMapText("MapValueTooLong", edited(kMap, "name: m", "name: " + std::string(70000, 'm')),
                  "a value longer than 65536 bytes"),
@@ -283,8 +274,8 @@ std::vector<BadInput> probeCases() {
                "not valid UTF-8"),
       badSuite("SuiteSecondDocument", "goal_radius: 0.05", "goal_radius: 0.05\n---\nname: t",
                "second YAML document"),
-      badSuite("SuiteAliasChain", "goal_radius: 0.05", "goal_radius: 0.05\n" + aliasChain(7),
-               "aliases counted in full"),
+      badSuite("SuiteAliasChain", "goal_radius: 0.05",
+               "goal_radius: 0.05\n" + testing::aliasChain(7), "aliases counted in full"),
       // ---- command-line values ----
       badSimulate("SimulateEpsEmpty", {"--eps", ""}, "--eps: empty value"),
       badSimulate("SimulateMaxSpeedEmpty", {"--max-speed", ""}, "--max-speed: empty value"),

@@ -15,6 +15,7 @@
 #include "cli_run.hpp"
 #include "environments/yaml_fields.hpp"
 #include "sanitizer_build.hpp"
+#include "yaml_inputs.hpp"
 
 namespace hb {
 namespace {
@@ -30,17 +31,6 @@ std::string fill(const std::string& head, const std::string& unit, std::size_t b
   std::string s = head;
   s.reserve(bytes);
   while (s.size() + unit.size() <= bytes) s += unit;
-  return s;
-}
-
-// n nested anchors, each a list of ten aliases of the one before: 10^n nodes from a few lines.
-std::string aliasChain(int n) {
-  std::string s = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
-  for (int i = 1; i < n; ++i) {
-    s += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
-    for (int k = 0; k < 10; ++k) s += (k ? ", *a" : "*a") + std::to_string(i - 1);
-    s += "]\n";
-  }
   return s;
 }
 
@@ -74,7 +64,7 @@ const std::vector<WorstInput>& worstInputs() {
       {"flow list of numbers", [] { return fill("x: [", "1,", kBytes); }, "values, lists and maps"},
       {"block list of numbers", [] { return fill("x:\n", "- 1\n", kBytes); },
        "values, lists and maps"},
-      {"alias chain", [] { return aliasChain(9); }, "aliases counted in full"},
+      {"alias chain", [] { return testing::aliasChain(9); }, "aliases counted in full"},
       {"one long value", [] { return fill("name: ", "x", kBytes); }, "a value longer than"},
       {"one long folded value", [] { return fill("name: x\n", "  xxxxxxxxxxxxxxxx\n", kBytes); },
        "a value longer than"},

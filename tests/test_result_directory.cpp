@@ -161,6 +161,7 @@ class ResultDirectory : public ::testing::Test {
     return "run " + suite() + " --no-progress --shard " + std::to_string(i) + "/3 --out " +
            shard(i).string();
   }
+  std::vector<std::string> resumeAndMerge(int i) const;
   testing::CliRun merge(const fs::path& out) const {
     return run("merge " + shard(0).string() + " " + shard(1).string() + " " + shard(2).string() +
                " --out " + out.string());
@@ -341,15 +342,19 @@ TEST_F(ResultDirectory, JournalRowOfAnotherShardIsRefusedOnMerge) {
   EXPECT_FALSE(fs::exists(dir_ / "merged"));
 }
 
+// The two commands that read a shard's journal: resuming shard i, and merging the three.
+std::vector<std::string> ResultDirectory::resumeAndMerge(int i) const {
+  return {resume(i), "merge " + shard(0).string() + " " + shard(1).string() + " " +
+                         shard(2).string() + " --out " + (dir_ / "merged").string()};
+}
+
 TEST_F(ResultDirectory, ARepeatedJournalRowIsRefusedOnResumeAndMerge) {
   const int i = busiest();
   const fs::path journal = shard(i) / "journal.csv";
   append(journal, journalLines(journal).at(1) + "\n");  // line 2 again, checksum and all
   const long line = lines(slurp(journal));
   const auto before = snapshot(dir_);
-  for (const std::string& cmd :
-       {resume(i), "merge " + shard(0).string() + " " + shard(1).string() + " " +
-                       shard(2).string() + " --out " + (dir_ / "merged").string()}) {
+  for (const std::string& cmd : resumeAndMerge(i)) {
     const auto r = run(cmd);
     EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
     EXPECT_EQ(lines(r.out), 1) << r.out;
@@ -378,9 +383,7 @@ TEST_F(ResultDirectory, AHandEditedJournalRowIsRefused) {
   const fs::path journal = shard(i) / "journal.csv";
   editRow(journal);
   const auto before = snapshot(dir_);
-  for (const std::string& cmd :
-       {resume(i), "merge " + shard(0).string() + " " + shard(1).string() + " " +
-                       shard(2).string() + " --out " + (dir_ / "merged").string()}) {
+  for (const std::string& cmd : resumeAndMerge(i)) {
     const auto r = run(cmd);
     EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
     EXPECT_EQ(lines(r.out), 1) << r.out;

@@ -12,13 +12,13 @@
 #include <set>
 #include <tuple>
 
+#include "bench/cli/slurm_command.hpp"
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
 #include "core/limits.hpp"
-#include "experiment/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
+#include "experiment/result_writer.hpp"
 #include "suite/input_identity.hpp"
-#include "bench/cli/slurm_command.hpp"
 #include "suite/shard_assignment.hpp"
 #include "suite/suite_results.hpp"
 #include "suite/suite_runner.hpp"
@@ -34,16 +34,6 @@ namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A result directory's record (suite.yaml, shard.txt, inputs.json, ...), read as every input is
-// (core/input_file.hpp): a FIFO or a huge file planted there is refused, not waited on.
-std::string readAll(const fs::path& p) {
-  try {
-    return readInputFile(p.string(), kMaxFileBytes);
-  } catch (const InputFileError& e) {
-    throw UsageError(e.what());
-  }
-}
 
 // File errors of suites and maps are usage errors: one line, exit 2, nothing written.
 template <class F>
@@ -109,7 +99,7 @@ struct ShardDir {
 constexpr const char* kMergedMark = "merged.txt";
 
 std::string firstLine(const fs::path& p) {
-  const std::string text = readAll(p);
+  const std::string text = readInputFileOrRefuse(p, kMaxFileBytes);
   return text.substr(0, text.find('\n'));
 }
 
@@ -122,8 +112,8 @@ ShardDir readShardDir(const std::string& d) {
     if (!fs::is_regular_file(s.dir / f))
       throw UsageError(d + ": not a suite result directory (no " + f + ")");
   std::tie(s.index, s.count) = parseShard(firstLine(s.dir / "shard.txt"));
-  s.inputs =
-      InputIdentity::fromJson(readAll(s.dir / "inputs.json"), (s.dir / "inputs.json").string());
+  s.inputs = InputIdentity::fromJson(readInputFileOrRefuse(s.dir / "inputs.json", kMaxFileBytes),
+                                     (s.dir / "inputs.json").string());
   return s;
 }
 
@@ -135,7 +125,8 @@ std::vector<ShardDir> readShardDirs(const std::vector<std::string>& dirs) {
     shards.push_back(readShardDir(d));
     const ShardDir& s = shards.back();
     const ShardDir& first = shards.front();
-    if (readAll(s.dir / "suite.yaml") != readAll(first.dir / "suite.yaml"))
+    if (readInputFileOrRefuse(s.dir / "suite.yaml", kMaxFileBytes) !=
+        readInputFileOrRefuse(first.dir / "suite.yaml", kMaxFileBytes))
       throw UsageError(d + ": holds another suite's results than " + dirs.front());
     if (s.count != first.count)
       throw UsageError(d + ": a shard of " + std::to_string(s.count) + ", not of " +
@@ -198,8 +189,8 @@ void checkMergeOutInputs(const fs::path& out, const InputIdentity& now) {
   if (!fs::exists(out / "journal.csv")) return;
   if (!fs::is_regular_file(out / "inputs.json"))
     throw UsageError("--out: " + out.string() + " holds trials of unknown inputs; use a new --out");
-  const InputIdentity was =
-      InputIdentity::fromJson(readAll(out / "inputs.json"), (out / "inputs.json").string());
+  const InputIdentity was = InputIdentity::fromJson(
+      readInputFileOrRefuse(out / "inputs.json", kMaxFileBytes), (out / "inputs.json").string());
   if (const auto diff = was.differenceTo(now))
     throw UsageError("--out: " + out.string() + " holds results of other inputs: " + *diff);
 }
@@ -303,7 +294,8 @@ Command addMerge(CLI::App& app) {
     const fs::path out = o->out;
     checkMergeOut(out, shards);
     const int count = shards.front().count;
-    const std::string text = readAll(shards.front().dir / "suite.yaml");
+    const std::string text =
+        readInputFileOrRefuse(shards.front().dir / "suite.yaml", kMaxFileBytes);
     const std::string source = firstLine(shards.front().dir / "source.txt");
     const SuiteSpec spec = asUsage([&] { return parseSuite(text, source); });
     const SuitePlan plan = asUsage([&] { return planSuite(spec); });
