@@ -35,7 +35,7 @@ std::array<ObstacleSpec3d, 2> blockingWalls3d(const std::string& name, int line,
   return out;
 }
 
-double insideHalfWidth(const DistanceField3d& body, const Eigen::Vector3d& edge,
+double insideHalfWidth(const DistanceField& body, const Eigen::Vector3d& edge,
                        const Eigen::Vector3d& k, double maxHalfWidth, double depth) {
   auto deep = [&](double s) {
     return body.clearance(edge + s * k).distance <= -depth &&

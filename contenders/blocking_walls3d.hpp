@@ -18,7 +18,7 @@
 #include <array>
 #include <string>
 
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb {
@@ -34,7 +34,7 @@ std::array<ObstacleSpec3d, 2> blockingWalls3d(const std::string& name, int line,
 // `body` (signed distance <= -depth) for every |sigma'| <= sigma, found by bisection (exact for a
 // convex body, where the condition is monotone in sigma); 0 when the edge point itself is not
 // that deep.
-double insideHalfWidth(const DistanceField3d& body, const Eigen::Vector3d& edge,
+double insideHalfWidth(const DistanceField& body, const Eigen::Vector3d& edge,
                        const Eigen::Vector3d& k, double maxHalfWidth, double depth);
 
 }  // namespace hb

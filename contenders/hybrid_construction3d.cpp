@@ -10,7 +10,7 @@
 
 #include "analysis/critical_points_nd.hpp"
 #include "contenders/blocking_walls3d.hpp"
-#include "controllers/barrier_lyapunov3d.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 #include "environments/map_limits.hpp"
 
 namespace hb {
@@ -29,7 +29,7 @@ Eigen::Vector3d point(const Vec& v) {
 }
 
 // How deep the body reaches below a along -b (bisection on the signed distance), capped.
-double depthAlong(const DistanceField3d& body, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+double depthAlong(const DistanceField& body, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                   double cap) {
   if (body.clearance(a - cap * b).distance <= 0) return cap;
   double lo = 0.0, hi = cap;
@@ -64,7 +64,7 @@ std::string formatPoint(const Vec& x) {
 }  // namespace
 
 MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
-                                 const DistanceField3dFactory& makeField) {
+                                 const DistanceFieldFactory& makeField) {
   const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);
   MapFields3d f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}};
   f.singleBarrierCritical = criticalPoints3d(env, f);
@@ -74,7 +74,7 @@ MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
   const double thickness = 1e-3 * diag;
   for (const CriticalPointNd& c : f.singleBarrierCritical) {
     if (c.kind != CriticalKind::kSaddle) continue;
-    const Clearance3d near = f.obstacles->clearance(point(c.position));
+    const Clearance near = f.obstacles->clearance(point(c.position));
     if (near.obstacle < 0) continue;
     const Eigen::Vector3d a = near.nearest;
     const Eigen::Vector3d b = (point(c.position) - a).normalized();
@@ -108,7 +108,7 @@ std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
                                               const MapFields3d& fields, int mode) {
   const auto field =
       mode < 0 ? fields.obstacles : fields.regionComplement[static_cast<std::size_t>(mode)];
-  const BarrierLyapunov3d v(env.target, field, fields.barrier);
+  const BarrierLyapunov v(env.target, field, fields.barrier);
   CriticalPointOptionsNd o;
   o.lo = vec3(env.boundsLo);
   o.hi = vec3(env.boundsHi);
@@ -187,7 +187,7 @@ std::shared_ptr<const Controller> makeHybrid3d(const EnvironmentSpec3d& env,
   validate(hysteresis);
   std::vector<std::shared_ptr<const LyapunovFunction>> v;
   for (int q = 0; q < 2; ++q)
-    v.push_back(std::make_shared<BarrierLyapunov3d>(
+    v.push_back(std::make_shared<BarrierLyapunov>(
         env.target, fields.regionComplement[static_cast<std::size_t>(q)], fields.barrier));
   return std::make_shared<HybridLyapunovController>(v, hysteresis);
 }

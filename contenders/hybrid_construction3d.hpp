@@ -1,8 +1,8 @@
 // The two-region hybrid construction of Section IV in R^3 (contenders/README.md, "3-D"): the map
 // fields with a pair of blocking walls at every saddle of the single barrier (built over any
-// DistanceField3d factory: FCL's ObstacleField3d in buildMapFields3d, closed forms in tests), the
+// DistanceField factory: FCL's ObstacleField3d in buildMapFields3d, closed forms in tests), the
 // numerical trap check of both V_q, and the two-mode HybridLyapunovController with
-// V_q = BarrierLyapunov3d on the complement of O_q. Metres, the map's world frame.
+// V_q = BarrierLyapunov on the complement of O_q. Metres, the map's world frame.
 #pragma once
 
 #include <array>
@@ -18,7 +18,7 @@
 namespace hb {
 
 // Makes the distance field of a set of obstacles for a vehicle ball of the given radius.
-using DistanceField3dFactory = std::function<std::shared_ptr<const DistanceField3d>(
+using DistanceFieldFactory = std::function<std::shared_ptr<const DistanceField>(
     std::vector<ObstacleSpec3d> obstacles, double vehicleRadius)>;
 
 // buildMapFields3d over `makeField` (map_fields3d.hpp): a single barrier width (the map's
@@ -29,7 +29,7 @@ using DistanceField3dFactory = std::function<std::shared_ptr<const DistanceField
 // r / sin(theta), r the vehicle radius: the inflated walls overlap within r / sin(theta) of their
 // edge), thickness 1e-3 workspace diagonals, length 1.2 diagonals + 3 widths.
 MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
-                                 const DistanceField3dFactory& makeField);
+                                 const DistanceFieldFactory& makeField);
 
 // Critical points of the single-barrier V (mode -1) or of V_q (mode 0, 1) in the workspace's
 // free space (resp. in O_q): findCriticalPointsNd with a 16^3 grid, 200 random seeds and an 8^3
@@ -53,7 +53,7 @@ HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec3d& env, const M
 HysteresisParameters mapHysteresis3d(const EnvironmentSpec3d& env,
                                      const HysteresisParameters& defaults);
 
-// The two-mode hybrid controller of the construction (no check): V_q = BarrierLyapunov3d on
+// The two-mode hybrid controller of the construction (no check): V_q = BarrierLyapunov on
 // fields.regionComplement[q]. Throws std::invalid_argument for impossible parameters.
 std::shared_ptr<const Controller> makeHybrid3d(const EnvironmentSpec3d& env,
                                                const MapFields3d& fields,

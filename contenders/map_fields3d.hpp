@@ -12,14 +12,14 @@
 
 #include "analysis/critical_point_nd.hpp"
 #include "controllers/barrier_lyapunov.hpp"  // Barrier
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
 struct MapFields3d {
-  std::shared_ptr<const DistanceField3d> obstacles;
-  std::array<std::shared_ptr<const DistanceField3d>, 2> regionComplement;
+  std::shared_ptr<const DistanceField> obstacles;
+  std::array<std::shared_ptr<const DistanceField>, 2> regionComplement;
   Barrier barrier;
   std::vector<CriticalPointNd> singleBarrierCritical;  // of V = 1/2|x - x_t|^2 + B(d(x))
   std::array<std::vector<ObstacleSpec3d>, 2> walls;    // W_q, one per saddle of V

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 
 #include "contenders/builtin_contenders.hpp"
-#include "controllers/barrier_lyapunov3d.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 #include "controllers/gradient_controller.hpp"
 
 namespace hb {
@@ -51,10 +51,10 @@ class SingleBarrierContender final : public ContenderType {
   // R^3: the same V over the map's 3-D obstacle field (one barrier width).
   static ContenderBuild build3d(const ContenderContext& c, const Parameters& p) {
     const MapFields3d& f = *c.fields3d;
-    auto v = std::make_shared<BarrierLyapunov3d>(c.map3d->target, f.obstacles, f.barrier);
+    auto v = std::make_shared<BarrierLyapunov>(c.map3d->target, f.obstacles, f.barrier);
     auto obstacles = f.obstacles;
     auto escape = [obstacles](const Vec& y, Vec& d) {
-      const Clearance3d k = obstacles->clearance(Eigen::Vector3d(y[0], y[1], y[2]));
+      const Clearance k = obstacles->clearance(Eigen::Vector3d(y[0], y[1], y[2]));
       d.resize(3);
       d << k.gradient.x(), k.gradient.y(), k.gradient.z();
     };

@@ -1,6 +1,6 @@
 add_library(hb_controllers
   barrier_lyapunov.cpp
-  barrier_lyapunov3d.cpp
+  
   gradient_controller.cpp
   hybrid_lyapunov_controller.cpp
   blade_hybrid_controller.cpp

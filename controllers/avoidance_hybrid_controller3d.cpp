@@ -52,7 +52,7 @@ void validate(const AvoidanceHybrid3dParameters& p) {
 }
 
 AvoidanceHybridController3d::AvoidanceHybridController3d(
-    std::shared_ptr<const DistanceField3d> field, std::vector<ObstacleSpec3d> obstacles,
+    std::shared_ptr<const DistanceField> field, std::vector<ObstacleSpec3d> obstacles,
     double vehicleRadius, const Eigen::Vector3d& target, AvoidanceHybrid3dParameters p)
     : serial_(nextSerial()),
       field_(std::move(field)),
@@ -80,7 +80,7 @@ AvoidanceHybridController3d::Geometry AvoidanceHybridController3d::geometry(
     const Eigen::Vector3d& y) const {
   const double far = 2.0 * p_.base.releaseDistance;
   Geometry g{far, Eigen::Vector3d::Zero(), 1.0, -1};
-  const Clearance3d c = field_->clearance(y);
+  const Clearance c = field_->clearance(y);
   const bool near = c.obstacle >= 0 && c.obstacle < static_cast<int>(obstacles_.size()) &&
                     c.distance < far && c.gradient.allFinite() && c.gradient.squaredNorm() > 0;
   if (!near) return g;
@@ -223,7 +223,7 @@ std::optional<std::string> avoidanceHybrid3dApplies(const EnvironmentSpec3d& env
 }
 
 std::shared_ptr<const Controller> makeAvoidanceHybrid3d(
-    const EnvironmentSpec3d& env, std::shared_ptr<const DistanceField3d> field,
+    const EnvironmentSpec3d& env, std::shared_ptr<const DistanceField> field,
     const AvoidanceHybrid3dParameters& p) {
   if (auto reason = avoidanceHybrid3dApplies(env, p)) throw std::invalid_argument(*reason);
   return std::make_shared<AvoidanceHybridController3d>(std::move(field), env.obstacles,

@@ -51,7 +51,7 @@
 
 #include "controllers/avoidance_hybrid_controller.hpp"  // AvoidanceHybridParameters
 #include "core/closed_loop.hpp"
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb {
@@ -71,7 +71,7 @@ class AvoidanceHybridController3d final : public Controller {
 
   // field: the clearance of the vehicle ball from every obstacle (its `obstacle` index must be
   // the index into `obstacles`); obstacles: spheres (their centres define the axes).
-  AvoidanceHybridController3d(std::shared_ptr<const DistanceField3d> field,
+  AvoidanceHybridController3d(std::shared_ptr<const DistanceField> field,
                               std::vector<ObstacleSpec3d> obstacles, double vehicleRadius,
                               const Eigen::Vector3d& target, AvoidanceHybrid3dParameters p);
 
@@ -101,7 +101,7 @@ class AvoidanceHybridController3d final : public Controller {
  private:
   const Geometry& cachedGeometry(const Vec& y) const;
   std::uint64_t serial_;
-  std::shared_ptr<const DistanceField3d> field_;
+  std::shared_ptr<const DistanceField> field_;
   std::vector<ObstacleSpec3d> obstacles_;
   std::vector<Eigen::Vector3d> side_;  // v_i
   std::vector<double> offset_;         // L_i tan(theta)
@@ -119,7 +119,7 @@ std::optional<std::string> avoidanceHybrid3dApplies(const EnvironmentSpec3d& env
 // The controller on a map; field: the map's obstacle field (c.fields3d->obstacles). Throws
 // std::invalid_argument for invalid parameters or with the reason where it does not apply.
 std::shared_ptr<const Controller> makeAvoidanceHybrid3d(
-    const EnvironmentSpec3d& env, std::shared_ptr<const DistanceField3d> field,
+    const EnvironmentSpec3d& env, std::shared_ptr<const DistanceField> field,
     const AvoidanceHybrid3dParameters& p);
 
 }  // namespace hb

@@ -25,39 +25,37 @@ double Barrier::derivative(double z) const {
   return (2.0 * (s - 1.0) * -std::log(s) - (s - 1.0) * (s - 1.0) / s) / w_;
 }
 
-BarrierLyapunov::BarrierLyapunov(const Eigen::Vector2d& target,
-                                 std::shared_ptr<const DistanceField> field, Barrier barrier)
+BarrierLyapunov::BarrierLyapunov(const Vec& target, std::shared_ptr<const DistanceField> field,
+                                 Barrier barrier)
     : target_(target), field_(std::move(field)), barrier_(barrier) {
   if (!field_) throw std::invalid_argument("BarrierLyapunov: no distance field");
+  n_ = field_->dimension();
+  if (target_.size() != n_)
+    throw std::invalid_argument("BarrierLyapunov: target not of the field's dimension");
 }
 
 double BarrierLyapunov::value(const Vec& x) const {
-  const Eigen::Vector2d p(x[0], x[1]);
+  const Vec p = x.head(n_);
   const Clearance c = field_->clearance(p);
   return 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
 }
 
 void BarrierLyapunov::gradient(const Vec& x, Vec& g) const {
-  const Eigen::Vector2d p(x[0], x[1]);
+  const Vec p = x.head(n_);
   const Clearance c = field_->clearance(p);
-  g.resize(2);
-  const Eigen::Vector2d grad = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
-  g << grad[0], grad[1];
+  g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
 }
 
 double BarrierLyapunov::domainClearance(const Vec& x) const {
-  return field_->clearance(Eigen::Vector2d(x[0], x[1])).distance;
+  return field_->clearance(x.head(n_)).distance;
 }
 
 double BarrierLyapunov::valueAndGradient(const Vec& x, Vec& g) const {
-  const Eigen::Vector2d p(x[0], x[1]);
+  const Vec p = x.head(n_);
   const Clearance c = field_->clearance(p);
   const double v = 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
-  if (v < std::numeric_limits<double>::infinity()) {
-    const Eigen::Vector2d grad = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
-    g.resize(2);
-    g << grad[0], grad[1];
-  }
+  if (v < std::numeric_limits<double>::infinity())
+    g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
   return v;
 }
 

@@ -3,6 +3,9 @@
 // w = 1), V = +inf where d <= 0. With d the clearance from the obstacles this is the single
 // barrier function of Example 5.2 (C^1; its gradient flow has a saddle behind each obstacle);
 // with d = d̄_q, the distance to the complement of a region O_q, it is the hybrid controller's V_q.
+// One class for every dimension: x, the target and the field's points are of the field's
+// dimension (2 on a planar map, 3 on a 3-D one; in R^3 the saddle behind a ball has a stable
+// curve and an unstable plane).
 // On a field with per-obstacle widths (environments/barrier_clearance_field.hpp: d scaled to the
 // reference width w of `barrier`) it is V = 1/2 |x - x_t|^2 + sum_i B_{w_i}(d_i), still C^1.
 // Metres; V in m^2.
@@ -41,19 +44,20 @@ struct BarrierWidths {
 
 class BarrierLyapunov final : public LyapunovFunction {
  public:
-  BarrierLyapunov(const Eigen::Vector2d& target, std::shared_ptr<const DistanceField> field,
-                  Barrier barrier);
+  // Throws std::invalid_argument without a field or with a target not of its dimension.
+  BarrierLyapunov(const Vec& target, std::shared_ptr<const DistanceField> field, Barrier barrier);
   double value(const Vec& x) const override;
   void gradient(const Vec& x, Vec& g) const override;
   double valueAndGradient(const Vec& x, Vec& g) const override;  // one distance query
   double domainClearance(const Vec& x) const override;            // d(x)
-  const Eigen::Vector2d& target() const { return target_; }
+  const Vec& target() const { return target_; }
   const DistanceField& field() const { return *field_; }
   const Barrier& barrier() const { return barrier_; }
 
  private:
-  Eigen::Vector2d target_;
+  Vec target_;
   std::shared_ptr<const DistanceField> field_;
+  int n_;  // the field's dimension
   Barrier barrier_;
 };
 

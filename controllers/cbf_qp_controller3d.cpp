@@ -112,7 +112,7 @@ CbfQp3dStep CbfQpController3d::step(const Eigen::Vector3d& y) const {
       s.outcome = CbfQpOutcome::kOverCapacity;
       return finish(s, y);
     }
-    const Clearance3d c = pieces_[static_cast<std::size_t>(next)].field->clearance(y);
+    const Clearance c = pieces_[static_cast<std::size_t>(next)].field->clearance(y);
     ++s.queried;
     if (c.distance < s.leastClearance) {
       s.leastClearance = c.distance;
@@ -134,7 +134,7 @@ CbfQp3dStep CbfQpController3d::stepUnpruned(const Eigen::Vector3d& y) const {
   SmallQp<3> qp;
   std::array<int, kRows> rowObstacle{};
   for (int i = 0; i < obstacleCount(); ++i) {
-    const Clearance3d c = pieces_[static_cast<std::size_t>(i)].field->clearance(y);
+    const Clearance c = pieces_[static_cast<std::size_t>(i)].field->clearance(y);
     ++s.queried;
     if (c.distance < s.leastClearance) {
       s.leastClearance = c.distance;

@@ -19,7 +19,7 @@ Eigen::Vector3d at(const Vec& x) {
 
 PotentialField3d::PotentialField3d(const Eigen::Vector3d& target,
                                    std::vector<ObstaclePiece3d> pieces,
-                                   std::shared_ptr<const DistanceField3d> all,
+                                   std::shared_ptr<const DistanceField> all,
                                    const PotentialFieldParameters& p)
     : target_(target), pieces_(std::move(pieces)), all_(std::move(all)), p_(p) {
   p_.validate();
@@ -34,7 +34,7 @@ double PotentialField3d::evaluate(const Eigen::Vector3d& x, Eigen::Vector3d* gra
   Eigen::Vector3d g = p_.kAtt * e;
   for (const ObstaclePiece3d& piece : pieces_) {
     if ((x - piece.centre).norm() - piece.radius > p_.rho0) continue;  // rho_i > rho0
-    const Clearance3d c = piece.field->clearance(x);
+    const Clearance c = piece.field->clearance(x);
     if (!(c.distance > 0)) return kInf;
     if (c.distance > p_.rho0) continue;
     const double s = 1.0 / c.distance - 1.0 / p_.rho0;
@@ -74,7 +74,7 @@ Eigen::Vector3d PotentialField3d::escapeDirection(const Vec& x) const {
 
 std::shared_ptr<const Controller> makePotentialField3d(const Eigen::Vector3d& target,
                                                        std::vector<ObstaclePiece3d> pieces,
-                                                       std::shared_ptr<const DistanceField3d> all,
+                                                       std::shared_ptr<const DistanceField> all,
                                                        const PotentialFieldParameters& p) {
   auto u = std::make_shared<const PotentialField3d>(target, std::move(pieces), std::move(all), p);
   auto escape = [u](const Vec& y, Vec& d) {

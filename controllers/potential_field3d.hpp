@@ -26,7 +26,7 @@ class PotentialField3d final : public LyapunovFunction {
   // all: the field of every obstacle (domain clearance and escape direction). Throws
   // std::invalid_argument for bad parameters or missing fields.
   PotentialField3d(const Eigen::Vector3d& target, std::vector<ObstaclePiece3d> pieces,
-                   std::shared_ptr<const DistanceField3d> all, const PotentialFieldParameters& p);
+                   std::shared_ptr<const DistanceField> all, const PotentialFieldParameters& p);
   double value(const Vec& x) const override;
   void gradient(const Vec& x, Vec& g) const override;
   double valueAndGradient(const Vec& x, Vec& g) const override;
@@ -37,7 +37,7 @@ class PotentialField3d final : public LyapunovFunction {
   double evaluate(const Eigen::Vector3d& x, Eigen::Vector3d* grad) const;
   Eigen::Vector3d target_;
   std::vector<ObstaclePiece3d> pieces_;
-  std::shared_ptr<const DistanceField3d> all_;
+  std::shared_ptr<const DistanceField> all_;
   PotentialFieldParameters p_;
 };
 
@@ -45,7 +45,7 @@ class PotentialField3d final : public LyapunovFunction {
 // the plant's bound applies). Throws std::invalid_argument for bad parameters.
 std::shared_ptr<const Controller> makePotentialField3d(const Eigen::Vector3d& target,
                                                        std::vector<ObstaclePiece3d> pieces,
-                                                       std::shared_ptr<const DistanceField3d> all,
+                                                       std::shared_ptr<const DistanceField> all,
                                                        const PotentialFieldParameters& p);
 
 }  // namespace hb

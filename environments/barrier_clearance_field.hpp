@@ -45,8 +45,10 @@ class BarrierClearanceField final : public DistanceField {
     if (!(reference_ > 0) || !std::isfinite(reference_))
       throw std::invalid_argument("BarrierClearanceField: reference width must be > 0");
   }
-  Clearance clearance(const Eigen::Vector2d& x) const override {
-    return toReferenceWidth(field_.queryNormalised(x, widths_), widths_, reference_);
+  int dimension() const override { return 2; }
+  Clearance clearance(const Vec& x) const override {
+    return toReferenceWidth(field_.queryNormalised(Point2(x[0], x[1]), widths_), widths_,
+                            reference_);
   }
   const ObstacleField& field() const { return field_; }
   const ObstacleWidths& widths() const { return widths_; }

@@ -162,7 +162,7 @@ void Reader3d::requireInBounds(const Field& f, const Vec3& p, const EnvironmentS
 
 void Reader3d::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
                            const ObstacleField3d& field, const std::string& what) const {
-  const Clearance3d c = field.clearance(p);
+  const Clearance c = field.clearance(p);
   if (c.distance > 0) return;
   const ObstacleSpec3d& o = spec.obstacles[static_cast<std::size_t>(c.obstacle)];
   fail(f, what + " " + formatPoint3(p) + " is inside obstacle '" + o.name + "' (line " +

@@ -10,8 +10,9 @@ namespace hb {
 class ObstacleDistanceField final : public DistanceField {
  public:
   explicit ObstacleDistanceField(ObstacleField field) : field_(std::move(field)) {}
-  Clearance clearance(const Eigen::Vector2d& x) const override {
-    const ClearanceQuery q = field_.query(x);
+  int dimension() const override { return 2; }
+  Clearance clearance(const Vec& x) const override {
+    const ClearanceQuery q = field_.query(Point2(x[0], x[1]));
     return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
   }
   const ObstacleField& field() const { return field_; }

@@ -428,8 +428,8 @@ struct ObstacleField3d::Impl {
   std::vector<Entry> entries;  // not resized after construction: FCL user data points here
   fcl::DynamicAABBTreeCollisionManagerd broadphase;
 
-  Clearance3d finish(const Candidate& c, const Vec3& x) const {
-    Clearance3d q;
+  Clearance finish(const Candidate& c, const Vec3& x) const {
+    Clearance q;
     q.distance = c.signedDistance - vehicleRadius;
     q.nearest = c.obstacle >= 0 ? c.nearest : x;
     q.gradient = c.gradient;
@@ -458,7 +458,8 @@ ObstacleField3d::ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double v
   impl_ = std::move(impl);
 }
 
-Clearance3d ObstacleField3d::clearance(const Eigen::Vector3d& x) const {
+Clearance ObstacleField3d::clearance(const Vec& point) const {
+  const Vec3 x(point[0], point[1], point[2]);
   Probe probe(x);
   BroadphaseData data;
   data.x = &x;
@@ -468,7 +469,8 @@ Clearance3d ObstacleField3d::clearance(const Eigen::Vector3d& x) const {
   return impl_->finish(data.best, x);
 }
 
-Clearance3d ObstacleField3d::clearanceBruteForce(const Eigen::Vector3d& x) const {
+Clearance ObstacleField3d::clearanceBruteForce(const Vec& point) const {
+  const Vec3 x(point[0], point[1], point[2]);
   Probe probe(x);
   Candidate best;
   for (const Entry& e : impl_->entries) {

@@ -17,18 +17,19 @@
 #include <memory>
 #include <vector>
 
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
-class ObstacleField3d final : public DistanceField3d {
+class ObstacleField3d final : public DistanceField {
  public:
   // Throws std::invalid_argument for a negative vehicle radius or an obstacle without its data
   // (a mesh without triangles).
   ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius);
-  Clearance3d clearance(const Eigen::Vector3d& x) const override;   // via the broadphase
-  Clearance3d clearanceBruteForce(const Eigen::Vector3d& x) const;  // every obstacle, for tests
+  int dimension() const override { return 3; }
+  Clearance clearance(const Vec& x) const override;  // via the broadphase; x of size 3
+  Clearance clearanceBruteForce(const Vec& x) const;  // every obstacle, for tests
   int size() const;
   double vehicleRadius() const;
   const std::vector<ObstacleSpec3d>& obstacles() const;

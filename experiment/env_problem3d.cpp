@@ -3,7 +3,7 @@
 #include "contenders/contender_registry.hpp"
 #include "core/errors.hpp"
 #include "core/single_integrator.hpp"
-#include "environments/hazard_sets3d.hpp"
+#include "environments/hazard_sets.hpp"
 #include "plants/direct_realiser.hpp"
 
 namespace hb {
@@ -67,8 +67,8 @@ Problem makeMap3dProblem(const EnvironmentSpec3d& env, const MapFields3d& fields
   p.parameters = std::move(b.resolved);
   attachPlant3d(p, v);
   addSaddles(p, fields);
-  p.hazards = {std::make_shared<CollisionSet3d>(fields.obstacles),
-               std::make_shared<WorkspaceExit3d>(env.boundsLo, env.boundsHi)};
+  p.hazards = {std::make_shared<CollisionSet>(fields.obstacles),
+               std::make_shared<WorkspaceExit>(env.boundsLo, env.boundsHi)};
   return p;
 }
 

@@ -26,7 +26,7 @@ nlohmann::json columnsJson(const Eigen::MatrixXd& m) {
 }
 
 // V = 1/2 |x - x_t|^2 + B(d) on one field; null (JSON) where d <= 0.
-double barrierValue(const DistanceField3d& f, const Barrier& b, const Eigen::Vector3d& target,
+double barrierValue(const DistanceField& f, const Barrier& b, const Eigen::Vector3d& target,
                     const Eigen::Vector3d& x) {
   const double d = f.clearance(x).distance;
   return d > 0 ? 0.5 * (x - target).squaredNorm() + b.value(d) : INFINITY;

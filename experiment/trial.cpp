@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "core/terminal_set.hpp"
+#include "environments/map_limits.hpp"
 #include "plants/plant_noise.hpp"
 #include "plants/plant_registry.hpp"
 #include "plants/realised_controller.hpp"
@@ -116,21 +117,16 @@ void checkWork(const Problem& problem, const TrialSpec& spec) {
 
 namespace {
 
-// A start far out (1e300) can overflow the controller's V: the start was then in neither its
-// flow set nor its jump set (h_C = +inf) and the run ended in no_solution at t = 0, an outcome no
-// shipped controller gives otherwise. Refused instead, in the mode the trial starts in.
-void requireFiniteFlowAtStart(const Problem& problem, const TrialSpec& spec) {
-  const int q = spec.mode >= 0 ? spec.mode : problem.controller->initialMode(spec.start);
-  Vec xdot(spec.start.size());
-  problem.system->flowMap(spec.start, q, spec.start, xdot);
-  const double c = problem.system->flowSetValue(spec.start, q);
-  const double d = problem.system->jumpSetValue(spec.start, q);
-  const bool overflow = !xdot.allFinite() || std::isnan(c) || std::isnan(d) ||
-                        (c == std::numeric_limits<double>::infinity() && d > 0);
-  if (overflow)
-    throw UsageError(
-        "--start: the closed loop is not finite there (the controller's values "
-        "overflow; a start that far out is outside what it can steer)");
+// A start far out (1e300) overflows the controllers' V and every distance: refused, with the
+// maps' coordinate bound. A start inside the bounds where the contender's flow set is not
+// defined (a hybrid's V_q infinite on an obstacle inflated for a look-ahead plant) is not
+// refused: the trial records no_solution at t = 0, an outcome of the contender.
+void requireStartInRange(const TrialSpec& spec) {
+  for (int i = 0; i < spec.start.size(); ++i)
+    if (std::abs(spec.start[i]) > map_limits::kMaxCoordinate)
+      throw UsageError("--start: coordinate " + std::to_string(i + 1) + " is " +
+                       formatNumber(spec.start[i]) + ", beyond the coordinate bound " +
+                       formatNumber(map_limits::kMaxCoordinate));
 }
 
 }  // namespace
@@ -146,7 +142,7 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (spec.mode < -1 || spec.mode >= problem.system->numModes())
     throw UsageError("--mode: must be between 1 and " + std::to_string(problem.system->numModes()) +
                      " (got " + std::to_string(spec.mode + 1) + ")");
-  requireFiniteFlowAtStart(problem, spec);
+  requireStartInRange(spec);
   requirePositive("--goal-radius", spec.goalRadius);
   if (spec.goalRadius <= spec.noise.eps)
     throw UsageError("--goal-radius: must exceed --eps (" + formatNumber(spec.noise.eps) +

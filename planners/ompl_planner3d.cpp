@@ -181,7 +181,7 @@ ob::OptimizationObjectivePtr makeObjective3d(const ob::SpaceInformationPtr& si,
 }  // namespace
 
 PlanningContext3d makePlanningContext3d(const EnvironmentSpec3d& env,
-                                        std::shared_ptr<const DistanceField3d> obstacles) {
+                                        std::shared_ptr<const DistanceField> obstacles) {
   PlanningContext3d c;
   c.obstacles = std::move(obstacles);
   c.lo = env.boundsLo;
@@ -216,7 +216,7 @@ double polylineLength3d(const std::vector<Point3>& path) {
   return s;
 }
 
-double pathClearance3d(const DistanceField3d& field, const std::vector<Point3>& path, double step) {
+double pathClearance(const DistanceField& field, const std::vector<Point3>& path, double step) {
   // Branch and bound on the 1-Lipschitz clearance, as pathClearance in 2-D: the minimum over
   // all samples, dense only near it.
   auto at = [&](const Point3& p) { return field.clearance(p).distance; };
@@ -321,7 +321,7 @@ PlanResult3d plan3d(const PlanningContext3d& ctx, const PlannerSpec& spec, const
   r.path = interpolatePolyline3d(points, spacing);
   if (r.path.size() < 2) r.path.push_back(r.path.back());
   r.pathLength = polylineLength3d(r.path);
-  r.minClearance = pathClearance3d(*ctx.obstacles, r.path, 0.1 * spec.resolution * ctx.extent());
+  r.minClearance = pathClearance(*ctx.obstacles, r.path, 0.1 * spec.resolution * ctx.extent());
   return r;
 }
 

@@ -1,6 +1,6 @@
 // OMPL geometric planning on a 3-D map: the 3-D counterpart of planners/ompl_planner.hpp. An
 // ompl::base::RealVectorStateSpace(3) with the map's box bounds, states valid where the
-// clearance of the vehicle ball (the map's DistanceField3d: FCL's ObstacleField3d in the
+// clearance of the vehicle ball (the map's DistanceField: FCL's ObstacleField3d in the
 // contenders, environments/obstacle_field3d.hpp) exceeds the spec's clearance margin, motions
 // checked at spec.resolution x the space's extent. Same planners by name (makePlanner of
 // ompl_planner.hpp), same PlannerSpec, same budgets, objectives ("length", "clearance") and
@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 #include "planners/ompl_planner.hpp"  // PlanStatus, makePlanner, quietOmpl
 #include "planners/planner_spec.hpp"
@@ -30,14 +30,14 @@ using Point3 = Eigen::Vector3d;
 
 // The 3-D map as the planner sees it: the vehicle ball's clearance, bounds and goal.
 struct PlanningContext3d {
-  std::shared_ptr<const DistanceField3d> obstacles;
+  std::shared_ptr<const DistanceField> obstacles;
   Point3 lo = Point3::Zero(), hi = Point3::Zero();
   Point3 goal = Point3::Zero();
   double extent() const { return (hi - lo).maxCoeff(); }
 };
 
 PlanningContext3d makePlanningContext3d(const EnvironmentSpec3d& env,
-                                        std::shared_ptr<const DistanceField3d> obstacles);
+                                        std::shared_ptr<const DistanceField> obstacles);
 
 struct PlanResult3d {
   PlanStatus status = PlanStatus::kNone;
@@ -62,7 +62,7 @@ PlanResult3d plan3d(const PlanningContext3d& ctx, const PlannerSpec& spec, const
                     std::uint64_t seed);
 
 // Least clearance along a polyline sampled every `step` m (vertices included).
-double pathClearance3d(const DistanceField3d& field, const std::vector<Point3>& path, double step);
+double pathClearance(const DistanceField& field, const std::vector<Point3>& path, double step);
 double polylineLength3d(const std::vector<Point3>& path);
 // Consecutive duplicates removed, every segment cut into equal pieces of <= spacing.
 std::vector<Point3> interpolatePolyline3d(const std::vector<Point3>& in, double spacing);

@@ -1,4 +1,4 @@
-// Closed-form DistanceField3d's for the 3-D tests that must not depend on FCL's field (an
+// Closed-form DistanceField's for the 3-D tests that must not depend on FCL's field (an
 // independent reference, and a stand-in until ObstacleField3d is merged): SphereField3d of a few
 // balls (the clearance of a point is the least |x - c_i| - r_i) and ShapeField3d of spheres and
 // rotated boxes given as ObstacleSpec3d (the standard signed distances), minus a vehicle radius.
@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb::test {
@@ -22,11 +22,13 @@ struct Ball {
   double radius;
 };
 
-class SphereField3d final : public DistanceField3d {
+class SphereField3d final : public DistanceField {
  public:
   explicit SphereField3d(std::vector<Ball> balls) : balls_(std::move(balls)) {}
-  Clearance3d clearance(const Eigen::Vector3d& x) const override {
-    Clearance3d c;
+  int dimension() const override { return 3; }
+  Clearance clearance(const Vec& point) const override {
+    const Eigen::Vector3d x = point.head<3>();
+    Clearance c;
     c.distance = std::numeric_limits<double>::infinity();
     for (int i = 0; i < static_cast<int>(balls_.size()); ++i) {
       const Eigen::Vector3d r = x - balls_[i].center;
@@ -45,7 +47,7 @@ class SphereField3d final : public DistanceField3d {
   std::vector<Ball> balls_;
 };
 
-class ShapeField3d final : public DistanceField3d {
+class ShapeField3d final : public DistanceField {
  public:
   ShapeField3d(std::vector<ObstacleSpec3d> shapes, double vehicleRadius)
       : shapes_(std::move(shapes)), r_(vehicleRadius) {
@@ -53,11 +55,13 @@ class ShapeField3d final : public DistanceField3d {
       if (s.kind != ObstacleKind3d::kSphere && s.kind != ObstacleKind3d::kBox)
         throw std::invalid_argument("ShapeField3d: spheres and boxes only");
   }
-  Clearance3d clearance(const Eigen::Vector3d& x) const override {
-    Clearance3d best;
+  int dimension() const override { return 3; }
+  Clearance clearance(const Vec& point) const override {
+    const Eigen::Vector3d x = point.head<3>();
+    Clearance best;
     best.distance = std::numeric_limits<double>::infinity();
     for (int i = 0; i < static_cast<int>(shapes_.size()); ++i) {
-      Clearance3d c = one(shapes_[i], x);
+      Clearance c = one(shapes_[i], x);
       c.distance -= r_;
       c.obstacle = i;
       if (c.distance < best.distance) best = c;
@@ -66,8 +70,8 @@ class ShapeField3d final : public DistanceField3d {
   }
 
  private:
-  static Clearance3d one(const ObstacleSpec3d& s, const Eigen::Vector3d& x) {
-    Clearance3d c;
+  static Clearance one(const ObstacleSpec3d& s, const Eigen::Vector3d& x) {
+    Clearance c;
     if (s.kind == ObstacleKind3d::kSphere) {
       const Eigen::Vector3d r = x - s.center;
       c.gradient = r.norm() > 0 ? Eigen::Vector3d(r.normalized()) : Eigen::Vector3d::UnitX();
@@ -98,7 +102,7 @@ class ShapeField3d final : public DistanceField3d {
   double r_;
 };
 
-inline std::shared_ptr<const DistanceField3d> makeShapeField(std::vector<ObstacleSpec3d> shapes,
+inline std::shared_ptr<const DistanceField> makeShapeField(std::vector<ObstacleSpec3d> shapes,
                                                              double vehicleRadius) {
   return std::make_shared<ShapeField3d>(std::move(shapes), vehicleRadius);
 }

@@ -1,4 +1,4 @@
-// Test helpers for the 3-D baselines (tests/test_*3d*.cpp): a closed-form DistanceField3d of
+// Test helpers for the 3-D baselines (tests/test_*3d*.cpp): a closed-form DistanceField of
 // spheres (the vehicle ball's clearance |x - c| - r - r_v, gradient (x - c)/|x - c|), the
 // ObstaclePiece3d list of a sphere map, a ball map, and a zero-noise closed-loop run on the
 // speed-bounded single integrator with goal, collision and leaving-the-bounds terminal sets.
@@ -17,17 +17,19 @@
 #include "core/simulator.hpp"
 #include "core/single_integrator.hpp"
 #include "core/terminal_set.hpp"
-#include "environments/distance_field3d.hpp"
+#include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
 
 namespace hb::test3d {
 
-class SphereField3d final : public DistanceField3d {
+class SphereField3d final : public DistanceField {
  public:
   SphereField3d(std::vector<ObstacleSpec3d> spheres, double vehicleRadius)
       : s_(std::move(spheres)), rv_(vehicleRadius) {}
-  Clearance3d clearance(const Eigen::Vector3d& x) const override {
-    Clearance3d c;
+  int dimension() const override { return 3; }
+  Clearance clearance(const Vec& point) const override {
+    const Eigen::Vector3d x = point.head<3>();
+    Clearance c;
     c.distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < s_.size(); ++i) {
       const Eigen::Vector3d d = x - s_[i].center;
@@ -75,7 +77,7 @@ inline EnvironmentSpec3d ballMap(bool forest = false) {
   return e;
 }
 
-inline std::shared_ptr<const DistanceField3d> field(const EnvironmentSpec3d& e) {
+inline std::shared_ptr<const DistanceField> field(const EnvironmentSpec3d& e) {
   return std::make_shared<SphereField3d>(e.obstacles, e.vehicleRadius);
 }
 
@@ -93,14 +95,14 @@ inline std::vector<ObstaclePiece3d> pieces(const EnvironmentSpec3d& e) {
 
 class Collision3d final : public TerminalSet {
  public:
-  explicit Collision3d(std::shared_ptr<const DistanceField3d> f) : f_(std::move(f)) {}
+  explicit Collision3d(std::shared_ptr<const DistanceField> f) : f_(std::move(f)) {}
   double value(const Vec& x) const override {
     return f_->clearance(Eigen::Vector3d(x[0], x[1], x[2])).distance;
   }
   Outcome outcome() const override { return Outcome::kCollision; }
 
  private:
-  std::shared_ptr<const DistanceField3d> f_;
+  std::shared_ptr<const DistanceField> f_;
 };
 
 class BoxExit3d final : public TerminalSet {

@@ -288,7 +288,7 @@ std::vector<BadInput> probeCases() {
                   "--param: speed is given twice"),
       badSimulate("SimulateOutNotUtf8", {"--out", "o\xff"}, "--out: not valid UTF-8"),
       badSimulate("SimulateOutWithNewline", {"--out", "a\nb"}, "--out: holds a control character"),
-      badSimulate("SimulateStartWhereVIsNotFinite", {"--start", "1e300,1e300"}, "--start"),
+      badSimulate("SimulateStartBeyondCoordinateBound", {"--start", "1e300,1e300"}, "--start"),
       badRun("RunThreadsEmpty", {"--threads", ""}, "--threads: empty value"),
       {"RunOutNotWritable",
        {"run", "suite.yaml", "--out", "/proc/self", "--no-progress"},

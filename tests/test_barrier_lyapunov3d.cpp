@@ -4,7 +4,7 @@
 // |c - x_t| + t + B'(t - R) = 0 in the distance t from the centre (solved here by bisection);
 // its Hessian has two negative eigenvalues (the plane normal to the axis: the unstable plane)
 // and one positive (the axis: the stable curve's tangent). The minimum is the target.
-#include "controllers/barrier_lyapunov3d.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,8 +20,8 @@ namespace {
 const Eigen::Vector3d kTarget(0.2, -0.1, 0.3);
 const test::Ball kBall{Eigen::Vector3d(2.5, 0.7, -0.4), 0.6};
 
-std::shared_ptr<const BarrierLyapunov3d> ballBarrier(double width) {
-  return std::make_shared<BarrierLyapunov3d>(
+std::shared_ptr<const BarrierLyapunov> ballBarrier(double width) {
+  return std::make_shared<BarrierLyapunov>(
       kTarget, std::make_shared<test::SphereField3d>(std::vector<test::Ball>{kBall}),
       Barrier(width));
 }
@@ -89,7 +89,7 @@ TEST_P(BallSaddle, MatchesTheAxisEquation) {
 
 INSTANTIATE_TEST_SUITE_P(Widths, BallSaddle, ::testing::Values(0.5, 1.0, 1.5));
 
-TEST(BarrierLyapunov3d, GradientMatchesFiniteDifferences) {
+TEST(BarrierLyapunov, GradientMatchesFiniteDifferences) {
   const auto v = ballBarrier(1.0);
   Vec x(3);
   x << 3.4, 0.9, -0.2;
@@ -106,8 +106,8 @@ TEST(BarrierLyapunov3d, GradientMatchesFiniteDifferences) {
               (Eigen::Vector3d(3.4, 0.9, -0.2) - kBall.center).norm() - kBall.radius, 1e-12);
 }
 
-TEST(BarrierLyapunov3d, NeedsAField) {
-  EXPECT_THROW(BarrierLyapunov3d(kTarget, nullptr, Barrier(1.0)), std::invalid_argument);
+TEST(BarrierLyapunov, NeedsAField) {
+  EXPECT_THROW(BarrierLyapunov(kTarget, nullptr, Barrier(1.0)), std::invalid_argument);
 }
 
 }  // namespace

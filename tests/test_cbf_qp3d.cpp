@@ -37,7 +37,7 @@ TEST(CbfQp3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
       const CbfQp3dStep s = c->step(y);
       ASSERT_EQ(s.outcome, CbfQpOutcome::kFiltered);
       for (const ObstaclePiece3d& p : f) {
-        const Clearance3d h = p.field->clearance(y);
+        const Clearance h = p.field->clearance(y);
         EXPECT_GE(h.gradient.dot(s.u), -alpha * h.distance - 1e-9) << y.transpose();
       }
       const CbfQp3dStep full = c->stepUnpruned(y);

@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "contenders/blocking_walls3d.hpp"
-#include "controllers/barrier_lyapunov3d.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "core/simulator.hpp"
 #include "core/stable_manifold_adversary.hpp"
@@ -157,7 +157,7 @@ TEST_P(HybridUnderAttack, ReachesTheTargetWhereTheSingleBarrierIsHeld) {
   const double eps = GetParam().eps;
   const auto single = GradientController(
       "single-barrier",
-      std::make_shared<BarrierLyapunov3d>(w.env.target, w.fields.obstacles, w.fields.barrier));
+      std::make_shared<BarrierLyapunov>(w.env.target, w.fields.obstacles, w.fields.barrier));
   const auto hybrid = makeHybrid3d(
       w.env, w.fields,
       GetParam().paperHysteresis ? mapHysteresis3d(w.env, {}) : HysteresisParameters{});

@@ -119,7 +119,7 @@ struct Errors {
 // obstacle's boundary) and, where the closed form is smooth, the gradient.
 void check(const ObstacleField3d& field, const std::vector<ObstacleSpec3d>& obstacles,
            const Vec3& x, Errors& err) {
-  const Clearance3d c = field.clearance(x);
+  const Clearance c = field.clearance(x);
   const double r = field.vehicleRadius();
   const double expected = closedForm(obstacles, x) - r;
   err.distance = std::max(err.distance, std::abs(c.distance - expected));
@@ -209,7 +209,7 @@ TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
         check(field, one, out, err);
         check(field, one, p - d * n, err);  // inside: depth = the closed form's
       }
-      const Clearance3d on = field.clearance(p);
+      const Clearance on = field.clearance(p);
       EXPECT_NEAR(on.distance, 0.0, kTol);
       EXPECT_NEAR(on.gradient.dot(n), 1.0, 1e-6) << s.name;  // the outward normal on the boundary
     }
@@ -221,7 +221,7 @@ TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
 TEST(ObstacleField3d, InsideGradientPointsOut) {
   const std::vector<ObstacleSpec3d> one{sphere(Vec3(1, 2, 3), 1.0)};
   const ObstacleField3d field(one, 0.0);
-  const Clearance3d c = field.clearance(Vec3(1, 2, 3.5));
+  const Clearance c = field.clearance(Vec3(1, 2, 3.5));
   EXPECT_NEAR(c.distance, -0.5, 1e-15);
   EXPECT_NEAR((c.gradient - Vec3::UnitZ()).norm(), 0.0, 1e-15);
   EXPECT_NEAR((c.nearest - Vec3(1, 2, 4)).norm(), 0.0, 1e-15);
@@ -264,8 +264,8 @@ TEST(ObstacleField3d, BroadphaseEqualsBruteForceAndClosedFormOverManyObstacles) 
     Errors err;
     for (int i = 0; i < 3000; ++i) {
       const Vec3 x(u(rng), u(rng), u(rng));
-      const Clearance3d a = field.clearance(x);
-      const Clearance3d b = field.clearanceBruteForce(x);
+      const Clearance a = field.clearance(x);
+      const Clearance b = field.clearanceBruteForce(x);
       EXPECT_EQ(a.distance, b.distance) << x.transpose();
       EXPECT_EQ(a.obstacle, b.obstacle) << x.transpose();
       EXPECT_EQ(a.nearest, b.nearest);
@@ -309,7 +309,7 @@ TEST(ObstacleField3d, VehicleRadiusShiftsTheClearance) {
 
 TEST(ObstacleField3d, EmptyFieldAndBadInput) {
   const ObstacleField3d empty({}, 0.0);
-  const Clearance3d c = empty.clearance(Vec3(1, 2, 3));
+  const Clearance c = empty.clearance(Vec3(1, 2, 3));
   EXPECT_EQ(c.distance, std::numeric_limits<double>::infinity());
   EXPECT_EQ(c.obstacle, -1);
   EXPECT_EQ(c.nearest, Vec3(1, 2, 3));

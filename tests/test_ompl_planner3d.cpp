@@ -36,7 +36,7 @@ TEST(OmplPlanner3d, ValidPathAroundTheBallSameSeedSamePath) {
     EXPECT_EQ(a.path.front(), start);
     EXPECT_LT((a.path.back() - e.target).norm(), 1e-6);
     for (const Point3& p : a.path) EXPECT_TRUE(isValidPoint3d(ctx, spec(name), p)) << name;
-    EXPECT_GT(pathClearance3d(*ctx.obstacles, a.path, 1e-3), 0.05 - 1e-9) << name;
+    EXPECT_GT(pathClearance(*ctx.obstacles, a.path, 1e-3), 0.05 - 1e-9) << name;
     EXPECT_GT(a.minClearance, 0.05 - 1e-9);
     EXPECT_GT(a.pathLength, 6.0);  // longer than the blocked straight line
     const PlanResult3d b = plan3d(ctx, spec(name), start, 42);

@@ -43,6 +43,7 @@ set(hb_costs
   "^PlannerPaths\\.ClearanceObjectiveGivesValidPaths$=30"
   "^NavigationFunction\\.(Below|Above)TheThreshold=30"
   "^Cli\\.MarginsJson$=30"
+  "^SuitePlanLimits\\.TheShippedSuitesAreWithinTheLimits$=45"
 )
 
 # HB_CTEST_BATCH=1 in ctest's environment (scripts/test.sh, .ci/run): the unit tests without a

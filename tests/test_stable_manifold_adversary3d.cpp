@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "analysis/critical_points_nd.hpp"
-#include "controllers/barrier_lyapunov3d.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "core/closed_loop.hpp"
 #include "core/simulator.hpp"
@@ -78,7 +78,7 @@ TEST(StableManifoldAdversary, RejectsBadBases) {
 
 struct BallWorld {
   Eigen::Vector3d target{0.2, -0.1, 0.3};
-  std::shared_ptr<const BarrierLyapunov3d> v = std::make_shared<BarrierLyapunov3d>(
+  std::shared_ptr<const BarrierLyapunov> v = std::make_shared<BarrierLyapunov>(
       target,
       std::make_shared<test::SphereField3d>(
           std::vector<test::Ball>{{Eigen::Vector3d(2.5, 0.7, -0.4), 0.6}}),

@@ -210,11 +210,13 @@ TEST(SuitePlanLimits, APathSpacingTooFineForTheMapIsTheSuitesError) {
   }
 }
 
-// Under the sanitizers (tests/sanitizer_build.hpp) the smoke suite only: planning paper.yaml runs
-// the same loader and planner on every shipped map (the full critical-point searches are its cost).
+// Every shipped suite plans: its every start validates as a trial of its every contender (what
+// `run` checks before it writes anything), so the main command cannot stop at a refusal. Under
+// the sanitizers (tests/sanitizer_build.hpp) the smoke suite only: the others run the same
+// loader and planner on every shipped map (the full critical-point searches are their cost).
 TEST(SuitePlanLimits, TheShippedSuitesAreWithinTheLimits) {
   testing::noteReducedSweep("smoke.yaml only");
-  for (const char* name : {"smoke.yaml", "paper.yaml"}) {
+  for (const char* name : {"smoke.yaml", "paper.yaml", "baselines.yaml", "plants.yaml", "3d.yaml"}) {
     if (!testing::sweptHere(name, {"smoke.yaml"})) continue;
     const SuiteSpec spec = loadSuite(std::string(HB_SOURCE_DIR) + "/bench/suites/" + name);
     const SuitePlan plan = planSuite(spec);

@@ -131,8 +131,8 @@ TEST(TriangleMesh3d, MeshObstacleMatchesTheBoxPrimitive) {
   int inside = 0;
   for (int i = 0; i < 4000; ++i) {
     const Vec3 x = m.center + Vec3(u(rng), u(rng), u(rng));
-    const Clearance3d a = meshField.clearance(x), c = boxField.clearance(x);
-    const Clearance3d bf = meshField.clearanceBruteForce(x);
+    const Clearance a = meshField.clearance(x), c = boxField.clearance(x);
+    const Clearance bf = meshField.clearanceBruteForce(x);
     ASSERT_NEAR(bf.distance, c.distance, 1e-9) << "brute force " << x.transpose();
     ASSERT_NEAR(a.distance, c.distance, 1e-9) << x.transpose();
     ASSERT_EQ(a.distance, bf.distance);
