@@ -1,5 +1,6 @@
 #include "experiment/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,7 +19,7 @@ std::string vehicleFlag(const std::string& key) {
   return f;
 }
 
-std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
+std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle, int dimension) {
   if (!(vehicle.maxSpeed >= 0) || !std::isfinite(vehicle.maxSpeed))
     throw UsageError("--max-speed: must be a finite number >= 0 (got " +
                      formatNumber(vehicle.maxSpeed) + ")");
@@ -29,16 +30,21 @@ std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle) {
         formatNumber(map_limits::kMaxSpeed) + "] m/s (got " + formatNumber(vehicle.maxSpeed) + ")");
   if (const auto why = checkVehicle(vehicle))
     throw UsageError(vehicleFlag(why->first) + ": " + why->second);
-  return buildPlant(vehicle);
+  const std::vector<int> d = plantType(vehicle).dimensions();
+  if (std::find(d.begin(), d.end(), dimension) == d.end())
+    throw UsageError(vehicleFlag("plant") + ": " + vehicle.plant + " is planar; " +
+                     std::to_string(dimension) + "-D maps take plant " +
+                     PlantRegistry::global().namesText(dimension));
+  return buildPlant(vehicle, dimension);
 }
 
-void attachPlant(Problem& p, const VehicleSpec& vehicle) {
+void attachPlant(Problem& p, const VehicleSpec& vehicle, int dimension) {
   p.vehicle = vehicle;
-  p.plant = makeVehicle(vehicle);
+  p.plant = makeVehicle(vehicle, dimension);
   p.realiser = buildRealiser(vehicle);
   p.workspaceController = p.controller;
-  p.workspaceSystem =
-      std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(2), p.workspaceController);
+  p.workspaceSystem = std::make_shared<ClosedLoop>(std::make_shared<SingleIntegrator>(dimension),
+                                                   p.workspaceController);
   if (!p.realiser->isIdentity())
     p.controller = std::make_shared<RealisedController>(p.workspaceController, p.realiser);
   p.system = std::make_shared<ClosedLoop>(p.plant, p.controller);

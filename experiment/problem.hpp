@@ -92,14 +92,16 @@ struct Problem {
 // Builds the plant and realiser of `vehicle` into `p` and wraps p.controller (the contender as
 // built) through the realiser. Throws UsageError naming the vehicle field as a command-line flag
 // (--max-speed, --max-turn-rate, ...) for a vehicle the plant registry refuses.
-void attachPlant(Problem& p, const VehicleSpec& vehicle);
+// `dimension` is the workspace's (2, or 3 on a 3-D map: a plant without a 3-D workspace is refused).
+void attachPlant(Problem& p, const VehicleSpec& vehicle, int dimension = 2);
 
 // The flag that sets a `vehicle:` key on the command line: max_turn_rate -> --max-turn-rate.
 std::string vehicleFlag(const std::string& key);
 
 // The vehicle's plant (plants/plant_registry.hpp). Throws UsageError (naming the flag, e.g.
 // --max-speed) for a vehicle the registry refuses or a speed bound out of range.
-std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle);
+// A plant without a workspace of `dimension` is refused naming --plant.
+std::shared_ptr<const Plant> makeVehicle(const VehicleSpec& vehicle, int dimension = 2);
 
 // Example 5.1: x' = u in R^2, A_1 = (-1, 0), A_2 = (1, 0), V_i = |x - A_i|^2, M = {x_1 = 0}.
 // Throws ParameterError for an unknown contender or impossible parameters, NotApplicable for a

@@ -26,7 +26,7 @@ class DoubleIntegratorPlant final : public PlantType {
     if (auto p = checkVehicleNumber("velocity_gain", v.velocityGain, false)) return p;
     return std::nullopt;
   }
-  std::shared_ptr<const Plant> plant(const VehicleSpec& v) const override {
+  std::shared_ptr<const Plant> plant(const VehicleSpec& v, int /*dimension*/) const override {
     return std::make_shared<DoubleIntegrator>(v.maxAccel, v.maxSpeed);
   }
   std::shared_ptr<const Realiser> realiser(const VehicleSpec& v) const override {

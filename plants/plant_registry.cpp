@@ -44,6 +44,15 @@ std::string PlantRegistry::namesText() const {
   return s;
 }
 
+std::string PlantRegistry::namesText(int dimension) const {
+  std::string s;
+  for (const auto& t : types_) {
+    const std::vector<int> d = t->dimensions();
+    if (std::find(d.begin(), d.end(), dimension) != d.end()) s += (s.empty() ? "" : ", ") + t->name();
+  }
+  return s;
+}
+
 VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>& presentKeys) {
   const PlantType* t = PlantRegistry::global().find(v.plant);
   if (!t)
@@ -68,9 +77,14 @@ const PlantType& plantType(const VehicleSpec& v) {
   return *PlantRegistry::global().find(v.plant);
 }
 
-std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v) {
-  return plantType(v).plant(v);
+std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v, int dimension) {
+  const PlantType& type = plantType(v);
+  const std::vector<int> d = type.dimensions();
+  if (std::find(d.begin(), d.end(), dimension) == d.end())
+    throw std::invalid_argument(v.plant + ": no " + std::to_string(dimension) + "-D workspace");
+  return type.plant(v, dimension);
 }
+
 
 std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v) {
   return plantType(v).realiser(v);

@@ -21,6 +21,8 @@ class PlantRegistry {
   std::vector<std::string> names() const;                // registration order
   // "single_integrator, unicycle, double_integrator"
   std::string namesText() const;
+  // The plants with a workspace of `dimension`, as namesText gives them.
+  std::string namesText(int dimension) const;
 
  private:
   std::vector<std::shared_ptr<const PlantType>> types_;
@@ -32,7 +34,8 @@ class PlantRegistry {
 VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>& presentKeys = {});
 
 // The spec's plant and realiser; throw std::invalid_argument for a spec checkVehicle refuses.
-std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v);
+// buildPlant also throws for a workspace dimension the plant does not have.
+std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v, int dimension = 2);
 std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v);
 const PlantType& plantType(const VehicleSpec& v);
 

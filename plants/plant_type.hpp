@@ -42,7 +42,11 @@ class PlantType {
   virtual std::vector<std::string> stateNames() const = 0;
   // Plant-specific checks of a spec whose plant is this one (ranges, realiser names).
   virtual VehicleProblem check(const VehicleSpec& v) const;
-  virtual std::shared_ptr<const Plant> plant(const VehicleSpec& v) const = 0;
+  // The workspace dimensions the plant moves in: 2 (the plane) for every plant, 3 for those
+  // that also move in space (a map's `dimension: 3`).
+  virtual std::vector<int> dimensions() const { return {2}; }
+  // The plant in a workspace of `dimension` (one of dimensions(), checked by the registry).
+  virtual std::shared_ptr<const Plant> plant(const VehicleSpec& v, int dimension) const = 0;
   virtual std::shared_ptr<const Realiser> realiser(const VehicleSpec& v) const = 0;
 };
 

@@ -12,12 +12,13 @@ class SingleIntegratorPlant final : public PlantType {
  public:
   std::string name() const override { return "single_integrator"; }
   std::string summary() const override {
-    return "x' = u in the plane, |u| <= max_speed (radial saturation)";
+    return "x' = u in the plane or in space, |u| <= max_speed (radial saturation)";
   }
+  std::vector<int> dimensions() const override { return {2, 3}; }
   std::vector<std::string> realisers() const override { return {"direct"}; }
   std::vector<std::string> stateNames() const override { return {"x1", "x2"}; }
-  std::shared_ptr<const Plant> plant(const VehicleSpec& v) const override {
-    return std::make_shared<SingleIntegrator>(2, v.maxSpeed);
+  std::shared_ptr<const Plant> plant(const VehicleSpec& v, int dimension) const override {
+    return std::make_shared<SingleIntegrator>(dimension, v.maxSpeed);
   }
   std::shared_ptr<const Realiser> realiser(const VehicleSpec&) const override {
     return std::make_shared<DirectRealiser>();

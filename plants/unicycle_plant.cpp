@@ -35,7 +35,7 @@ class UnicyclePlant final : public PlantType {
       return std::make_pair(std::string("initial_heading"), std::string("must be finite (rad)"));
     return std::nullopt;
   }
-  std::shared_ptr<const Plant> plant(const VehicleSpec& v) const override {
+  std::shared_ptr<const Plant> plant(const VehicleSpec& v, int /*dimension*/) const override {
     return std::make_shared<Unicycle>(v.maxSpeed, v.maxTurnRate, v.reverse);
   }
   std::shared_ptr<const Realiser> realiser(const VehicleSpec& v) const override {

@@ -19,6 +19,7 @@
 #include "plants/heading_realiser.hpp"
 #include "plants/look_ahead_realiser.hpp"
 #include "plants/plant_noise.hpp"
+#include "plants/plant_registry.hpp"
 #include "plants/realised_controller.hpp"
 
 namespace hb {
@@ -181,6 +182,26 @@ Vec wWithinBounds(std::mt19937_64& rng, double theta, double l, double vMin, dou
   const double v = uv(rng), lw = l * uw(rng);
   return vec(
       {std::cos(theta) * v - std::sin(theta) * lw, std::sin(theta) * v + std::cos(theta) * lw});
+}
+
+// The registry builds every plant in each workspace dimension it declares, and only there.
+TEST(PlantRegistry, BuildsEachPlantInItsOwnWorkspaceDimensions) {
+  for (const std::string& name : PlantRegistry::global().names()) {
+    VehicleSpec v;
+    v.plant = name;
+    const std::vector<int> dims = plantType(v).dimensions();
+    for (int d : {2, 3}) {
+      if (std::find(dims.begin(), dims.end(), d) == dims.end()) {
+        EXPECT_THROW(buildPlant(v, d), std::invalid_argument) << name << " " << d;
+        continue;
+      }
+      const auto plant = buildPlant(v, d);
+      EXPECT_EQ(plant->positionDim(), d) << name;
+    }
+  }
+  VehicleSpec si;
+  EXPECT_EQ(buildPlant(si, 3)->stateDim(), 3);
+  EXPECT_EQ(PlantRegistry::global().namesText(3), "single_integrator");
 }
 
 TEST(LookAheadRealiser, PointVelocityEqualsTheReferenceWithinBounds) {
