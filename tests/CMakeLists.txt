@@ -48,6 +48,10 @@ add_test(NAME example51_pipeline
 set_tests_properties(example51_pipeline PROPERTIES TIMEOUT 300 COST 35 LABELS e2e)
 
 # The suite plotting script on a tiny hand-written result directory (figures, report, errors).
+add_test(NAME dimension_twins
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_dimension_twins.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(dimension_twins PROPERTIES TIMEOUT 60 LABELS unit)
+
 add_test(NAME plot_suite_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300 LABELS e2e)
