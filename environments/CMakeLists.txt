@@ -9,6 +9,8 @@ add_library(hb_environments
   multi_target_environment.cpp
   obstacle_distance.cpp
   obstacle_field3d.cpp
+  obstacle_widths.cpp
+  fcl_broadphase_query.cpp
   triangle_mesh3d.cpp
   barrier_widths.cpp
   support_pairs.cpp

@@ -23,6 +23,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <Eigen/Geometry>
 
+#include "environments/fcl_broadphase_query.hpp"
 #include "geometry/point_in_polygon.hpp"
 #include "geometry/segment.hpp"
 
@@ -256,42 +257,6 @@ Candidate polygonCandidate(const Entry& e, const Point2& x, const Point2& fclNea
   return c;
 }
 
-// The OBBRSS of a point: what fcl's generic fitter computes for a radius-0 sphere, built directly.
-fcl::OBBRSSd pointVolume(const fcl::Vector3d& p) {
-  fcl::OBBRSSd bv;
-  bv.obb.axis.setIdentity();
-  bv.obb.To = p;
-  bv.obb.extent.setZero();
-  bv.rss.axis.setIdentity();
-  bv.rss.To = p;
-  bv.rss.l[0] = bv.rss.l[1] = 0.0;
-  bv.rss.r = 0.0;
-  return bv;
-}
-
-// Mesh-vs-probe distance by FCL's own traversal (the one fcl::distance runs for a
-// BVHModel<OBBRSS> and a sphere), set up here because fcl::distance fits the probe's bounding
-// volume with a generic fitter that allocates two std::vectors per call.
-void meshDistance(const fcl::CollisionObjectd& mesh, const fcl::CollisionObjectd& probe,
-                  const fcl::DistanceRequestd& request, fcl::DistanceResultd& result) {
-  using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
-  using Solver = fcl::detail::GJKSolver_libccdd;
-  const auto& model = static_cast<const Mesh&>(*mesh.collisionGeometry());
-  const Solver solver;
-  fcl::detail::MeshShapeDistanceTraversalNodeOBBRSS<fcl::Sphered, Solver> node;
-  node.request = request;
-  node.result = &result;
-  node.model1 = &model;
-  node.tf1 = mesh.getTransform();
-  node.model2 = &static_cast<const fcl::Sphered&>(*probe.collisionGeometry());
-  node.tf2 = probe.getTransform();
-  node.nsolver = &solver;
-  node.vertices = model.vertices;
-  node.tri_indices = model.tri_indices;
-  node.model2_bv = pointVolume(probe.getTranslation());
-  fcl::detail::distance(&node);
-}
-
 // How evaluate() calls FCL: the public fcl::distance for every kind (brute force), or with the
 // allocation-free mesh traversal (broadphase).
 enum class MeshPath { kFclDistance, kNoAllocation };
@@ -303,7 +268,7 @@ Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Poi
   request.enable_nearest_points = true;
   fcl::DistanceResultd result;  // fresh: a result keeps a running minimum across queries
   if (e.kind == ObstacleKind::kPolygon && meshPath == MeshPath::kNoAllocation) {
-    meshDistance(*e.object, probe, request, result);
+    fcl_query::meshDistance(*e.object, probe, request, result);
   } else {
     fcl::distance(e.object.get(), &probe, request, result);
   }
@@ -355,58 +320,18 @@ double pruneBound(double best) {
   return std::sqrt(planar * planar + kLift * kLift) * (1.0 + 1e-10);
 }
 
-struct BroadphaseData {
-  const Point2* x = nullptr;
-  const fcl::CollisionObjectd* probe = nullptr;
-  ObstacleFilter filter;
-  Candidate best;
-  double cutoff = kInf;  // signed distance beyond which nothing is looked for (query's cutoff + r)
-  int lastEvaluated = -1;  // pieces of one long box come in runs: evaluate the box once per run
-  // queryNormalised: rank by (sd - radius) / width instead of sd (null: plain query).
-  const ObstacleWidths* widths = nullptr;
-  double radius = 0.0;
-  double bestRatio = kInf;
+// The planar field's part of the shared broadphase query (fcl_broadphase_query.hpp).
+struct PlanarTraits {
+  using Point = Point2;
+  using Entry = hb::Entry;
+  using Candidate = hb::Candidate;
+  static constexpr bool kLowerIndexWinsTies = false;
+  static Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Point2& x) {
+    return hb::evaluate(e, probe, x, MeshPath::kNoAllocation);
+  }
+  static double pruneBound(double best) { return hb::pruneBound(best); }
 };
-
-// Whether candidate c (of obstacle `index`) beats the best so far, updating it if so.
-void offer(BroadphaseData& q, const Candidate& c, int index) {
-  if (!q.widths) {
-    if (c.signedDistance < q.best.signedDistance) q.best = c;
-    return;
-  }
-  const double ratio = (c.signedDistance - q.radius) / (*q.widths)[index];
-  if (ratio < q.bestRatio) {
-    q.best = c;
-    q.bestRatio = ratio;
-  }
-}
-
-// The signed distance sd an obstacle needs to beat the best so far: sd itself, or for a ratio
-// rho, sd - r < rho w_i for some width w_i, i.e. below r + rho times the largest width (rho > 0)
-// or the smallest (rho <= 0).
-double pruneDistance(const BroadphaseData& q) {
-  if (!q.widths) return q.best.signedDistance;
-  if (q.bestRatio == kInf) return kInf;
-  return q.radius + q.bestRatio * (q.bestRatio > 0 ? q.widths->largest() : q.widths->smallest());
-}
-
-bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
-                        double& minDistance) {
-  auto& q = *static_cast<BroadphaseData*>(data);
-  const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
-  const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
-  if (q.filter.include && !q.filter.include(entry.index, q.filter.context)) {
-    minDistance = pruneBound(std::min(pruneDistance(q), q.cutoff));
-    return false;
-  }
-  if (entry.index != q.lastEvaluated) {
-    // A second evaluation of the same box (through another of its pieces) could not change best.
-    q.lastEvaluated = entry.index;
-    offer(q, evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation), entry.index);
-  }
-  minDistance = pruneBound(std::min(pruneDistance(q), q.cutoff));
-  return false;  // never stop early: another obstacle may still be nearer
-}
+using PlanarQuery = fcl_query::BroadphaseQuery<PlanarTraits>;
 
 // Independent closed forms for closedForm(): signed distance of one obstacle.
 double closedCircle(const ObstacleSpec& s, const Point2& x) {
@@ -454,16 +379,6 @@ struct ObstacleField::Impl {
     return q;
   }
 };
-
-ObstacleWidths::ObstacleWidths(std::vector<double> widths) : widths_(std::move(widths)) {
-  smallest_ = kInf;
-  for (const double w : widths_) {
-    if (!(w > 0) || !std::isfinite(w))
-      throw std::invalid_argument("ObstacleWidths: every width must be a finite number > 0");
-    smallest_ = std::min(smallest_, w);
-    largest_ = std::max(largest_, w);
-  }
-}
 
 ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
                              double broadphasePiece)
@@ -517,30 +432,12 @@ ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filte
   return query(x, filter, kInf);
 }
 
-// The cutoff only lowers the traversal's pruning bound, from the root on: FCL's DFS visits the
-// children of a node nearer-first whatever the bound, so the obstacles still evaluated come in
-// the same order, and the first of the nearest ones (which wins ties) is among them whenever it
-// is nearer than the cutoff. The tree's own distanceRecurse is called because the manager's
-// distance() always starts from an unbounded search.
 ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter,
                                     double cutoff) const {
   Probe probe(x);
-  BroadphaseData data;
-  data.x = &x;
-  data.probe = &probe.object();
-  data.filter = filter;
-  data.cutoff = cutoff + impl_->vehicleRadius;
-  if (!(data.cutoff < kInf)) {
-    data.cutoff = kInf;
-    impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
-    return impl_->finish(data.best, x);
-  }
-  if (impl_->broadphase.size() == 0) return impl_->finish(data.best, x);
-  double minDistance = pruneBound(data.cutoff);
-  fcl::detail::dynamic_AABB_tree::distanceRecurse<double>(impl_->broadphase.getTree().getRoot(),
-                                                          probe.mutableObject(), &data,
-                                                          broadphaseCallback, minDistance);
-  return impl_->finish(data.best, x);
+  PlanarQuery q(x, probe.object(), filter);
+  if (cutoff + impl_->vehicleRadius < kInf) q.setCutoff(cutoff + impl_->vehicleRadius);
+  return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
 ClearanceQuery ObstacleField::queryNormalised(const Point2& x, const ObstacleWidths& widths,
@@ -549,14 +446,9 @@ ClearanceQuery ObstacleField::queryNormalised(const Point2& x, const ObstacleWid
     throw std::invalid_argument("ObstacleField: " + std::to_string(widths.size()) + " widths for " +
                                 std::to_string(size()) + " obstacles");
   Probe probe(x);
-  BroadphaseData data;
-  data.x = &x;
-  data.probe = &probe.object();
-  data.filter = filter;
-  data.widths = &widths;
-  data.radius = impl_->vehicleRadius;
-  impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
-  return impl_->finish(data.best, x);
+  PlanarQuery q(x, probe.object(), filter);
+  q.setNormalised(widths, impl_->vehicleRadius);
+  return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
 ClearanceQuery ObstacleField::queryBruteForce(const Point2& x) const {

@@ -37,6 +37,8 @@
 #include <vector>
 
 #include "environments/environment_spec.hpp"
+#include "environments/obstacle_filter.hpp"
+#include "environments/obstacle_widths.hpp"
 
 namespace hb {
 
@@ -53,32 +55,6 @@ struct ClearanceQuery {
   Point2 gradient = Point2::Zero();
   // Index of the nearest obstacle in the vector given to the constructor; -1 if none.
   int obstacle = -1;
-};
-
-// Restricts a query to some obstacles: include(index, context) says whether obstacle `index`
-// takes part (a plain function pointer, so that filtered queries stay allocation-free). The
-// hybrid controller on maps keeps every blocking wedge in one field and selects, per mode,
-// which wedges count.
-struct ObstacleFilter {
-  bool (*include)(int index, const void* context) = nullptr;  // null: every obstacle
-  const void* context = nullptr;
-};
-
-// One positive, finite length per obstacle (its barrier width, see
-// environments/barrier_clearance_field.hpp), checked once so that queries need not. Metres.
-class ObstacleWidths {
- public:
-  // Throws std::invalid_argument when a width is not a finite number > 0.
-  explicit ObstacleWidths(std::vector<double> widths);
-  double operator[](int i) const { return widths_[static_cast<std::size_t>(i)]; }
-  int size() const { return static_cast<int>(widths_.size()); }
-  double smallest() const { return smallest_; }
-  double largest() const { return largest_; }
-  const std::vector<double>& values() const { return widths_; }
-
- private:
-  std::vector<double> widths_;
-  double smallest_ = 0.0, largest_ = 0.0;
 };
 
 class ObstacleField {

@@ -6,6 +6,8 @@
 // surface distance is FCL's in and out; its inside is a closed mesh's generalised winding number.
 #include "environments/obstacle_field3d.hpp"
 
+#include "environments/fcl_broadphase_query.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -274,41 +276,6 @@ void setGradient(Candidate& c, const Vec3& x, bool inside, const Vec3& normal) {
   c.gradient = d > tinyDistance(x) ? Vec3(away / d) : normal;
 }
 
-// The OBBRSS of a point: what fcl's generic fitter computes for a radius-0 sphere, built directly.
-fcl::OBBRSSd pointVolume(const fcl::Vector3d& p) {
-  fcl::OBBRSSd bv;
-  bv.obb.axis.setIdentity();
-  bv.obb.To = p;
-  bv.obb.extent.setZero();
-  bv.rss.axis.setIdentity();
-  bv.rss.To = p;
-  bv.rss.l[0] = bv.rss.l[1] = 0.0;
-  bv.rss.r = 0.0;
-  return bv;
-}
-
-// Mesh-vs-probe distance by FCL's own traversal (the one fcl::distance runs for a
-// BVHModel<OBBRSS> and a sphere), set up here because fcl::distance fits the probe's bounding
-// volume with a generic fitter that allocates per call.
-void meshDistance(const fcl::CollisionObjectd& mesh, const fcl::CollisionObjectd& probe,
-                  const fcl::DistanceRequestd& request, fcl::DistanceResultd& result) {
-  using Solver = fcl::detail::GJKSolver_libccdd;
-  const auto& model = static_cast<const Mesh&>(*mesh.collisionGeometry());
-  const Solver solver;
-  fcl::detail::MeshShapeDistanceTraversalNodeOBBRSS<fcl::Sphered, Solver> node;
-  node.request = request;
-  node.result = &result;
-  node.model1 = &model;
-  node.tf1 = mesh.getTransform();
-  node.model2 = &static_cast<const fcl::Sphered&>(*probe.collisionGeometry());
-  node.tf2 = probe.getTransform();
-  node.nsolver = &solver;
-  node.vertices = model.vertices;
-  node.tri_indices = model.tri_indices;
-  node.model2_bv = pointVolume(probe.getTranslation());
-  fcl::detail::distance(&node);
-}
-
 enum class MeshPath { kFclDistance, kNoAllocation };
 
 Candidate meshCandidate(const Entry& e, const fcl::CollisionObjectd& probe, const Vec3& x,
@@ -317,7 +284,7 @@ Candidate meshCandidate(const Entry& e, const fcl::CollisionObjectd& probe, cons
   request.enable_nearest_points = true;
   fcl::DistanceResultd result;
   if (path == MeshPath::kNoAllocation) {
-    meshDistance(*e.object, probe, request, result);
+    fcl_query::meshDistance(*e.object, probe, request, result);
   } else {
     fcl::distance(e.object.get(), &probe, request, result);
   }
@@ -399,26 +366,19 @@ double pruneBound(double best) {
   return std::max(best, 0.0) * (1.0 + 1e-10) + std::numeric_limits<double>::min();
 }
 
-struct BroadphaseData {
-  const Vec3* x = nullptr;
-  const fcl::CollisionObjectd* probe = nullptr;
-  Candidate best;
-};
-
-bool broadphaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
-                        double& minDistance) {
-  auto& q = *static_cast<BroadphaseData*>(data);
-  const fcl::CollisionObjectd* obstacle = o1 == q.probe ? o2 : o1;
-  const auto& entry = *static_cast<const Entry*>(obstacle->getUserData());
-  const Candidate c = evaluate(entry, *q.probe, *q.x, MeshPath::kNoAllocation);
-  // Ties go to the lower index, so the answer does not depend on the tree's traversal order.
-  if (c.signedDistance < q.best.signedDistance ||
-      (c.signedDistance == q.best.signedDistance && c.obstacle < q.best.obstacle)) {
-    q.best = c;
+// The 3-D field's part of the shared broadphase query (fcl_broadphase_query.hpp). Ties go to
+// the lower index, so the answer does not depend on the tree's traversal order.
+struct SpatialTraits {
+  using Point = Vec3;
+  using Entry = hb::Entry;
+  using Candidate = hb::Candidate;
+  static constexpr bool kLowerIndexWinsTies = true;
+  static Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Vec3& x) {
+    return hb::evaluate(e, probe, x, MeshPath::kNoAllocation);
   }
-  minDistance = pruneBound(q.best.signedDistance);
-  return false;  // never stop early: another obstacle may still be nearer
-}
+  static double pruneBound(double best) { return hb::pruneBound(best); }
+};
+using SpatialQuery = fcl_query::BroadphaseQuery<SpatialTraits>;
 
 }  // namespace
 
@@ -458,15 +418,29 @@ ObstacleField3d::ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double v
   impl_ = std::move(impl);
 }
 
-Clearance ObstacleField3d::clearance(const Vec& point) const {
+Clearance ObstacleField3d::clearance(const Vec& x) const {
+  return query(x, ObstacleFilter{});
+}
+
+Clearance ObstacleField3d::query(const Vec& point, const ObstacleFilter& filter,
+                                 double cutoff) const {
   const Vec3 x(point[0], point[1], point[2]);
   Probe probe(x);
-  BroadphaseData data;
-  data.x = &x;
-  data.probe = &probe.object();
-  if (impl_->broadphase.size() > 0)
-    impl_->broadphase.distance(probe.mutableObject(), &data, broadphaseCallback);
-  return impl_->finish(data.best, x);
+  SpatialQuery q(x, probe.object(), filter);
+  if (cutoff + impl_->vehicleRadius < kInf) q.setCutoff(cutoff + impl_->vehicleRadius);
+  return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
+}
+
+Clearance ObstacleField3d::queryNormalised(const Vec& point, const ObstacleWidths& widths,
+                                           const ObstacleFilter& filter) const {
+  if (widths.size() != size())
+    throw std::invalid_argument("ObstacleField3d: " + std::to_string(widths.size()) +
+                                " widths for " + std::to_string(size()) + " obstacles");
+  const Vec3 x(point[0], point[1], point[2]);
+  Probe probe(x);
+  SpatialQuery q(x, probe.object(), filter);
+  q.setNormalised(widths, impl_->vehicleRadius);
+  return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
 Clearance ObstacleField3d::clearanceBruteForce(const Vec& point) const {

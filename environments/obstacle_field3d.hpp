@@ -10,15 +10,21 @@
 // is a BVHModel<OBBRSS> of its triangles (the distance to its surface), its inside decided by a
 // closed mesh's winding number. Inside a primitive the depth comes from its closed form.
 //
+// Queries go through the broadphase traversal the planar field uses
+// (environments/fcl_broadphase_query.hpp): filters, cutoffs and width-normalised ranking alike.
+//
 // Thread safety: const queries, callable from many threads at once; no heap allocation per
 // query through clearance().
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec3d.hpp"
+#include "environments/obstacle_filter.hpp"
+#include "environments/obstacle_widths.hpp"
 
 namespace hb {
 
@@ -29,6 +35,15 @@ class ObstacleField3d final : public DistanceField {
   ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius);
   int dimension() const override { return 3; }
   Clearance clearance(const Vec& x) const override;  // via the broadphase; x of size 3
+  // As the planar ObstacleField's queries (environments/obstacle_distance.hpp), through the same
+  // broadphase traversal: the clearance from the obstacles the filter includes, cut off at
+  // `cutoff` (exact below it; beyond it only distance >= cutoff is known) ...
+  Clearance query(const Vec& x, const ObstacleFilter& filter,
+                  double cutoff = std::numeric_limits<double>::infinity()) const;
+  // ... and the obstacle with the least clearance_i / widths[i], its own clearance unscaled.
+  // Throws std::invalid_argument when widths does not hold one width per obstacle.
+  Clearance queryNormalised(const Vec& x, const ObstacleWidths& widths,
+                            const ObstacleFilter& filter = {}) const;
   Clearance clearanceBruteForce(const Vec& x) const;  // every obstacle, for tests
   int size() const;
   double vehicleRadius() const;

@@ -276,6 +276,55 @@ TEST(ObstacleField3d, BroadphaseEqualsBruteForceAndClosedFormOverManyObstacles) 
   }
 }
 
+bool evenIndex(int index, const void*) {
+  return index % 2 == 0;
+}
+
+// The filtered, cut-off and normalised queries (the planar field's, through the same broadphase
+// traversal) against brute force over the obstacles each one ranks.
+TEST(ObstacleField3d, FilteredCutOffAndNormalisedQueriesMatchBruteForce) {
+  std::mt19937_64 rng(5);
+  const std::vector<ObstacleSpec3d> obstacles = forest(rng, 40);
+  const double r = 0.2;
+  const ObstacleField3d field(obstacles, r);
+  std::vector<ObstacleField3d> alone;
+  for (const ObstacleSpec3d& o : obstacles) alone.emplace_back(std::vector<ObstacleSpec3d>{o}, r);
+  std::vector<double> w;
+  std::uniform_real_distribution<double> width(0.2, 2.0);
+  for (std::size_t i = 0; i < obstacles.size(); ++i) w.push_back(width(rng));
+  const ObstacleWidths widths(w);
+  const ObstacleFilter even{evenIndex, nullptr};
+  std::uniform_real_distribution<double> u(-11.0, 11.0);
+  int cut = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const Vec3 x(u(rng), u(rng), u(rng));
+    double bestEven = std::numeric_limits<double>::infinity(), bestRatio = bestEven;
+    int evenIdx = -1, ratioIdx = -1;
+    for (int i = 0; i < static_cast<int>(alone.size()); ++i) {
+      const double d = alone[static_cast<std::size_t>(i)].clearance(x).distance;
+      if (i % 2 == 0 && d < bestEven) bestEven = d, evenIdx = i;
+      if (d / w[static_cast<std::size_t>(i)] < bestRatio) bestRatio = d / w[i], ratioIdx = i;
+    }
+    const Clearance f = field.query(x, even);
+    EXPECT_EQ(f.obstacle, evenIdx) << x.transpose();
+    EXPECT_NEAR(f.distance, bestEven, kTol);
+    const Clearance c = field.query(x, even, 0.5);
+    if (bestEven < 0.5) {
+      EXPECT_EQ(c.distance, f.distance);
+      EXPECT_EQ(c.obstacle, f.obstacle);
+      EXPECT_EQ(c.nearest, f.nearest);
+    } else {
+      EXPECT_GE(c.distance, 0.5 - kTol);
+      ++cut;
+    }
+    const Clearance n = field.queryNormalised(x, widths);
+    EXPECT_EQ(n.obstacle, ratioIdx) << x.transpose();
+    EXPECT_NEAR(n.distance, alone[static_cast<std::size_t>(ratioIdx)].clearance(x).distance, kTol);
+  }
+  EXPECT_GT(cut, 100);  // the cutoff was exercised beyond it too
+  EXPECT_THROW(field.queryNormalised(Vec3::Zero(), ObstacleWidths({1.0})), std::invalid_argument);
+}
+
 TEST(ObstacleField3d, ConcurrentQueriesGiveTheSerialAnswers) {
   std::mt19937_64 rng(9);
   const ObstacleField3d field(forest(rng, 40), 0.1);
