@@ -34,24 +34,36 @@ BarrierLyapunov::BarrierLyapunov(const Vec& target, std::shared_ptr<const Distan
     throw std::invalid_argument("BarrierLyapunov: target not of the field's dimension");
 }
 
+// The workspace point of x: x itself when it has the field's dimension (no copy on the
+// per-step path), else its leading coordinates.
+const Vec& BarrierLyapunov::point(const Vec& x, Vec& scratch) const {
+  if (x.size() == n_) return x;
+  scratch = x.head(n_);
+  return scratch;
+}
+
 double BarrierLyapunov::value(const Vec& x) const {
-  const Vec p = x.head(n_);
+  Vec scratch;
+  const Vec& p = point(x, scratch);
   const Clearance c = field_->clearance(p);
   return 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
 }
 
 void BarrierLyapunov::gradient(const Vec& x, Vec& g) const {
-  const Vec p = x.head(n_);
+  Vec scratch;
+  const Vec& p = point(x, scratch);
   const Clearance c = field_->clearance(p);
   g = (p - target_) + barrier_.derivative(c.distance) * c.gradient;
 }
 
 double BarrierLyapunov::domainClearance(const Vec& x) const {
-  return field_->clearance(x.head(n_)).distance;
+  Vec scratch;
+  return field_->clearance(point(x, scratch)).distance;
 }
 
 double BarrierLyapunov::valueAndGradient(const Vec& x, Vec& g) const {
-  const Vec p = x.head(n_);
+  Vec scratch;
+  const Vec& p = point(x, scratch);
   const Clearance c = field_->clearance(p);
   const double v = 0.5 * (p - target_).squaredNorm() + barrier_.value(c.distance);
   if (v < std::numeric_limits<double>::infinity())

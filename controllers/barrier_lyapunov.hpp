@@ -55,6 +55,7 @@ class BarrierLyapunov final : public LyapunovFunction {
   const Barrier& barrier() const { return barrier_; }
 
  private:
+  const Vec& point(const Vec& x, Vec& scratch) const;
   Vec target_;
   std::shared_ptr<const DistanceField> field_;
   int n_;  // the field's dimension
