@@ -6,6 +6,7 @@ add_library(hb_environments
   blocking_blade.cpp
   environment_loader.cpp
   environment_loader3d.cpp
+  map_reader.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp
   obstacle_field3d.cpp

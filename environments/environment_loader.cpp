@@ -25,6 +25,7 @@
 #include "geometry/segment.hpp"
 
 #include "environments/map_limits.hpp"
+#include "environments/map_reader.hpp"
 #include "environments/yaml_fields.hpp"
 
 namespace hb {
@@ -78,22 +79,17 @@ const std::vector<std::string> kBoxKeys = {"name", "type", "center", "size", "an
 const std::vector<std::string> kPolygonKeys = {"name", "type", "vertices", "parts"};
 const std::vector<std::string> kStartKeys = {"name", "position"};
 const std::vector<std::string> kRegionKeys = {"name", "lo", "hi", "count"};
-const std::vector<std::string> kBoundsKeys = {"lo", "hi"};
 const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma",
                                                   "wedge_half_angle_deg"};
 
-class Reader : public YamlReader {
+class Reader : public MapReader {
  public:
-  using YamlReader::YamlReader;
+  explicit Reader(std::string file) : MapReader(std::move(file), 2) {}
 
   EnvironmentSpec environment(const YAML::Node& root) const;
 
  private:
-  // Numbers with the documented ranges of map_limits.hpp.
-  Point2 position(const Field& f) const;  // a point with |x|, |y| <= kMaxCoordinate
-  double size(const Field& f) const;      // a length in [kMinSize, kMaxSize]
-  double inRange(const Field& f, double lo, double hi, const std::string& what) const;
-  std::vector<Field> boundedList(const Field& f, std::size_t max, const std::string& what) const;
+  Point2 position(const Field& f) const { return MapReader::position(f); }
   std::vector<Point2> ring(const Field& f) const;
 
   // --- the map's parts
@@ -107,48 +103,10 @@ class Reader : public YamlReader {
   std::vector<std::vector<Point2>> parts(const Field& f, const std::vector<Point2>& outline) const;
   NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
   StartRegion startRegion(const Field& f, const EnvironmentSpec& spec) const;
-  void controller(const Field& f, const EnvironmentSpec& spec, MapControllerParameters& out) const;
-  void barrierWidth(const Field& f, const EnvironmentSpec& spec,
-                    MapControllerParameters& out) const;
   void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
 
   mutable std::size_t totalVertices_ = 0;  // over all polygons and parts so far
 };
-
-Point2 Reader::position(const Field& f) const {
-  const Point2 p = point(f);
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(p[k]) <= lim::kMaxCoordinate) continue;
-    fail(list(f)[static_cast<std::size_t>(k)],
-         "coordinates must lie in [-" + formatValue(lim::kMaxCoordinate) + ", " +
-             formatValue(lim::kMaxCoordinate) + "] m (got " + formatValue(p[k]) + ")");
-  }
-  return p;
-}
-
-double Reader::inRange(const Field& f, double lo, double hi, const std::string& what) const {
-  const double v = number(f);
-  if (v < lo || v > hi) {
-    fail(f, "must be in [" + formatValue(lo) + ", " + formatValue(hi) + "]" + what + " (got " +
-                formatValue(v) + ")");
-  }
-  return v;
-}
-
-double Reader::size(const Field& f) const {
-  positive(f);  // the plain "must be > 0" first: the common mistake gets the plain message
-  return inRange(f, lim::kMinSize, lim::kMaxSize, " m");
-}
-
-// A list of at most `max` items, refused by its length before any item is read.
-std::vector<Field> Reader::boundedList(const Field& f, std::size_t max,
-                                       const std::string& what) const {
-  if (f.node.IsSequence() && f.node.size() > max) {
-    fail(f, "at most " + std::to_string(max) + " " + what + " (got " +
-                std::to_string(f.node.size()) + ")");
-  }
-  return list(f);
-}
 
 // A polygon outline: >= 3 points, simple, made counter-clockwise (vertex numbers in messages are
 // the file's, since the check runs before any reversal).
@@ -198,20 +156,10 @@ std::vector<Point2> Reader::ring(const Field& f) const {
 }
 
 void Reader::bounds(const Field& f, EnvironmentSpec& spec) const {
-  const MapView view = map(f);
-  checkKeys(view, kBoundsKeys, "");
-  spec.boundsLo = position(required(view, "lo"));
-  spec.boundsHi = position(required(view, "hi"));
-  for (int k = 0; k < 2; ++k) {
-    if (spec.boundsLo[k] < spec.boundsHi[k]) {
-      if (spec.boundsHi[k] - spec.boundsLo[k] >= lim::kMinExtent) continue;
-      fail(f, "hi[" + std::to_string(k) + "] - lo[" + std::to_string(k) +
-                  "] = " + formatValue(spec.boundsHi[k] - spec.boundsLo[k]) +
-                  " must be >= " + formatValue(lim::kMinExtent) + " m");
-    }
-    fail(f, "lo[" + std::to_string(k) + "] = " + formatValue(spec.boundsLo[k]) + " must be < hi[" +
-                std::to_string(k) + "] = " + formatValue(spec.boundsHi[k]));
-  }
+  Vec lo, hi;
+  MapReader::bounds(f, lo, hi);
+  spec.boundsLo = lo;
+  spec.boundsHi = hi;
 }
 
 void Reader::requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const {
@@ -417,82 +365,6 @@ StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) con
   return r;
 }
 
-// The paper's constraints: mu > 1, lambda > 0, gamma > 0 (Assumption 4.2), mu - lambda > 1 (the
-// hybrid controller's, checked here when the map gives both), with the upper ends of
-// map_limits.hpp.
-void Reader::controller(const Field& f, const EnvironmentSpec& spec,
-                        MapControllerParameters& out) const {
-  if (f.node.IsNull()) return;
-  const MapView view = map(f);
-  checkKeys(view, kControllerKeys, "");
-  barrierWidth(f, spec, out);
-  if (const Field* m = view.find("mu")) {
-    out.mu = number(*m);
-    if (*out.mu <= 1) fail(*m, "must be > 1 (got " + m->node.Scalar() + ")");
-    inRange(*m, 1, lim::kMaxMu, "");
-  }
-  if (const Field* l = view.find("lambda")) {
-    out.lambda = positive(*l);
-    inRange(*l, 0, lim::kMaxMu, "");
-    if (out.mu && *out.mu - *out.lambda <= 1) {
-      fail(*l, "mu - lambda must be > 1 (mu " + formatValue(*out.mu) + ", lambda " +
-                   formatValue(*out.lambda) + ")");
-    }
-  }
-  if (const Field* g = view.find("gamma")) {
-    out.gamma = positive(*g);
-    inRange(*g, 0, lim::kMaxGamma, "");
-  }
-  if (const Field* a = view.find("wedge_half_angle_deg")) {
-    const double deg = number(*a);
-    if (deg <= 0 || deg > 45) fail(*a, "must be in (0, 45] degrees (got " + a->node.Scalar() + ")");
-    out.wedgeHalfAngle = deg * std::numbers::pi / 180;
-  }
-}
-
-// The barrier width, given or defaulted, must suit the workspace (see map_limits.hpp): `f` is
-// the controller map, or the root when the map has none.
-void Reader::barrierWidth(const Field& f, const EnvironmentSpec& spec,
-                          MapControllerParameters& out) const {
-  const double diag = (spec.boundsHi - spec.boundsLo).norm();
-  const double lo = lim::kMinBarrierFraction * diag, hi = lim::kMaxBarrierFraction * diag;
-  // Short: the whole line, file path included, must stay under 200 characters.
-  const auto g4 = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return std::string(buf);
-  };
-  const std::string range = "[" + g4(lo) + ", " + g4(hi) + "] m (" +
-                            formatValue(lim::kMinBarrierFraction) + "-" +
-                            formatValue(lim::kMaxBarrierFraction) + " workspace diagonals)";
-  const MapView view = f.node.IsMap() ? map(f) : MapView{f, {}, {}};
-  if (const Field* w = view.find("barrier_width")) {
-    out.barrierWidth = positive(*w);
-    if (*out.barrierWidth < lo || *out.barrierWidth > hi)
-      fail(*w, "must be in " + range + " (got " + formatValue(*out.barrierWidth) + ")");
-    return;
-  }
-  if (lim::kDefaultBarrierWidth >= lo && lim::kDefaultBarrierWidth <= hi) return;
-  fail(Field{f.node, "controller.barrier_width", f.line},
-       "missing, and the default " + formatValue(lim::kDefaultBarrierWidth) + " is outside " +
-           range + ": give one");
-}
-
-// Names must be unique within a list, so later messages and result rows can use them as keys.
-template <typename Item>
-void checkUniqueNames(const std::vector<Item>& items, const std::vector<Field>& fields,
-                      const std::string& file) {
-  std::map<std::string, int> seen;  // name -> line of its first use
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const int line = lineOf(fields[i].node["name"], fields[i].line);
-    auto [it, fresh] = seen.emplace(items[i].name, line);
-    if (fresh) continue;
-    throw EnvironmentError(file, line, fields[i].path + ".name",
-                           "duplicate name \"" + items[i].name + "\" (first at line " +
-                               std::to_string(it->second) + ")");
-  }
-}
-
 EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   const Field rootField{root, "", 1};
   if (!root.IsMap()) {
@@ -543,12 +415,8 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
 
   if (const Field* v = view.find("vehicle")) spec.vehicle = readVehicle(*this, *v, false);
 
-  const Field* c = view.find("controller");
-  if (c && !c->node.IsNull()) {
-    controller(*c, spec, spec.controller);
-  } else {
-    barrierWidth(c ? *c : rootField, spec, spec.controller);  // the default must suit the map
-  }
+  controller(view.find("controller"), rootField, (spec.boundsHi - spec.boundsLo).norm(),
+             kControllerKeys, spec.controller);
   return spec;
 }
 

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "environments/map_limits.hpp"
+#include "environments/map_reader.hpp"
 #include "environments/obstacle_field3d.hpp"
 #include "environments/triangle_mesh3d.hpp"
 #include "environments/vehicle_reader.hpp"
@@ -26,7 +27,6 @@ using Vec3 = Eigen::Vector3d;
 const std::vector<std::string> kTopKeys = {"name",      "description",    "dimension", "bounds",
                                            "target",    "vehicle_radius", "vehicle",   "controller",
                                            "obstacles", "starts"};
-const std::vector<std::string> kBoundsKeys = {"lo", "hi"};
 const std::vector<std::string> kSphereKeys = {"name", "type", "center", "radius"};
 const std::vector<std::string> kBoxKeys = {"name",         "type",     "center",    "size",
                                            "half_extents", "rotation", "quaternion"};
@@ -37,10 +37,6 @@ const std::vector<std::string> kMeshKeys = {"name",     "type",       "file", "c
 const std::vector<std::string> kRotationKeys = {"axis", "angle"};
 const std::vector<std::string> kStartKeys = {"name", "position"};
 const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma"};
-
-std::string formatPoint3(const Vec3& p) {
-  return "[" + formatValue(p.x()) + ", " + formatValue(p.y()) + ", " + formatValue(p.z()) + "]";
-}
 
 bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
@@ -65,26 +61,21 @@ double boundingRadius(const ObstacleSpec3d& o) {
   return r;
 }
 
-class Reader3d : public YamlReader {
+class Reader3d : public MapReader {
  public:
   Reader3d(std::string file, std::filesystem::path folder)
-      : YamlReader(std::move(file)), folder_(std::move(folder)) {}
+      : MapReader(std::move(file), 3), folder_(std::move(folder)) {}
 
   EnvironmentSpec3d environment(const YAML::Node& root) const;
 
  private:
-  Vec3 position(const Field& f) const;
-  double size(const Field& f) const;
-  double inRange(const Field& f, double lo, double hi, const std::string& what) const;
-  std::vector<Field> boundedList(const Field& f, std::size_t max, const std::string& what) const;
+  Vec3 position(const Field& f) const { return MapReader::position(f); }
   void bounds(const Field& f, EnvironmentSpec3d& spec) const;
   ObstacleSpec3d obstacle(const Field& f, const EnvironmentSpec3d& spec) const;
   Eigen::Quaterniond rotation(const MapView& view) const;
   void box(const MapView& view, const Field& f, ObstacleSpec3d& ob) const;
   void mesh(const MapView& view, ObstacleSpec3d& ob) const;
   NamedStart3d start(const Field& f, const EnvironmentSpec3d& spec) const;
-  void controller(const Field* f, const Field& root, const EnvironmentSpec3d& spec,
-                  MapControllerParameters& out) const;
   void requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const;
   void requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
                    const ObstacleField3d& field, const std::string& what) const;
@@ -92,71 +83,17 @@ class Reader3d : public YamlReader {
   std::filesystem::path folder_;
 };
 
-Vec3 Reader3d::position(const Field& f) const {
-  if (f.node.IsSequence() && f.node.size() == 2) {
-    fail(f, "must be a point [x, y, z] (got a 2-D point [x, y]: this map has dimension 3)");
-  }
-  if (!f.node.IsSequence() || f.node.size() != 3) {
-    fail(f, "must be a point [x, y, z] (got " + describe(f.node) + ")");
-  }
-  const std::vector<Field> xyz = list(f);
-  Vec3 p;
-  for (int k = 0; k < 3; ++k) {
-    p[k] = number(xyz[static_cast<std::size_t>(k)]);
-    if (std::abs(p[k]) > lim::kMaxCoordinate) {
-      fail(xyz[static_cast<std::size_t>(k)],
-           "coordinates must lie in [-" + formatValue(lim::kMaxCoordinate) + ", " +
-               formatValue(lim::kMaxCoordinate) + "] m (got " + formatValue(p[k]) + ")");
-    }
-  }
-  return p;
-}
-
-double Reader3d::inRange(const Field& f, double lo, double hi, const std::string& what) const {
-  const double v = number(f);
-  if (v < lo || v > hi) {
-    fail(f, "must be in [" + formatValue(lo) + ", " + formatValue(hi) + "]" + what + " (got " +
-                formatValue(v) + ")");
-  }
-  return v;
-}
-
-double Reader3d::size(const Field& f) const {
-  positive(f);
-  return inRange(f, lim::kMinSize, lim::kMaxSize, " m");
-}
-
-std::vector<Field> Reader3d::boundedList(const Field& f, std::size_t max,
-                                         const std::string& what) const {
-  if (f.node.IsSequence() && f.node.size() > max) {
-    fail(f, "at most " + std::to_string(max) + " " + what + " (got " +
-                std::to_string(f.node.size()) + ")");
-  }
-  return list(f);
-}
-
 void Reader3d::bounds(const Field& f, EnvironmentSpec3d& spec) const {
-  const MapView view = map(f);
-  checkKeys(view, kBoundsKeys, "");
-  spec.boundsLo = position(required(view, "lo"));
-  spec.boundsHi = position(required(view, "hi"));
-  for (int k = 0; k < 3; ++k) {
-    const std::string i = "[" + std::to_string(k) + "]";
-    if (!(spec.boundsLo[k] < spec.boundsHi[k])) {
-      fail(f, "lo" + i + " = " + formatValue(spec.boundsLo[k]) + " must be < hi" + i + " = " +
-                  formatValue(spec.boundsHi[k]));
-    }
-    if (spec.boundsHi[k] - spec.boundsLo[k] < lim::kMinExtent) {
-      fail(f, "hi" + i + " - lo" + i + " = " + formatValue(spec.boundsHi[k] - spec.boundsLo[k]) +
-                  " must be >= " + formatValue(lim::kMinExtent) + " m");
-    }
-  }
+  Vec lo, hi;
+  MapReader::bounds(f, lo, hi);
+  spec.boundsLo = lo;
+  spec.boundsHi = hi;
 }
 
 void Reader3d::requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const {
   if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
-    fail(f, formatPoint3(p) + " lies outside bounds " + formatPoint3(spec.boundsLo) + " - " +
-                formatPoint3(spec.boundsHi));
+    fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
+                formatPoint(spec.boundsHi));
   }
 }
 
@@ -165,7 +102,7 @@ void Reader3d::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3
   const Clearance c = field.clearance(p);
   if (c.distance > 0) return;
   const ObstacleSpec3d& o = spec.obstacles[static_cast<std::size_t>(c.obstacle)];
-  fail(f, what + " " + formatPoint3(p) + " is inside obstacle '" + o.name + "' (line " +
+  fail(f, what + " " + formatPoint(p) + " is inside obstacle '" + o.name + "' (line " +
               std::to_string(o.line) + "; clearance " + formatValue(c.distance) +
               " with vehicle_radius " + formatValue(spec.vehicleRadius) + ")");
 }
@@ -301,8 +238,8 @@ ObstacleSpec3d Reader3d::obstacle(const Field& f, const EnvironmentSpec3d& spec)
   }
   const Vec3 nearest = ob.center.cwiseMax(spec.boundsLo).cwiseMin(spec.boundsHi);
   if ((nearest - ob.center).norm() > boundingRadius(ob)) {
-    fail(f, "obstacle '" + ob.name + "' lies wholly outside bounds " + formatPoint3(spec.boundsLo) +
-                " - " + formatPoint3(spec.boundsHi));
+    fail(f, "obstacle '" + ob.name + "' lies wholly outside bounds " + formatPoint(spec.boundsLo) +
+                " - " + formatPoint(spec.boundsHi));
   }
   return ob;
 }
@@ -317,65 +254,6 @@ NamedStart3d Reader3d::start(const Field& f, const EnvironmentSpec3d& spec) cons
   s.position = position(pos);
   requireInBounds(pos, s.position, spec);
   return s;
-}
-
-// The 2-D maps' controller ranges (environment_loader.cpp): mu > 1, lambda > 0, mu - lambda > 1,
-// gamma > 0, and a barrier width (given or the default) within the workspace-diagonal fractions.
-void Reader3d::controller(const Field* f, const Field& root, const EnvironmentSpec3d& spec,
-                          MapControllerParameters& out) const {
-  const double diag = (spec.boundsHi - spec.boundsLo).norm();
-  const double lo = lim::kMinBarrierFraction * diag, hi = lim::kMaxBarrierFraction * diag;
-  const auto g4 = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return std::string(buf);
-  };
-  const std::string range = "[" + g4(lo) + ", " + g4(hi) + "] m (" +
-                            formatValue(lim::kMinBarrierFraction) + "-" +
-                            formatValue(lim::kMaxBarrierFraction) + " workspace diagonals)";
-  const bool given = f && !f->node.IsNull();
-  const MapView view = given ? map(*f) : MapView{root, {}, {}};
-  if (given) checkKeys(view, kControllerKeys, "");
-  if (const Field* w = view.find("barrier_width")) {
-    out.barrierWidth = positive(*w);
-    if (*out.barrierWidth < lo || *out.barrierWidth > hi)
-      fail(*w, "must be in " + range + " (got " + formatValue(*out.barrierWidth) + ")");
-  } else if (lim::kDefaultBarrierWidth < lo || lim::kDefaultBarrierWidth > hi) {
-    fail(Field{root.node, "controller.barrier_width", given ? f->line : root.line},
-         "missing, and the default " + formatValue(lim::kDefaultBarrierWidth) + " is outside " +
-             range + ": give one");
-  }
-  if (const Field* m = view.find("mu")) {
-    out.mu = number(*m);
-    if (*out.mu <= 1) fail(*m, "must be > 1 (got " + m->node.Scalar() + ")");
-    inRange(*m, 1, lim::kMaxMu, "");
-  }
-  if (const Field* l = view.find("lambda")) {
-    out.lambda = positive(*l);
-    inRange(*l, 0, lim::kMaxMu, "");
-    if (out.mu && *out.mu - *out.lambda <= 1) {
-      fail(*l, "mu - lambda must be > 1 (mu " + formatValue(*out.mu) + ", lambda " +
-                   formatValue(*out.lambda) + ")");
-    }
-  }
-  if (const Field* g = view.find("gamma")) {
-    out.gamma = positive(*g);
-    inRange(*g, 0, lim::kMaxGamma, "");
-  }
-}
-
-template <typename Item>
-void checkUniqueNames(const std::vector<Item>& items, const std::vector<Field>& fields,
-                      const std::string& file) {
-  std::map<std::string, int> seen;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const int line = lineOf(fields[i].node["name"], fields[i].line);
-    auto [it, fresh] = seen.emplace(items[i].name, line);
-    if (fresh) continue;
-    throw FileError(file, line, fields[i].path + ".name",
-                    "duplicate name \"" + items[i].name + "\" (first at line " +
-                        std::to_string(it->second) + ")");
-  }
 }
 
 EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
@@ -412,7 +290,8 @@ EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
   for (const Field& item : startFields) spec.starts.push_back(start(item, spec));
   checkUniqueNames(spec.starts, startFields, file());
   if (const Field* v = view.find("vehicle")) spec.vehicle = readVehicle(*this, *v, false);
-  controller(view.find("controller"), rootField, spec, spec.controller);
+  controller(view.find("controller"), rootField, (spec.boundsHi - spec.boundsLo).norm(),
+             kControllerKeys, spec.controller);
 
   // Freedom of the target and the starts, by the same field the contenders use.
   const ObstacleField3d field(spec.obstacles, spec.vehicleRadius);

@@ -117,11 +117,12 @@ std::string formatValue(double v) {
   return buf;
 }
 
-std::string formatPoint(const Point2& p) {
+std::string formatPoint(const Vec& p) {
   std::string out = "[";
-  out += formatValue(p.x());
-  out += ", ";
-  out += formatValue(p.y());
+  for (Eigen::Index k = 0; k < p.size(); ++k) {
+    if (k > 0) out += ", ";
+    out += formatValue(p[k]);
+  }
   out += ']';
   return out;
 }

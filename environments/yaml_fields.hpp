@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/vec.hpp"
 #include "environments/environment_spec.hpp"
 
 namespace hb {
@@ -80,7 +81,7 @@ bool isQuoted(const YAML::Node& node);
 // How a node looks, for "(got ...)".
 std::string describe(const YAML::Node& node);
 std::string formatValue(double v);  // %.10g
-std::string formatPoint(const Point2& p);
+std::string formatPoint(const Vec& p);  // [x, y] or [x, y, z], each %.10g
 
 // Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message). Refused
 // first, in memory bounded whatever the text: control characters (YAML 1.2 allows tab, LF and CR
