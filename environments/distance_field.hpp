@@ -27,6 +27,10 @@ class DistanceField {
   virtual int dimension() const = 0;
   // The clearance at x (size dimension(), finite).
   virtual Clearance clearance(const Vec& x) const = 0;
+  // The clearance at x where it is below `cutoff`, then exactly clearance(x) (same distance,
+  // point, gradient and obstacle); elsewhere a distance >= cutoff, the rest unspecified. A
+  // broadphase may skip every part farther than the cutoff; this default queries them all.
+  virtual Clearance clearanceBelow(const Vec& x, double /*cutoff*/) const { return clearance(x); }
 };
 
 }  // namespace hb

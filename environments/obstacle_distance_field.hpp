@@ -15,6 +15,11 @@ class ObstacleDistanceField final : public DistanceField {
     const ClearanceQuery q = field_.query(Point2(x[0], x[1]));
     return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
   }
+  // Through ObstacleField's cut-off broadphase query.
+  Clearance clearanceBelow(const Vec& x, double cutoff) const override {
+    const ClearanceQuery q = field_.query(Point2(x[0], x[1]), ObstacleFilter{}, cutoff);
+    return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
+  }
   const ObstacleField& field() const { return field_; }
 
  private:
