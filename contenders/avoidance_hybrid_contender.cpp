@@ -1,13 +1,12 @@
 // A second hybrid design (controllers/avoidance_hybrid_controller.hpp): go-to-target and
 // go-round modes with hysteresis between an activation and a release distance, after Berkane,
 // Bisoffi, Dimarogonas, "A hybrid controller for obstacle avoidance in an n-dimensional
-// Euclidean space", ECC 2019 (and their several-obstacle journal version); our planar
-// construction, see controllers/README.md for what is theirs and what is ours.
+// Euclidean space", ECC 2019 (and their several-obstacle journal version); our construction
+// for disks and spheres, see controllers/README.md for what is theirs and what is ours.
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
 #include "controllers/avoidance_hybrid_controller.hpp"
-#include "controllers/avoidance_hybrid_controller3d.hpp"
 
 namespace hb {
 namespace {
@@ -45,7 +44,7 @@ class AvoidanceHybridContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return avoidanceHybrid3dApplies(*c.map3d);
+    if (c.map3d) return avoidanceHybridApplies(*c.map3d);
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return avoidanceHybridApplies(*c.map);
   }
@@ -53,11 +52,18 @@ class AvoidanceHybridContender final : public ContenderType {
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
     const AvoidanceHybridParameters q = parameters(p);
     check(q);
-    if (c.map3d) return build3d(c, p, q);
     // applies() used the default distances; the given ones may not fit the map.
-    if (auto why = avoidanceHybridApplies(*c.map, q)) throw NotApplicable(name(), *why);
+    if (auto why =
+            c.map3d ? avoidanceHybridApplies(*c.map3d, q) : avoidanceHybridApplies(*c.map, q))
+      throw NotApplicable(name(), *why);
     ContenderBuild b;
-    b.controller = makeAvoidanceHybrid(*c.map, q);
+    if (c.map3d) {
+      if (!c.fields3d || !c.fields3d->obstacles)
+        throw NotApplicable(name(), "the 3-D map has no obstacle field");
+      b.controller = makeAvoidanceHybrid(*c.map3d, c.fields3d->obstacles, q);
+    } else {
+      b.controller = makeAvoidanceHybrid(*c.map, q);
+    }
     return b;
   }
 
@@ -72,23 +78,6 @@ class AvoidanceHybridContender final : public ContenderType {
     s.grid = true;
     return s;
   }
-  ContenderBuild build3d(const ContenderContext& c, const Parameters& p,
-                         const AvoidanceHybridParameters& base) const {
-    AvoidanceHybrid3dParameters q;
-    q.base = base;
-    q.auxiliaryAngle = p.number("auxiliary_angle");
-    try {
-      hb::validate(q);
-    } catch (const std::invalid_argument& e) {
-      throw fieldError(e);
-    }
-    if (auto why = avoidanceHybrid3dApplies(*c.map3d, q)) throw NotApplicable(name(), *why);
-    if (!c.fields3d || !c.fields3d->obstacles)
-      throw NotApplicable(name(), "the 3-D map has no obstacle field");
-    ContenderBuild b;
-    b.controller = makeAvoidanceHybrid3d(*c.map3d, c.fields3d->obstacles, q);
-    return b;
-  }
   static AvoidanceHybridParameters parameters(const Parameters& p) {
     AvoidanceHybridParameters q;
     q.gain = p.number("gain");
@@ -96,6 +85,7 @@ class AvoidanceHybridContender final : public ContenderType {
     q.releaseDistance = p.number("release_distance");
     q.exitCosine = p.number("exit_cosine");
     q.escapeSpeed = p.number("escape_speed");
+    q.auxiliaryAngle = p.number("auxiliary_angle");
     return q;
   }
   static void check(const AvoidanceHybridParameters& q) {

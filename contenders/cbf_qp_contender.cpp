@@ -5,12 +5,23 @@
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
-#include "contenders/fcl_pieces3d.hpp"
+#include "contenders/obstacle_pieces.hpp"
 #include "controllers/cbf_qp_controller.hpp"
-#include "controllers/cbf_qp_controller3d.hpp"
 
 namespace hb {
 namespace {
+
+Vec vec(const Point2& p) {
+  Vec v(2);
+  v << p.x(), p.y();
+  return v;
+}
+
+Vec vec(const Eigen::Vector3d& p) {
+  Vec v(3);
+  v << p.x(), p.y(), p.z();
+  return v;
+}
 
 ParameterSpec gainEntry(const char* name, const char* doc) {
   ParameterSpec p = atMost(atLeast(realParameter(name, "1/s", 0.0, doc), -1e3), 1e3);
@@ -45,10 +56,15 @@ class CbfQpContender final : public ContenderType {
       return std::vector<ParameterSpec>{
           alpha,
           k,
-          gainEntry("kxx", "full K: entry xx (all three or none; K positive definite)"),
+          gainEntry("kxx",
+                    "full K: entry xx (all three, in 3-D all six, or none; K positive "
+                    "definite)"),
           gainEntry("kxy", "full K: entry xy"),
           gainEntry("kyy", "full K: entry yy"),
-          escape};
+          escape,
+          gainEntry("kxz", "full K on 3-D maps: entry xz"),
+          gainEntry("kyz", "full K on 3-D maps: entry yz"),
+          gainEntry("kzz", "full K on 3-D maps: entry zz")};
     }();
     return p;
   }
@@ -57,41 +73,34 @@ class CbfQpContender final : public ContenderType {
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return std::nullopt;
   }
-  void validate(const Parameters& p) const override { check(parameters(p, VehicleSpec{})); }
+  void validate(const Parameters& p) const override { check(parameters(p, VehicleSpec{}), 0); }
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
-    const CbfQpParameters q = parameters(p, c.vehicle);
-    check(q);
-    if (c.map3d) return build3d(c, q);
+    CbfQpParameters q = parameters(p, c.vehicle);
+    const int n = c.map3d ? 3 : 2;
+    check(q, n);
+    // The fallback's speed: the cell's vehicle bound (parameters()), else the map's, else 1 m/s.
+    const VehicleSpec& mapVehicle = c.map3d ? c.map3d->vehicle : c.map->vehicle;
+    if (q.escapeSpeed == 0 && mapVehicle.bounded()) q.escapeSpeed = mapVehicle.maxSpeed;
     ContenderBuild b;
-    b.controller = makeCbfQp(*c.map, q);
+    b.controller =
+        c.map3d ? std::make_shared<CbfQpController>(vec(c.map3d->target),
+                                                    fclObstaclePieces(*c.map3d), nullptr, q)
+                : std::make_shared<CbfQpController>(vec(c.map->target), fclObstaclePieces(*c.map),
+                                                    fclObstacleField(*c.map), q);
     b.resolved = {{"alpha", formatNumber(q.alpha)}};
-    const Eigen::Matrix2d K = gainMatrix(q);
-    b.resolved.push_back({"kxx", formatNumber(K(0, 0))});
-    b.resolved.push_back({"kxy", formatNumber(K(0, 1))});
-    b.resolved.push_back({"kyy", formatNumber(K(1, 1))});
+    const GainMatrix K = gainMatrix(q, n);
+    if (n == 3 && !q.kxx) {  // K = k I
+      b.resolved.push_back({"k", formatNumber(K(0, 0))});
+      return b;
+    }
+    const char* names[3] = {"x", "y", "z"};
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < n; ++j)
+        b.resolved.push_back({std::string("k") + names[i] + names[j], formatNumber(K(i, j))});
     return b;
   }
 
  private:
-  // R^3: K = k I (the anisotropic kxx, kxy, kyy are planar), one constraint per obstacle.
-  static ContenderBuild build3d(const ContenderContext& c, const CbfQpParameters& q) {
-    if (q.kxx || q.kxy || q.kyy)
-      throw ParameterError("kxx", "the full gain K is planar; on a 3-D map give k (K = k I)");
-    CbfQp3dParameters q3;
-    q3.alpha = q.alpha;
-    q3.k = q.k.value_or(1.0);
-    q3.escapeSpeed = q.escapeSpeed;
-    try {
-      hb::validate(q3);
-    } catch (const std::invalid_argument& e) {
-      throw fieldError(e);
-    }
-    ContenderBuild b;
-    b.controller =
-        std::make_shared<CbfQpController3d>(c.map3d->target, fclObstaclePieces3d(*c.map3d), q3);
-    b.resolved = {{"alpha", formatNumber(q3.alpha)}, {"k", formatNumber(q3.k)}};
-    return b;
-  }
   static CbfQpParameters parameters(const Parameters& p, const VehicleSpec& vehicle) {
     CbfQpParameters q;
     q.alpha = p.number("alpha");
@@ -99,15 +108,18 @@ class CbfQpContender final : public ContenderType {
     if (p.given("kxx")) q.kxx = p.number("kxx");
     if (p.given("kxy")) q.kxy = p.number("kxy");
     if (p.given("kyy")) q.kyy = p.number("kyy");
+    if (p.given("kxz")) q.kxz = p.number("kxz");
+    if (p.given("kyz")) q.kyz = p.number("kyz");
+    if (p.given("kzz")) q.kzz = p.number("kzz");
     // The fallback drives at the cell's vehicle bound, not the map's own.
     q.escapeSpeed = p.given("escape_speed") ? p.number("escape_speed")
                     : vehicle.bounded()     ? vehicle.maxSpeed
                                             : 0.0;
     return q;
   }
-  static void check(const CbfQpParameters& q) {
+  static void check(const CbfQpParameters& q, int dimension) {
     try {
-      hb::validate(q);
+      hb::validate(q, dimension);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

@@ -6,7 +6,6 @@
 
 #include "contenders/builtin_contenders.hpp"
 #include "controllers/navigation_function.hpp"
-#include "controllers/navigation_function3d.hpp"
 
 namespace hb {
 namespace {
@@ -40,7 +39,7 @@ class NavigationFunctionContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return navigationFunction3dApplies(*c.map3d);  // 3-D sphere worlds
+    if (c.map3d) return navigationFunctionApplies(*c.map3d);  // 3-D sphere worlds
     if (!c.map) return "Example " + c.example + " is not a sphere world";
     return navigationFunctionApplies(*c.map);
   }
@@ -52,7 +51,7 @@ class NavigationFunctionContender final : public ContenderType {
     try {
       q.validate();
       b.controller =
-          c.map3d ? makeNavigationFunction3d(*c.map3d, q) : makeNavigationFunction(*c.map, q);
+          c.map3d ? makeNavigationFunction(*c.map3d, q) : makeNavigationFunction(*c.map, q);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

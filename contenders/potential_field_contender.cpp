@@ -4,12 +4,23 @@
 #include <stdexcept>
 
 #include "contenders/builtin_contenders.hpp"
-#include "contenders/fcl_pieces3d.hpp"
+#include "contenders/obstacle_pieces.hpp"
 #include "controllers/potential_field.hpp"
-#include "controllers/potential_field3d.hpp"
 
 namespace hb {
 namespace {
+
+Vec vec(const Point2& p) {
+  Vec v(2);
+  v << p.x(), p.y();
+  return v;
+}
+
+Vec vec(const Eigen::Vector3d& p) {
+  Vec v(3);
+  v << p.x(), p.y(), p.z();
+  return v;
+}
 
 class PotentialFieldContender final : public ContenderType {
  public:
@@ -51,9 +62,10 @@ class PotentialFieldContender final : public ContenderType {
     ContenderBuild b;
     try {
       q.validate();
-      b.controller = c.map3d ? makePotentialField3d(c.map3d->target, fclObstaclePieces3d(*c.map3d),
-                                                    c.fields3d->obstacles, q)
-                             : makePotentialField(*c.map, q);
+      b.controller = c.map3d ? makePotentialField(vec(c.map3d->target), fclObstaclePieces(*c.map3d),
+                                                  c.fields3d->obstacles, q)
+                             : makePotentialField(vec(c.map->target), fclObstaclePieces(*c.map),
+                                                  fclObstacleField(*c.map), q);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

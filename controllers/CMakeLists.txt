@@ -7,11 +7,8 @@ add_library(hb_controllers
   avoidance_hybrid_controller.cpp
   cbf_qp_controller.cpp
   cbf_equilibria.cpp
-  cbf_qp_controller3d.cpp
-  obstacle_pieces3d.cpp
-  potential_field3d.cpp
-  navigation_function3d.cpp
-  avoidance_hybrid_controller3d.cpp
+  obstacle_piece.cpp
+  avoidance_law.cpp
   navigation_function.cpp
   potential_field.cpp)
 target_link_libraries(hb_controllers PUBLIC hb_core hb_environments PRIVATE hb_warnings)

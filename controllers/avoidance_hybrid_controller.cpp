@@ -1,13 +1,17 @@
 #include "controllers/avoidance_hybrid_controller.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "environments/obstacle_distance_field.hpp"
 
 namespace hb {
 namespace {
@@ -16,10 +20,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require(bool ok, const char* field, const char* reason) {
   if (!ok) throw std::invalid_argument(std::string(field) + ": " + reason);
-}
-
-Point2 rotate90(const Point2& v) {
-  return Point2(-v.y(), v.x());
 }
 
 // cos phi of the curve cos b = c0 at radius R about a disk whose centre is L from the target
@@ -64,12 +64,75 @@ std::uint64_t nextSerial() {
 
 // This thread's last geometry: the key (controller serial, bits of y) and the value. The
 // geometry does not depend on the mode, so control, flowSetValue, jumpSetValue and jumpModes at
-// one measurement (the simulator calls them at the same point) share one FCL query.
+// one measurement (the simulator calls them at the same point) share one field query.
 struct GeometrySlot {
   std::uint64_t serial = 0;  // 0: empty
-  std::uint64_t y0 = 0, y1 = 0;
+  std::array<std::uint64_t, 3> y{};
   AvoidanceHybridController::Geometry g{};
 };
+
+Vec vec(const Point2& p) {
+  Vec v(2);
+  v << p.x(), p.y();
+  return v;
+}
+
+Vec vec(const Eigen::Vector3d& p) {
+  Vec v(3);
+  v << p.x(), p.y(), p.z();
+  return v;
+}
+
+// A map's avoided balls as avoidanceHybridApplies checks them, and the words of its reasons.
+struct AvoidedBall {
+  std::string name;
+  Vec centre;
+  double radius;  // not grown
+};
+
+struct AvoidanceWords {
+  const char* targetNote;  // appended to the target-gap reason
+  const char* ring;        // "annulus", "shell"
+  const char* workspace;   // "workspace", "bounds"
+  const char* rings;       // "annuli", "shells"
+};
+
+std::optional<std::string> avoidanceProblem(
+    const std::vector<AvoidedBall>& balls, const Vec& target, const Vec& lo, const Vec& hi,
+    double r, const AvoidanceHybridParameters& p, const AvoidanceWords& words,
+    const std::function<std::optional<std::string>(const AvoidedBall&, double L)>& extra) {
+  const double dh = p.releaseDistance;
+  std::ostringstream why;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    const AvoidedBall& a = balls[i];
+    const double gapTarget = (target - a.centre).norm() - a.radius - r;
+    if (!(gapTarget > dh)) {
+      why << "the target is " << gapTarget << " m from obstacle '" << a.name
+          << "', not more than release_distance " << dh << words.targetNote;
+      return why.str();
+    }
+    const double R = a.radius + r + dh;
+    for (int k = 0; k < a.centre.size(); ++k)
+      if (a.centre[k] - R < lo[k] || a.centre[k] + R > hi[k]) {
+        why << "the avoidance " << words.ring << " of obstacle '" << a.name
+            << "' (radius + vehicle radius + release_distance) leaves the " << words.workspace;
+        return why.str();
+      }
+    if (extra)
+      if (auto reason = extra(a, (target - a.centre).norm())) return reason;
+    for (std::size_t j = i + 1; j < balls.size(); ++j) {
+      const AvoidedBall& b = balls[j];
+      const double gap = (a.centre - b.centre).norm() - a.radius - b.radius - 2 * r;
+      if (!(gap > 2 * dh)) {
+        why << "obstacles '" << a.name << "' and '" << b.name << "' are " << gap
+            << " m apart, not more than 2 release_distance = " << 2 * dh << " (the avoidance "
+            << words.rings << " must be disjoint)";
+        return why.str();
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -85,67 +148,73 @@ void validate(const AvoidanceHybridParameters& p) {
           "must be in (0, 1) (allowed (0, 1))");
   require(std::isfinite(p.escapeSpeed) && p.escapeSpeed > 0, "escape_speed",
           "must be a finite number > 0 (allowed (0, inf), m/s)");
+  require(std::isfinite(p.auxiliaryAngle) && p.auxiliaryAngle > 0 && p.auxiliaryAngle < 90,
+          "auxiliary_angle", "must be in (0, 90) degrees (allowed (0, 90))");
 }
 
-AvoidanceHybridController::AvoidanceHybridController(const std::vector<ObstacleSpec>& obstacles,
-                                                     double vehicleRadius, const Point2& target,
-                                                     AvoidanceHybridParameters p)
+AvoidanceHybridController::AvoidanceHybridController(std::shared_ptr<const DistanceField> field,
+                                                     std::vector<SphereBall> obstacles,
+                                                     const Vec& target, AvoidanceHybridParameters p,
+                                                     std::shared_ptr<const AvoidanceLaw> law)
     : serial_(nextSerial()),
-      field_((validate(p), obstacles), vehicleRadius),
-      obstacles_(obstacles),
-      vehicleRadius_(vehicleRadius),
+      field_(std::move(field)),
+      obstacles_(std::move(obstacles)),
       target_(target),
-      p_(p) {}
+      p_(p),
+      law_(std::move(law)) {
+  validate(p_);
+  if (!field_) throw std::invalid_argument("AvoidanceHybridController: no obstacle field");
+  if (!law_) throw std::invalid_argument("AvoidanceHybridController: no avoidance law");
+  if (field_->dimension() != dimension() || dimension() > 3)
+    throw std::invalid_argument(
+        "AvoidanceHybridController: the field's dimension is not the "
+        "target's");
+}
 
 const AvoidanceHybridController::Geometry& AvoidanceHybridController::cachedGeometry(
     const Vec& y) const {
   static thread_local GeometrySlot slot;
-  const std::uint64_t y0 = std::bit_cast<std::uint64_t>(y[0]);
-  const std::uint64_t y1 = std::bit_cast<std::uint64_t>(y[1]);
-  if (slot.serial != serial_ || slot.y0 != y0 || slot.y1 != y1) {
+  const int n = dimension();
+  bool same = slot.serial == serial_;
+  for (int i = 0; i < n && same; ++i)
+    same = slot.y[static_cast<std::size_t>(i)] == std::bit_cast<std::uint64_t>(y[i]);
+  if (!same) {
     slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
-    slot.g = geometry(Point2(y[0], y[1]));
-    slot.y0 = y0;
-    slot.y1 = y1;
+    slot.g = geometry(y);
+    for (int i = 0; i < n; ++i)
+      slot.y[static_cast<std::size_t>(i)] = std::bit_cast<std::uint64_t>(y[i]);
     slot.serial = serial_;
   }
   return slot.g;
 }
 
-AvoidanceHybridController::Geometry AvoidanceHybridController::geometry(const Point2& y) const {
+AvoidanceHybridController::Geometry AvoidanceHybridController::geometry(const Vec& y) const {
   const double cutoff = 2.0 * p_.releaseDistance;
-  const ClearanceQuery c = field_.query(y, ObstacleFilter{}, cutoff);
-  Geometry g{cutoff, Point2::Zero(), 1.0, 0.0};
-  const bool near = c.obstacle >= 0 && c.distance < cutoff && c.gradient.allFinite() &&
-                    c.gradient.squaredNorm() > 0.0;
+  const Clearance c = field_->clearanceBelow(y, cutoff);
+  Geometry g{cutoff, Vec::Zero(y.size()), 1.0, -1};
+  const bool near = c.obstacle >= 0 && c.obstacle < static_cast<int>(obstacles_.size()) &&
+                    c.distance < cutoff && c.gradient.allFinite() && c.gradient.squaredNorm() > 0.0;
   if (!near) return g;
   g.clearance = c.distance;
   g.normal = c.gradient.normalized();
-  const Point2 toTarget = target_ - y;
+  g.obstacle = c.obstacle;
+  const Vec toTarget = target_ - y;
   const double r = toTarget.norm();
-  if (r > 0.0) {
-    g.cosAngle = std::clamp(toTarget.dot(g.normal) / r, -1.0, 1.0);
-    g.tangential = toTarget.dot(rotate90(g.normal)) / r;
-  }
+  if (r > 0.0) g.cosAngle = std::clamp(toTarget.dot(g.normal) / r, -1.0, 1.0);
   return g;
 }
 
 void AvoidanceHybridController::control(const Vec& y, int q, Vec& u) const {
-  const Point2 p(y[0], y[1]);
   const Geometry& g = cachedGeometry(y);
-  u.resize(2);
   if (g.clearance < 0.0) {  // inside an obstacle: straight out along the outward normal
-    u << p_.escapeSpeed * g.normal.x(), p_.escapeSpeed * g.normal.y();
+    u = p_.escapeSpeed * g.normal;
     return;
   }
-  const Point2 e = p - target_;
-  if (q == kStabilize || g.normal.squaredNorm() == 0.0) {
-    u << -p_.gain * e.x(), -p_.gain * e.y();
+  if (q == kStabilize || g.obstacle < 0) {
+    u = -p_.gain * (y - target_);
     return;
   }
-  const double s = q == kCounterClockwise ? 1.0 : -1.0;
-  const Point2 v = s * p_.gain * e.norm() * rotate90(g.normal);
-  u << v.x(), v.y();
+  law_->velocity(y, g, q, u);
 }
 
 // The cosine terms are scaled by d_s so that both parts of a set's sign function are metres.
@@ -165,31 +234,26 @@ double AvoidanceHybridController::jumpSetValue(const Vec& y, int q) const {
 
 void AvoidanceHybridController::jumpModes(const Vec& y, int q, ModeCandidates& out) const {
   out.clear();
-  Vec x(2);
-  x.setZero();  // ClosedLoop fills x+
   if (q != kStabilize) {
-    out.add(x, kStabilize, 0.0);
+    out.add(Vec::Zero(y.size()), kStabilize, 0.0);  // ClosedLoop fills x+
     return;
   }
-  const Geometry& g = cachedGeometry(y);
-  if (g.tangential >= 0.0) out.add(x, kCounterClockwise, -g.tangential);
-  if (g.tangential <= 0.0) out.add(x, kClockwise, g.tangential);
+  law_->entryModes(y, cachedGeometry(y), out);
 }
 
 double AvoidanceHybridController::jumpMargin() const {
   double m = kInf;
-  for (const ObstacleSpec& o : obstacles_)
-    if (o.kind == ObstacleKind::kCircle)
-      m = std::min(m, hb::jumpMargin(target_, o.center, o.radius + vehicleRadius_, p_));
+  for (const SphereBall& o : obstacles_)
+    m = std::min(m, hb::jumpMargin(target_, o.center, o.radius, p_));
   return m;
 }
 
-double jumpMargin(const Point2& target, const Point2& centre, double rho,
+double jumpMargin(const Vec& target, const Vec& centre, double rho,
                   const AvoidanceHybridParameters& p) {
   return jumpMarginAt(target, centre, rho, rho + p.activationDistance, p);
 }
 
-double jumpMarginAt(const Point2& target, const Point2& centre, double rho, double radius,
+double jumpMarginAt(const Vec& target, const Vec& centre, double rho, double radius,
                     const AvoidanceHybridParameters& p) {
   validate(p);
   const double L = (target - centre).norm();
@@ -210,49 +274,66 @@ double jumpMarginAt(const Point2& target, const Point2& centre, double rho, doub
 std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec& env,
                                                   const AvoidanceHybridParameters& p) {
   validate(p);
-  const double r = env.vehicleRadius, dh = p.releaseDistance;
-  std::ostringstream why;
-  for (const ObstacleSpec& o : env.obstacles)
-    if (o.kind != ObstacleKind::kCircle) {
-      why << "obstacle '" << o.name << "' is not a circle: the design's sets and guarantees are "
-          << "for disks (balls, ellipsoids in the journal version)";
-      return why.str();
-    }
-  for (std::size_t i = 0; i < env.obstacles.size(); ++i) {
-    const ObstacleSpec& a = env.obstacles[i];
-    const double gapTarget = (env.target - a.center).norm() - a.radius - r;
-    if (!(gapTarget > dh)) {
-      why << "the target is " << gapTarget << " m from obstacle '" << a.name
-          << "', not more than release_distance " << dh
-          << " (the paper assumes the target away from every obstacle)";
-      return why.str();
-    }
-    const double R = a.radius + r + dh;
-    if (a.center.x() - R < env.boundsLo.x() || a.center.y() - R < env.boundsLo.y() ||
-        a.center.x() + R > env.boundsHi.x() || a.center.y() + R > env.boundsHi.y()) {
-      why << "the avoidance annulus of obstacle '" << a.name
-          << "' (radius + vehicle radius + release_distance) leaves the workspace";
-      return why.str();
-    }
-    for (std::size_t j = i + 1; j < env.obstacles.size(); ++j) {
-      const ObstacleSpec& b = env.obstacles[j];
-      const double gap = (a.center - b.center).norm() - a.radius - b.radius - 2 * r;
-      if (!(gap > 2 * dh)) {
-        why << "obstacles '" << a.name << "' and '" << b.name << "' are " << gap
-            << " m apart, not more than 2 release_distance = " << 2 * dh
-            << " (the avoidance annuli must be disjoint)";
-        return why.str();
-      }
-    }
+  std::vector<AvoidedBall> balls;
+  for (const ObstacleSpec& o : env.obstacles) {
+    if (o.kind != ObstacleKind::kCircle)
+      return "obstacle '" + o.name + "' is not a circle: the design's sets and guarantees are " +
+             "for disks (balls, ellipsoids in the journal version)";
+    balls.push_back({o.name, vec(o.center), o.radius});
   }
-  return std::nullopt;
+  static const AvoidanceWords words{" (the paper assumes the target away from every obstacle)",
+                                    "annulus", "workspace", "annuli"};
+  return avoidanceProblem(balls, vec(env.target), vec(env.boundsLo), vec(env.boundsHi),
+                          env.vehicleRadius, p, words, {});
+}
+
+std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec3d& env,
+                                                  const AvoidanceHybridParameters& p) {
+  validate(p);
+  std::vector<AvoidedBall> balls;
+  for (const ObstacleSpec3d& o : env.obstacles) {
+    if (o.kind != ObstacleKind3d::kSphere)
+      return "obstacle '" + o.name + "' is not a sphere: the design's sets and guarantees are " +
+             "for balls (ellipsoids in the journal version)";
+    balls.push_back({o.name, vec(o.center), o.radius});
+  }
+  static const AvoidanceWords words{"", "shell", "bounds", "shells"};
+  const double rv = env.vehicleRadius;
+  auto endsInD = [&](const AvoidedBall& a, double L) {
+    return SpatialAvoidance::refusal(a.name, L, a.radius + rv, p.activationDistance, p.exitCosine,
+                                     p.auxiliaryAngle);
+  };
+  return avoidanceProblem(balls, vec(env.target), vec(env.boundsLo), vec(env.boundsHi), rv, p,
+                          words, endsInD);
 }
 
 std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec& env,
+                                                      const AvoidanceHybridParameters& p,
+                                                      std::shared_ptr<const DistanceField> field) {
+  if (auto reason = avoidanceHybridApplies(env, p)) throw std::invalid_argument(*reason);
+  if (!field)
+    field =
+        std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
+  std::vector<SphereBall> balls;
+  for (const ObstacleSpec& o : env.obstacles)
+    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
+  const Vec target = vec(env.target);
+  return std::make_shared<AvoidanceHybridController>(
+      std::move(field), std::move(balls), target, p,
+      std::make_shared<PlanarAvoidance>(target, p.gain));
+}
+
+std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec3d& env,
+                                                      std::shared_ptr<const DistanceField> field,
                                                       const AvoidanceHybridParameters& p) {
   if (auto reason = avoidanceHybridApplies(env, p)) throw std::invalid_argument(*reason);
-  return std::make_shared<AvoidanceHybridController>(env.obstacles, env.vehicleRadius, env.target,
-                                                     p);
+  std::vector<SphereBall> balls;
+  for (const ObstacleSpec3d& o : env.obstacles)
+    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
+  const Vec target = vec(env.target);
+  auto law = std::make_shared<SpatialAvoidance>(target, balls, p.gain, p.auxiliaryAngle);
+  return std::make_shared<AvoidanceHybridController>(std::move(field), std::move(balls), target, p,
+                                                     std::move(law));
 }
 
 }  // namespace hb

@@ -29,33 +29,83 @@ std::string num(double v) {
   return s.str();
 }
 
-Point2 at(const Vec& q) {
-  return Point2(q[0], q[1]);
+Vec vec(const Point2& p) {
+  Vec v(2);
+  v << p.x(), p.y();
+  return v;
 }
+
+Vec vec(const Eigen::Vector3d& p) {
+  Vec v(3);
+  v << p.x(), p.y(), p.z();
+  return v;
+}
+
+// How a map's sphere world is named in the reasons it is refused (the words differ by
+// dimension: disk and circle, ball and sphere).
+struct SphereWorldWords {
+  const char* shape;          // "circle", "sphere"
+  const char* boundaryClash;  // what a grown ball does to the workspace boundary
+  const char* targetOutside;  // the whole reason for a target outside the free space
+};
+
+// Why the balls (grown) in the workspace ws (shrunk) are no sphere world, or nullopt.
+std::optional<std::string> sphereWorldProblem(const Vec& target, const SphereBall& ws,
+                                              const std::vector<SphereBall>& balls,
+                                              const std::vector<std::string>& names,
+                                              const SphereWorldWords& words) {
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    const SphereBall& a = balls[i];
+    if ((a.center - ws.center).norm() + a.radius >= ws.radius)
+      return "not a sphere world: obstacle '" + names[i] + "' (grown by the vehicle radius) " +
+             words.boundaryClash;
+    for (std::size_t k = i + 1; k < balls.size(); ++k) {
+      if ((a.center - balls[k].center).norm() > a.radius + balls[k].radius) continue;
+      return "not a sphere world: obstacles '" + names[i] + "' and '" + names[k] +
+             "' (grown by the vehicle radius) overlap or touch";
+    }
+  }
+  const NavigationFunction phi(target, ws, balls, 1.0);
+  if (!(phi.domainClearance(target) > 0)) return std::string(words.targetOutside);
+  return std::nullopt;
+}
+
+const SphereWorldWords kDiskWords{
+    "circle", "touches or crosses the workspace circle",
+    "the target is not in the free space (inside an obstacle or on a boundary)"};
+const SphereWorldWords kBallWords{
+    "sphere", "touches or leaves the workspace ball inscribed in the bounds",
+    "the target is not in the sphere world's free space (inside an obstacle, on a boundary or "
+    "outside the workspace ball inscribed in the bounds)"};
 
 }  // namespace
 
-NavigationFunction::NavigationFunction(const Point2& target, const SphereDisk& workspace,
-                                       std::vector<SphereDisk> obstacles, double kappa)
+NavigationFunction::NavigationFunction(const Vec& target, const SphereBall& workspace,
+                                       std::vector<SphereBall> obstacles, double kappa)
     : target_(target), workspace_(workspace), obstacles_(std::move(obstacles)), kappa_(kappa) {
   if (!(kappa_ > 0) || !std::isfinite(kappa_))
     throw std::invalid_argument("kappa: must be > 0 (got " + num(kappa_) + ")");
   if (!(workspace_.radius > 0)) throw std::invalid_argument("workspace radius must be > 0");
-  for (const SphereDisk& o : obstacles_)
+  if (workspace_.center.size() != dimension())
+    throw std::invalid_argument("the workspace centre's dimension is not the target's");
+  for (const SphereBall& o : obstacles_) {
     if (!(o.radius > 0)) throw std::invalid_argument("obstacle radius must be > 0");
+    if (o.center.size() != dimension())
+      throw std::invalid_argument("an obstacle centre's dimension is not the target's");
+  }
 }
 
 // beta is a product of M + 1 factors; the product in double is exact enough and one log is
 // cheaper than M + 1, but it can under- or overflow on extreme maps: then the sum of logs.
-bool NavigationFunction::logBeta(const Point2& p, double& lnBeta, Point2* gradOverBeta) const {
-  const Point2 d0 = p - workspace_.center;
+bool NavigationFunction::logBeta(const Vec& p, double& lnBeta, Vec* gradOverBeta) const {
+  const Vec d0 = p - workspace_.center;
   const double n0 = d0.norm();
   const double b0 = (workspace_.radius - n0) * (workspace_.radius + n0);
   if (!(b0 > 0)) return false;
   double product = b0, sumLog = 0.0;
   if (gradOverBeta) *gradOverBeta = -2.0 * d0 / b0;
-  for (const SphereDisk& o : obstacles_) {
-    const Point2 di = p - o.center;
+  for (const SphereBall& o : obstacles_) {
+    const Vec di = p - o.center;
     const double ni = di.norm();
     const double bi = (ni - o.radius) * (ni + o.radius);
     if (!(bi > 0)) return false;
@@ -71,8 +121,7 @@ bool NavigationFunction::logBeta(const Point2& p, double& lnBeta, Point2* gradOv
   return true;
 }
 
-double NavigationFunction::logValue(const Vec& q) const {
-  const Point2 p = at(q);
+double NavigationFunction::logValue(const Vec& p) const {
   double lnBeta = 0.0;
   if (!logBeta(p, lnBeta, nullptr)) return kInf;
   const double lnGamma = std::log((p - target_).squaredNorm());
@@ -89,35 +138,29 @@ void NavigationFunction::gradient(const Vec& q, Vec& g) const {
   valueAndGradient(q, g);
 }
 
-double NavigationFunction::valueAndGradient(const Vec& q, Vec& g) const {
-  const Point2 p = at(q);
+double NavigationFunction::valueAndGradient(const Vec& p, Vec& g) const {
   double lnBeta = 0.0;
-  Point2 gradBetaOverBeta;
+  Vec gradBetaOverBeta;
   if (!logBeta(p, lnBeta, &gradBetaOverBeta)) return kInf;
-  const Point2 e = p - target_;
+  const Vec e = p - target_;
   const double lnGamma = std::log(e.squaredNorm());  // -inf at the target: phi = 0, grad = 0
   const double L = logAddExp(kappa_ * lnGamma, lnBeta);
   const double phi = std::exp(std::min(0.0, lnGamma - L / kappa_));
   const double oneMinusW = std::exp(lnBeta - L);  // beta / (gamma^kappa + beta), no cancellation
-  const Point2 grad =
-      oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
-  g.resize(2);
-  g << grad.x(), grad.y();
+  g = oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
   return phi;
 }
 
-double NavigationFunction::domainClearance(const Vec& q) const {
-  const Point2 p = at(q);
+double NavigationFunction::domainClearance(const Vec& p) const {
   double c = workspace_.radius - (p - workspace_.center).norm();
-  for (const SphereDisk& o : obstacles_) c = std::min(c, (p - o.center).norm() - o.radius);
+  for (const SphereBall& o : obstacles_) c = std::min(c, (p - o.center).norm() - o.radius);
   return c;
 }
 
-Point2 NavigationFunction::escapeDirection(const Vec& q) const {
-  const Point2 p = at(q);
-  Point2 dir = workspace_.center - p;  // back towards the workspace centre
+Vec NavigationFunction::escapeDirection(const Vec& p) const {
+  Vec dir = workspace_.center - p;  // back towards the workspace centre
   double worst = workspace_.radius - dir.norm();
-  for (const SphereDisk& o : obstacles_) {
+  for (const SphereBall& o : obstacles_) {
     const double c = (p - o.center).norm() - o.radius;
     if (c < worst) {
       worst = c;
@@ -125,7 +168,10 @@ Point2 NavigationFunction::escapeDirection(const Vec& q) const {
     }
   }
   const double n = dir.norm();
-  return n > 0 ? Point2(dir / n) : Point2(1, 0);
+  if (n > 0) return dir / n;
+  Vec e1 = Vec::Zero(p.size());
+  e1[0] = 1;
+  return e1;
 }
 
 NavigationFunctionShape::NavigationFunctionShape(std::shared_ptr<const NavigationFunction> phi)
@@ -134,7 +180,7 @@ NavigationFunctionShape::NavigationFunctionShape(std::shared_ptr<const Navigatio
 }
 
 double NavigationFunctionShape::value(const Vec& q) const {
-  Vec g(2);
+  Vec g(q.size());
   return valueAndGradient(q, g);
 }
 
@@ -144,18 +190,15 @@ void NavigationFunctionShape::gradient(const Vec& q, Vec& g) const {
 
 // psi = exp(ln gamma - ln beta / kappa), grad psi = psi (grad gamma / gamma - grad beta / (kappa
 // beta)) = exp(-ln beta / kappa) grad gamma - (psi / kappa) grad beta / beta.
-double NavigationFunctionShape::valueAndGradient(const Vec& q, Vec& g) const {
-  const Point2 p = at(q);
+double NavigationFunctionShape::valueAndGradient(const Vec& p, Vec& g) const {
   double lnBeta = 0.0;
-  Point2 gradBetaOverBeta;
+  Vec gradBetaOverBeta;
   if (!phi_->logBeta(p, lnBeta, &gradBetaOverBeta)) return kInf;
-  const Point2 e = p - phi_->target();
+  const Vec e = p - phi_->target();
   const double k = phi_->kappa();
   const double scale = std::exp(-lnBeta / k);
   const double psi = e.squaredNorm() * scale;
-  const Point2 grad = 2.0 * scale * e - (psi / k) * gradBetaOverBeta;
-  g.resize(2);
-  g << grad.x(), grad.y();
+  g = 2.0 * scale * e - (psi / k) * gradBetaOverBeta;
   return psi;
 }
 
@@ -174,52 +217,68 @@ void NavigationFunctionParameters::validate() const {
 std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env) {
   if (!env.workspaceDisk) return "not a sphere world: the map has no workspace disk";
   const double rv = env.vehicleRadius;
-  const SphereDisk ws{env.workspaceDisk->center, env.workspaceDisk->radius - rv};
+  const SphereBall ws{vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
   if (!(ws.radius > 0)) return "not a sphere world: the vehicle does not fit in the workspace disk";
-  std::vector<SphereDisk> disks;
+  std::vector<SphereBall> disks;
+  std::vector<std::string> names;
   for (const ObstacleSpec& o : env.obstacles) {
     if (o.kind != ObstacleKind::kCircle)
-      return "not a sphere world: obstacle '" + o.name + "' is not a circle";
-    disks.push_back({o.center, o.radius + rv});
+      return "not a sphere world: obstacle '" + o.name + "' is not a " + kDiskWords.shape;
+    disks.push_back({vec(o.center), o.radius + rv});
+    names.push_back(o.name);
   }
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    const SphereDisk& a = disks[i];
-    if ((a.center - ws.center).norm() + a.radius >= ws.radius)
-      return "not a sphere world: obstacle '" + env.obstacles[i].name +
-             "' (grown by the vehicle radius) touches or crosses the workspace circle";
-    for (std::size_t k = i + 1; k < disks.size(); ++k) {
-      if ((a.center - disks[k].center).norm() > a.radius + disks[k].radius) continue;
-      return "not a sphere world: obstacles '" + env.obstacles[i].name + "' and '" +
-             env.obstacles[k].name + "' (grown by the vehicle radius) overlap or touch";
-    }
+  return sphereWorldProblem(vec(env.target), ws, disks, names, kDiskWords);
+}
+
+SphereBall workspaceBall(const EnvironmentSpec3d& env) {
+  return {vec(Eigen::Vector3d(0.5 * (env.boundsLo + env.boundsHi))),
+          0.5 * (env.boundsHi - env.boundsLo).minCoeff()};
+}
+
+std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec3d& env) {
+  const double rv = env.vehicleRadius;
+  SphereBall ws = workspaceBall(env);
+  ws.radius -= rv;
+  if (!(ws.radius > 0))
+    return "not a sphere world: the vehicle does not fit in the ball inscribed in the bounds";
+  std::vector<SphereBall> balls;
+  std::vector<std::string> names;
+  for (const ObstacleSpec3d& o : env.obstacles) {
+    if (o.kind != ObstacleKind3d::kSphere)
+      return "not a sphere world: obstacle '" + o.name + "' is not a " + kBallWords.shape;
+    balls.push_back({vec(o.center), o.radius + rv});
+    names.push_back(o.name);
   }
-  Vec t(2);
-  t << env.target.x(), env.target.y();
-  const NavigationFunction phi(env.target, ws, disks, 1.0);
-  if (!(phi.domainClearance(t) > 0))
-    return "the target is not in the free space (inside an obstacle or on a boundary)";
-  return std::nullopt;
+  return sphereWorldProblem(vec(env.target), ws, balls, names, kBallWords);
 }
 
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
     const EnvironmentSpec& env, double kappa) {
   if (const auto why = navigationFunctionApplies(env)) throw std::invalid_argument(*why);
   const double rv = env.vehicleRadius;
-  std::vector<SphereDisk> disks;
-  for (const ObstacleSpec& o : env.obstacles) disks.push_back({o.center, o.radius + rv});
-  const SphereDisk ws{env.workspaceDisk->center, env.workspaceDisk->radius - rv};
-  return std::make_shared<const NavigationFunction>(env.target, ws, std::move(disks), kappa);
+  std::vector<SphereBall> disks;
+  for (const ObstacleSpec& o : env.obstacles) disks.push_back({vec(o.center), o.radius + rv});
+  const SphereBall ws{vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
+  return std::make_shared<const NavigationFunction>(vec(env.target), ws, std::move(disks), kappa);
 }
 
-std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& env,
-                                                         const NavigationFunctionParameters& p) {
-  p.validate();
-  auto phi = makeNavigationFunctionPotential(env, p.kappa);
-  auto escape = [phi](const Vec& y, Vec& d) {
-    const Point2 e = phi->escapeDirection(y);
-    d.resize(2);
-    d << e.x(), e.y();
-  };
+std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
+    const EnvironmentSpec3d& env, double kappa) {
+  if (const auto why = navigationFunctionApplies(env)) throw std::invalid_argument(*why);
+  SphereBall ws = workspaceBall(env);
+  ws.radius -= env.vehicleRadius;
+  std::vector<SphereBall> balls;
+  for (const ObstacleSpec3d& o : env.obstacles)
+    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
+  return std::make_shared<const NavigationFunction>(vec(env.target), ws, std::move(balls), kappa);
+}
+
+namespace {
+
+// The contender on phi: the plain flow (speed 0) or the normalised flow on psi.
+std::shared_ptr<const Controller> gradientFlow(std::shared_ptr<const NavigationFunction> phi,
+                                               const NavigationFunctionParameters& p) {
+  auto escape = [phi](const Vec& y, Vec& d) { d = phi->escapeDirection(y); };
   if (p.speed == 0) {  // the plain flow on phi, saturated only by the plant
     return std::make_shared<GradientController>("navigation-function", phi, 0.0, escape);
   }
@@ -229,6 +288,20 @@ std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& 
   return std::make_shared<GradientController>("navigation-function",
                                               std::make_shared<const NavigationFunctionShape>(phi),
                                               p.speed, escape, true);
+}
+
+}  // namespace
+
+std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& env,
+                                                         const NavigationFunctionParameters& p) {
+  p.validate();
+  return gradientFlow(makeNavigationFunctionPotential(env, p.kappa), p);
+}
+
+std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec3d& env,
+                                                         const NavigationFunctionParameters& p) {
+  p.validate();
+  return gradientFlow(makeNavigationFunctionPotential(env, p.kappa), p);
 }
 
 }  // namespace hb

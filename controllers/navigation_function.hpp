@@ -1,11 +1,17 @@
-// NavigationFunction: Rimon and Koditschek's navigation function on a sphere world (Koditschek
-// and Rimon, "Robot navigation functions on manifolds with boundary", Adv. Appl. Math. 11, 1990;
-// Rimon and Koditschek, "Exact robot navigation using artificial potential functions", IEEE
-// T-RA 8(5), 1992), as a LyapunovFunction, and the factory of its gradient-flow contender.
+// NavigationFunction: Rimon and Koditschek's navigation function on a sphere world in R^n
+// (Koditschek and Rimon, "Robot navigation functions on manifolds with boundary", Adv. Appl.
+// Math. 11, 1990; Rimon and Koditschek, "Exact robot navigation using artificial potential
+// functions", IEEE T-RA 8(5), 1992: the construction is for sphere worlds in E^n), as a
+// LyapunovFunction, and the factory of its gradient-flow contender. n = 2 or 3, the dimension of
+// the target.
 //
-// Sphere world: a workspace disk (centre q_0, radius r_0) holding disjoint disk obstacles (q_i,
+// Sphere world: a workspace ball (centre q_0, radius r_0) holding disjoint ball obstacles (q_i,
 // r_i), i = 1..M. The vehicle's radius r_v is absorbed into the configuration space: r_0 - r_v,
-// r_i + r_v. With
+// r_i + r_v. What is per dimension is only where a map's sphere world comes from: a 2-D map's
+// `workspace:` disk and circles; a 3-D map has box bounds, not a ball, so its outer boundary is
+// the ball inscribed in the bounds (centre the box's centre, radius its least half-extent), and
+// its obstacles must be spheres (starts between that ball and the box corners are outside phi's
+// domain: the controller escapes towards the ball's centre there, as outside the 2-D disk). With
 //   gamma(q)  = |q - q_d|^2                    (q_d the target)
 //   beta_0(q) = r_0^2 - |q - q_0|^2            (> 0 inside the workspace)
 //   beta_i(q) = |q - q_i|^2 - r_i^2            (> 0 outside obstacle i)
@@ -35,23 +41,20 @@
 #include <vector>
 
 #include "controllers/lyapunov_function.hpp"
+#include "controllers/sphere_ball.hpp"
 #include "core/closed_loop.hpp"
 #include "environments/environment_spec.hpp"
+#include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
-// One disk of the sphere world (already grown or shrunk by the vehicle radius), metres.
-struct SphereDisk {
-  Point2 center = Point2::Zero();
-  double radius = 0.0;
-};
-
 class NavigationFunction final : public LyapunovFunction {
  public:
-  // workspace: obstacle 0; obstacles: the disks. Throws std::invalid_argument for kappa not a
-  // finite number > 0 or a radius not > 0 (the geometry is checked by navigationFunctionApplies).
-  NavigationFunction(const Point2& target, const SphereDisk& workspace,
-                     std::vector<SphereDisk> obstacles, double kappa);
+  // workspace: obstacle 0; obstacles: the balls, of the target's dimension. Throws
+  // std::invalid_argument for kappa not a finite number > 0, a radius not > 0 or a centre of
+  // another dimension (the geometry is checked by navigationFunctionApplies).
+  NavigationFunction(const Vec& target, const SphereBall& workspace,
+                     std::vector<SphereBall> obstacles, double kappa);
   double value(const Vec& q) const override;
   void gradient(const Vec& q, Vec& g) const override;
   double valueAndGradient(const Vec& q, Vec& g) const override;
@@ -59,20 +62,21 @@ class NavigationFunction final : public LyapunovFunction {
   double domainClearance(const Vec& q) const override;
   // ln phi(q), finite down to the target's neighbourhood (-inf at the target, +inf outside).
   double logValue(const Vec& q) const;
-  // A unit direction from q back into the free space (out of the most violated disk).
-  Point2 escapeDirection(const Vec& q) const;
+  // A unit direction from q back into the free space (out of the most violated ball).
+  Vec escapeDirection(const Vec& q) const;
   // ln beta and sum_i grad beta_i / beta_i at p; false outside the free space.
-  bool logBeta(const Point2& p, double& lnBeta, Point2* gradOverBeta) const;
+  bool logBeta(const Vec& p, double& lnBeta, Vec* gradOverBeta) const;
 
   double kappa() const { return kappa_; }
-  const Point2& target() const { return target_; }
-  const SphereDisk& workspace() const { return workspace_; }
-  const std::vector<SphereDisk>& obstacles() const { return obstacles_; }
+  int dimension() const { return static_cast<int>(target_.size()); }
+  const Vec& target() const { return target_; }
+  const SphereBall& workspace() const { return workspace_; }
+  const std::vector<SphereBall>& obstacles() const { return obstacles_; }
 
  private:
-  Point2 target_;
-  SphereDisk workspace_;
-  std::vector<SphereDisk> obstacles_;
+  Vec target_;
+  SphereBall workspace_;
+  std::vector<SphereBall> obstacles_;
   double kappa_;
 };
 
@@ -116,15 +120,21 @@ struct NavigationFunctionParameters {
   void validate() const;
 };
 
+// The workspace ball of a 3-D map: inscribed in its bounds (not shrunk by the vehicle).
+SphereBall workspaceBall(const EnvironmentSpec3d& env);
+
 // The reason the navigation function does not apply to env, nullopt when it does: no workspace
-// disk; an obstacle that is not a circle; two disks (grown by the vehicle radius) that overlap or
-// touch, or one that touches or crosses the workspace circle (shrunk by the vehicle radius); the
-// target not strictly inside the free space.
+// disk (2-D); an obstacle that is not a circle (sphere); two balls (grown by the vehicle radius)
+// that overlap or touch, or one that touches or crosses the workspace boundary (shrunk by the
+// vehicle radius); the target not strictly inside the free space.
 std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env);
+std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec3d& env);
 
 // phi on env's sphere world (throws std::invalid_argument with the reason when it does not apply).
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
     const EnvironmentSpec& env, double kappa);
+std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
+    const EnvironmentSpec3d& env, double kappa);
 
 // The contender: a GradientController (name "navigation-function"): with speed 0 the plain flow
 // on phi; with speed > 0 the normalised flow on psi (NavigationFunctionShape: grad psi is a
@@ -134,6 +144,8 @@ std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
 // measurement fall outside it. Throws std::invalid_argument for bad parameters or a map it does not
 // apply to.
 std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& env,
+                                                         const NavigationFunctionParameters& p);
+std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec3d& env,
                                                          const NavigationFunctionParameters& p);
 
 }  // namespace hb

@@ -5,8 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
-
 #include "controllers/gradient_controller.hpp"
 
 namespace hb {
@@ -30,27 +28,6 @@ void requireIn(const char* field, double v, double hi, const char* unit) {
                                 " (got " + num(v) + ")");
 }
 
-// The obstacle's axis-aligned bounding box.
-void boundingBox(const ObstacleSpec& o, Point2& lo, Point2& hi) {
-  if (o.kind == ObstacleKind::kCircle) {
-    lo = o.center.array() - o.radius;
-    hi = o.center.array() + o.radius;
-    return;
-  }
-  std::vector<Point2> pts = o.vertices;
-  if (o.kind == ObstacleKind::kBox) {
-    const Eigen::Rotation2Dd r(o.angle);
-    pts.clear();
-    for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-      pts.push_back(o.center + r * s.cwiseProduct(o.halfExtents));
-  }
-  lo = hi = pts.front();
-  for (const Point2& p : pts) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-}
-
 }  // namespace
 
 void PotentialFieldParameters::validate() const {
@@ -59,36 +36,27 @@ void PotentialFieldParameters::validate() const {
   requireIn("rho0", rho0, 1e6, "m");
 }
 
-struct PotentialField::Piece {
-  ObstacleField field;
-  Point2 lo, hi;  // bounding box grown by rho0 + vehicle radius
-};
-
-PotentialField::PotentialField(const Point2& target, const std::vector<ObstacleSpec>& obstacles,
-                               double vehicleRadius, const PotentialFieldParameters& p)
-    : target_(target), p_(p) {
+PotentialField::PotentialField(const Vec& target, std::vector<ObstaclePiece> pieces,
+                               std::shared_ptr<const DistanceField> all,
+                               const PotentialFieldParameters& p)
+    : target_(target), p_(p), pieces_(std::move(pieces)), all_(std::move(all)) {
   p_.validate();
-  all_ = std::make_unique<ObstacleField>(obstacles, vehicleRadius);
-  pieces_.reserve(obstacles.size());
-  for (const ObstacleSpec& o : obstacles) {
-    Point2 lo, hi;
-    boundingBox(o, lo, hi);
-    const double grow = p_.rho0 + vehicleRadius;
-    pieces_.push_back(
-        Piece{ObstacleField({o}, vehicleRadius), lo.array() - grow, hi.array() + grow});
-  }
+  if (!all_) throw std::invalid_argument("PotentialField: no obstacle field");
+  if (all_->dimension() != dimension())
+    throw std::invalid_argument("PotentialField: the field's dimension is not the target's");
+  for (const ObstaclePiece& piece : pieces_)
+    if (!piece.field || piece.dimension() != dimension())
+      throw std::invalid_argument("PotentialField: an obstacle has no field of the dimension");
 }
 
-PotentialField::~PotentialField() = default;
-
 // U and (if grad) grad U; +inf, grad untouched, inside an obstacle (grown by the vehicle).
-double PotentialField::evaluate(const Point2& x, Point2* grad) const {
-  const Point2 e = x - target_;
+double PotentialField::evaluate(const Vec& x, Vec* grad) const {
+  const Vec e = x - target_;
   double u = 0.5 * p_.kAtt * e.squaredNorm();
-  Point2 g = p_.kAtt * e;
-  for (const Piece& piece : pieces_) {
-    if ((x.array() < piece.lo.array()).any() || (x.array() > piece.hi.array()).any()) continue;
-    const ClearanceQuery c = piece.field.query(x);
+  Vec g = p_.kAtt * e;
+  for (const ObstaclePiece& piece : pieces_) {
+    if (piece.fartherThan(x, p_.rho0)) continue;
+    const Clearance c = piece.field->clearance(x);
     if (!(c.distance > 0)) return kInf;
     if (c.distance > p_.rho0) continue;
     const double s = 1.0 / c.distance - 1.0 / p_.rho0;  // >= 0
@@ -101,7 +69,7 @@ double PotentialField::evaluate(const Point2& x, Point2* grad) const {
 }
 
 double PotentialField::value(const Vec& x) const {
-  return evaluate(Point2(x[0], x[1]), nullptr);
+  return evaluate(x, nullptr);
 }
 
 void PotentialField::gradient(const Vec& x, Vec& g) const {
@@ -109,33 +77,30 @@ void PotentialField::gradient(const Vec& x, Vec& g) const {
 }
 
 double PotentialField::valueAndGradient(const Vec& x, Vec& g) const {
-  Point2 grad;
-  const double u = evaluate(Point2(x[0], x[1]), &grad);
-  if (u < kInf) {
-    g.resize(2);
-    g << grad.x(), grad.y();
-  }
+  Vec grad;
+  const double u = evaluate(x, &grad);
+  if (u < kInf) g = grad;
   return u;
 }
 
 double PotentialField::domainClearance(const Vec& x) const {
-  return all_->query(Point2(x[0], x[1])).distance;
+  return all_->clearance(x).distance;
 }
 
-Point2 PotentialField::escapeDirection(const Vec& x) const {
-  const Point2 d = all_->query(Point2(x[0], x[1])).gradient;
-  return d.norm() > 0 ? d : Point2((x[0] - target_.x()) >= 0 ? 1 : -1, 0);
+Vec PotentialField::escapeDirection(const Vec& x) const {
+  const Vec d = all_->clearance(x).gradient;
+  if (d.norm() > 0) return d;
+  Vec side = Vec::Zero(x.size());
+  side[0] = (x[0] - target_[0]) >= 0 ? 1 : -1;
+  return side;
 }
 
-std::shared_ptr<const Controller> makePotentialField(const EnvironmentSpec& env,
+std::shared_ptr<const Controller> makePotentialField(const Vec& target,
+                                                     std::vector<ObstaclePiece> pieces,
+                                                     std::shared_ptr<const DistanceField> all,
                                                      const PotentialFieldParameters& p) {
-  p.validate();
-  auto u = std::make_shared<const PotentialField>(env.target, env.obstacles, env.vehicleRadius, p);
-  auto escape = [u](const Vec& y, Vec& d) {
-    const Point2 e = u->escapeDirection(y);
-    d.resize(2);
-    d << e.x(), e.y();
-  };
+  auto u = std::make_shared<const PotentialField>(target, std::move(pieces), std::move(all), p);
+  auto escape = [u](const Vec& y, Vec& d) { d = u->escapeDirection(y); };
   return std::make_shared<GradientController>("potential-field", u, 0.0, escape);
 }
 

@@ -1,6 +1,6 @@
 // Test helpers for the 3-D baselines (tests/test_*3d*.cpp): a closed-form DistanceField of
 // spheres (the vehicle ball's clearance |x - c| - r - r_v, gradient (x - c)/|x - c|), the
-// ObstaclePiece3d list of a sphere map, a ball map, and a zero-noise closed-loop run on the
+// ObstaclePiece list of a sphere map, a ball map, and a zero-noise closed-loop run on the
 // speed-bounded single integrator with goal, collision and leaving-the-bounds terminal sets.
 // Independent of FCL (environments/obstacle_field3d.hpp) so the controllers are tested against
 // an exact field.
@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "controllers/obstacle_pieces3d.hpp"
+#include "controllers/obstacle_piece.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
 #include "core/simulator.hpp"
@@ -81,16 +81,19 @@ inline std::shared_ptr<const DistanceField> field(const EnvironmentSpec3d& e) {
   return std::make_shared<SphereField3d>(e.obstacles, e.vehicleRadius);
 }
 
-inline std::vector<ObstaclePiece3d> pieces(const EnvironmentSpec3d& e) {
-  std::vector<ObstaclePiece3d> out;
-  for (const ObstacleSpec3d& o : e.obstacles) {
-    ObstaclePiece3d p;
-    p.field = std::make_shared<SphereField3d>(std::vector<ObstacleSpec3d>{o}, e.vehicleRadius);
-    boundingBall(o, p.centre, p.radius);
-    p.radius += e.vehicleRadius;
-    out.push_back(p);
-  }
+inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec3d& e) {
+  std::vector<ObstaclePiece> out;
+  for (const ObstacleSpec3d& o : e.obstacles)
+    out.push_back(obstaclePiece(
+        o, e.vehicleRadius,
+        std::make_shared<SphereField3d>(std::vector<ObstacleSpec3d>{o}, e.vehicleRadius)));
   return out;
+}
+
+inline Vec vec3(const Eigen::Vector3d& p) {
+  Vec v(3);
+  v << p.x(), p.y(), p.z();
+  return v;
 }
 
 class Collision3d final : public TerminalSet {

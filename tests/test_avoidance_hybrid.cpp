@@ -3,7 +3,12 @@
 // against FCL, its hysteresis margin against the sets, and the closed-loop properties that can
 // fail: the target reached from the maps' starts and from the single barrier's saddles, no
 // collision, finitely many jumps, and the Theorem 2.6 adversary at the saddle (which holds the
-// single barrier) defeated below the margin.
+// single barrier) defeated below the margin. In R^3 (the SpatialAvoidance law, against a
+// closed-form sphere field, tests/sphere_world3d.hpp): applies() on ball maps and maps that break
+// each assumption; the target reached from generic starts and from starts on the obstacle-target
+// axis behind the ball (the single barrier's stable curve), without collision, within the speed
+// bound, with an even number of jumps (two per obstacle passed); the avoidance flow keeps the
+// clearance constant on a sphere; C u D covers the space; the meridian-plane margin.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,6 +16,7 @@
 #include <cstdlib>
 #include <map>
 #include <new>
+#include <random>
 
 #include "controllers/avoidance_hybrid_controller.hpp"
 #include "core/rng.hpp"
@@ -19,6 +25,9 @@
 #include "experiment/trial.hpp"
 
 #include "allocation_counter.hpp"
+#include "contenders/obstacle_pieces.hpp"
+#include "tests/map_baselines.hpp"
+#include "tests/sphere_world3d.hpp"
 
 namespace hb {
 namespace {
@@ -50,6 +59,22 @@ const MapCase& mapCase(const std::string& name) {
   m.hybrid.controller = makeAvoidanceHybrid(m.env, {});
   m.hybrid.system = std::make_shared<ClosedLoop>(m.hybrid.plant, m.hybrid.controller);
   return cache.emplace(name, std::move(m)).first->second;
+}
+
+// The controller on the disks of `obstacles` (grown by the vehicle radius) without the map
+// checks of makeAvoidanceHybrid.
+std::shared_ptr<const AvoidanceHybridController> onDisks(const std::vector<ObstacleSpec>& obstacles,
+                                                         double vehicleRadius, const Point2& target,
+                                                         const AvoidanceHybridParameters& p = {}) {
+  EnvironmentSpec env;
+  env.obstacles = obstacles;
+  env.vehicleRadius = vehicleRadius;
+  std::vector<SphereBall> disks;
+  for (const ObstacleSpec& o : obstacles)
+    disks.push_back({test::vec2(o.center), o.radius + vehicleRadius});
+  return std::make_shared<const AvoidanceHybridController>(
+      fclObstacleField(env), std::move(disks), test::vec2(target), p,
+      std::make_shared<const PlanarAvoidance>(test::vec2(target), p.gain));
 }
 
 const AvoidanceHybridController& controllerOf(const MapCase& m) {
@@ -191,7 +216,9 @@ TEST(AvoidanceHybridGeometry, FclClearanceNormalAndAngleMatchTheDiskClosedForm) 
   for (double vehicle : {0.0, 0.15}) {
     EnvironmentSpec env = mapCase("sphere_world").env;
     env.vehicleRadius = vehicle;
-    const AvoidanceHybridController c(env.obstacles, vehicle, env.target, {});
+    const auto held = onDisks(env.obstacles, vehicle, env.target);
+    const AvoidanceHybridController& c = *held;
+    const auto& planar = dynamic_cast<const PlanarAvoidance&>(c.law());
     Rng rng(7);
     int checked = 0;
     for (int i = 0; i < 4000; ++i) {
@@ -213,7 +240,7 @@ TEST(AvoidanceHybridGeometry, FclClearanceNormalAndAngleMatchTheDiskClosedForm) 
       EXPECT_NEAR((g.normal - n).norm(), 0.0, 1e-7);
       const Point2 v = (env.target - y).normalized();
       EXPECT_NEAR(g.cosAngle, v.dot(n), 1e-7);
-      EXPECT_NEAR(g.tangential, v.dot(Point2(-n.y(), n.x())), 1e-7);
+      EXPECT_NEAR(planar.tangential(test::vec2(y), g), v.dot(Point2(-n.y(), n.x())), 1e-7);
     }
     EXPECT_GT(checked, 50);
   }
@@ -440,13 +467,14 @@ TEST(AvoidanceHybridClosedLoop, ModeAwareAdversaryIsDefeatedBelowHalfTheMargin) 
 // measurements give bitwise their own uncached values.
 TEST(AvoidanceHybridControl, CacheIsKeyedByControllerAndMeasurement) {
   const EnvironmentSpec& env = mapCase("sphere_world").env;
-  const AvoidanceHybridController a(env.obstacles, 0.0, env.target, {});
-  const AvoidanceHybridController b(env.obstacles, 0.0, Point2(-6, -6), {});
+  const auto heldA = onDisks(env.obstacles, 0.0, env.target);
+  const auto heldB = onDisks(env.obstacles, 0.0, Point2(-6, -6));
+  const AvoidanceHybridController &a = *heldA, &b = *heldB;
   Rng rng(3);
   for (int i = 0; i < 500; ++i) {
     const Vec y = v2(rng.uniform(-4, 4), rng.uniform(-4, 4));
     for (const AvoidanceHybridController* c : {&a, &b, &a}) {
-      const auto g = c->geometry(Point2(y[0], y[1]));
+      const auto g = c->geometry(y);
       const double s = c->parameters().activationDistance;
       EXPECT_EQ(c->jumpSetValue(y, 0), std::max(g.clearance - s, s * g.cosAngle));
       Vec u(2);
@@ -474,6 +502,94 @@ TEST(AvoidanceHybridControl, AllocatesNothing) {
   }
   EXPECT_EQ(hb::testing::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// ---- R^3 ----
+
+using namespace hb::test3d;
+
+EnvironmentSpec3d separated() {
+  EnvironmentSpec3d e = ballMap();
+  e.obstacles.push_back(sphere("north", Eigen::Vector3d(0.5, 2.6, 0.3), 0.5));
+  e.obstacles.push_back(sphere("low", Eigen::Vector3d(-1.0, -0.8, -2.6), 0.6));
+  return e;
+}
+
+std::shared_ptr<const AvoidanceHybridController> make(const EnvironmentSpec3d& e) {
+  return std::static_pointer_cast<const AvoidanceHybridController>(
+      makeAvoidanceHybrid(e, field(e), AvoidanceHybridParameters{}));
+}
+
+TEST(AvoidanceHybridIn3d, ReachesTheTargetFromGenericAndAxisStarts) {
+  for (const EnvironmentSpec3d& e : {ballMap(), separated()}) {
+    ASSERT_FALSE(avoidanceHybridApplies(e)) << *avoidanceHybridApplies(e);
+    const auto c = make(e);
+    std::vector<Vec> starts = genericStarts();
+    starts.push_back(v3(-3, 0, 0));     // on the axis: the single barrier's stable curve
+    starts.push_back(v3(-1.25, 0, 0));  // on the axis inside the activation shell
+    for (const Vec& x0 : starts) {
+      if (field(e)->clearance(x0).distance <= 0.05) continue;
+      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " " << e.obstacles.size();
+      EXPECT_GT(r.minTerminalValue[1], 0.0);
+      EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
+      EXPECT_EQ(r.j % 2, 0);
+      EXPECT_LE(r.j, 2 * static_cast<int>(e.obstacles.size()));
+    }
+  }
+}
+
+TEST(AvoidanceHybridIn3d, AvoidanceSlidesAlongTheSphereAndSetsCoverTheSpace) {
+  const EnvironmentSpec3d e = separated();
+  const auto c = make(e);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-4, 4);
+  for (int n = 0; n < 2000; ++n) {
+    const Vec y = v3(u(rng), u(rng), u(rng));
+    for (int q = 0; q < 3; ++q)
+      EXPECT_TRUE(c->flowSetValue(y, q) <= 0 || c->jumpSetValue(y, q) <= 0) << y.transpose();
+    const auto g = c->geometry(y);
+    if (g.obstacle < 0 || g.clearance < 0) continue;
+    Vec v(3);
+    for (int q = 1; q <= 2; ++q) {
+      c->control(y, q, v);
+      EXPECT_NEAR(v.dot(g.normal), 0.0, 1e-12);  // tangent: d' = 0 on a sphere
+    }
+    if (c->jumpSetValue(y, 0) <= 0) {
+      ModeCandidates m;
+      c->jumpModes(y, 0, m);
+      EXPECT_FALSE(m.empty());
+    }
+  }
+}
+
+TEST(AvoidanceHybridIn3d, MarginIsTheMeridianPlaneClosedForm) {
+  const EnvironmentSpec3d e = ballMap();
+  const auto c = make(e);
+  const double m2 = jumpMargin(v2(3, 0), v2(0, 0), 1.1, AvoidanceHybridParameters{});
+  EXPECT_DOUBLE_EQ(c->jumpMargin(), m2);
+  EXPECT_GT(m2, 0.0);
+  EXPECT_LE(m2, 0.1 + 1e-12);  // at most d_h - d_s
+}
+
+TEST(AvoidanceHybridIn3d, AppliesRefusesWithTheReason) {
+  EnvironmentSpec3d e = ballMap();
+  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
+  box.kind = ObstacleKind3d::kBox;
+  e.obstacles.push_back(box);
+  EXPECT_NE(avoidanceHybridApplies(e)->find("'crate' is not a sphere"), std::string::npos);
+  e = ballMap();
+  e.obstacles.push_back(sphere("close", Eigen::Vector3d(0, 1.9, 0), 0.4));
+  EXPECT_NE(avoidanceHybridApplies(e)->find("apart"), std::string::npos);
+  e = ballMap();
+  e.target = Eigen::Vector3d(1.3, 0, 0);
+  EXPECT_NE(avoidanceHybridApplies(e)->find("release_distance"), std::string::npos);
+  e = ballMap();
+  AvoidanceHybridParameters p;
+  p.auxiliaryAngle = 80;
+  EXPECT_NE(avoidanceHybridApplies(e, p)->find("auxiliary_angle"), std::string::npos);
+  p.auxiliaryAngle = 90;
+  EXPECT_THROW(validate(p), std::invalid_argument);
 }
 
 }  // namespace

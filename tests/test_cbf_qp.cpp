@@ -2,7 +2,12 @@
 // Aguiar and Tabuada 2021 (controllers/cbf_equilibria.hpp) with the real FCL distances:
 // parameters and their errors, the exactness of the pruning, the inside-obstacle and
 // infeasible-QP behaviour, no allocation per evaluation, the boundary equilibrium (location,
-// eigenvalues, the gain condition, its basin of attraction) and runs on the shipped maps.
+// eigenvalues, the gain condition, its basin of attraction) and runs on the shipped maps. In R^3
+// (against a closed-form sphere field, tests/sphere_world3d.hpp): every constraint satisfied by
+// the QP's answer, the answer equal to the closed form with one active constraint and to the
+// unpruned QP everywhere (isotropic and anisotropic K, with and without the nearest-first
+// query), the ball map's target reached from generic starts with positive clearance and within
+// the speed bound, the 3 x 3 gain and its validation.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -18,9 +23,13 @@
 #include "experiment/trial.hpp"
 
 #include "allocation_counter.hpp"
+#include "tests/map_baselines.hpp"
+#include "tests/sphere_world3d.hpp"
 
 namespace hb {
 namespace {
+
+using test::cbfQpOn;
 
 EnvironmentSpec map(const std::string& name) {
   return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
@@ -61,7 +70,7 @@ struct CbfMap {
     ControllerSpec s;
     s.kind = "single-barrier";
     Problem pr = makeMapProblem(env, fields, s, v);
-    pr.controller = makeCbfQp(env, p);
+    pr.controller = cbfQpOn(env, p);
     pr.system = std::make_shared<ClosedLoop>(pr.plant, pr.controller);
     return pr;
   }
@@ -123,7 +132,7 @@ TEST(CbfQpParameters, ErrorsNameTheFieldAndTheRange) {
   CbfQpParameters esc;
   esc.escapeSpeed = -2;
   EXPECT_EQ(errorOf(esc).rfind("escape_speed: must be a finite number in [0, 1000]", 0), 0u);
-  EXPECT_THROW(makeCbfQp(map("paper_ex52"), full(1, 2, 1)), std::invalid_argument);
+  EXPECT_THROW(cbfQpOn(map("paper_ex52"), full(1, 2, 1)), std::invalid_argument);
 }
 
 // ---- the filter ----
@@ -133,7 +142,8 @@ TEST(CbfQp, FarFromObstaclesItIsTheNominal) {
   // A slow nominal (|u_nom| = 1.1 m/s) at the north-west corner: the nearest tree is 1.5 m away,
   // so alpha h > |u_nom| for every tree and no constraint can bind: one broadphase query cut off
   // at |u_nom| / alpha says so, and no tree is queried on its own.
-  const CbfQpController c(env, isotropic(0.1));
+  const auto cHolder = cbfQpOn(env, isotropic(0.1));
+  const CbfQpController& c = *cHolder;
   const Point2 y(0, 4.5);
   const CbfQpStep s = c.step(y);
   EXPECT_EQ(s.outcome, CbfQpOutcome::kFiltered);
@@ -148,7 +158,8 @@ TEST(CbfQp, PruningIsExact) {
   for (const char* name : {"forest20", "clutter", "sphere_world", "narrow_gap"}) {
     const EnvironmentSpec env = map(name);
     for (const CbfQpParameters& p : {isotropic(1.0), isotropic(3.0, 0.3), full(1, 0.4, 5, 2)}) {
-      const CbfQpController c(env, p);
+      const auto cHolder = cbfQpOn(env, p);
+      const CbfQpController& c = *cHolder;
       std::mt19937_64 rng(11);
       std::uniform_real_distribution<double> ux(env.boundsLo.x(), env.boundsHi.x()),
           uy(env.boundsLo.y(), env.boundsHi.y());
@@ -172,7 +183,8 @@ TEST(CbfQp, PruningIsExact) {
 // gradients (checked through the unpruned QP's KKT on forest20 near trees).
 TEST(CbfQp, ConstraintsHoldAtTheAnswer) {
   const EnvironmentSpec env = map("forest20");
-  const CbfQpController c(env, isotropic(1.0, 2.0));
+  const auto cHolder = cbfQpOn(env, isotropic(1.0, 2.0));
+  const CbfQpController& c = *cHolder;
   std::vector<ObstacleField> one;
   for (const ObstacleSpec& o : env.obstacles) one.emplace_back(std::vector<ObstacleSpec>{o}, 0.0);
   std::mt19937_64 rng(3);
@@ -198,7 +210,8 @@ TEST(CbfQp, ConstraintsHoldAtTheAnswer) {
 // speed of at least alpha times the depth.
 TEST(CbfQp, InsideAnObstacleItDrivesOutAtAlphaTimesTheDepth) {
   const EnvironmentSpec env = map("reis_disk");  // disk (2, 0), r = 1, target (4, 0)
-  const CbfQpController c(env, isotropic(1.0, 1.5));
+  const auto cHolder = cbfQpOn(env, isotropic(1.0, 1.5));
+  const CbfQpController& c = *cHolder;
   const Point2 y(1.6, 0.3);  // depth 1 - 0.5 = 0.5
   const CbfQpStep s = c.step(y);
   EXPECT_EQ(s.outcome, CbfQpOutcome::kFiltered);
@@ -225,7 +238,8 @@ TEST(CbfQp, InfeasibleQpEscapesAndIsCounted) {
   env.obstacles = {a, b};
   CbfQpParameters p;
   p.escapeSpeed = 1.25;
-  const CbfQpController c(env, p);
+  const auto cHolder = cbfQpOn(env, p);
+  const CbfQpController& c = *cHolder;
   c.resetCounts();
   const CbfQpStep s = c.step(Point2(0, 0));
   EXPECT_EQ(s.outcome, CbfQpOutcome::kInfeasible);
@@ -237,13 +251,13 @@ TEST(CbfQp, InfeasibleQpEscapesAndIsCounted) {
   EXPECT_EQ(c.step(Point2(0, 1.5)).outcome, CbfQpOutcome::kFiltered);
   EXPECT_EQ(c.outcomeCounts()[static_cast<int>(CbfQpOutcome::kFiltered)], 1);
   // Without an escape speed the vehicle's bound is used, 1 m/s when unbounded.
-  EXPECT_DOUBLE_EQ(CbfQpController(env, CbfQpParameters{}).escapeSpeed(), 1.0);
+  EXPECT_DOUBLE_EQ(cbfQpOn(env, CbfQpParameters{})->escapeSpeed(), 1.0);
   env.vehicle.maxSpeed = 2.0;
-  EXPECT_DOUBLE_EQ(CbfQpController(env, CbfQpParameters{}).escapeSpeed(), 2.0);
+  EXPECT_DOUBLE_EQ(cbfQpOn(env, CbfQpParameters{})->escapeSpeed(), 2.0);
 }
 
 TEST(CbfQp, NonFiniteMeasurementGivesNonFiniteInput) {
-  const auto c = makeCbfQp(map("paper_ex52"), {});
+  const auto c = cbfQpOn(map("paper_ex52"), {});
   Vec y(2), u(2);
   y << NAN, 0;
   c->control(y, 0, u);
@@ -252,7 +266,7 @@ TEST(CbfQp, NonFiniteMeasurementGivesNonFiniteInput) {
 
 TEST(CbfQp, ControlAllocatesNothing) {
   const EnvironmentSpec env = map("forest20");
-  const auto c = makeCbfQp(env, full(1, 0.2, 3));
+  const auto c = cbfQpOn(env, full(1, 0.2, 3));
   Vec y(2), u(2);
   y << 3.0, -0.1;       // by a tree
   c->control(y, 0, u);  // FCL's one-time static tables
@@ -312,7 +326,8 @@ TEST(ReisEquilibrium, ClosedFormIsAZeroOfTheController) {
     EXPECT_NEAR((e.position - Point2(1, 0)).norm(), 0.0, 1e-15);
     EXPECT_NEAR(e.multiplier, 3.0 * k(0, 0), 1e-12);  // k_e (D + r)
     CbfQpParameters p = full(k(0, 0), 0, k(1, 1), 1.3);
-    const CbfQpController c(env, p);
+    const auto cHolder = cbfQpOn(env, p);
+    const CbfQpController& c = *cHolder;
     EXPECT_LE(controllerU(c, e.position).norm(), 1e-6);
     EXPECT_GT(controllerU(c, e.position + Point2(0, 0.05)).norm(), 1e-3);  // an isolated zero
   }
@@ -321,7 +336,8 @@ TEST(ReisEquilibrium, ClosedFormIsAZeroOfTheController) {
   k << 1.0, 0.8, 0.8, 3.0;
   const std::vector<BoundaryEquilibrium> eq = boundaryEquilibria(reisDisk(k));
   ASSERT_FALSE(eq.empty());
-  const CbfQpController c(env, full(1.0, 0.8, 3.0));
+  const auto cHolder = cbfQpOn(env, full(1.0, 0.8, 3.0));
+  const CbfQpController& c = *cHolder;
   for (const BoundaryEquilibrium& e : eq) {
     EXPECT_GT(std::abs(e.position.y()), 1e-3);
     EXPECT_LE(controllerU(c, e.position).norm(), 1e-6) << e.position.transpose();
@@ -333,7 +349,8 @@ TEST(ReisEquilibrium, EigenvaluesMatchTheControllersJacobian) {
   for (const Eigen::Matrix2d& k : {diag(1, 1), diag(1, 5), diag(0.5, 4)}) {
     const DiskCbfProblem d = reisDisk(k, 1.3);
     const BoundaryEquilibrium e = axisEquilibrium(d);
-    const CbfQpController c(env, full(k(0, 0), 0, k(1, 1), 1.3));
+    const auto cHolder = cbfQpOn(env, full(k(0, 0), 0, k(1, 1), 1.3));
+    const CbfQpController& c = *cHolder;
     const Eigen::Matrix2d j = finiteDifferenceJacobian(c, e.position);
     EXPECT_LE((j - e.jacobian).norm(), 1e-5) << j << "\nvs\n" << e.jacobian;
     // Eigenvalues: -alpha across (x), k_e (D + r)/r - k_t along (y); J is diagonal here.
@@ -357,7 +374,8 @@ TEST(ReisEquilibrium, EigenvaluesMatchTheControllersJacobian) {
   Eigen::Matrix2d k;
   k << 1.0, 0.8, 0.8, 3.0;
   const BoundaryEquilibrium e = boundaryEquilibria(reisDisk(k)).front();
-  const CbfQpController c(env, full(1.0, 0.8, 3.0));
+  const auto cHolder = cbfQpOn(env, full(1.0, 0.8, 3.0));
+  const CbfQpController& c = *cHolder;
   EXPECT_LE((finiteDifferenceJacobian(c, e.position) - e.jacobian).norm(), 1e-5);
 }
 
@@ -528,7 +546,8 @@ TEST(CbfQpMaps, ReachesTheTargetOnPaperEx52FromEveryOffAxisStart) {
   const CbfMap m("paper_ex52");
   const Point2 xStar(1.0 - 1.0 / (20.0 * std::sqrt(2.0)), 0.0);
   for (const std::optional<VehicleSpec>& v :
-       {std::optional<VehicleSpec>{}, std::optional<VehicleSpec>{VehicleSpec::singleIntegrator(2.0)}}) {
+       {std::optional<VehicleSpec>{},
+        std::optional<VehicleSpec>{VehicleSpec::singleIntegrator(2.0)}}) {
     const Problem p = m.problem({}, v);
     for (const NamedStart& s : m.env.starts) {
       const TrialResult r = run(p, s.position);
@@ -555,6 +574,150 @@ TEST(CbfQpMaps, NeverCollidesOnClutterAndForest) {
       }
     }
   }
+}
+
+// ---- R^3 ----
+
+using namespace hb::test3d;
+
+CbfQpParameters full3(double xx, double xy, double xz, double yy, double yz, double zz) {
+  CbfQpParameters p;
+  p.kxx = xx;
+  p.kxy = xy;
+  p.kxz = xz;
+  p.kyy = yy;
+  p.kyz = yz;
+  p.kzz = zz;
+  return p;
+}
+
+// The controller the contender builds on a 3-D map (no nearest-first field), or with one.
+std::shared_ptr<const CbfQpController> make3(const EnvironmentSpec3d& e, CbfQpParameters p,
+                                             bool nearestFirst = false) {
+  return std::make_shared<CbfQpController>(vec3(e.target), pieces(e),
+                                           nearestFirst ? field(e) : nullptr, p);
+}
+
+TEST(CbfQpIn3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
+  const EnvironmentSpec3d e = ballMap(true);
+  const auto f = pieces(e);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-4, 4);
+  int checked = 0, active = 0, pruned = 0;
+  CbfQpParameters anisotropic = full3(1.5, 0.3, -0.2, 2.0, 0.4, 0.8);
+  anisotropic.alpha = 2.0;
+  for (const CbfQpParameters& p :
+       {isotropic(1.5, 0.5), isotropic(1.5, 1.0), isotropic(1.5, 4.0), anisotropic}) {
+    for (const bool nearestFirst : {false, true}) {
+      const auto c = make3(e, p, nearestFirst);
+      for (int n = 0; n < 200; ++n) {
+        const Vec y = v3(u(rng), u(rng), u(rng));
+        if (field(e)->clearance(y).distance <= 0) continue;
+        const CbfQpStep s = c->step(y);
+        ASSERT_EQ(s.outcome, CbfQpOutcome::kFiltered);
+        for (const ObstaclePiece& piece : f) {
+          const Clearance h = piece.field->clearance(y);
+          EXPECT_GE(h.gradient.dot(s.u), -p.alpha * h.distance - 1e-9) << y.transpose();
+        }
+        const CbfQpStep all = c->stepUnpruned(y);
+        EXPECT_LT((all.u - s.u).norm(), 1e-9) << y.transpose();
+        EXPECT_LE(s.queried, all.queried + (nearestFirst ? 1 : 0));
+        pruned += s.queried < all.queried;
+        active += s.activeCount > 0;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1600);
+  EXPECT_GT(active, 40);   // the constraints did bind somewhere
+  EXPECT_GT(pruned, 400);  // and the cones skipped obstacles
+}
+
+TEST(CbfQpIn3d, OneActiveConstraintIsTheProjectionOntoItsHalfSpace) {
+  const EnvironmentSpec3d e = ballMap();
+  const auto c = make3(e, isotropic(1.0, 2.0));
+  const Eigen::Vector3d y(-1.5, 0.4, 0.3);  // behind the ball: u_nom points into it
+  const Eigen::Vector3d n = y.normalized();
+  const double h = y.norm() - 1.1;
+  const Eigen::Vector3d un = -(y - e.target);
+  ASSERT_LT(n.dot(un), -2.0 * h);  // violated by u_nom
+  const Eigen::Vector3d expected = un + (-2.0 * h - n.dot(un)) * n;
+  const CbfQpStep s = c->step(vec3(y));
+  EXPECT_EQ(s.activeCount, 1);
+  EXPECT_LT((s.u - expected).norm(), 1e-12);
+}
+
+// Far from the obstacles the answer is the anisotropic nominal -K (y - x_goal).
+TEST(CbfQpIn3d, FarFromObstaclesItIsTheAnisotropicNominal) {
+  const EnvironmentSpec3d e = ballMap();
+  const CbfQpParameters p = full3(1, 0.2, 0.1, 2, -0.3, 0.5);
+  const auto c = make3(e, p);
+  Eigen::Matrix3d k;
+  k << 1, 0.2, 0.1, 0.2, 2, -0.3, 0.1, -0.3, 0.5;
+  EXPECT_EQ(c->gain(), k);
+  const Eigen::Vector3d y(3.5, 3.5, -3.5);
+  const CbfQpStep s = c->step(vec3(y));
+  EXPECT_EQ(s.activeCount, 0);
+  EXPECT_LT((s.u - (-k * (y - e.target))).norm(), 1e-12);
+}
+
+TEST(CbfQpIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
+  for (const bool forest : {false, true}) {
+    const EnvironmentSpec3d e = ballMap(forest);
+    for (const CbfQpParameters& p : {CbfQpParameters{}, full3(1, 0, 0.2, 2, 0, 1)}) {
+      const auto c = make3(e, p);
+      for (const Vec& x0 : genericStarts()) {
+        if (field(e)->clearance(x0).distance <= 0.05) continue;
+        const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+        EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
+        EXPECT_GT(r.minTerminalValue[1], 0.0);  // least clearance along the arc
+        EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
+      }
+    }
+  }
+}
+
+TEST(CbfQpIn3d, InsideAnObstacleItDrivesOut) {
+  const EnvironmentSpec3d e = ballMap();
+  const auto c = make3(e, {});
+  const CbfQpStep s = c->step(v3(0, 0.9, 0));  // 0.2 m deep in the grown ball
+  EXPECT_EQ(s.outcome, CbfQpOutcome::kFiltered);
+  EXPECT_GE(s.u[1], 0.2 - 1e-12);  // outward speed >= alpha * depth
+}
+
+TEST(CbfQpIn3d, ValidationNamesTheField) {
+  CbfQpParameters p;
+  p.alpha = -1;
+  EXPECT_EQ(errorOf(p).rfind("alpha: ", 0), 0u);
+  p = isotropic(0);
+  EXPECT_EQ(errorOf(p).rfind("k: must be > 0", 0), 0u);
+  p = {};
+  p.escapeSpeed = -1;
+  EXPECT_EQ(errorOf(p).rfind("escape_speed: ", 0), 0u);
+  // The full K in R^3: all six entries, positive definite; not on a planar map.
+  auto errorIn = [](const CbfQpParameters& q, int n) {
+    try {
+      validate(q, n);
+    } catch (const std::invalid_argument& ex) {
+      return std::string(ex.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorIn(full3(1, 0, 0, 1, 0, 1), 3), "");
+  EXPECT_EQ(errorOf(full3(1, 0, 0, 1, 0, 1)), "");  // the entries imply R^3
+  EXPECT_EQ(errorIn(full(1, 0, 1), 3).rfind("kxz: missing (kxx, kxy, kxz, kyy, kyz and kzz", 0),
+            0u);
+  EXPECT_EQ(errorIn(full3(1, 0, 0, 1, 0, 1), 2).rfind("kxz: the full gain of a planar map", 0), 0u);
+  EXPECT_EQ(errorIn(full3(1, 0.9, 0.9, 1, -0.9, 1), 3)
+                .rfind("kzz: K = [[kxx, kxy, kxz], [kxy, kyy, kyz], [kxz, kyz, kzz]] must be "
+                       "positive definite, but det K is not > 0",
+                       0),
+            0u);
+  EXPECT_EQ(errorIn(full3(1, 0, 0, -1, 0, 1), 3).rfind("kyy: ", 0), 0u);
+  CbfQpParameters both = full3(1, 0, 0, 1, 0, 1);
+  both.k = 1;
+  EXPECT_EQ(errorIn(both, 3).rfind("k: give either k or the full gain kxx, kxy, kxz", 0), 0u);
+  EXPECT_THROW(make3(ballMap(), full(1, 0, 1)), std::invalid_argument);
 }
 
 }  // namespace

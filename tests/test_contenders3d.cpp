@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "contenders/contender_registry.hpp"
-#include "controllers/cbf_qp_controller3d.hpp"
-#include "controllers/potential_field3d.hpp"
+#include "controllers/cbf_qp_controller.hpp"
+#include "controllers/potential_field.hpp"
 #include "planners/plan_supervisor3d.hpp"
 #include "tests/sphere_world3d.hpp"
 
@@ -47,11 +47,11 @@ TEST(Contenders3d, FclPiecesGiveTheClosedFormController) {
   Context3d k;
   k.map = ballMap(true);
   const auto cbf = buildContender("cbf-qp", ParameterValues{}, k.c).controller;
-  const auto ref =
-      std::make_shared<CbfQpController3d>(k.map.target, pieces(k.map), CbfQp3dParameters{});
+  const auto ref = std::make_shared<CbfQpController>(vec3(k.map.target), pieces(k.map), nullptr,
+                                                     CbfQpParameters{});
   const auto pf = buildContender("potential-field", ParameterValues{}, k.c).controller;
-  const auto pfRef =
-      makePotentialField3d(k.map.target, pieces(k.map), field(k.map), PotentialFieldParameters{});
+  const auto pfRef = makePotentialField(vec3(k.map.target), pieces(k.map), field(k.map),
+                                        PotentialFieldParameters{});
   int n = 0;
   for (double x = -3.5; x <= 3.5; x += 0.5)
     for (double y = -3.5; y <= 3.5; y += 0.7)

@@ -3,7 +3,11 @@
 // direct formula and finite differences up to kappa = 1e4; the published property (above the
 // kappa threshold the target is the only minimum and every other critical point a
 // non-degenerate saddle, one per obstacle) and its failure at kappa = 1 (a spurious minimum);
-// the gradient flow from the map's starts; where it applies; parameter validation.
+// the gradient flow from the map's starts; where it applies; parameter validation. In R^3 (the
+// ball inscribed in a 3-D map's bounds, tests/sphere_world3d.hpp): phi = 0 at the target and
+// -> 1 on every boundary, values in [0, 1), gradient against central differences, grad psi
+// parallel to grad phi, the target reached from generic starts with positive clearance within
+// the speed bound, and applies() refusing non-sphere worlds.
 #include "controllers/navigation_function.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <set>
 
 #include "analysis/critical_points.hpp"
@@ -24,6 +29,7 @@
 #include "core/terminal_set.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
+#include "tests/sphere_world3d.hpp"
 
 namespace hb {
 namespace {
@@ -54,14 +60,14 @@ struct Reference {
 Reference reference(const NavigationFunction& f, double x, double y, bool naive) {
   using L = long double;
   const L k = f.kappa();
-  const L ex = x - f.target().x(), ey = y - f.target().y();
+  const L ex = x - f.target()[0], ey = y - f.target()[1];
   const L gamma = ex * ex + ey * ey;
-  const SphereDisk& w = f.workspace();
-  const L wx = x - w.center.x(), wy = y - w.center.y();
+  const SphereBall& w = f.workspace();
+  const L wx = x - w.center[0], wy = y - w.center[1];
   L beta = L(w.radius) * w.radius - (wx * wx + wy * wy);
   L dbx = -2 * wx / beta, dby = -2 * wy / beta;  // sum grad beta_i / beta_i
-  for (const SphereDisk& o : f.obstacles()) {
-    const L ox = x - o.center.x(), oy = y - o.center.y();
+  for (const SphereBall& o : f.obstacles()) {
+    const L ox = x - o.center[0], oy = y - o.center[1];
     const L b = ox * ox + oy * oy - L(o.radius) * o.radius;
     beta *= b;
     dbx += 2 * ox / b;
@@ -417,6 +423,109 @@ TEST(WorkspaceDiskExit, LeavingTheDiskByTheVehicleRadiusIsLeftWorkspace) {
   EXPECT_LT(exit.value(v2(7.5, 7.5)), 0.0);  // inside the box, outside the disk
   const WorkspaceExit box(env.boundsLo, env.boundsHi);
   EXPECT_GT(box.value(v2(7.5, 7.5)), 0.0);  // the box alone does not see it
+}
+
+// ---- R^3: sphere worlds in the ball inscribed in a 3-D map's bounds ----
+
+using namespace hb::test3d;
+
+TEST(NavigationFunctionIn3d, ZeroAtTheTargetOneOnEveryBoundary) {
+  const EnvironmentSpec3d e = ballMap(true);
+  for (const double kappa : {2.0, 10.0, 100.0}) {
+    const auto phi = makeNavigationFunctionPotential(e, kappa);
+    EXPECT_EQ(phi->value(v3(3, 0, 0)), 0.0);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    for (int n = 0; n < 50; ++n) {
+      Eigen::Vector3d d(g(rng), g(rng), g(rng));
+      d.normalize();
+      for (const SphereBall& b : phi->obstacles()) {
+        // 1 - phi = O(distance to the boundary): 1e-12 m from it phi is 1 within 1e-7, and a
+        // thousandfold closer than 1e-9 m gives about a thousandth of the gap (the workspace
+        // sphere, where the other factors of beta are large: 1e-4).
+        const Eigen::Vector3d p = b.center.head<3>() + (b.radius + 1e-12) * d;
+        const Eigen::Vector3d p9 = b.center.head<3>() + (b.radius + 1e-9) * d;
+        const Vec q = v3(p.x(), p.y(), p.z());
+        EXPECT_NEAR(phi->value(q), 1.0, 1e-7) << kappa;
+        EXPECT_LE(1 - phi->value(q), 1e-2 * (1 - phi->value(v3(p9.x(), p9.y(), p9.z()))) + 1e-15);
+        const Eigen::Vector3d in = b.center.head<3>() + (b.radius - 1e-9) * d;
+        EXPECT_EQ(phi->value(v3(in.x(), in.y(), in.z())), INFINITY);
+      }
+      const SphereBall& w = phi->workspace();
+      const Eigen::Vector3d p = w.center.head<3>() + (w.radius - 1e-12) * d;
+      const Eigen::Vector3d p9 = w.center.head<3>() + (w.radius - 1e-9) * d;
+      if (phi->domainClearance(v3(p9.x(), p9.y(), p9.z())) > 0) {
+        const double gap = 1 - phi->value(v3(p.x(), p.y(), p.z()));
+        EXPECT_LT(gap, 1e-4);
+        EXPECT_LE(gap, 1e-2 * (1 - phi->value(v3(p9.x(), p9.y(), p9.z()))) + 1e-15);
+      }
+    }
+  }
+}
+
+TEST(NavigationFunctionIn3d, GradientMatchesFiniteDifferencesAndShapeHasItsDirection) {
+  const EnvironmentSpec3d e = ballMap(true);
+  const auto phi = makeNavigationFunctionPotential(e, 4.0);
+  const NavigationFunctionShape psi(phi);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3, 3);
+  int checked = 0;
+  while (checked < 100) {
+    const Vec q = v3(u(rng), u(rng), u(rng));
+    if (phi->domainClearance(q) < 0.05) continue;
+    Vec g(3), gp(3), fd(3);
+    const double v = phi->valueAndGradient(q, g);
+    EXPECT_GE(v, 0.0);
+    EXPECT_LT(v, 1.0);
+    psi.valueAndGradient(q, gp);
+    const double h = 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      Vec a = q, b = q;
+      a[i] += h;
+      b[i] -= h;
+      fd[i] = (phi->value(a) - phi->value(b)) / (2 * h);
+    }
+    EXPECT_LT((fd - g).norm(), 1e-6 * (1 + g.norm())) << q.transpose();
+    EXPECT_GT(g.normalized().dot(gp.normalized()), 1 - 1e-9);
+    ++checked;
+  }
+}
+
+TEST(NavigationFunctionIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
+  for (const bool forest : {false, true}) {
+    const EnvironmentSpec3d e = ballMap(forest);
+    NavigationFunctionParameters p;
+    p.kappa = 10.0;
+    p.speed = 1.0;
+    const auto c = makeNavigationFunction(e, p);
+    for (const Vec& x0 : genericStarts()) {
+      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
+      EXPECT_GT(r.minTerminalValue[1], 0.0);
+      EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
+    }
+  }
+}
+
+TEST(NavigationFunctionIn3d, RefusesWhatIsNotASphereWorld) {
+  EnvironmentSpec3d e = ballMap();
+  EXPECT_FALSE(navigationFunctionApplies(e));
+  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2, 0, 0), 0.3);
+  box.kind = ObstacleKind3d::kBox;
+  box.halfExtents = Eigen::Vector3d::Constant(0.3);
+  e.obstacles.push_back(box);
+  ASSERT_TRUE(navigationFunctionApplies(e));
+  EXPECT_NE(navigationFunctionApplies(e)->find("'crate' is not a sphere"), std::string::npos);
+  e = ballMap();
+  e.obstacles.push_back(sphere("touching", Eigen::Vector3d(0, 1.5, 0), 0.4));
+  EXPECT_NE(navigationFunctionApplies(e)->find("overlap or touch"), std::string::npos);
+  e = ballMap();
+  e.obstacles.push_back(sphere("rim", Eigen::Vector3d(0, 3.5, 0), 0.4));
+  EXPECT_NE(navigationFunctionApplies(e)->find("workspace ball"), std::string::npos);
+  e = ballMap();
+  e.target = Eigen::Vector3d(3.9, 3.9, 0);  // in the box, outside its inscribed ball
+  EXPECT_NE(navigationFunctionApplies(e)->find("target"), std::string::npos);
+  EXPECT_THROW(makeNavigationFunction(e, {}), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 // environments/maps/u_trap.yaml (Koren and Borenstein's limitation) found by the critical-point
 // finder; a start grid in front of the U reaching the target only in part, every failure ending
 // at that minimum; the paper's Example 5.2 map reached from its off-axis starts; validation.
+// In R^3 (against a closed-form sphere field, tests/sphere_world3d.hpp): value and gradient
+// against the closed form and central differences, the ball map's target reached from generic
+// starts with positive clearance within the speed bound.
 #include "controllers/potential_field.hpp"
 
 #include <gtest/gtest.h>
@@ -22,10 +25,15 @@
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
 #include "environments/obstacle_distance_field.hpp"
+#include "tests/map_baselines.hpp"
 #include "tests/sanitizer_build.hpp"
+#include "tests/sphere_world3d.hpp"
 
 namespace hb {
 namespace {
+
+using test::potentialFieldController;
+using test::potentialFieldOn;
 
 EnvironmentSpec map(const std::string& name) {
   return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
@@ -64,7 +72,8 @@ TEST(PotentialField, ValueAndGradientOfOneDisk) {
   p.kAtt = 2.0;
   p.eta = 0.3;
   p.rho0 = 1.0;
-  const PotentialField u(env.target, env.obstacles, 0.1, p);  // vehicle radius 0.1
+  const auto field = potentialFieldOn(env.target, env.obstacles, 0.1, p);  // vehicle radius 0.1
+  const PotentialField& u = *field;                                        // vehicle radius 0.1
   for (const Vec& x : {v2(1, 0.9), v2(0.2, -0.3), v2(1.7, 0.4), v2(-2, 1)}) {
     const double rho = (x - v2(1, 0)).norm() - 0.6;
     const double rep = rho <= 1 ? 0.5 * 0.3 * std::pow(1 / rho - 1, 2) : 0.0;
@@ -92,7 +101,8 @@ TEST(PotentialField, SumsOverObstacles) {
   b.center = Point2(0, -1.2);
   env.obstacles = {a, b};
   PotentialFieldParameters p;
-  const PotentialField u(Point2(0, 0), env.obstacles, 0.0, p);
+  const auto field = potentialFieldOn(Point2(0, 0), env.obstacles, 0.0, p);
+  const PotentialField& u = *field;
   const double ra = 0.5, rb = 0.7;  // clearances at the origin
   const double want = 0.5 * p.eta * (std::pow(1 / ra - 1, 2) + std::pow(1 / rb - 1, 2));
   EXPECT_NEAR(u.value(v2(0, 0)), want, 1e-12);
@@ -118,7 +128,8 @@ bool inPocket(const Eigen::Vector2d& p) {
 // two saddles off the U's outer corners), with the default parameters.
 TEST(PotentialFieldTrap, CriticalPointFinderFindsTheLocalMinimumInTheU) {
   const EnvironmentSpec env = map("u_trap");
-  const PotentialField u(env.target, env.obstacles, env.vehicleRadius, {});
+  const auto field = potentialFieldOn(env.target, env.obstacles, env.vehicleRadius, {});
+  const PotentialField& u = *field;
   int minima = 0, trapped = 0;
   for (const CriticalPoint& c : criticalPoints(env, u)) {
     std::printf("u_trap: %s at (%.6f, %.6f), eigenvalues %.4g, %.4g\n",
@@ -145,12 +156,13 @@ TEST(PotentialFieldTrap, StartGridSucceedsOnlyInPartAndFailuresEndAtTheMinimum) 
   testing::noteReducedSweep("3 x 9 of the 5 x 17 starts");
   const int stride = testing::sweepSize(1, 2);
   const EnvironmentSpec env = map("u_trap");
-  const PotentialField u(env.target, env.obstacles, env.vehicleRadius, {});
+  const auto field = potentialFieldOn(env.target, env.obstacles, env.vehicleRadius, {});
+  const PotentialField& u = *field;
   Eigen::Vector2d trap(0, 0);
   for (const CriticalPoint& c : criticalPoints(env, u))
     if (c.kind == CriticalKind::kMinimum && inPocket(c.position)) trap = c.position;
   ASSERT_TRUE(inPocket(trap));
-  const auto c = makePotentialField(env, {});
+  const auto c = potentialFieldController(env, {});
   int reached = 0, n = 0;
   for (int i = 0; i <= 4; i += stride) {
     for (int k = 0; k <= 16; k += stride) {
@@ -178,7 +190,7 @@ TEST(PotentialFieldTrap, StartGridSucceedsOnlyInPartAndFailuresEndAtTheMinimum) 
 // where the gradient flow stops, as the single barrier's does).
 TEST(PotentialFieldPaperMap, ReachesTheTargetFromTheOffAxisStarts) {
   const EnvironmentSpec env = map("paper_ex52");
-  const auto c = makePotentialField(env, {});
+  const auto c = potentialFieldController(env, {});
   int tried = 0;
   for (const NamedStart& s : env.starts) {
     if (s.position.y() == 0) continue;
@@ -188,7 +200,8 @@ TEST(PotentialFieldPaperMap, ReachesTheTargetFromTheOffAxisStarts) {
     EXPECT_GT(r.minTerminalValue[1], 0.0) << s.name;  // never touched the disk
   }
   EXPECT_EQ(tried, 4);
-  const PotentialField u(env.target, env.obstacles, env.vehicleRadius, {});
+  const auto field = potentialFieldOn(env.target, env.obstacles, env.vehicleRadius, {});
+  const PotentialField& u = *field;
   int minima = 0;
   for (const CriticalPoint& p : criticalPoints(env, u)) minima += p.kind == CriticalKind::kMinimum;
   EXPECT_EQ(minima, 1);  // only the target: a convex obstacle has no trap
@@ -221,7 +234,53 @@ TEST(PotentialFieldParameters, ValidateNamesTheField) {
   p.rho0 = 1;
   p.kAtt = 1e4;
   EXPECT_EQ(refusal(p), "k_att: must be <= 1000 1/s (got 10000)");
-  EXPECT_THROW(makePotentialField(map("paper_ex52"), p), std::invalid_argument);
+  EXPECT_THROW(potentialFieldController(map("paper_ex52"), p), std::invalid_argument);
+}
+
+// ---- R^3 ----
+
+using namespace hb::test3d;
+
+TEST(PotentialFieldIn3d, ValueAndGradientOfOneBall) {
+  const EnvironmentSpec3d e = ballMap();
+  PotentialFieldParameters p;
+  p.kAtt = 2.0;
+  p.eta = 0.3;
+  p.rho0 = 1.0;
+  const PotentialField u(vec3(e.target), pieces(e), field(e), p);
+  for (const Vec& x : {v3(0.3, 1.4, 0.2), v3(-1.2, -0.3, 0.5), v3(1.7, 0.4, -0.6), v3(-2, 1, 2)}) {
+    const double rho = x.norm() - 1.1;
+    const double rep = rho <= 1 ? 0.5 * 0.3 * std::pow(1 / rho - 1, 2) : 0.0;
+    EXPECT_NEAR(u.value(x), 0.5 * 2.0 * (x - v3(3, 0, 0)).squaredNorm() + rep, 1e-9);
+    Vec g(3);
+    u.valueAndGradient(x, g);
+    Vec fd(3);
+    const double h = 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      Vec a = x, b = x;
+      a[i] += h;
+      b[i] -= h;
+      fd[i] = (u.value(a) - u.value(b)) / (2 * h);
+    }
+    EXPECT_LT((fd - g).norm(), 1e-6 * (1 + g.norm())) << x.transpose();
+  }
+  EXPECT_EQ(u.value(v3(0, 1.05, 0)), std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(u.domainClearance(v3(0, 2, 0)), 0.9, 1e-12);
+}
+
+TEST(PotentialFieldIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
+  for (const bool forest : {false, true}) {
+    const EnvironmentSpec3d e = ballMap(forest);
+    const auto c =
+        makePotentialField(vec3(e.target), pieces(e), field(e), PotentialFieldParameters{});
+    for (const Vec& x0 : genericStarts()) {
+      if (field(e)->clearance(x0).distance <= 0.05) continue;
+      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
+      EXPECT_GT(r.minTerminalValue[1], 0.0);
+      EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "contenders/obstacle_pieces.hpp"
 #include "controllers/navigation_function.hpp"
 #include "controllers/potential_field.hpp"
 #include "environments/environment_loader.hpp"
@@ -64,7 +65,10 @@ BENCHMARK_CAPTURE(BM_Baseline_NavigationFunction, sphere_disk_k1000, 1000.0);
 void BM_Baseline_PotentialField(benchmark::State& state, const char* map) {
   const EnvironmentSpec env = loadMap(map);
   const std::vector<Vec> pts = freePoints(env);
-  evaluate(state, *makePotentialField(env, {}), pts);
+  Vec target(2);
+  target << env.target.x(), env.target.y();
+  evaluate(state, *makePotentialField(target, fclObstaclePieces(env), fclObstacleField(env), {}),
+           pts);
 }
 BENCHMARK_CAPTURE(BM_Baseline_PotentialField, paper_ex52, "paper_ex52");
 BENCHMARK_CAPTURE(BM_Baseline_PotentialField, forest20, "forest20");

@@ -8,8 +8,10 @@
 #include <map>
 
 #include "bench/micro/bench_trial_spec.hpp"
+#include "contenders/obstacle_pieces.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/obstacle_distance.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 
@@ -33,7 +35,12 @@ const CbfBench& bench(const std::string& name) {
   ControllerSpec s;
   s.kind = "single-barrier";
   b.single = makeMapProblem(b.env, f, s);
-  b.cbf = std::make_shared<CbfQpController>(b.env, CbfQpParameters{});
+  Vec goal(2);
+  goal << b.env.target.x(), b.env.target.y();
+  CbfQpParameters p;
+  if (b.env.vehicle.bounded()) p.escapeSpeed = b.env.vehicle.maxSpeed;
+  b.cbf =
+      std::make_shared<CbfQpController>(goal, fclObstaclePieces(b.env), fclObstacleField(b.env), p);
   b.cbfProblem = b.single;
   b.cbfProblem.controller = b.cbf;
   b.cbfProblem.system = std::make_shared<ClosedLoop>(b.cbfProblem.plant, b.cbf);
@@ -56,7 +63,7 @@ void evaluate(benchmark::State& state, const Controller& c, Vec y) {
 void BM_Cbf_ControlEvaluation(benchmark::State& state, const char* map) {
   const CbfBench& b = bench(map);
   evaluate(state, *b.cbf, b.y);
-  const CbfQpStep s = b.cbf->step(Point2(b.y[0], b.y[1]));
+  const CbfQpStep s = b.cbf->step(b.y);
   state.counters["fcl_queries"] = s.queried;
   state.counters["active"] = s.activeCount;
 }
@@ -73,11 +80,11 @@ BENCHMARK_CAPTURE(BM_Cbf_SingleBarrierEvaluation, forest_single, "forest20");
 // The same QP without pruning: every obstacle queried and constrained.
 void BM_Cbf_Unpruned(benchmark::State& state, const char* map) {
   const CbfBench& b = bench(map);
-  Point2 y(b.y[0], b.y[1]);
+  Vec y = b.y;
   for (auto _ : state) {
     const CbfQpStep s = b.cbf->stepUnpruned(y);
     benchmark::DoNotOptimize(s.u);
-    y.x() += 1e-12;
+    y[0] += 1e-12;
   }
 }
 BENCHMARK_CAPTURE(BM_Cbf_Unpruned, forest_unpruned, "forest20");
