@@ -529,7 +529,7 @@ TEST(AvoidanceHybridIn3d, ReachesTheTargetFromGenericAndAxisStarts) {
     starts.push_back(v3(-1.25, 0, 0));  // on the axis inside the activation shell
     for (const Vec& x0 : starts) {
       if (field(e)->clearance(x0).distance <= 0.05) continue;
-      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);
       EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " " << e.obstacles.size();
       EXPECT_GT(r.minTerminalValue[1], 0.0);
       EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));

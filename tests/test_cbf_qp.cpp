@@ -19,6 +19,7 @@
 #include "controllers/cbf_equilibria.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "environments/environment_loader.hpp"
+#include "environments/obstacle_distance.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 
@@ -668,7 +669,7 @@ TEST(CbfQpIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
       const auto c = make3(e, p);
       for (const Vec& x0 : genericStarts()) {
         if (field(e)->clearance(x0).distance <= 0.05) continue;
-        const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+        const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);
         EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
         EXPECT_GT(r.minTerminalValue[1], 0.0);  // least clearance along the arc
         EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));

@@ -499,7 +499,7 @@ TEST(NavigationFunctionIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpe
     p.speed = 1.0;
     const auto c = makeNavigationFunction(e, p);
     for (const Vec& x0 : genericStarts()) {
-      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);
       EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
       EXPECT_GT(r.minTerminalValue[1], 0.0);
       EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));

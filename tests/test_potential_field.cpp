@@ -275,7 +275,7 @@ TEST(PotentialFieldIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBo
         makePotentialField(vec3(e.target), pieces(e), field(e), PotentialFieldParameters{});
     for (const Vec& x0 : genericStarts()) {
       if (field(e)->clearance(x0).distance <= 0.05) continue;
-      const SimulationResult r = run(e, c, x0, 0.8, 120.0);
+      const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);
       EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " forest " << forest;
       EXPECT_GT(r.minTerminalValue[1], 0.0);
       EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
