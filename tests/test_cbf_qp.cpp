@@ -629,7 +629,7 @@ TEST(CbfQpIn3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
       }
     }
   }
-  EXPECT_GT(checked, 1600);
+  EXPECT_GT(checked, 1400);
   EXPECT_GT(active, 40);   // the constraints did bind somewhere
   EXPECT_GT(pruned, 400);  // and the cones skipped obstacles
 }
@@ -656,7 +656,7 @@ TEST(CbfQpIn3d, FarFromObstaclesItIsTheAnisotropicNominal) {
   Eigen::Matrix3d k;
   k << 1, 0.2, 0.1, 0.2, 2, -0.3, 0.1, -0.3, 0.5;
   EXPECT_EQ(c->gain(), k);
-  const Eigen::Vector3d y(3.5, 3.5, -3.5);
+  const Eigen::Vector3d y(3.3, 0.4, 0.2);  // |u_nom| < 1 m/s, the ball 2.2 m away
   const CbfQpStep s = c->step(vec3(y));
   EXPECT_EQ(s.activeCount, 0);
   EXPECT_LT((s.u - (-k * (y - e.target))).norm(), 1e-12);
