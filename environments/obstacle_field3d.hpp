@@ -35,6 +35,10 @@ class ObstacleField3d final : public DistanceField {
   ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius);
   int dimension() const override { return 3; }
   Clearance clearance(const Vec& x) const override;  // via the broadphase; x of size 3
+  // query(x, {}, cutoff): what a barrier that vanishes beyond `cutoff` needs.
+  Clearance clearanceBelow(const Vec& x, double cutoff) const override {
+    return query(x, ObstacleFilter{}, cutoff);
+  }
   // As the planar ObstacleField's queries (environments/obstacle_distance.hpp), through the same
   // broadphase traversal: the clearance from the obstacles the filter includes, cut off at
   // `cutoff` (exact below it; beyond it only distance >= cutoff is known) ...
