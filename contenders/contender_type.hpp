@@ -18,7 +18,6 @@
 #include "core/noise_model.hpp"
 #include "environments/environment_spec.hpp"
 #include "planners/ompl_planner.hpp"
-#include "planners/ompl_planner3d.hpp"
 #include "planners/planner_spec.hpp"
 #include "plants/vehicle_spec.hpp"
 
@@ -43,10 +42,9 @@ struct ContenderContext {
 // planning context and planner spec besides a template tracker (see Problem::planning).
 struct ContenderBuild {
   std::shared_ptr<const Controller> controller;
+  // Plan-and-track contenders: the map as the planner sees it, in the map's dimension (then
+  // `controller` is a template PathTracker; experiment/trial.cpp runs the trial).
   std::shared_ptr<const PlanningContext> planning;
-  // On a 3-D map: the planning context of plan-and-track contenders instead of `planning`
-  // (then `controller` is a template PathTracker3d; run with runPlanAndTrack3d).
-  std::shared_ptr<const PlanningContext3d> planning3d;
   PlannerSpec plannerSpec;
   // The parameters as used, defaults and map values resolved (written to summary.json).
   std::vector<std::pair<std::string, std::string>> resolved;

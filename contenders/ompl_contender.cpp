@@ -6,7 +6,6 @@
 #include "contenders/builtin_contenders.hpp"
 #include "core/limits.hpp"
 #include "planners/path_tracker.hpp"
-#include "planners/path_tracker3d.hpp"
 
 namespace hb {
 namespace {
@@ -27,7 +26,7 @@ class OmplContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return std::nullopt;  // RealVectorStateSpace(3), see buildPlanAndTrack3d
+    if (c.map3d) return std::nullopt;  // RealVectorStateSpace(3), see planningContext
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
     return std::nullopt;
@@ -111,33 +110,25 @@ PlannerSpec planAndTrackSpec(const Parameters& p, bool geometric) {
 
 namespace {
 
-// The 3-D plan-and-track build: the planning context of the map's 3-D field (FCL through
-// c.fields3d->obstacles) and a template PathTracker3d (planners/ompl_planner3d.hpp).
-ContenderBuild buildPlanAndTrack3d(const ContenderContext& c, PlannerSpec ps) {
+// The planning context of the contender's map: its obstacle field (FCL through c.fields or
+// c.fields3d) in the plane or, on a 3-D map, in RealVectorStateSpace(3).
+std::shared_ptr<const PlanningContext> planningContext(const ContenderContext& c,
+                                                       const PlannerSpec& ps) {
+  if (!c.map3d)
+    return std::make_shared<const PlanningContext>(
+        makePlanningContext(*c.map, c.fields->obstacles));
   if (ps.family != PlannerFamily::kGeometric)
     throw NotApplicable("ompl-control", "control planners have no 3-D construction");
   if (!c.fields3d || !c.fields3d->obstacles)
     throw NotApplicable("ompl:" + ps.name, "the 3-D map has no obstacle field");
-  auto ctx =
-      std::make_shared<PlanningContext3d>(makePlanningContext3d(*c.map3d, c.fields3d->obstacles));
-  const double extent = ctx->extent();
-  if (extent > 0 && ps.pathSpacing > 0 && extent / ps.pathSpacing > limits::kMaxPathStatesPerExtent)
-    throw ParameterError("path_spacing",
-                         "extent / spacing = " + formatNumber(extent / ps.pathSpacing) +
-                             " tracked states per extent, more than the limit " +
-                             limits::text(limits::kMaxPathStatesPerExtent));
-  const double d = ctx->obstacles->clearance(ctx->goal).distance;
-  if (d <= ps.clearanceMargin)
-    throw ParameterError("clearance_margin",
-                         "the target of " +
-                             (c.map3d->file.empty() ? c.map3d->name : c.map3d->file) +
-                             " is in collision for the planner (clearance " + formatNumber(d) +
-                             " <= margin " + formatNumber(ps.clearanceMargin) + ")");
-  ContenderBuild b;
-  b.planning3d = ctx;
-  b.plannerSpec = ps;
-  b.controller = std::make_shared<PathTracker3d>(ps.tracker, TrackedPath3d({ctx->goal}));
-  return b;
+  return std::make_shared<const PlanningContext>(
+      makePlanningContext(*c.map3d, c.fields3d->obstacles));
+}
+
+// The map's file, else its name (for messages).
+std::string mapLabel(const ContenderContext& c) {
+  const std::string& file = c.map3d ? c.map3d->file : c.map->file;
+  return file.empty() ? (c.map3d ? c.map3d->name : c.map->name) : file;
 }
 
 }  // namespace
@@ -146,8 +137,7 @@ ContenderBuild buildPlanAndTrack(const ContenderContext& c, const Parameters& p,
   // The tracker drives at the contender's own limit, else at the vehicle's bound; track_speed
   // only where the vehicle is unbounded.
   if (const double own = ownSpeedLimit(p, c.vehicle); own > 0) ps.tracker.maxSpeed = own;
-  if (c.map3d) return buildPlanAndTrack3d(c, std::move(ps));
-  auto ctx = std::make_shared<PlanningContext>(makePlanningContext(*c.map, c.fields->obstacles));
+  const std::shared_ptr<const PlanningContext> ctx = planningContext(c, ps);
   const double extent = ctx->extent();
   if (extent > 0 && ps.pathSpacing > 0 && extent / ps.pathSpacing > limits::kMaxPathStatesPerExtent)
     throw ParameterError("path_spacing",
@@ -156,10 +146,10 @@ ContenderBuild buildPlanAndTrack(const ContenderContext& c, const Parameters& p,
                              limits::text(limits::kMaxPathStatesPerExtent));
   const double d = ctx->obstacles->clearance(ctx->goal).distance;
   if (d <= ps.clearanceMargin)
-    throw ParameterError("clearance_margin",
-                         "the target of " + (c.map->file.empty() ? c.map->name : c.map->file) +
-                             " is in collision for the planner (clearance " + formatNumber(d) +
-                             " <= margin " + formatNumber(ps.clearanceMargin) + ")");
+    throw ParameterError("clearance_margin", "the target of " + mapLabel(c) +
+                                                 " is in collision for the planner (clearance " +
+                                                 formatNumber(d) + " <= margin " +
+                                                 formatNumber(ps.clearanceMargin) + ")");
   ContenderBuild b;
   b.planning = ctx;
   b.plannerSpec = ps;

@@ -61,7 +61,7 @@ Problem makeMap3dProblem(const EnvironmentSpec3d& env, const MapFields3d& fields
   const ContenderType* type = nullptr;
   ContenderBuild b = buildContender(spec.kind, spec.params, ctx, &type);
   p.controller = std::move(b.controller);
-  p.planning3d = std::move(b.planning3d);
+  p.planning = std::move(b.planning);
   p.plannerSpec = std::move(b.plannerSpec);
   p.family = type->family();
   p.parameters = std::move(b.resolved);

@@ -16,7 +16,6 @@
 #include "environments/environment_spec3d.hpp"
 #include "environments/multi_target_environment.hpp"
 #include "planners/ompl_planner.hpp"
-#include "planners/ompl_planner3d.hpp"
 #include "planners/planner_spec.hpp"
 #include "plants/realiser.hpp"
 #include "plants/vehicle_spec.hpp"
@@ -65,13 +64,12 @@ struct Problem {
     Vec stable;  // 3-D maps: the stable curve's unit tangent at the saddle; empty on 2-D maps
   };
   std::vector<SaddleBoundary> saddles;
-  // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it and the
-  // planner spec. `controller` and `system` are then a template (a tracker of the one-point path
-  // at the target) for validation; runTrial builds a fresh tracker, closed loop and plan.
+  // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it, in the
+  // map's dimension (planners/planning_context.hpp), and the planner spec. `controller` and
+  // `system` are then a template (a tracker of the one-point path at the target) for
+  // validation; runTrial builds a fresh tracker, closed loop and plan.
   std::shared_ptr<const PlanningContext> planning;
-  // The same on a 3-D map (planners/ompl_planner3d.hpp); then `planning` is null.
-  std::shared_ptr<const PlanningContext3d> planning3d;
-  bool plansPaths() const { return planning || planning3d; }
+  bool plansPaths() const { return static_cast<bool>(planning); }
   PlannerSpec plannerSpec;
   std::string family;  // the contender's (ContenderType::family)
   // The contender's parameters as used, defaults and map values resolved.

@@ -154,9 +154,9 @@ nlohmann::json planJson(const PlanRecord& p) {
   nlohmann::json plans = nlohmann::json::array();
   for (const PlanSummary& s : p.plans) {
     nlohmann::json path = nlohmann::json::array();
-    for (const Point2& q : s.result.path) path.push_back({q.x(), q.y()});
+    for (const Vec& q : s.result.path) path.push_back(vecJson(q));
     plans.push_back({{"time", s.time},
-                     {"start", {s.start.x(), s.start.y()}},
+                     {"start", vecJson(s.start)},
                      {"status", toString(s.result.status)},
                      {"path_length", s.result.pathLength},
                      {"min_clearance", s.result.minClearance},

@@ -1,7 +1,7 @@
 #include "experiment/trial.hpp"
 
 #include "core/stable_manifold_adversary.hpp"
-#include "planners/plan_supervisor3d.hpp"
+#include "planners/plan_supervisor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -158,21 +158,9 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   if (s.maxJumps < 0) throw UsageError("--max-jumps: must be >= 0");
   if (s.recordEvery < 1) throw UsageError("--record-every: must be >= 1");
   checkWork(problem, spec);
-  if (problem.planning3d) {
-    const PlanningContext3d& c = *problem.planning3d;
-    const Point3 p = spec.start.head<3>();
-    if ((p.array() < c.lo.array()).any() || (p.array() > c.hi.array()).any())
-      throw UsageError("--start: outside the map's bounds");
-    const double d = c.obstacles->clearance(p).distance;
-    if (d <= problem.plannerSpec.clearanceMargin)
-      throw UsageError("--start: in collision for the planner (clearance " + formatNumber(d) +
-                       " <= clearance margin " + formatNumber(problem.plannerSpec.clearanceMargin) +
-                       " beyond the vehicle radius)");
-  }
   if (problem.planning) {
-    const Vec z = problem.decisionPoint(spec.start);
-    const Point2 p(z[0], z[1]);
     const PlanningContext& c = *problem.planning;
+    const Vec p = problem.decisionPoint(spec.start).head(c.dimension());
     if ((p.array() < c.lo.array()).any() || (p.array() > c.hi.array()).any())
       throw UsageError("--start: outside the map's bounds");
     const double d = c.obstacles->clearance(p).distance;
@@ -210,6 +198,8 @@ std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSp
 
 namespace {
 
+// A plan-and-track trial, on a planar or a 3-D map: a fresh tracker (the supervisor gives it its
+// path at t = 0), realised on the plant like every workspace contender, and the supervisor.
 TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   TrialResult r;
   r.goalRadius = spec.goalRadius;
@@ -217,7 +207,6 @@ TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   const GoalBalls goal(problem.environment.targets, spec.goalRadius);
   std::vector<const TerminalSet*> terminals{&goal};
   for (const auto& h : problem.hazards) terminals.push_back(h.get());
-  // A tracker per trial: the supervisor gives it its path at t = 0.
   auto tracker = std::make_shared<PathTracker>(problem.plannerSpec.tracker,
                                                TrackedPath({problem.planning->goal}));
   std::shared_ptr<const Controller> driver = tracker;
@@ -232,26 +221,9 @@ TrialResult runPlannerTrial(const Problem& problem, const TrialSpec& spec) {
   return r;
 }
 
-// A 3-D map's plan-and-track trial (planners/plan_supervisor3d.hpp).
-TrialResult runPlannerTrial3d(const Problem& problem, const TrialSpec& spec) {
-  TrialResult r;
-  r.goalRadius = spec.goalRadius;
-  r.initialMode = 0;
-  const GoalBalls goal(problem.environment.targets, spec.goalRadius);
-  std::vector<const TerminalSet*> terminals{&goal};
-  for (const auto& h : problem.hazards) terminals.push_back(h.get());
-  auto noise = makeTrialNoise(problem, spec);
-  PlanRecord record;
-  r.sim = runPlanAndTrack3d(problem.planning3d, problem.plannerSpec, problem.plant, *noise,
-                            spec.start, terminals, spec.simulation, spec.seed, &record);
-  r.plan = record;
-  return r;
-}
-
 }  // namespace
 
 TrialResult runTrial(const Problem& problem, const TrialSpec& spec) {
-  if (problem.planning3d) return runPlannerTrial3d(problem, spec);
   if (problem.planning) return runPlannerTrial(problem, spec);
   TrialResult r;
   r.goalRadius = spec.goalRadius;

@@ -30,4 +30,19 @@ bool sameHomotopyClass(const std::vector<Point2>& path1, const std::vector<Point
   return true;
 }
 
+namespace {
+
+std::vector<Point2> planar(const std::vector<Vec>& path) {
+  std::vector<Point2> out;
+  out.reserve(path.size());
+  for (const Vec& p : path) out.emplace_back(p[0], p[1]);
+  return out;
+}
+
+}  // namespace
+
+bool HomotopyClasses::same(const std::vector<Vec>& path1, const std::vector<Vec>& path2) const {
+  return sameHomotopyClass(planar(path1), planar(path2), points_);
+}
+
 }  // namespace hb

@@ -16,7 +16,7 @@ namespace hb {
 struct BenchmarkProblem {
   std::string name;  // the experiment's name in the log (the map's name)
   PlanningContext context;
-  Point2 start = Point2::Zero();
+  Vec start;  // size context.dimension()
 };
 
 // Runs `runs` runs of each planner with spec.timeBudget seconds each (spec.simplify: OMPL's

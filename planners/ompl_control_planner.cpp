@@ -163,18 +163,19 @@ class UnicyclePropagator final : public oc::StatePropagator {
 // Inside the map's bounds with FCL clearance > margin (the geometric family's validity).
 class SE2Validity final : public ob::StateValidityChecker {
  public:
-  SE2Validity(const ob::SpaceInformationPtr& si, PlanningContext ctx, double margin)
-      : StateValidityChecker(si), ctx_(std::move(ctx)), margin_(margin) {}
+  SE2Validity(const ob::SpaceInformationPtr& si, std::shared_ptr<const DistanceField> field,
+              double margin)
+      : StateValidityChecker(si), field_(std::move(field)), margin_(margin) {}
   bool isValid(const ob::State* s) const override {
     return si_->satisfiesBounds(s) && clearance(s) > 0.0;
   }
   double clearance(const ob::State* s) const override {
     const auto* q = s->as<SE2>();
-    return ctx_.obstacles->clearance(Point2(q->getX(), q->getY())).distance - margin_;
+    return field_->clearance(Point2(q->getX(), q->getY())).distance - margin_;
   }
 
  private:
-  PlanningContext ctx_;
+  std::shared_ptr<const DistanceField> field_;
   double margin_;
 };
 
@@ -182,7 +183,7 @@ class SE2Validity final : public ob::StateValidityChecker {
 // goal position with a seeded random heading.
 class GoalBall final : public ob::GoalSampleableRegion {
  public:
-  GoalBall(const ob::SpaceInformationPtr& si, const Point2& goal, double radius, std::uint64_t seed)
+  GoalBall(const ob::SpaceInformationPtr& si, const Vec& goal, double radius, std::uint64_t seed)
       : GoalSampleableRegion(si), goal_(goal) {
     setThreshold(radius);
     rng_.setLocalSeed(seed32(seed));
@@ -240,7 +241,8 @@ oc::SpaceInformationPtr makeControlSpaceInformation(const PlanningContext& ctx,
   states->setBounds(bounds);
   auto controls = std::make_shared<SeededControlSpace>(states, spec.unicycle, seed);
   auto si = std::make_shared<oc::SpaceInformation>(states, controls);
-  si->setStateValidityChecker(std::make_shared<SE2Validity>(si, ctx, spec.clearanceMargin));
+  si->setStateValidityChecker(
+      std::make_shared<SE2Validity>(si, ctx.obstacles, spec.clearanceMargin));
   si->setStatePropagator(std::make_shared<UnicyclePropagator>(si));
   si->setPropagationStepSize(propagationStep(ctx, spec));
   si->setMinMaxControlDuration(1, maxControlSteps(spec));
@@ -265,8 +267,8 @@ void readSolution(oc::PathControl path, ControlPlanResult& r) {
 // to it is clear (the goal ball is the planner's; the tracker's rest point is the goal, as in
 // the geometric family; else the path ends in the ball), interpolated to the path spacing.
 void trackedPath(const PlanningContext& ctx, const PlannerSpec& spec, ControlPlanResult& r) {
-  std::vector<Point2> points;
-  for (const UnicycleState& s : r.states) points.emplace_back(s[0], s[1]);
+  std::vector<Vec> points;
+  for (const UnicycleState& s : r.states) points.emplace_back(s.head<2>());
   const double step = 0.1 * spec.resolution * ctx.extent();
   if (pathClearance(*ctx.obstacles, {points.back(), ctx.goal}, step) > spec.clearanceMargin)
     points.push_back(ctx.goal);
@@ -306,11 +308,13 @@ ControlPlanResult planControl(const PlanningContext& ctx, const PlannerSpec& spe
   if (spec.family != PlannerFamily::kControl)
     throw std::invalid_argument("--controller: planner '" + spec.name +
                                 "' is not of the control family");
+  if (ctx.dimension() != 2)
+    throw std::invalid_argument("--controller: control planners have no 3-D form");
   validate(spec);
   quietOmpl();
   ControlPlanResult r;
   r.result.seed = seed;
-  if (!isValidPoint(ctx, spec, Point2(start[0], start[1]))) {
+  if (!isValidPoint(ctx, spec, Vec(start.head<2>()))) {
     r.result.failure = "start_invalid";
     return r;
   }

@@ -52,8 +52,8 @@ double goalTolerance(const PlanningContext& ctx, const PlannerSpec& spec);
 
 // Plans for the unicycle from `start` to the goal region around ctx.goal. Never throws for a
 // planning failure (start or goal invalid, no exact solution within the budget: status kNone /
-// kApproximate with a reason). Throws std::invalid_argument for an invalid spec (validate()) or
-// a spec of the geometric family.
+// kApproximate with a reason). Throws std::invalid_argument for an invalid spec (validate()), a
+// spec of the geometric family or a context that is not planar.
 ControlPlanResult planControl(const PlanningContext& ctx, const PlannerSpec& spec,
                               const UnicycleState& start, std::uint64_t seed);
 

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -54,11 +58,12 @@ class SeededSampler final : public ob::RealVectorStateSampler {
   }
 };
 
-// The map's plane; every default sampler it hands out gets the next seed of its sequence, in the
+// The map's R^n; every default sampler it hands out gets the next seed of its sequence, in the
 // (deterministic) order the single-threaded planner asks for them.
-class SeededPlane final : public ob::RealVectorStateSpace {
+class SeededSpace final : public ob::RealVectorStateSpace {
  public:
-  explicit SeededPlane(std::uint64_t seed) : RealVectorStateSpace(2), seed_(seed) {}
+  SeededSpace(unsigned dimension, std::uint64_t seed)
+      : RealVectorStateSpace(dimension), seed_(seed) {}
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<SeededSampler>(this, deriveSeed(seed_, kSamplerStream + count_++));
   }
@@ -68,46 +73,88 @@ class SeededPlane final : public ob::RealVectorStateSpace {
   mutable std::atomic<std::uint64_t> count_{0};
 };
 
-Point2 pointOf(const ob::State* s) {
+Vec pointOf(const ob::State* s, unsigned n) {
   const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  return {r->values[0], r->values[1]};
+  Vec p(n);
+  for (unsigned i = 0; i < n; ++i) p[i] = r->values[i];
+  return p;
 }
 
-void setPoint(ob::State* s, const Point2& p) {
+void setPoint(ob::State* s, const Vec& p) {
   auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  r->values[0] = p.x();
-  r->values[1] = p.y();
+  for (int i = 0; i < p.size(); ++i) r->values[i] = p[i];
 }
 
 class FieldValidity final : public ob::StateValidityChecker {
  public:
-  FieldValidity(const ob::SpaceInformationPtr& si, PlanningContext ctx, double margin)
-      : StateValidityChecker(si), ctx_(std::move(ctx)), margin_(margin) {}
+  FieldValidity(const ob::SpaceInformationPtr& si, std::shared_ptr<const DistanceField> field,
+                double margin)
+      : StateValidityChecker(si),
+        field_(std::move(field)),
+        n_(si->getStateDimension()),
+        margin_(margin) {}
   bool isValid(const ob::State* s) const override {
     return si_->satisfiesBounds(s) && clearance(s) > 0.0;
   }
   double clearance(const ob::State* s) const override {
-    return ctx_.obstacles->clearance(pointOf(s)).distance - margin_;
+    return field_->clearance(pointOf(s, n_)).distance - margin_;
   }
 
  private:
-  PlanningContext ctx_;
+  std::shared_ptr<const DistanceField> field_;
+  unsigned n_;
   double margin_;
 };
 
-// Direct sampling of the informed set of path length in the plane: the ellipse with foci start
-// and goal and major axis c, clipped to the bounds by rejection (OMPL's own
-// PathLengthDirectInfSampler keeps its RNG private, so it cannot be seeded).
-class EllipseSampler final : public ob::InformedSampler {
+// The volume of the unit n-ball: V_n = V_{n-2} 2 pi / n from V_0 = 1, V_1 = 2.
+double unitBallVolume(int n) {
+  double v = n % 2 == 0 ? 1.0 : 2.0;
+  for (int k = 2 + n % 2; k <= n; k += 2) v = v * (2 * M_PI) / k;
+  return v;
+}
+
+// An orthonormal frame of R^n whose first axis is the unit vector u: in the plane u and its
+// left normal; in R^3 u, v = u x e_k / |u x e_k| for the coordinate axis e_k least aligned with u,
+// and u x v. (The maps are planar or 3-D; other dimensions are refused.)
+std::vector<Vec> frameAlong(const Vec& u) {
+  if (u.size() == 2) {
+    Vec v(2);
+    v << -u[1], u[0];
+    return {u, v};
+  }
+  if (u.size() != 3)
+    throw std::invalid_argument("informed sampling: no frame in " + std::to_string(u.size()) +
+                                " dimensions");
+  const Eigen::Vector3d a = u;
+  Eigen::Index k = 0;
+  a.cwiseAbs().minCoeff(&k);
+  const Eigen::Vector3d v = a.cross(Eigen::Vector3d::Unit(k)).normalized();
+  return {u, Vec(v), Vec(a.cross(v))};
+}
+
+// Direct sampling of the informed set of path length in R^n: the prolate hyperspheroid with
+// foci start a and goal b and transverse diameter c (semi-axes c / 2 along b - a and
+// sqrt(c^2 - |b - a|^2) / 2 across it; an ellipse in the plane), clipped to the bounds by
+// rejection (OMPL's own PathLengthDirectInfSampler keeps its RNG private, so it cannot be
+// seeded). A point of it is a uniform point of the unit ball, scaled by the semi-axes, turned
+// into the frame along b - a and moved to the centre (a + b) / 2.
+class SpheroidSampler final : public ob::InformedSampler {
  public:
-  EllipseSampler(const ob::ProblemDefinitionPtr& pdef, unsigned int maxCalls, std::uint64_t seed)
-      : InformedSampler(pdef, maxCalls) {
+  SpheroidSampler(const ob::ProblemDefinitionPtr& pdef, unsigned int maxCalls, std::uint64_t seed)
+      : InformedSampler(pdef, maxCalls), n_(space_->getDimension()) {
     rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
-    a_ = pointOf(pdef->getStartState(0));
-    b_ = pointOf(pdef->getGoal()->as<ob::GoalState>()->getState());
+    a_ = pointOf(pdef->getStartState(0), n_);
+    b_ = pointOf(pdef->getGoal()->as<ob::GoalState>()->getState(), n_);
     const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
-    lo_ = Point2(bounds.low[0], bounds.low[1]);
-    hi_ = Point2(bounds.high[0], bounds.high[1]);
+    lo_.resize(n_);
+    hi_.resize(n_);
+    for (unsigned i = 0; i < n_; ++i) {
+      lo_[i] = bounds.low[i];
+      hi_[i] = bounds.high[i];
+    }
+    d_ = (b_ - a_).norm();
+    centre_ = 0.5 * (a_ + b_);
+    axes_ = frameAlong(d_ > 0 ? Vec((b_ - a_) / d_) : Vec(Vec::Unit(n_, 0)));
   }
   bool sampleUniform(ob::State* s, const ob::Cost& maxCost) override {
     return sample(s, 0.0, maxCost.value());
@@ -119,25 +166,27 @@ class EllipseSampler final : public ob::InformedSampler {
   double getInformedMeasure(const ob::Cost& c) const override {
     const double box = (hi_ - lo_).prod();
     if (!std::isfinite(c.value())) return box;
-    const double d = (b_ - a_).norm();
-    if (c.value() <= d) return 0.0;
-    return std::min(box, M_PI * 0.25 * c.value() * std::sqrt(c.value() * c.value() - d * d));
+    if (c.value() <= d_) return 0.0;
+    const double bx = 0.5 * std::sqrt(c.value() * c.value() - d_ * d_);
+    double v = unitBallVolume(static_cast<int>(n_)) * (0.5 * c.value());
+    for (unsigned k = 1; k < n_; ++k) v *= bx;
+    return std::min(box, v);
   }
 
  private:
   bool sample(ob::State* s, double cMin, double cMax) {
-    const double d = (b_ - a_).norm();
     for (unsigned int i = 0; i < numIters_; ++i) {
-      Point2 p;
+      Vec p;
       if (!std::isfinite(cMax)) {
-        p = Point2(rng_.uniformReal(lo_.x(), hi_.x()), rng_.uniformReal(lo_.y(), hi_.y()));
+        p = inBox();
       } else {
-        if (cMax <= d) return false;
-        const double r = std::sqrt(rng_.uniform01()), phi = 2 * M_PI * rng_.uniform01();
-        const double ax = 0.5 * cMax, bx = 0.5 * std::sqrt(cMax * cMax - d * d);
-        const Point2 u = d > 0 ? Point2((b_ - a_) / d) : Point2(1, 0);
-        const Point2 v(-u.y(), u.x());
-        p = 0.5 * (a_ + b_) + ax * r * std::cos(phi) * u + bx * r * std::sin(phi) * v;
+        if (cMax <= d_) return false;
+        double r = 1.0;
+        Vec w;
+        inUnitBall(r, w);
+        const double ax = 0.5 * cMax, bx = 0.5 * std::sqrt(cMax * cMax - d_ * d_);
+        p = centre_;
+        for (unsigned k = 0; k < n_; ++k) p += (k == 0 ? ax : bx) * r * w[k] * axes_[k];
       }
       if ((p.array() < lo_.array()).any() || (p.array() > hi_.array()).any()) continue;
       if ((p - a_).norm() + (p - b_).norm() < cMin) continue;
@@ -146,8 +195,40 @@ class EllipseSampler final : public ob::InformedSampler {
     }
     return false;
   }
+  // The order of the draws is part of a plan's seed stream (change it and every informed plan
+  // changes): the box point's y before its x in the plane, x, y, z in turn in R^3.
+  Vec inBox() {
+    Vec p(n_);
+    if (n_ == 2) {
+      p[1] = rng_.uniformReal(lo_[1], hi_[1]);
+      p[0] = rng_.uniformReal(lo_[0], hi_[0]);
+      return p;
+    }
+    for (unsigned k = 0; k < n_; ++k) p[k] = rng_.uniformReal(lo_[k], hi_[k]);
+    return p;
+  }
+  // A uniform point r w of the unit ball: in the plane r = sqrt(U), w = (cos phi, sin phi) with
+  // phi = 2 pi U'; in R^n, n >= 3, r = 1 and w uniform in the ball by rejection from the cube
+  // [-1, 1]^n, its coordinates drawn last to first.
+  void inUnitBall(double& r, Vec& w) {
+    if (n_ == 2) {
+      r = std::sqrt(rng_.uniform01());
+      const double phi = 2 * M_PI * rng_.uniform01();
+      w.resize(2);
+      w << std::cos(phi), std::sin(phi);
+      return;
+    }
+    r = 1.0;
+    w.resize(n_);
+    do {
+      for (unsigned k = n_; k-- > 0;) w[k] = rng_.uniformReal(-1, 1);
+    } while (w.squaredNorm() > 1.0);
+  }
+  unsigned n_;
   ompl::RNG rng_;
-  Point2 a_, b_, lo_, hi_;
+  Vec a_, b_, lo_, hi_, centre_;
+  double d_ = 0.0;
+  std::vector<Vec> axes_;
 };
 
 class SeededLengthObjective final : public ob::PathLengthOptimizationObjective {
@@ -156,8 +237,8 @@ class SeededLengthObjective final : public ob::PathLengthOptimizationObjective {
       : PathLengthOptimizationObjective(si), seed_(seed) {}
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
                                                    unsigned int maxCalls) const override {
-    return std::make_shared<EllipseSampler>(pdef, maxCalls,
-                                            deriveSeed(seed_, kInformedStream + count_++));
+    return std::make_shared<SpheroidSampler>(pdef, maxCalls,
+                                             deriveSeed(seed_, kInformedStream + count_++));
   }
 
  private:
@@ -215,38 +296,18 @@ void quietOmpl() {
   std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); });
 }
 
-PlanningContext makePlanningContext(const EnvironmentSpec& env,
-                                    std::shared_ptr<const DistanceField> obstacles) {
-  PlanningContext c;
-  c.obstacles = std::move(obstacles);
-  c.lo = env.boundsLo;
-  c.hi = env.boundsHi;
-  c.goal = env.target;
-  for (const ObstacleSpec& o : env.obstacles) {
-    if (o.kind != ObstacleKind::kPolygon) {
-      c.obstaclePoints.push_back(o.center);
-      continue;
-    }
-    // The centroid of a convex part lies inside the polygon.
-    const auto& part = o.convexParts.empty() ? o.vertices : o.convexParts.front();
-    Point2 m = Point2::Zero();
-    for (const Point2& p : part) m += p;
-    c.obstaclePoints.push_back(m / static_cast<double>(part.size()));
-  }
-  return c;
-}
-
-bool isValidPoint(const PlanningContext& ctx, const PlannerSpec& spec, const Point2& p) {
+bool isValidPoint(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& p) {
+  if (p.size() != ctx.dimension() || !p.allFinite()) return false;
   if ((p.array() < ctx.lo.array()).any() || (p.array() > ctx.hi.array()).any()) return false;
   return ctx.obstacles->clearance(p).distance > spec.clearanceMargin;
 }
 
-std::vector<Point2> interpolatePolyline(const std::vector<Point2>& in, double spacing) {
-  std::vector<Point2> out;
-  for (const Point2& p : in) {
+std::vector<Vec> interpolatePolyline(const std::vector<Vec>& in, double spacing) {
+  std::vector<Vec> out;
+  for (const Vec& p : in) {
     if (!out.empty() && (p - out.back()).norm() < 1e-9) continue;
     if (!out.empty()) {
-      const Point2 a = out.back();
+      const Vec a = out.back();
       const int n = static_cast<int>(std::ceil((p - a).norm() / spacing));
       for (int k = 1; k < n; ++k) out.push_back(a + (p - a) * (static_cast<double>(k) / n));
     }
@@ -255,19 +316,19 @@ std::vector<Point2> interpolatePolyline(const std::vector<Point2>& in, double sp
   return out;
 }
 
-double polylineLength(const std::vector<Point2>& path) {
+double polylineLength(const std::vector<Vec>& path) {
   double s = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) s += (path[i] - path[i - 1]).norm();
   return s;
 }
 
-double pathClearance(const DistanceField& field, const std::vector<Point2>& path, double step) {
+double pathClearance(const DistanceField& field, const std::vector<Vec>& path, double step) {
   // The least clearance over the samples a + (b - a) k / n, k = 0..n, n = ceil(|b - a| / step),
   // of every segment, by branch and bound: clearance is 1-Lipschitz, so between samples i < j
   // with values c_i, c_j no sample is below (c_i + c_j - (j - i) h) / 2, and intervals whose
   // bound is not below the least value found are not searched. The result is the minimum over
   // all samples, at a fraction of the FCL queries (dense only near the minimum).
-  auto at = [&](const Point2& p) { return field.clearance(p).distance; };
+  auto at = [&](const Vec& p) { return field.clearance(p).distance; };
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> vertex(path.size());
   for (std::size_t i = 0; i < path.size(); ++i) best = std::min(best, vertex[i] = at(path[i]));
@@ -277,7 +338,8 @@ double pathClearance(const DistanceField& field, const std::vector<Point2>& path
   };
   std::vector<Interval> stack;
   for (std::size_t s = 0; s + 1 < path.size(); ++s) {
-    const Point2 a = path[s], b = path[s + 1];
+    const Vec& a = path[s];
+    const Vec& b = path[s + 1];
     const double len = (b - a).norm();
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     const double h = len / n;
@@ -298,15 +360,17 @@ double pathClearance(const DistanceField& field, const std::vector<Point2>& path
 
 ob::SpaceInformationPtr makeSpaceInformation(const PlanningContext& ctx, const PlannerSpec& spec,
                                              std::uint64_t seed) {
-  auto space = std::make_shared<SeededPlane>(seed);
-  ob::RealVectorBounds bounds(2);
-  for (int i = 0; i < 2; ++i) {
-    bounds.setLow(static_cast<unsigned>(i), ctx.lo[i]);
-    bounds.setHigh(static_cast<unsigned>(i), ctx.hi[i]);
+  const auto n = static_cast<unsigned>(ctx.dimension());
+  auto space = std::make_shared<SeededSpace>(n, seed);
+  ob::RealVectorBounds bounds(n);
+  for (unsigned i = 0; i < n; ++i) {
+    bounds.setLow(i, ctx.lo[i]);
+    bounds.setHigh(i, ctx.hi[i]);
   }
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<FieldValidity>(si, ctx, spec.clearanceMargin));
+  si->setStateValidityChecker(
+      std::make_shared<FieldValidity>(si, ctx.obstacles, spec.clearanceMargin));
   si->setStateValidityCheckingResolution(spec.resolution);
   si->setup();
   return si;
@@ -334,7 +398,7 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   throw std::invalid_argument(m);
 }
 
-OmplSetup makeOmplSetup(const PlanningContext& ctx, const PlannerSpec& spec, const Point2& start,
+OmplSetup makeOmplSetup(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& start,
                         std::uint64_t seed) {
   quietOmpl();
   OmplSetup o;
@@ -351,9 +415,12 @@ OmplSetup makeOmplSetup(const PlanningContext& ctx, const PlannerSpec& spec, con
   return o;
 }
 
-PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Point2& start,
+PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& start,
                 std::uint64_t seed) {
   validate(spec);
+  if (spec.family != PlannerFamily::kGeometric)
+    throw std::invalid_argument("--controller: planner '" + spec.name +
+                                "' is of the control family (planControl plans it)");
   PlanResult r;
   r.seed = seed;
   if (!isValidPoint(ctx, spec, start)) {
@@ -389,9 +456,10 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Point
     r.timeCapHit = r.timeCapHit || cap.capHit;
   }
   r.numStates = static_cast<int>(path.getStateCount());
-  std::vector<Point2> points;
+  std::vector<Vec> points;
+  const unsigned n = o.si->getStateDimension();
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    points.push_back(pointOf(path.getState(i)));
+    points.push_back(pointOf(path.getState(i), n));
   const double spacing = spec.pathSpacing > 0 ? spec.pathSpacing : 0.01 * ctx.extent();
   r.path = interpolatePolyline(points, spacing);
   if (r.path.size() < 2) r.path.push_back(r.path.back());

@@ -1,9 +1,9 @@
 // PathTracker: the controller that drives a planned path in closed loop from the measured
-// position y = x + e (2-D single integrator, metres, m/s), as a hybrid controller in the suite's
-// sense.
+// position y = x + e (single integrator in R^n, n = the path's dimension: 2 on a planar map, 3 on
+// a 3-D one; metres, m/s), as a hybrid controller in the suite's sense.
 //
 // Mode q = the index of the path segment being followed (P_q -> P_{q+1}). Flow set C_c: the
-// whole plane. Jump set D_c^q, for every segment but the last: y's projection onto the line of
+// whole space. Jump set D_c^q, for every segment but the last: y's projection onto the line of
 // segment q has passed the segment's end (h_1 = L_q - <y - P_q, P_{q+1} - P_q> / L_q <= 0), or
 // the carrot (below) lies beyond segment q and y has come within lookahead / 2 of it (h_2 =
 // |c - y| - lookahead / 2 <= 0: the vehicle cut a sharp corner, where h_1 alone would leave it
@@ -15,7 +15,8 @@
 // (clamped to the segment), c the point of the path at arc length s* + lookahead (the path's end,
 // i.e. the goal, once that passes the end). Then u = min(maxSpeed, gain |c - y|) (c - y)/|c - y|,
 // and u = 0 at c = y. The carrot is found by binary search in the cumulative arc length from
-// segment q on: O(log n) per evaluation, never a scan of the path.
+// segment q on: O(log n) per evaluation, never a scan of the path. A measurement longer than the
+// path's dimension (a plant state) is read by its first n coordinates.
 //
 // The path can be replaced between flow intervals (replanning); a tracker belongs to one trial.
 #pragma once
@@ -24,26 +25,28 @@
 #include <vector>
 
 #include "core/closed_loop.hpp"
-#include "environments/environment_spec.hpp"
+#include "core/vec.hpp"
 #include "planners/planner_spec.hpp"
 
 namespace hb {
 
-// A polyline with its cumulative arc length s[i] (s[0] = 0), at least two points.
+// A polyline in R^n with its cumulative arc length s[i] (s[0] = 0), at least two points (one
+// point is repeated; none throws std::invalid_argument).
 class TrackedPath {
  public:
   TrackedPath() = default;
-  explicit TrackedPath(std::vector<Point2> points);
-  const std::vector<Point2>& points() const { return p_; }
+  explicit TrackedPath(std::vector<Vec> points);
+  const std::vector<Vec>& points() const { return p_; }
+  int dimension() const { return p_.empty() ? 0 : static_cast<int>(p_.front().size()); }
   const std::vector<double>& arcLength() const { return s_; }
   int segments() const { return static_cast<int>(p_.size()) - 1; }
   double length() const { return s_.back(); }
   // The point at arc length t in [0, length()], searching segments from `from` on; `probes`
   // counts the binary-search comparisons (for tests).
-  Point2 at(double t, int from, long* probes = nullptr) const;
+  Vec at(double t, int from, long* probes = nullptr) const;
 
  private:
-  std::vector<Point2> p_;
+  std::vector<Vec> p_;
   std::vector<double> s_;
 };
 
@@ -60,10 +63,10 @@ class PathTracker final : public Controller {
   double jumpSetValue(const Vec& y, int q) const override;
   void jumpModes(const Vec& y, int q, ModeCandidates& out) const override;
 
-  // The carrot for (y, q), with the number of binary-search probes.
-  Point2 carrot(const Point2& y, int q, long* probes = nullptr) const;
+  // The carrot for (y, q) (y of the path's dimension), with the number of binary-search probes.
+  Vec carrot(const Vec& y, int q, long* probes = nullptr) const;
   // Arc length of y's projection onto segment q (clamped to it).
-  double projection(const Point2& y, int q) const;
+  double projection(const Vec& y, int q) const;
 
   void setPath(TrackedPath path) { path_ = std::move(path); }
   const TrackedPath& path() const { return path_; }

@@ -17,27 +17,27 @@ PlanSupervisor::PlanSupervisor(std::shared_ptr<const PlanningContext> context, P
                                PathTracker& tracker, std::uint64_t trialSeed)
     : ctx_(std::move(context)), spec_(std::move(spec)), tracker_(tracker), trialSeed_(trialSeed) {}
 
-std::vector<Point2> remainingPath(const PathTracker& tracker, const Point2& y, int q) {
+std::vector<Vec> remainingPath(const PathTracker& tracker, const Vec& y, int q) {
   const TrackedPath& p = tracker.path();
   const int k = std::min(q, p.segments() - 1);
-  std::vector<Point2> rest{y, p.at(tracker.projection(y, k), k)};
+  std::vector<Vec> rest{y, p.at(tracker.projection(y, k), k)};
   rest.insert(rest.end(), p.points().begin() + k + 1, p.points().end());
   return rest;
 }
 
 PlanResult PlanSupervisor::planFrom(const Vec& y, std::uint64_t seed) const {
-  const Point2 p(y[0], y[1]);
-  if (spec_.family == PlannerFamily::kGeometric) return plan(*ctx_, spec_, p, seed);
+  if (spec_.family == PlannerFamily::kGeometric)
+    return plan(*ctx_, spec_, y.head(ctx_->dimension()), seed);
   // A control plan starts from the whole measured unicycle state; a planar measurement (a
   // plant without heading) faces the goal.
-  const Point2 d = ctx_->goal - p;
-  const double theta = y.size() > 2 ? y[2] : std::atan2(d.y(), d.x());
-  return planControl(*ctx_, spec_, UnicycleState(p.x(), p.y(), theta), seed).result;
+  const double dx = ctx_->goal[0] - y[0], dy = ctx_->goal[1] - y[1];
+  const double theta = y.size() > 2 ? y[2] : std::atan2(dy, dx);
+  return planControl(*ctx_, spec_, UnicycleState(y[0], y[1], theta), seed).result;
 }
 
 Supervisor::Action PlanSupervisor::onEvent(double t, const Vec& /*x*/, const Vec& y, int q) {
   const int k = static_cast<int>(record_.plans.size());
-  const Point2 start(y[0], y[1]);
+  const Vec start = y.head(ctx_->dimension());
   PlanSummary s{t, start, planFrom(y, planSeed(trialSeed_, k)), false};
   const PlanResult& r = s.result;
   record_.planningTime += r.planningTime;
@@ -56,9 +56,8 @@ Supervisor::Action PlanSupervisor::onEvent(double t, const Vec& /*x*/, const Vec
     ++record_.replans;
     if (!exact) ++record_.failedReplans;
   }
-  if (exact && k > 0) {
-    s.switched =
-        !sameHomotopyClass(remainingPath(tracker_, start, q), r.path, ctx_->obstaclePoints);
+  if (exact && k > 0 && ctx_->homotopy) {
+    s.switched = !ctx_->homotopy->same(remainingPath(tracker_, start, q), r.path);
     if (s.switched) ++record_.homotopySwitches;
   }
   Action a;

@@ -1,12 +1,15 @@
-// PlanSupervisor: plan-and-track as a sampled supervisor of the simulator. Its first event, at
-// t = 0, plans from the measured y(0) = x0 + e(0) (not from x0) and gives the path to the trial's
-// PathTracker; with a replanning period T > 0 it plans again from y(kT) every T seconds and
-// restarts the tracker on the new path (mode q = 0). No exact plan at t = 0 ends the trial as
-// Outcome::kNoPlan; a failed replan keeps the current path. Each new plan is compared with the
-// rest of the path it replaces (from y's projection on, see planners/homotopy.hpp): a change of
-// homotopy class is a switch. Plan seeds: deriveSeed(trialSeed, 100 + k) for the k-th plan.
-// The spec's family picks the planner: a geometric plan starts from y's position, a control
-// plan (planners/ompl_control_planner.hpp) from the measured unicycle state (y[0], y[1], y[2]).
+// PlanSupervisor: plan-and-track as a sampled supervisor of the simulator, on a planar or a 3-D
+// map (the PlanningContext's dimension n). Its first event, at t = 0, plans from the measured
+// y(0) = x0 + e(0) (not from x0) and gives the path to the trial's PathTracker; with a
+// replanning period T > 0 it plans again from y(kT) every T seconds and restarts the tracker on
+// the new path (mode q = 0). No exact plan at t = 0 ends the trial as Outcome::kNoPlan; a failed
+// replan keeps the current path. On a planar map each new plan is compared with the rest of the
+// path it replaces (from y's projection on, see planners/homotopy.hpp): a change of homotopy
+// class is a switch; a 3-D map has no homotopy classes, and its plans report no switches. Plan
+// seeds: deriveSeed(trialSeed, 100 + k) for the k-th plan. The spec's family picks the planner:
+// a geometric plan starts from y's position (its first n coordinates), a control plan
+// (planners/ompl_control_planner.hpp, planar maps only) from the measured unicycle state
+// (y[0], y[1], y[2]). runTrial (experiment/trial.cpp) runs a plan-and-track trial with it.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +25,7 @@ namespace hb {
 
 struct PlanSummary {
   double time = 0.0;      // s, simulation time the plan was made at
-  Point2 start;           // the measured y it started from
+  Vec start;              // the measured position it started from (size n)
   PlanResult result;      // path included
   bool switched = false;  // another homotopy class than the path it replaced
 };
@@ -38,9 +41,9 @@ struct PlanRecord {
   int numStates = 0;                // first plan, after simplification
   int replans = 0;                  // plans after the first
   int failedReplans = 0;            // of those, without an exact solution
-  int homotopySwitches = 0;
-  bool timeCapHit = false;  // some plan (or simplification) stopped on its wall-clock cap
-  std::uint64_t seed = 0;   // OMPL seed of the first plan
+  int homotopySwitches = 0;         // 0 on 3-D maps
+  bool timeCapHit = false;          // some plan (or simplification) stopped on its wall-clock cap
+  std::uint64_t seed = 0;           // OMPL seed of the first plan
   std::vector<PlanSummary> plans;
 };
 
@@ -65,6 +68,6 @@ class PlanSupervisor final : public Supervisor {
 };
 
 // The rest of a tracked path from y on: y, its projection onto segment q, the points after it.
-std::vector<Point2> remainingPath(const PathTracker& tracker, const Point2& y, int q);
+std::vector<Vec> remainingPath(const PathTracker& tracker, const Vec& y, int q);
 
 }  // namespace hb

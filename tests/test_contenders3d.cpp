@@ -1,14 +1,16 @@
 // The 3-D branches of the baseline contenders (contenders/*_contender.cpp) on a 3-D ball map
 // given as ContenderContext::map3d / fields3d (the obstacle field a closed-form sphere field
 // here): navigation-function, avoidance-hybrid and ompl:<planner> apply and build 3-D
-// controllers (or a 3-D planning context) that reach the target; the contenders without a 3-D
-// construction refuse with a reason; non-sphere 3-D maps are refused by the sphere-world ones.
+// controllers (or a 3-D planning context whose plan-and-track trial reaches the target); the
+// contenders without a 3-D construction refuse with a reason; non-sphere 3-D maps are refused by
+// the sphere-world ones.
 #include <gtest/gtest.h>
 
 #include "contenders/contender_registry.hpp"
 #include "controllers/cbf_qp_controller3d.hpp"
 #include "controllers/potential_field3d.hpp"
-#include "planners/plan_supervisor3d.hpp"
+#include "experiment/env_problem3d.hpp"
+#include "experiment/trial.hpp"
 #include "tests/sphere_world3d.hpp"
 
 namespace hb {
@@ -75,20 +77,23 @@ TEST(Contenders3d, OmplContenderBuildsA3dPlanningContext) {
   ParameterValues v;
   v.set("plan_iterations", 2000);
   const ContenderBuild b = buildContender("ompl:RRTConnect", v, k.c);
-  ASSERT_TRUE(b.planning3d);
-  EXPECT_FALSE(b.planning);
-  EXPECT_EQ(b.planning3d->goal, k.map.target);
-  const GoalBalls goal({v3(3, 0, 0)}, 0.05);
-  const Collision3d collision(field(k.map));
-  SimulationOptions o;
-  o.horizon = 60;
-  ZeroNoise noise;
-  PlanRecord rec;
-  const SimulationResult r =
-      runPlanAndTrack3d(b.planning3d, b.plannerSpec, std::make_shared<SingleIntegrator>(3, 1.0),
-                        noise, v3(-3, 0.1, 0), {&goal, &collision}, o, 5, &rec);
-  EXPECT_EQ(r.outcome, Outcome::kReached);
-  EXPECT_EQ(rec.status, "exact");
+  ASSERT_TRUE(b.planning);
+  EXPECT_EQ(b.planning->dimension(), 3);
+  EXPECT_EQ(b.planning->goal, k.map.target);
+  EXPECT_FALSE(b.planning->homotopy);
+  ControllerSpec cs;
+  cs.kind = "ompl:RRTConnect";
+  cs.params = v;
+  const Problem p = makeMap3dProblem(k.map, k.fields, cs, VehicleSpec::singleIntegrator(1.0));
+  TrialSpec t;
+  t.start = v3(-3, 0.1, 0);
+  t.noise.kind = "zero";
+  t.seed = 5;
+  t.simulation.horizon = 60;
+  const TrialResult r = runTrial(p, t);
+  EXPECT_EQ(r.sim.outcome, Outcome::kReached);
+  ASSERT_TRUE(r.plan);
+  EXPECT_EQ(r.plan->status, "exact");
 }
 
 TEST(Contenders3d, ContendersWithoutA3dConstructionRefuseWithAReason) {

@@ -95,7 +95,7 @@ void expectValidPlan(const Map& m, const PlannerSpec& spec, const UnicycleState&
     EXPECT_TRUE(isValidPoint(m.ctx, spec, Point2(s[0], s[1]))) << what << " at " << s.transpose();
   EXPECT_LE((r.states.back().head<2>() - m.ctx.goal).norm(), goalTolerance(m.ctx, spec)) << what;
   // The tracked path: from the start to the goal, segments within the spacing, clear.
-  const std::vector<Point2>& p = r.result.path;
+  const std::vector<Vec>& p = r.result.path;
   EXPECT_LT((p.front() - start.head<2>()).norm(), 1e-12) << what;
   EXPECT_LT((p.back() - m.ctx.goal).norm(), 1e-12) << what;
   for (std::size_t i = 1; i < p.size(); ++i)
@@ -213,6 +213,13 @@ TEST(OmplControl, InvalidStartsAndSpecs) {
   spec.unicycle = {-0.3, 1.0, 1.0};
   EXPECT_THROW(planControl(m.ctx, spec, startState(m, 0), 1), std::invalid_argument);
   spec.unicycle = {0.0, 1.0, 1.0};
+  // A control spec is not for the geometric plan(), and a control plan needs a planar map.
+  EXPECT_THROW(plan(m.ctx, spec, m.env.starts.front().position, 1), std::invalid_argument);
+  PlanningContext spatial = m.ctx;
+  spatial.lo = Vec::Constant(3, -1.0);
+  spatial.hi = Vec::Constant(3, 1.0);
+  spatial.goal = Vec::Zero(3);
+  EXPECT_THROW(planControl(spatial, spec, startState(m, 0), 1), std::invalid_argument);
   spec.family = PlannerFamily::kGeometric;
   EXPECT_THROW(planControl(m.ctx, spec, startState(m, 0), 1), std::invalid_argument);
 }

@@ -1,6 +1,10 @@
 // OMPL planning on the shipped maps: validity of the planned paths (re-checked with FCL at a
 // resolution 10x finer than the planner's), determinism per seed (sequential and concurrent),
-// bad input and plans that do not exist (outcome no_plan).
+// bad input and plans that do not exist (outcome no_plan). In R^3 (section "3-D maps", on a
+// closed-form sphere field): a valid path from behind the ball to the target (every tracked
+// point and the densely sampled segments clear by the margin, inside the bounds, ends at start
+// and goal), the same seed giving the same path bit for bit for RRTConnect, RRTstar and
+// InformedRRTstar under an iteration budget, and invalid starts named.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -19,6 +23,8 @@
 #include "experiment/trial.hpp"
 #include "planners/ompl_planner.hpp"
 #include "tests/cli_run.hpp"
+#include "tests/sphere_world3d.hpp"
+#include "tests/test_systems.hpp"
 
 namespace fs = std::filesystem;
 using namespace hb;
@@ -61,10 +67,10 @@ PlannerSpec specFor(const std::string& name, long iterations = 3000) {
 }
 
 // The least FCL clearance along the path, sampled every `step` metres (the test's own sampling).
-double recheck(const DistanceField& f, const std::vector<Point2>& path, double step) {
+double recheck(const DistanceField& f, const std::vector<Vec>& path, double step) {
   double best = 1e300;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Point2 a = path[i], b = path[i + 1];
+    const Vec a = path[i], b = path[i + 1];
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
     for (int k = 0; k <= n; ++k)
       best = std::min(best, f.clearance(a + (b - a) * (double(k) / n)).distance);
@@ -72,8 +78,8 @@ double recheck(const DistanceField& f, const std::vector<Point2>& path, double s
   return best;
 }
 
-void expectValidPlan(const Map& m, const PlannerSpec& spec, const PlanResult& r,
-                     const Point2& start, const std::string& what) {
+void expectValidPlan(const Map& m, const PlannerSpec& spec, const PlanResult& r, const Vec& start,
+                     const std::string& what) {
   ASSERT_EQ(r.status, PlanStatus::kExact) << what << ": " << r.failure;
   ASSERT_GE(r.path.size(), 2u) << what;
   EXPECT_EQ(r.path.front(), start) << what;
@@ -82,7 +88,7 @@ void expectValidPlan(const Map& m, const PlannerSpec& spec, const PlanResult& r,
   const double c = recheck(*m.ctx.obstacles, r.path, step);
   EXPECT_GT(c, 0.0) << what << ": the path enters an obstacle";
   EXPECT_NEAR(r.minClearance, c, 1e-9) << what;
-  for (const Point2& p : r.path) {
+  for (const Vec& p : r.path) {
     EXPECT_TRUE((p.array() >= m.ctx.lo.array()).all() && (p.array() <= m.ctx.hi.array()).all())
         << what;
   }
@@ -413,4 +419,57 @@ TEST(PlannerCli, PlanBenchWritesOmplLogsWithNRunsPerPlanner) {
       run("plan-bench --env " + mapPath("paper_ex52") + " --planners Nope --out " + d.string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(lines(bad.out), 1) << bad.out;
+}
+
+// 3-D maps: the same planner in RealVectorStateSpace(3).
+namespace {
+
+using namespace hb::test3d;
+
+PlannerSpec spec3d(const std::string& name) {
+  PlannerSpec s;
+  s.name = name;
+  s.iterationBudget = 3000;
+  s.timeBudget = 30.0;
+  s.clearanceMargin = 0.05;
+  return s;
+}
+
+}  // namespace
+
+TEST(PlannerPaths, ValidPathsAroundA3dBallSameSeedSamePath) {
+  const EnvironmentSpec3d e = ballMap(true);
+  const PlanningContext ctx = makePlanningContext(e, field(e));
+  ASSERT_EQ(ctx.dimension(), 3);
+  EXPECT_FALSE(ctx.homotopy);
+  const Vec start = v3(-3, 0.05, -0.02);
+  for (const std::string name : {"RRTConnect", "RRTstar", "InformedRRTstar"}) {
+    const PlanResult a = plan(ctx, spec3d(name), start, 42);
+    ASSERT_EQ(a.status, PlanStatus::kExact) << name << " " << a.failure;
+    ASSERT_GE(a.path.size(), 2u);
+    EXPECT_EQ(a.path.front(), start);
+    EXPECT_LT((a.path.back() - e.target).norm(), 1e-6);
+    for (const Vec& p : a.path) {
+      EXPECT_EQ(p.size(), 3) << name;
+      EXPECT_TRUE(isValidPoint(ctx, spec3d(name), p)) << name;
+    }
+    EXPECT_GT(pathClearance(*ctx.obstacles, a.path, 1e-3), 0.05 - 1e-9) << name;
+    EXPECT_GT(a.minClearance, 0.05 - 1e-9);
+    EXPECT_GT(a.pathLength, 6.0);  // longer than the blocked straight line
+    const PlanResult b = plan(ctx, spec3d(name), start, 42);
+    ASSERT_EQ(a.path.size(), b.path.size()) << name;
+    for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << name;
+  }
+}
+
+TEST(PlannerNoPlan, InvalidStartAndGoalIn3dAreNamed) {
+  const EnvironmentSpec3d e = ballMap();
+  const PlanningContext ctx = makePlanningContext(e, field(e));
+  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(0, 0, 1.0), 1).failure, "start_invalid");
+  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(5, 0, 0), 1).failure, "start_invalid");
+  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), hb::testing::vec2(-3, 0), 1).failure, "start_invalid");
+  PlanningContext bad = ctx;
+  bad.goal = v3(0.5, 0, 0);
+  EXPECT_EQ(plan(bad, spec3d("RRTConnect"), v3(-3, 0, 0), 1).failure, "goal_invalid");
+  EXPECT_THROW(plan(ctx, spec3d("NoSuchPlanner"), v3(-3, 0, 0), 1), std::invalid_argument);
 }

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <thread>
 
-#include "experiment/env_problem.hpp"
 #include "bench/cli/problem_loader.hpp"
-#include "experiment/trial.hpp"
 #include "core/closed_loop.hpp"
 #include "core/simulator.hpp"
 #include "environments/environment_loader.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/trial.hpp"
 #include "planners/homotopy.hpp"
 #include "tests/sanitizer_build.hpp"
 #include "tests/test_systems.hpp"
@@ -122,9 +122,9 @@ namespace {
 
 // The side on which a path passes the disk at x = 1: +1 above, -1 below, 0 if it does not
 // cross x = 1 (the vehicle is already past the disk).
-int side(const std::vector<Point2>& path) {
+int side(const std::vector<Vec>& path) {
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Point2 a = path[i], b = path[i + 1];
+    const Vec a = path[i], b = path[i + 1];
     if ((a.x() - 1) * (b.x() - 1) > 0 || a.x() == b.x()) continue;
     const double y = a.y() + (b.y() - a.y()) * (1 - a.x()) / (b.x() - a.x());
     return y > 0 ? 1 : -1;

@@ -1,6 +1,8 @@
 // The path-tracking controller: the carrot law, the segment-advance jump set, the O(log n) cost
 // of one evaluation, and closed-loop plan-and-track on every shipped map (zero noise) and from
-// the saddle-point starts of Example 5.2 under eps = 1e-3 noise.
+// the saddle-point starts of Example 5.2 under eps = 1e-3 noise; in R^3 the same law on a
+// spatial path and a plan-and-track trial from six generic starts around a ball (closed-form
+// sphere field) reaching the target within the speed bound without collision.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,8 +11,10 @@
 #include "environments/environment_loader.hpp"
 #include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
+#include "experiment/env_problem3d.hpp"
 #include "experiment/trial.hpp"
 #include "planners/path_tracker.hpp"
+#include "tests/sphere_world3d.hpp"
 #include "tests/test_systems.hpp"
 
 namespace fs = std::filesystem;
@@ -21,8 +25,8 @@ namespace {
 using hb::testing::vec2;
 
 TrackedPath straight(int n) {
-  std::vector<Point2> p;
-  for (int i = 0; i <= n; ++i) p.emplace_back(0.1 * i, 0.0);
+  std::vector<Vec> p;
+  for (int i = 0; i <= n; ++i) p.push_back(vec2(0.1 * i, 0.0));
   return TrackedPath(p);
 }
 
@@ -34,7 +38,7 @@ TEST(PathTracker, CarrotIsLookaheadAlongThePathAndSpeedIsLimited) {
   g.maxSpeed = 1.0;
   g.gain = 2.0;
   const PathTracker t(g, straight(10));
-  const Point2 c = t.carrot(Point2(0.33, 0.1), 3);
+  const Vec c = t.carrot(vec2(0.33, 0.1), 3);
   EXPECT_NEAR(c.x(), 0.58, 1e-12);
   EXPECT_NEAR(c.y(), 0.0, 1e-12);
   Vec u(2);
@@ -43,7 +47,7 @@ TEST(PathTracker, CarrotIsLookaheadAlongThePathAndSpeedIsLimited) {
   EXPECT_NEAR(u.norm(), std::min(1.0, 2.0 * d), 1e-12);
   EXPECT_NEAR(u[0] / u.norm(), 0.25 / d, 1e-12);
   // Near the end the carrot is the goal, and the law is proportional.
-  EXPECT_EQ(t.carrot(Point2(0.95, 0.0), 9), Point2(1.0, 0.0));
+  EXPECT_EQ(t.carrot(vec2(0.95, 0.0), 9), vec2(1.0, 0.0));
   t.control(vec2(0.98, 0.0), 9, u);
   EXPECT_NEAR(u[0], 2.0 * 0.02, 1e-12);
   t.control(vec2(1.0, 0.0), 9, u);
@@ -70,7 +74,7 @@ TEST(PathTracker, CarrotSearchIsLogarithmic) {
     long worst = 0;
     for (int q = 0; q < n; q += std::max(1, n / 50)) {
       long probes = 0;
-      t.carrot(Point2(0.1 * q + 0.01, 0.02), q, &probes);
+      t.carrot(vec2(0.1 * q + 0.01, 0.02), q, &probes);
       worst = std::max(worst, probes);
     }
     EXPECT_LE(worst, static_cast<long>(std::ceil(std::log2(n))) + 1) << n;
@@ -157,5 +161,71 @@ TEST(PlanAndTrack, SaddleStartsReachUnderNoise) {
         EXPECT_GT(r.sim.minTerminalValue[1], 0.0);
         EXPECT_EQ(r.plan->status, "exact");
       }
+  }
+}
+
+// 3-D: the tracker on a path in R^3 and plan-and-track on a 3-D map (the same trial code).
+namespace {
+
+using hb::test3d::v3;
+
+}  // namespace
+
+TEST(PathTracker, CarrotAndJumpSetOnASpatialPath) {
+  TrackerGains g;
+  g.lookahead = 0.25;
+  g.maxSpeed = 1.0;
+  g.gain = 2.0;
+  std::vector<Vec> p;
+  for (int i = 0; i <= 10; ++i) p.push_back(v3(0.0, 0.1 * i, 0.1 * i));
+  const PathTracker t(g, TrackedPath(p));
+  EXPECT_EQ(t.path().dimension(), 3);
+  // y beside the path at arc length 0.33 sqrt 2: the carrot is 0.25 further along.
+  const double s = 0.33 * std::sqrt(2.0) + 0.25;
+  const Vec c = t.carrot(v3(0.1, 0.33, 0.33), 3);
+  EXPECT_NEAR(c[0], 0.0, 1e-12);
+  EXPECT_NEAR(c[1], s / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(c[2], s / std::sqrt(2.0), 1e-12);
+  Vec u;
+  t.control(v3(0.1, 0.33, 0.33), 3, u);
+  ASSERT_EQ(u.size(), 3);
+  const Vec d = c - v3(0.1, 0.33, 0.33);
+  EXPECT_NEAR(u.norm(), std::min(1.0, 2.0 * d.norm()), 1e-12);
+  EXPECT_NEAR(u.dot(d) / (u.norm() * d.norm()), 1.0, 1e-12);
+  EXPECT_GT(t.jumpSetValue(v3(0.3, 0.05, 0.05), 0), 0.0);
+  EXPECT_LT(t.jumpSetValue(v3(0.3, 0.12, 0.12), 0), 0.0);
+  ModeCandidates m;
+  t.jumpModes(v3(0, 0.1, 0.1), 1, m);
+  ASSERT_EQ(m.size(), 1);
+  EXPECT_EQ(m[0].q, 2);
+}
+
+TEST(PlanAndTrack, ReachesTheTargetAroundA3dBall) {
+  const EnvironmentSpec3d e = hb::test3d::ballMap(true);
+  MapFields3d fields;
+  fields.obstacles = hb::test3d::field(e);
+  ControllerSpec cs;
+  cs.kind = "ompl:RRTConnect";
+  cs.params.set("plan_iterations", 3000);
+  cs.params.set("plan_time", 30);
+  const Problem p = makeMap3dProblem(e, fields, cs, VehicleSpec::singleIntegrator(0.8));
+  ASSERT_TRUE(p.planning);
+  EXPECT_EQ(p.planning->dimension(), 3);
+  for (const Vec& x0 : hb::test3d::genericStarts()) {
+    TrialSpec t;
+    t.start = x0;
+    t.noise.kind = "zero";
+    t.seed = 9;
+    t.simulation.horizon = 60;
+    validate(p, t);
+    const TrialResult r = runTrial(p, t);
+    EXPECT_EQ(r.sim.outcome, Outcome::kReached) << x0.transpose();
+    ASSERT_TRUE(r.plan);
+    EXPECT_EQ(r.plan->status, "exact");
+    EXPECT_EQ(r.plan->homotopySwitches, 0);
+    ASSERT_EQ(r.plan->plans.size(), 1u);
+    EXPECT_EQ(r.plan->plans[0].result.path.front(), x0);
+    EXPECT_GT(r.sim.minTerminalValue[1], 0.0);
+    EXPECT_LE(hb::test3d::maxArcSpeed(r.sim), 0.8 * (1 + 1e-6));
   }
 }

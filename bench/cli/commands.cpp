@@ -195,7 +195,7 @@ Command addPlanBench(CLI::App& app) {
       const EnvironmentSpec env = loadEnvOrThrow(file);
       const MapFields fields = buildMapFields(env);
       checkFreeSpace(env, fields);
-      BenchmarkProblem b{env.name, makePlanningContext(env, fields.obstacles), Point2::Zero()};
+      BenchmarkProblem b{env.name, makePlanningContext(env, fields.obstacles), Vec()};
       if (start->empty() && env.starts.empty())
         throw UsageError(file + ": no starts in the map; give --start");
       if (start->empty()) {
@@ -203,8 +203,7 @@ Command addPlanBench(CLI::App& app) {
       } else {
         LoadedProblem lp;
         lp.env = env;
-        const Vec v = resolveStart(lp, *start);
-        b.start = Point2(v[0], v[1]);
+        b.start = resolveStart(lp, *start).head(2);
       }
       if (!isValidPoint(b.context, *spec, b.start) || !isValidPoint(b.context, *spec, env.target))
         throw UsageError(file + ": start or target in collision for --clearance-margin");

@@ -13,8 +13,8 @@
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include "experiment/env_problem.hpp"
 #include "environments/environment_loader.hpp"
+#include "experiment/env_problem.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/path_tracker.hpp"
 
@@ -31,8 +31,10 @@ const PlanningContext& context(const std::string& name) {
   return cache.emplace(name, makePlanningContext(env, f.obstacles)).first->second;
 }
 
-Point2 startOf(const std::string& map) {
-  return map == "paper_ex52" ? Point2(0.6008449, 0.0) : Point2(0.0, 0.0);
+Vec startOf(const std::string& map) {
+  Vec s(2);
+  s << (map == "paper_ex52" ? 0.6008449 : 0.0), 0.0;
+  return s;
 }
 
 PlannerSpec spec(const char* planner, long iterations, bool simplify) {
@@ -83,17 +85,19 @@ HB_PLAN(LazyPRMstar, forest20, 1000);
 // spread along it (so the branch predictor cannot learn one search).
 void BM_Tracker_Control(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  std::vector<Point2> pts;
+  std::vector<Vec> pts;
   for (int i = 0; i < n; ++i) {
     const double t = 3.0 * i / (n - 1);
-    pts.emplace_back(t, 0.3 * std::sin(2 * t));
+    pts.emplace_back(2);
+    pts.back() << t, 0.3 * std::sin(2 * t);
   }
   const PathTracker tracker(TrackerGains{}, TrackedPath(pts));
   std::vector<std::pair<Vec, int>> ys;
   for (int k = 0; k < 64; ++k) {
     const int q = (k * 37) % (n - 1);
-    Vec y(2);
-    y << pts[static_cast<std::size_t>(q)].x() + 0.01, pts[static_cast<std::size_t>(q)].y() + 0.02;
+    Vec y = pts[static_cast<std::size_t>(q)];
+    y[0] += 0.01;
+    y[1] += 0.02;
     ys.emplace_back(y, q);
   }
   Vec u(2);
