@@ -85,6 +85,8 @@ NavigationFunction::NavigationFunction(const Vec& target, const SphereBall& work
     : target_(target), workspace_(workspace), obstacles_(std::move(obstacles)), kappa_(kappa) {
   if (!(kappa_ > 0) || !std::isfinite(kappa_))
     throw std::invalid_argument("kappa: must be > 0 (got " + num(kappa_) + ")");
+  if (dimension() != 2 && dimension() != 3)
+    throw std::invalid_argument("a navigation function in R^2 or R^3");
   if (!(workspace_.radius > 0)) throw std::invalid_argument("workspace radius must be > 0");
   if (workspace_.center.size() != dimension())
     throw std::invalid_argument("the workspace centre's dimension is not the target's");
@@ -97,15 +99,19 @@ NavigationFunction::NavigationFunction(const Vec& target, const SphereBall& work
 
 // beta is a product of M + 1 factors; the product in double is exact enough and one log is
 // cheaper than M + 1, but it can under- or overflow on extreme maps: then the sum of logs.
-bool NavigationFunction::logBeta(const Vec& p, double& lnBeta, Vec* gradOverBeta) const {
-  const Vec d0 = p - workspace_.center;
+template <int N>
+bool NavigationFunction::logBetaN(const Vec& pv, double& lnBeta,
+                                  Eigen::Matrix<double, N, 1>* gradOverBeta) const {
+  using P = Eigen::Matrix<double, N, 1>;
+  const P p = pv.head<N>();
+  const P d0 = p - workspace_.center.head<N>();
   const double n0 = d0.norm();
   const double b0 = (workspace_.radius - n0) * (workspace_.radius + n0);
   if (!(b0 > 0)) return false;
   double product = b0, sumLog = 0.0;
   if (gradOverBeta) *gradOverBeta = -2.0 * d0 / b0;
   for (const SphereBall& o : obstacles_) {
-    const Vec di = p - o.center;
+    const P di = p - o.center.head<N>();
     const double ni = di.norm();
     const double bi = (ni - o.radius) * (ni + o.radius);
     if (!(bi > 0)) return false;
@@ -121,12 +127,30 @@ bool NavigationFunction::logBeta(const Vec& p, double& lnBeta, Vec* gradOverBeta
   return true;
 }
 
-double NavigationFunction::logValue(const Vec& p) const {
+bool NavigationFunction::logBeta(const Vec& p, double& lnBeta, Vec* gradOverBeta) const {
+  if (dimension() == 2) {
+    Eigen::Vector2d g;
+    const bool in = logBetaN<2>(p, lnBeta, gradOverBeta ? &g : nullptr);
+    if (in && gradOverBeta) *gradOverBeta = g;
+    return in;
+  }
+  Eigen::Vector3d g;
+  const bool in = logBetaN<3>(p, lnBeta, gradOverBeta ? &g : nullptr);
+  if (in && gradOverBeta) *gradOverBeta = g;
+  return in;
+}
+
+template <int N>
+double NavigationFunction::logValueN(const Vec& p) const {
   double lnBeta = 0.0;
-  if (!logBeta(p, lnBeta, nullptr)) return kInf;
-  const double lnGamma = std::log((p - target_).squaredNorm());
+  if (!logBetaN<N>(p, lnBeta, nullptr)) return kInf;
+  const double lnGamma = std::log((p.head<N>() - target_.head<N>()).squaredNorm());
   // <= 0 exactly (L >= kappa ln gamma); min() keeps rounding from putting phi a hair above 1.
   return std::min(0.0, lnGamma - logAddExp(kappa_ * lnGamma, lnBeta) / kappa_);
+}
+
+double NavigationFunction::logValue(const Vec& p) const {
+  return dimension() == 2 ? logValueN<2>(p) : logValueN<3>(p);
 }
 
 double NavigationFunction::value(const Vec& q) const {
@@ -138,17 +162,25 @@ void NavigationFunction::gradient(const Vec& q, Vec& g) const {
   valueAndGradient(q, g);
 }
 
-double NavigationFunction::valueAndGradient(const Vec& p, Vec& g) const {
+template <int N>
+double NavigationFunction::valueAndGradientN(const Vec& p, Vec& g) const {
+  using P = Eigen::Matrix<double, N, 1>;
   double lnBeta = 0.0;
-  Vec gradBetaOverBeta;
-  if (!logBeta(p, lnBeta, &gradBetaOverBeta)) return kInf;
-  const Vec e = p - target_;
+  P gradBetaOverBeta;
+  if (!logBetaN<N>(p, lnBeta, &gradBetaOverBeta)) return kInf;
+  const P e = p.head<N>() - target_.head<N>();
   const double lnGamma = std::log(e.squaredNorm());  // -inf at the target: phi = 0, grad = 0
   const double L = logAddExp(kappa_ * lnGamma, lnBeta);
   const double phi = std::exp(std::min(0.0, lnGamma - L / kappa_));
   const double oneMinusW = std::exp(lnBeta - L);  // beta / (gamma^kappa + beta), no cancellation
-  g = oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
+  const P grad =
+      oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
+  g = grad;
   return phi;
+}
+
+double NavigationFunction::valueAndGradient(const Vec& p, Vec& g) const {
+  return dimension() == 2 ? valueAndGradientN<2>(p, g) : valueAndGradientN<3>(p, g);
 }
 
 double NavigationFunction::domainClearance(const Vec& p) const {

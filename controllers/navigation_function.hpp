@@ -74,6 +74,14 @@ class NavigationFunction final : public LyapunovFunction {
   const std::vector<SphereBall>& obstacles() const { return obstacles_; }
 
  private:
+  // The per-step kernels on R^N (N = 2, 3): the same operations as over Vec, fixed-size.
+  template <int N>
+  bool logBetaN(const Vec& p, double& lnBeta, Eigen::Matrix<double, N, 1>* gradOverBeta) const;
+  template <int N>
+  double logValueN(const Vec& p) const;
+  template <int N>
+  double valueAndGradientN(const Vec& p, Vec& g) const;
+
   Vec target_;
   SphereBall workspace_;
   std::vector<SphereBall> obstacles_;

@@ -42,6 +42,8 @@ PotentialField::PotentialField(const Vec& target, std::vector<ObstaclePiece> pie
     : target_(target), p_(p), pieces_(std::move(pieces)), all_(std::move(all)) {
   p_.validate();
   if (!all_) throw std::invalid_argument("PotentialField: no obstacle field");
+  if (target_.size() != 2 && target_.size() != 3)
+    throw std::invalid_argument("PotentialField: a target in R^2 or R^3");
   if (all_->dimension() != dimension())
     throw std::invalid_argument("PotentialField: the field's dimension is not the target's");
   for (const ObstaclePiece& piece : pieces_)
@@ -50,10 +52,12 @@ PotentialField::PotentialField(const Vec& target, std::vector<ObstaclePiece> pie
 }
 
 // U and (if grad) grad U; +inf, grad untouched, inside an obstacle (grown by the vehicle).
-double PotentialField::evaluate(const Vec& x, Vec* grad) const {
-  const Vec e = x - target_;
+template <int N>
+double PotentialField::evaluateN(const Vec& x, Vec* grad) const {
+  using P = Eigen::Matrix<double, N, 1>;
+  const P e = x.head<N>() - target_.head<N>();
   double u = 0.5 * p_.kAtt * e.squaredNorm();
-  Vec g = p_.kAtt * e;
+  P g = p_.kAtt * e;
   for (const ObstaclePiece& piece : pieces_) {
     if (piece.fartherThan(x, p_.rho0)) continue;
     const Clearance c = piece.field->clearance(x);
@@ -62,10 +66,14 @@ double PotentialField::evaluate(const Vec& x, Vec* grad) const {
     const double s = 1.0 / c.distance - 1.0 / p_.rho0;  // >= 0
     u += 0.5 * p_.eta * s * s;
     // d/drho [1/2 eta s^2] = -eta s / rho^2, along the clearance gradient.
-    g -= (p_.eta * s / (c.distance * c.distance)) * c.gradient;
+    g -= (p_.eta * s / (c.distance * c.distance)) * c.gradient.head<N>();
   }
   if (grad) *grad = g;
   return u;
+}
+
+double PotentialField::evaluate(const Vec& x, Vec* grad) const {
+  return target_.size() == 2 ? evaluateN<2>(x, grad) : evaluateN<3>(x, grad);
 }
 
 double PotentialField::value(const Vec& x) const {

@@ -62,6 +62,8 @@ class PotentialField final : public LyapunovFunction {
 
  private:
   double evaluate(const Vec& x, Vec* grad) const;
+  template <int N>  // the per-step kernel, fixed-size in R^N (N = 2, 3)
+  double evaluateN(const Vec& x, Vec* grad) const;
 
   Vec target_;
   PotentialFieldParameters p_;

@@ -16,7 +16,8 @@
 // i.e. the goal, once that passes the end). Then u = min(maxSpeed, gain |c - y|) (c - y)/|c - y|,
 // and u = 0 at c = y. The carrot is found by binary search in the cumulative arc length from
 // segment q on: O(log n) per evaluation, never a scan of the path. A measurement longer than the
-// path's dimension (a plant state) is read by its first n coordinates.
+// path's dimension (a plant state) is read by its first n coordinates. The per-step kernel is
+// one template on n (2 and 3) over the path's contiguous coordinates.
 //
 // The path can be replaced between flow intervals (replanning); a tracker belongs to one trial.
 #pragma once
@@ -44,9 +45,13 @@ class TrackedPath {
   // The point at arc length t in [0, length()], searching segments from `from` on; `probes`
   // counts the binary-search comparisons (for tests).
   Vec at(double t, int from, long* probes = nullptr) const;
+  // The points' coordinates in one array, point i at [i n, (i + 1) n): what the tracker's
+  // per-step kernel (fixed-size in n = 2, 3) reads.
+  const double* coordinates() const { return flat_.data(); }
 
  private:
   std::vector<Vec> p_;
+  std::vector<double> flat_;
   std::vector<double> s_;
 };
 
