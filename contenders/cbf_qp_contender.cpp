@@ -11,18 +11,6 @@
 namespace hb {
 namespace {
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
-Vec vec(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
-
 ParameterSpec gainEntry(const char* name, const char* doc) {
   ParameterSpec p = atMost(atLeast(realParameter(name, "1/s", 0.0, doc), -1e3), 1e3);
   p.defaultNote = "none (K = k I)";
@@ -83,9 +71,9 @@ class CbfQpContender final : public ContenderType {
     if (q.escapeSpeed == 0 && mapVehicle.bounded()) q.escapeSpeed = mapVehicle.maxSpeed;
     ContenderBuild b;
     b.controller =
-        c.map3d ? std::make_shared<CbfQpController>(vec(c.map3d->target),
+        c.map3d ? std::make_shared<CbfQpController>(Vec(c.map3d->target),
                                                     fclObstaclePieces(*c.map3d), nullptr, q)
-                : std::make_shared<CbfQpController>(vec(c.map->target), fclObstaclePieces(*c.map),
+                : std::make_shared<CbfQpController>(Vec(c.map->target), fclObstaclePieces(*c.map),
                                                     fclObstacleField(*c.map), q);
     b.resolved = {{"alpha", formatNumber(q.alpha)}};
     const GainMatrix K = gainMatrix(q, n);

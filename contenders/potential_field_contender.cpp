@@ -10,18 +10,6 @@
 namespace hb {
 namespace {
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
-Vec vec(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
-
 class PotentialFieldContender final : public ContenderType {
  public:
   std::string name() const override { return "potential-field"; }
@@ -62,9 +50,9 @@ class PotentialFieldContender final : public ContenderType {
     ContenderBuild b;
     try {
       q.validate();
-      b.controller = c.map3d ? makePotentialField(vec(c.map3d->target), fclObstaclePieces(*c.map3d),
+      b.controller = c.map3d ? makePotentialField(Vec(c.map3d->target), fclObstaclePieces(*c.map3d),
                                                   c.fields3d->obstacles, q)
-                             : makePotentialField(vec(c.map->target), fclObstaclePieces(*c.map),
+                             : makePotentialField(Vec(c.map->target), fclObstaclePieces(*c.map),
                                                   fclObstacleField(*c.map), q);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);

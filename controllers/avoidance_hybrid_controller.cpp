@@ -71,18 +71,6 @@ struct GeometrySlot {
   AvoidanceHybridController::Geometry g{};
 };
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
-Vec vec(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
-
 // A map's avoided balls as avoidanceHybridApplies checks them, and the words of its reasons.
 struct AvoidedBall {
   std::string name;
@@ -279,11 +267,11 @@ std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec& env,
     if (o.kind != ObstacleKind::kCircle)
       return "obstacle '" + o.name + "' is not a circle: the design's sets and guarantees are " +
              "for disks (balls, ellipsoids in the journal version)";
-    balls.push_back({o.name, vec(o.center), o.radius});
+    balls.push_back({o.name, Vec(o.center), o.radius});
   }
   static const AvoidanceWords words{" (the paper assumes the target away from every obstacle)",
                                     "annulus", "workspace", "annuli"};
-  return avoidanceProblem(balls, vec(env.target), vec(env.boundsLo), vec(env.boundsHi),
+  return avoidanceProblem(balls, Vec(env.target), Vec(env.boundsLo), Vec(env.boundsHi),
                           env.vehicleRadius, p, words, {});
 }
 
@@ -295,7 +283,7 @@ std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec3d& env,
     if (o.kind != ObstacleKind3d::kSphere)
       return "obstacle '" + o.name + "' is not a sphere: the design's sets and guarantees are " +
              "for balls (ellipsoids in the journal version)";
-    balls.push_back({o.name, vec(o.center), o.radius});
+    balls.push_back({o.name, Vec(o.center), o.radius});
   }
   static const AvoidanceWords words{"", "shell", "bounds", "shells"};
   const double rv = env.vehicleRadius;
@@ -303,7 +291,7 @@ std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec3d& env,
     return SpatialAvoidance::refusal(a.name, L, a.radius + rv, p.activationDistance, p.exitCosine,
                                      p.auxiliaryAngle);
   };
-  return avoidanceProblem(balls, vec(env.target), vec(env.boundsLo), vec(env.boundsHi), rv, p,
+  return avoidanceProblem(balls, Vec(env.target), Vec(env.boundsLo), Vec(env.boundsHi), rv, p,
                           words, endsInD);
 }
 
@@ -316,8 +304,8 @@ std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec& env
         std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
   std::vector<SphereBall> balls;
   for (const ObstacleSpec& o : env.obstacles)
-    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
-  const Vec target = vec(env.target);
+    balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
+  const Vec target = Vec(env.target);
   return std::make_shared<AvoidanceHybridController>(
       std::move(field), std::move(balls), target, p,
       std::make_shared<PlanarAvoidance>(target, p.gain));
@@ -329,8 +317,8 @@ std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec3d& e
   if (auto reason = avoidanceHybridApplies(env, p)) throw std::invalid_argument(*reason);
   std::vector<SphereBall> balls;
   for (const ObstacleSpec3d& o : env.obstacles)
-    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
-  const Vec target = vec(env.target);
+    balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
+  const Vec target = Vec(env.target);
   auto law = std::make_shared<SpatialAvoidance>(target, balls, p.gain, p.auxiliaryAngle);
   return std::make_shared<AvoidanceHybridController>(std::move(field), std::move(balls), target, p,
                                                      std::move(law));

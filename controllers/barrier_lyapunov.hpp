@@ -49,7 +49,7 @@ class BarrierLyapunov final : public LyapunovFunction {
   double value(const Vec& x) const override;
   void gradient(const Vec& x, Vec& g) const override;
   double valueAndGradient(const Vec& x, Vec& g) const override;  // one distance query
-  double domainClearance(const Vec& x) const override;            // d(x)
+  double domainClearance(const Vec& x) const override;           // d(x)
   const Vec& target() const { return target_; }
   const DistanceField& field() const { return *field_; }
   const Barrier& barrier() const { return barrier_; }

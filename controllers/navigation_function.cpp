@@ -29,18 +29,6 @@ std::string num(double v) {
   return s.str();
 }
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
-Vec vec(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
-
 // How a map's sphere world is named in the reasons it is refused (the words differ by
 // dimension: disk and circle, ball and sphere).
 struct SphereWorldWords {
@@ -173,8 +161,7 @@ double NavigationFunction::valueAndGradientN(const Vec& p, Vec& g) const {
   const double L = logAddExp(kappa_ * lnGamma, lnBeta);
   const double phi = std::exp(std::min(0.0, lnGamma - L / kappa_));
   const double oneMinusW = std::exp(lnBeta - L);  // beta / (gamma^kappa + beta), no cancellation
-  const P grad =
-      oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
+  const P grad = oneMinusW * (2.0 * std::exp(-L / kappa_) * e - (phi / kappa_) * gradBetaOverBeta);
   g = grad;
   return phi;
 }
@@ -249,21 +236,21 @@ void NavigationFunctionParameters::validate() const {
 std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env) {
   if (!env.workspaceDisk) return "not a sphere world: the map has no workspace disk";
   const double rv = env.vehicleRadius;
-  const SphereBall ws{vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
+  const SphereBall ws{Vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
   if (!(ws.radius > 0)) return "not a sphere world: the vehicle does not fit in the workspace disk";
   std::vector<SphereBall> disks;
   std::vector<std::string> names;
   for (const ObstacleSpec& o : env.obstacles) {
     if (o.kind != ObstacleKind::kCircle)
       return "not a sphere world: obstacle '" + o.name + "' is not a " + kDiskWords.shape;
-    disks.push_back({vec(o.center), o.radius + rv});
+    disks.push_back({Vec(o.center), o.radius + rv});
     names.push_back(o.name);
   }
-  return sphereWorldProblem(vec(env.target), ws, disks, names, kDiskWords);
+  return sphereWorldProblem(Vec(env.target), ws, disks, names, kDiskWords);
 }
 
 SphereBall workspaceBall(const EnvironmentSpec3d& env) {
-  return {vec(Eigen::Vector3d(0.5 * (env.boundsLo + env.boundsHi))),
+  return {Vec(Eigen::Vector3d(0.5 * (env.boundsLo + env.boundsHi))),
           0.5 * (env.boundsHi - env.boundsLo).minCoeff()};
 }
 
@@ -278,10 +265,10 @@ std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec3d& en
   for (const ObstacleSpec3d& o : env.obstacles) {
     if (o.kind != ObstacleKind3d::kSphere)
       return "not a sphere world: obstacle '" + o.name + "' is not a " + kBallWords.shape;
-    balls.push_back({vec(o.center), o.radius + rv});
+    balls.push_back({Vec(o.center), o.radius + rv});
     names.push_back(o.name);
   }
-  return sphereWorldProblem(vec(env.target), ws, balls, names, kBallWords);
+  return sphereWorldProblem(Vec(env.target), ws, balls, names, kBallWords);
 }
 
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
@@ -289,9 +276,9 @@ std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
   if (const auto why = navigationFunctionApplies(env)) throw std::invalid_argument(*why);
   const double rv = env.vehicleRadius;
   std::vector<SphereBall> disks;
-  for (const ObstacleSpec& o : env.obstacles) disks.push_back({vec(o.center), o.radius + rv});
-  const SphereBall ws{vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
-  return std::make_shared<const NavigationFunction>(vec(env.target), ws, std::move(disks), kappa);
+  for (const ObstacleSpec& o : env.obstacles) disks.push_back({Vec(o.center), o.radius + rv});
+  const SphereBall ws{Vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
+  return std::make_shared<const NavigationFunction>(Vec(env.target), ws, std::move(disks), kappa);
 }
 
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
@@ -301,8 +288,8 @@ std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
   ws.radius -= env.vehicleRadius;
   std::vector<SphereBall> balls;
   for (const ObstacleSpec3d& o : env.obstacles)
-    balls.push_back({vec(o.center), o.radius + env.vehicleRadius});
-  return std::make_shared<const NavigationFunction>(vec(env.target), ws, std::move(balls), kappa);
+    balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
+  return std::make_shared<const NavigationFunction>(Vec(env.target), ws, std::move(balls), kappa);
 }
 
 namespace {

@@ -12,18 +12,6 @@ namespace {
 
 constexpr double kEnlarge = 1.0 + 1e-12;  // rounding of means, norms and rotations
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
-Vec vec(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
-
 // A disk B(centre, radius) holding the planar obstacle.
 void boundingDisk(const ObstacleSpec& o, Point2& centre, double& radius) {
   switch (o.kind) {
@@ -114,9 +102,9 @@ ObstaclePiece obstaclePiece(const ObstacleSpec& o, double vehicleRadius,
   boundingDisk(o, centre, p.radius);
   p.radius *= kEnlarge;
   boundingBox(o, lo, hi);
-  p.centre = vec(centre);
-  p.lo = vec(lo);
-  p.hi = vec(hi);
+  p.centre = Vec(centre);
+  p.lo = Vec(lo);
+  p.hi = Vec(hi);
   p.vehicleRadius = vehicleRadius;
   return p;
 }
@@ -127,7 +115,7 @@ ObstaclePiece obstaclePiece(const ObstacleSpec3d& o, double vehicleRadius,
   ObstaclePiece p;
   p.field = std::move(field);
   p.radius = boundingRadius(o) * kEnlarge;
-  p.centre = vec(o.center);
+  p.centre = Vec(o.center);
   p.lo = p.centre.array() - p.radius;
   p.hi = p.centre.array() + p.radius;
   p.vehicleRadius = vehicleRadius;

@@ -15,8 +15,8 @@ namespace hb {
 
 struct Clearance {
   double distance = 0.0;
-  Vec nearest;   // size dimension(); the query point itself when the set is empty
-  Vec gradient;  // size dimension(); zero when the set is empty
+  Vec nearest;        // size dimension(); the query point itself when the set is empty
+  Vec gradient;       // size dimension(); zero when the set is empty
   int obstacle = -1;  // index of the nearest part, -1 when the set is empty
 };
 

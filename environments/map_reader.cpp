@@ -69,8 +69,8 @@ void MapReader::bounds(const Field& f, Vec& lo, Vec& hi) const {
       fail(f, "lo" + i + " = " + formatValue(lo[k]) + " must be < hi" + i + " = " +
                   formatValue(hi[k]));
     if (hi[k] - lo[k] < lim::kMinExtent)
-      fail(f, "hi" + i + " - lo" + i + " = " + formatValue(hi[k] - lo[k]) + " must be >= " +
-                  formatValue(lim::kMinExtent) + " m");
+      fail(f, "hi" + i + " - lo" + i + " = " + formatValue(hi[k] - lo[k]) +
+                  " must be >= " + formatValue(lim::kMinExtent) + " m");
   }
 }
 

@@ -80,7 +80,7 @@ int lineOf(const YAML::Node& node, int fallback);
 bool isQuoted(const YAML::Node& node);
 // How a node looks, for "(got ...)".
 std::string describe(const YAML::Node& node);
-std::string formatValue(double v);  // %.10g
+std::string formatValue(double v);      // %.10g
 std::string formatPoint(const Vec& p);  // [x, y] or [x, y, z], each %.10g
 
 // Parses YAML text; a syntax error becomes FileError(file, line, "(syntax)", message). Refused

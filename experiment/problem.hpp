@@ -90,7 +90,8 @@ struct Problem {
 // Builds the plant and realiser of `vehicle` into `p` and wraps p.controller (the contender as
 // built) through the realiser. Throws UsageError naming the vehicle field as a command-line flag
 // (--max-speed, --max-turn-rate, ...) for a vehicle the plant registry refuses.
-// `dimension` is the workspace's (2, or 3 on a 3-D map: a plant without a 3-D workspace is refused).
+// `dimension` is the workspace's (2, or 3 on a 3-D map: a plant without a 3-D workspace is
+// refused).
 void attachPlant(Problem& p, const VehicleSpec& vehicle, int dimension = 2);
 
 // The flag that sets a `vehicle:` key on the command line: max_turn_rate -> --max-turn-rate.

@@ -52,21 +52,22 @@ class Kernel {
   const std::vector<double>& s() const { return path_.arcLength(); }
 
   P at(double t, int from) const {
-    const std::size_t last = s().size() - 1;
-    if (t >= s().back()) return point(last);
-    int lo = std::max(from, 0), hi = static_cast<int>(last);
-    if (t <= s()[static_cast<std::size_t>(lo)]) return point(static_cast<std::size_t>(lo));
+    const double* s = path_.arcLength().data();  // read once: the search loop stays in registers
+    const int last = static_cast<int>(path_.arcLength().size()) - 1;
+    if (t >= s[last]) return point(static_cast<std::size_t>(last));
+    int lo = std::max(from, 0), hi = last;
+    if (t <= s[lo]) return point(static_cast<std::size_t>(lo));
     while (hi - lo > 1) {
       const int mid = lo + (hi - lo) / 2;
-      if (s()[static_cast<std::size_t>(mid)] <= t)
+      if (s[mid] <= t)
         lo = mid;
       else
         hi = mid;
     }
+    const double len = s[lo + 1] - s[lo];
     const auto i = static_cast<std::size_t>(lo);
-    const double len = s()[i + 1] - s()[i];
     if (len <= 0) return point(i);
-    return point(i) + (point(i + 1) - point(i)) * ((t - s()[i]) / len);
+    return point(i) + (point(i + 1) - point(i)) * ((t - s[lo]) / len);
   }
 
   double projection(const P& y, int k) const {
@@ -114,8 +115,8 @@ PathTracker::PathTracker(TrackerGains gains, TrackedPath path)
     : gains_(gains), path_(std::move(path)) {
   const int n = path_.dimension();
   if (n != 2 && n != 3)
-    throw std::invalid_argument("PathTracker: paths of dimension 2 or 3 (got " +
-                                std::to_string(n) + ")");
+    throw std::invalid_argument("PathTracker: paths of dimension 2 or 3 (got " + std::to_string(n) +
+                                ")");
 }
 
 double PathTracker::projection(const Vec& y, int q) const {

@@ -48,7 +48,8 @@ std::string PlantRegistry::namesText(int dimension) const {
   std::string s;
   for (const auto& t : types_) {
     const std::vector<int> d = t->dimensions();
-    if (std::find(d.begin(), d.end(), dimension) != d.end()) s += (s.empty() ? "" : ", ") + t->name();
+    if (std::find(d.begin(), d.end(), dimension) != d.end())
+      s += (s.empty() ? "" : ", ") + t->name();
   }
   return s;
 }
@@ -84,7 +85,6 @@ std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v, int dimension) {
     throw std::invalid_argument(v.plant + ": no " + std::to_string(dimension) + "-D workspace");
   return type.plant(v, dimension);
 }
-
 
 std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v) {
   return plantType(v).realiser(v);

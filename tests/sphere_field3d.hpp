@@ -103,7 +103,7 @@ class ShapeField3d final : public DistanceField {
 };
 
 inline std::shared_ptr<const DistanceField> makeShapeField(std::vector<ObstacleSpec3d> shapes,
-                                                             double vehicleRadius) {
+                                                           double vehicleRadius) {
   return std::make_shared<ShapeField3d>(std::move(shapes), vehicleRadius);
 }
 

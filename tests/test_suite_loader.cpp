@@ -216,7 +216,8 @@ TEST(SuitePlanLimits, APathSpacingTooFineForTheMapIsTheSuitesError) {
 // loader and planner on every shipped map (the full critical-point searches are their cost).
 TEST(SuitePlanLimits, TheShippedSuitesAreWithinTheLimits) {
   testing::noteReducedSweep("smoke.yaml only");
-  for (const char* name : {"smoke.yaml", "paper.yaml", "baselines.yaml", "plants.yaml", "3d.yaml"}) {
+  for (const char* name :
+       {"smoke.yaml", "paper.yaml", "baselines.yaml", "plants.yaml", "3d.yaml"}) {
     if (!testing::sweptHere(name, {"smoke.yaml"})) continue;
     const SuiteSpec spec = loadSuite(std::string(HB_SOURCE_DIR) + "/bench/suites/" + name);
     const SuitePlan plan = planSuite(spec);
