@@ -55,28 +55,6 @@ void boundingBox(const ObstacleSpec& o, Point2& lo, Point2& hi) {
   }
 }
 
-// The radius of a ball about the pose's centre holding the 3-D obstacle.
-double boundingRadius(const ObstacleSpec3d& o) {
-  switch (o.kind) {
-    case ObstacleKind3d::kSphere:
-      return o.radius;
-    case ObstacleKind3d::kBox:
-      return o.halfExtents.norm();
-    case ObstacleKind3d::kCylinder:
-      return std::hypot(o.radius, 0.5 * o.length);
-    case ObstacleKind3d::kCapsule:
-      return o.radius + 0.5 * o.length;
-    case ObstacleKind3d::kMesh: {
-      double r = 0.0;
-      // Vertices are in the obstacle's frame: rotation keeps their distance from its origin.
-      if (o.mesh)
-        for (const Eigen::Vector3d& v : o.mesh->vertices) r = std::max(r, v.norm());
-      return r;
-    }
-  }
-  return 0.0;
-}
-
 void requireField(const std::shared_ptr<const DistanceField>& field, int n) {
   if (!field) throw std::invalid_argument("ObstaclePiece: no field");
   if (field->dimension() != n) throw std::invalid_argument("ObstaclePiece: field dimension");

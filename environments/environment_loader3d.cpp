@@ -42,25 +42,6 @@ bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
-// The radius of a ball around the obstacle's centre that contains it.
-double boundingRadius(const ObstacleSpec3d& o) {
-  switch (o.kind) {
-    case ObstacleKind3d::kSphere:
-      return o.radius;
-    case ObstacleKind3d::kBox:
-      return o.halfExtents.norm();
-    case ObstacleKind3d::kCylinder:
-      return std::hypot(o.radius, 0.5 * o.length);
-    case ObstacleKind3d::kCapsule:
-      return o.radius + 0.5 * o.length;
-    case ObstacleKind3d::kMesh:
-      break;
-  }
-  double r = 0;
-  for (const Vec3& v : o.mesh->vertices) r = std::max(r, v.norm());
-  return r;
-}
-
 class Reader3d : public MapReader {
  public:
   Reader3d(std::string file, std::filesystem::path folder)

@@ -6,6 +6,8 @@
 // EnvironmentSpec; a map's dimension is the `dimension:` key (default 2).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +47,28 @@ struct ObstacleSpec3d {
   double length = 0.0;  // cylinder, capsule: the length of the axis segment (m)
   std::shared_ptr<const TriangleMesh> mesh;  // mesh
 };
+
+// The radius of a ball about the obstacle's centre (its pose's origin) that holds it: exact for
+// a sphere; the half-diagonal of a box; sqrt(r^2 + (l/2)^2) for a cylinder, r + l/2 for a
+// capsule; a mesh's farthest vertex (in its own frame: rotation keeps the distance). Metres.
+inline double boundingRadius(const ObstacleSpec3d& o) {
+  switch (o.kind) {
+    case ObstacleKind3d::kSphere:
+      return o.radius;
+    case ObstacleKind3d::kBox:
+      return o.halfExtents.norm();
+    case ObstacleKind3d::kCylinder:
+      return std::hypot(o.radius, 0.5 * o.length);
+    case ObstacleKind3d::kCapsule:
+      return o.radius + 0.5 * o.length;
+    case ObstacleKind3d::kMesh:
+      break;
+  }
+  double r = 0.0;
+  if (o.mesh)
+    for (const Eigen::Vector3d& v : o.mesh->vertices) r = std::max(r, v.norm());
+  return r;
+}
 
 struct NamedStart3d {
   std::string name;

@@ -3,14 +3,24 @@
 #include <vector>
 
 namespace hb {
+namespace {
 
-PlanningContext makePlanningContext(const EnvironmentSpec& env,
-                                    std::shared_ptr<const DistanceField> obstacles) {
+// What every map gives the planner: its box bounds, target and obstacle field.
+template <typename Map>
+PlanningContext boxContext(const Map& env, std::shared_ptr<const DistanceField> obstacles) {
   PlanningContext c;
   c.obstacles = std::move(obstacles);
   c.lo = env.boundsLo;
   c.hi = env.boundsHi;
   c.goal = env.target;
+  return c;
+}
+
+}  // namespace
+
+PlanningContext makePlanningContext(const EnvironmentSpec& env,
+                                    std::shared_ptr<const DistanceField> obstacles) {
+  PlanningContext c = boxContext(env, std::move(obstacles));
   std::vector<Point2> inside;
   for (const ObstacleSpec& o : env.obstacles) {
     if (o.kind != ObstacleKind::kPolygon) {
@@ -29,12 +39,7 @@ PlanningContext makePlanningContext(const EnvironmentSpec& env,
 
 PlanningContext makePlanningContext(const EnvironmentSpec3d& env,
                                     std::shared_ptr<const DistanceField> obstacles) {
-  PlanningContext c;
-  c.obstacles = std::move(obstacles);
-  c.lo = env.boundsLo;
-  c.hi = env.boundsHi;
-  c.goal = env.target;
-  return c;
+  return boxContext(env, std::move(obstacles));
 }
 
 }  // namespace hb
