@@ -44,7 +44,6 @@ class AvoidanceHybridContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return avoidanceHybridApplies(*c.map3d);
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return avoidanceHybridApplies(*c.map);
   }
@@ -53,17 +52,10 @@ class AvoidanceHybridContender final : public ContenderType {
     const AvoidanceHybridParameters q = parameters(p);
     check(q);
     // applies() used the default distances; the given ones may not fit the map.
-    if (auto why =
-            c.map3d ? avoidanceHybridApplies(*c.map3d, q) : avoidanceHybridApplies(*c.map, q))
-      throw NotApplicable(name(), *why);
+    if (auto why = avoidanceHybridApplies(*c.map, q)) throw NotApplicable(name(), *why);
     ContenderBuild b;
-    if (c.map3d) {
-      if (!c.fields3d || !c.fields3d->obstacles)
-        throw NotApplicable(name(), "the 3-D map has no obstacle field");
-      b.controller = makeAvoidanceHybrid(*c.map3d, c.fields3d->obstacles, q);
-    } else {
-      b.controller = makeAvoidanceHybrid(*c.map, q);
-    }
+    // The field of the contender's map (c.map: inflated by a look-ahead; c.fields are the map's).
+    b.controller = makeAvoidanceHybrid(*c.map, q);
     return b;
   }
 

@@ -6,10 +6,10 @@
 
 namespace hb {
 
-std::array<ObstacleSpec3d, 2> blockingWalls3d(const std::string& name, int line,
-                                              const Eigen::Vector3d& edge, const Eigen::Vector3d& b,
-                                              const Eigen::Vector3d& n, double halfAngle,
-                                              double length, double halfWidth, double thickness) {
+std::array<SolidSpec, 2> blockingWalls3d(const std::string& name, int line,
+                                         const Eigen::Vector3d& edge, const Eigen::Vector3d& b,
+                                         const Eigen::Vector3d& n, double halfAngle, double length,
+                                         double halfWidth, double thickness) {
   if (std::abs(b.norm() - 1) > 1e-9 || std::abs(n.norm() - 1) > 1e-9 || std::abs(b.dot(n)) > 1e-9)
     throw std::invalid_argument("blocking walls: b and n must be orthonormal");
   if (!(halfAngle > 0 && halfAngle <= M_PI / 4))
@@ -18,15 +18,15 @@ std::array<ObstacleSpec3d, 2> blockingWalls3d(const std::string& name, int line,
     throw std::invalid_argument("blocking walls: sizes must be positive");
   const double theta = M_PI / 2 - 2 * halfAngle;
   const Eigen::Vector3d k = b.cross(n);
-  std::array<ObstacleSpec3d, 2> out;
+  std::array<SolidSpec, 2> out;
   for (int q = 0; q < 2; ++q) {
     const double side = q == 0 ? 1.0 : -1.0;
     const Eigen::Vector3d t = std::cos(theta) * b + side * std::sin(theta) * n;
     Eigen::Matrix3d frame;  // local x along the wall, y along k, z its normal (right-handed)
     frame << t, k, t.cross(k);
-    ObstacleSpec3d& w = out[static_cast<std::size_t>(q)];
+    SolidSpec& w = out[static_cast<std::size_t>(q)];
     w.name = name + "/wall" + std::to_string(q + 1);
-    w.kind = ObstacleKind3d::kBox;
+    w.kind = SolidKind::kBox;
     w.line = line;
     w.center = edge + 0.5 * length * t;
     w.rotation = Eigen::Quaterniond(frame).normalized();

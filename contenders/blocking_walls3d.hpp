@@ -19,16 +19,16 @@
 #include <string>
 
 #include "environments/distance_field.hpp"
-#include "environments/environment_spec3d.hpp"
+#include "environments/environment_spec.hpp"
 
 namespace hb {
 
 // Walls W_1, W_2 named "<name>/wall1", "<name>/wall2". Throws std::invalid_argument when b, n
 // are not orthonormal, h is not in (0, 45] degrees or a size is not positive.
-std::array<ObstacleSpec3d, 2> blockingWalls3d(const std::string& name, int line,
-                                              const Eigen::Vector3d& edge, const Eigen::Vector3d& b,
-                                              const Eigen::Vector3d& n, double halfAngle,
-                                              double length, double halfWidth, double thickness);
+std::array<SolidSpec, 2> blockingWalls3d(const std::string& name, int line,
+                                         const Eigen::Vector3d& edge, const Eigen::Vector3d& b,
+                                         const Eigen::Vector3d& n, double halfAngle, double length,
+                                         double halfWidth, double thickness);
 
 // The largest sigma in [0, maxHalfWidth] such that edge +- sigma' k lies at least `depth` inside
 // `body` (signed distance <= -depth) for every |sigma'| <= sigma, found by bisection (exact for a

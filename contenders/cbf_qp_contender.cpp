@@ -57,24 +57,22 @@ class CbfQpContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return std::nullopt;  // every 3-D shape: one FCL field per obstacle
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return std::nullopt;
   }
   void validate(const Parameters& p) const override { check(parameters(p, VehicleSpec{}), 0); }
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
     CbfQpParameters q = parameters(p, c.vehicle);
-    const int n = c.map3d ? 3 : 2;
+    const int n = c.dimension();
     check(q, n);
     // The fallback's speed: the cell's vehicle bound (parameters()), else the map's, else 1 m/s.
-    const VehicleSpec& mapVehicle = c.map3d ? c.map3d->vehicle : c.map->vehicle;
+    const VehicleSpec& mapVehicle = c.map->vehicle;
     if (q.escapeSpeed == 0 && mapVehicle.bounded()) q.escapeSpeed = mapVehicle.maxSpeed;
     ContenderBuild b;
-    b.controller =
-        c.map3d ? std::make_shared<CbfQpController>(Vec(c.map3d->target),
-                                                    fclObstaclePieces(*c.map3d), nullptr, q)
-                : std::make_shared<CbfQpController>(Vec(c.map->target), fclObstaclePieces(*c.map),
-                                                    fclObstacleField(*c.map), q);
+    // Every shape of either dimension: one FCL field per obstacle, and the map's field for the
+    // nearest-obstacle cut-off.
+    b.controller = std::make_shared<CbfQpController>(c.map->target, fclObstaclePieces(*c.map),
+                                                     fclObstacleField(*c.map), q);
     b.resolved = {{"alpha", formatNumber(q.alpha)}};
     const GainMatrix K = gainMatrix(q, n);
     if (n == 3 && !q.kxx) {  // K = k I

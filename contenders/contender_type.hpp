@@ -12,7 +12,6 @@
 
 #include "contenders/contender_errors.hpp"
 #include "contenders/map_fields.hpp"
-#include "contenders/map_fields3d.hpp"
 #include "contenders/parameters.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
@@ -23,19 +22,19 @@
 
 namespace hb {
 
-// Where a contender runs: an obstacle map (map and fields set) or a paper example without a
-// map (example = "5.1", with its decision boundary), and the vehicle of the cell.
+// Where a contender runs: an obstacle map of either dimension (map and fields set; a contender
+// without a construction in the map's dimension says so in applies()) or a paper example without
+// a map (example = "5.1", with its decision boundary), and the vehicle of the cell.
 struct ContenderContext {
   const EnvironmentSpec* map = nullptr;
   const MapFields* fields = nullptr;
-  // A 3-D map (`dimension: 3`): then map and fields are null and these are set. A contender
-  // that has no 3-D construction says so in applies().
-  const EnvironmentSpec3d* map3d = nullptr;
-  const MapFields3d* fields3d = nullptr;
   std::string example;                               // "5.1" when map is null
   std::shared_ptr<const DecisionBoundary> boundary;  // the example's M
   std::vector<Vec> targets;                          // the example's targets
   VehicleSpec vehicle;
+
+  // The workspace dimension: the map's, else the examples' (the plane).
+  int dimension() const { return map ? map->dimension() : 2; }
 };
 
 // What a build gives the problem: a feedback controller, or for plan-and-track contenders the

@@ -63,23 +63,25 @@ std::string formatPoint(const Vec& x) {
 
 }  // namespace
 
-MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
-                                 const DistanceFieldFactory& makeField) {
+MapFields buildMapFields3dWith(const EnvironmentSpec& env, const DistanceFieldFactory& makeField) {
   const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);
-  MapFields3d f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}};
-  f.singleBarrierCritical = criticalPoints3d(env, f);
+  MapFields f;
+  f.obstacles = makeField(env.solids, env.vehicleRadius);
+  f.barrier = Barrier(width);
+  f.barrierClearance = f.obstacles;  // a single width in 3-D
+  f.singleBarrierCriticalNd = criticalPoints3d(env, f);
   const double diag = (env.boundsHi - env.boundsLo).norm();
   const double h = env.controller.wedgeHalfAngle.value_or(kDefaultWedgeHalfAngle);
   const double length = 1.2 * diag + 3 * width;
   const double thickness = 1e-3 * diag;
-  for (const CriticalPointNd& c : f.singleBarrierCritical) {
+  for (const CriticalPointNd& c : f.singleBarrierCriticalNd) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Clearance near = f.obstacles->clearance(point(c.position));
     if (near.obstacle < 0) continue;
     const Eigen::Vector3d a = near.nearest;
     const Eigen::Vector3d b = (point(c.position) - a).normalized();
     const Eigen::Vector3d n = sideDirection(c, b);
-    const ObstacleSpec3d& o = env.obstacles[static_cast<std::size_t>(near.obstacle)];
+    const SolidSpec& o = env.solids[static_cast<std::size_t>(near.obstacle)];
     const auto body = makeField({o}, 0.0);
     // Edge depth: the saddle's distance from a (the walls then stay nearer than the obstacle
     // along the ray a + t b from t = depth sin(theta) / (1 - sin(theta)) < |s - a| on), at most
@@ -96,16 +98,16 @@ MapFields3d buildMapFields3dWith(const EnvironmentSpec3d& env,
     for (int q = 0; q < 2; ++q) f.walls[static_cast<std::size_t>(q)].push_back(w[q]);
   }
   for (int q = 0; q < 2; ++q) {
-    std::vector<ObstacleSpec3d> complement = env.obstacles;
-    for (const ObstacleSpec3d& w : f.walls[static_cast<std::size_t>(q)]) complement.push_back(w);
+    std::vector<SolidSpec> complement = env.solids;
+    for (const SolidSpec& w : f.walls[static_cast<std::size_t>(q)]) complement.push_back(w);
     f.regionComplement[static_cast<std::size_t>(q)] =
         makeField(std::move(complement), env.vehicleRadius);
   }
   return f;
 }
 
-std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
-                                              const MapFields3d& fields, int mode) {
+std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec& env, const MapFields& fields,
+                                              int mode) {
   const auto field =
       mode < 0 ? fields.obstacles : fields.regionComplement[static_cast<std::size_t>(mode)];
   const BarrierLyapunov v(env.target, field, fields.barrier);
@@ -121,7 +123,7 @@ std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
   if (mode >= 0 && !criticalSearchSeeds()) {
     const double w = fields.barrier.width();
     constexpr int kLocal = 8;
-    for (const CriticalPointNd& c : fields.singleBarrierCritical) {
+    for (const CriticalPointNd& c : fields.singleBarrierCriticalNd) {
       if (c.kind != CriticalKind::kSaddle) continue;
       for (int i = 0; i < kLocal * kLocal * kLocal; ++i) {
         Vec x = c.position;
@@ -135,8 +137,7 @@ std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec3d& env,
   return findCriticalPointsNd(v, free, o);
 }
 
-HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec3d& env,
-                                           const MapFields3d& fields) {
+HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec& env, const MapFields& fields) {
   HybridValidity3d r;
   const Vec target = vec3(env.target);
   for (int q = 0; q < 2; ++q) {
@@ -165,7 +166,7 @@ HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec3d& env,
     r.reasons.push_back(std::to_string(r.uncovered) +
                         " free sample points lie in neither O_1 nor O_2");
   }
-  for (const CriticalPointNd& c : fields.singleBarrierCritical)
+  for (const CriticalPointNd& c : fields.singleBarrierCriticalNd)
     if (c.kind == CriticalKind::kSaddle && fields.walls[0].size() < 1) {
       r.valid = false;
       r.reasons.push_back("no blocking walls could be anchored at the saddle " +
@@ -175,14 +176,7 @@ HybridValidity3d checkHybridConstruction3d(const EnvironmentSpec3d& env,
   return r;
 }
 
-HysteresisParameters mapHysteresis3d(const EnvironmentSpec3d& env, const HysteresisParameters& d) {
-  return HysteresisParameters{env.controller.mu.value_or(d.mu),
-                              env.controller.lambda.value_or(d.lambda),
-                              env.controller.gamma.value_or(d.gamma)};
-}
-
-std::shared_ptr<const Controller> makeHybrid3d(const EnvironmentSpec3d& env,
-                                               const MapFields3d& fields,
+std::shared_ptr<const Controller> makeHybrid3d(const EnvironmentSpec& env, const MapFields& fields,
                                                const HysteresisParameters& hysteresis) {
   validate(hysteresis);
   std::vector<std::shared_ptr<const LyapunovFunction>> v;

@@ -37,14 +37,14 @@ class HybridContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) {
-      const HybridValidity3d v = checkHybridConstruction3d(*c.map3d, *c.fields3d);
+    if (!c.map) return std::nullopt;
+    if (c.dimension() == 3) {
+      const HybridValidity3d v = checkHybridConstruction3d(*c.map, *c.fields);
       if (!v.valid)
-        return "the two-region construction does not apply to " + c.map3d->file + ": " +
+        return "the two-region construction does not apply to " + c.map->file + ": " +
                v.reasons.front();
       return std::nullopt;
     }
-    if (!c.map) return std::nullopt;
     const HybridValidity v = checkHybridConstruction(*c.map, *c.fields);
     if (!v.trap.empty()) return c.map->file + ": " + v.trap;
     if (!v.valid)
@@ -54,14 +54,14 @@ class HybridContender final : public ContenderType {
   }
   void validate(const Parameters& p) const override { check(resolve(p, nullptr)); }
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
-    const HysteresisParameters h = c.map3d ? resolve3d(p, *c.map3d) : resolve(p, c.map);
+    const HysteresisParameters h = resolve(p, c.map);
     check(h);
     ContenderBuild b;
     b.resolved = {{"mu", formatNumber(h.mu)},
                   {"lambda", formatNumber(h.lambda)},
                   {"gamma", formatNumber(h.gamma)}};
-    if (c.map3d) {  // a 3-D map: the two-region construction with blocking walls
-      b.controller = makeHybrid3d(*c.map3d, *c.fields3d, h);
+    if (c.map && c.dimension() == 3) {  // the two-region construction with blocking walls
+      b.controller = makeHybrid3d(*c.map, *c.fields, h);
       return b;
     }
     if (c.map) {
@@ -79,13 +79,6 @@ class HybridContender final : public ContenderType {
   static HysteresisParameters resolve(const Parameters& p, const EnvironmentSpec* map) {
     HysteresisParameters h;
     if (map) h = mapHysteresis(*map, h);
-    if (p.given("mu")) h.mu = p.number("mu");
-    if (p.given("lambda")) h.lambda = p.number("lambda");
-    if (p.given("gamma")) h.gamma = p.number("gamma");
-    return h;
-  }
-  static HysteresisParameters resolve3d(const Parameters& p, const EnvironmentSpec3d& map) {
-    HysteresisParameters h = mapHysteresis3d(map, HysteresisParameters{});
     if (p.given("mu")) h.mu = p.number("mu");
     if (p.given("lambda")) h.lambda = p.number("lambda");
     if (p.given("gamma")) h.gamma = p.number("gamma");

@@ -5,12 +5,14 @@
 #include <tuple>
 #include <utility>
 
+#include "contenders/hybrid_construction3d.hpp"
 #include "core/errors.hpp"
 #include "environments/barrier_clearance_field.hpp"
 #include "environments/barrier_widths.hpp"
 #include "environments/blocking_blade.hpp"
 #include "environments/map_limits.hpp"
 #include "environments/obstacle_distance_field.hpp"
+#include "environments/obstacle_field3d.hpp"
 
 namespace hb {
 namespace {
@@ -36,8 +38,15 @@ std::shared_ptr<const DistanceField> makeBarrierField(std::vector<ObstacleSpec> 
 }  // namespace
 
 MapFields buildMapFields(const EnvironmentSpec& env) {
+  if (env.dimension() == 3) {
+    return buildMapFields3dWith(env, [](std::vector<SolidSpec> solids, double radius) {
+      return std::make_shared<ObstacleField3d>(std::move(solids), radius);
+    });
+  }
   const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);
-  MapFields f{makeField(env.obstacles, env.vehicleRadius), {}, Barrier(width), {}, {}, {}, {}};
+  MapFields f;
+  f.obstacles = makeField(env.obstacles, env.vehicleRadius);
+  f.barrier = Barrier(width);
   f.barrierClearance = f.obstacles;
   if (const BarrierWidthPlan plan = barrierWidths(env, width); plan.reduced) {
     f.widths.obstacles = plan.widths;

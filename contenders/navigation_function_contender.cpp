@@ -39,7 +39,6 @@ class NavigationFunctionContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return navigationFunctionApplies(*c.map3d);  // 3-D sphere worlds
     if (!c.map) return "Example " + c.example + " is not a sphere world";
     return navigationFunctionApplies(*c.map);
   }
@@ -50,8 +49,7 @@ class NavigationFunctionContender final : public ContenderType {
     ContenderBuild b;
     try {
       q.validate();
-      b.controller =
-          c.map3d ? makeNavigationFunction(*c.map3d, q) : makeNavigationFunction(*c.map, q);
+      b.controller = makeNavigationFunction(*c.map, q);  // a disk or ball sphere world
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

@@ -5,30 +5,22 @@
 
 namespace hb {
 
+// One of the two shape tables is empty (EnvironmentSpec), so the two loops are the dispatch on
+// the map's dimension.
 std::vector<ObstaclePiece> fclObstaclePieces(const EnvironmentSpec& env) {
+  const double r = env.vehicleRadius;
   std::vector<ObstaclePiece> out;
-  out.reserve(env.obstacles.size());
+  out.reserve(env.obstacleCount());
   for (const ObstacleSpec& o : env.obstacles) {
-    auto field = std::make_shared<ObstacleDistanceField>(
-        ObstacleField(std::vector<ObstacleSpec>{o}, env.vehicleRadius));
-    out.push_back(obstaclePiece(o, env.vehicleRadius, std::move(field)));
-  }
-  return out;
-}
-
-std::vector<ObstaclePiece> fclObstaclePieces(const EnvironmentSpec3d& env) {
-  std::vector<ObstaclePiece> out;
-  out.reserve(env.obstacles.size());
-  for (const ObstacleSpec3d& o : env.obstacles) {
     auto field =
-        std::make_shared<ObstacleField3d>(std::vector<ObstacleSpec3d>{o}, env.vehicleRadius);
-    out.push_back(obstaclePiece(o, env.vehicleRadius, std::move(field)));
+        std::make_shared<ObstacleDistanceField>(ObstacleField(std::vector<ObstacleSpec>{o}, r));
+    out.push_back(obstaclePiece(o, r, std::move(field)));
+  }
+  for (const SolidSpec& o : env.solids) {
+    auto field = std::make_shared<ObstacleField3d>(std::vector<SolidSpec>{o}, r);
+    out.push_back(obstaclePiece(o, r, std::move(field)));
   }
   return out;
-}
-
-std::shared_ptr<const DistanceField> fclObstacleField(const EnvironmentSpec& env) {
-  return std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
 }
 
 }  // namespace hb

@@ -2,8 +2,7 @@
 // time (CBF-QP: one constraint each; potential field: one FIRAS term each): one FCL field per
 // obstacle (environments/obstacle_distance.hpp on a planar map, environments/obstacle_field3d.hpp
 // on a 3-D one), with the map's vehicle radius, and its bounding box and ball
-// (controllers/obstacle_piece.hpp); and the FCL field of every obstacle of a planar map as a
-// DistanceField. Metres, world frame.
+// (controllers/obstacle_piece.hpp). Metres, world frame.
 #pragma once
 
 #include <memory>
@@ -11,15 +10,11 @@
 
 #include "controllers/obstacle_piece.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
+#include "environments/fcl_obstacle_field.hpp"  // fclObstacleField, beside the pieces
 
 namespace hb {
 
+// One piece per obstacle of env, in the map's dimension.
 std::vector<ObstaclePiece> fclObstaclePieces(const EnvironmentSpec& env);
-std::vector<ObstaclePiece> fclObstaclePieces(const EnvironmentSpec3d& env);
-
-// The clearance of the vehicle from every obstacle of env (FCL's ObstacleField, with its cut-off
-// broadphase query behind DistanceField::clearanceBelow).
-std::shared_ptr<const DistanceField> fclObstacleField(const EnvironmentSpec& env);
 
 }  // namespace hb

@@ -26,7 +26,6 @@ class OmplContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return std::nullopt;  // RealVectorStateSpace(3), see planningContext
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
     return std::nullopt;
@@ -110,25 +109,18 @@ PlannerSpec planAndTrackSpec(const Parameters& p, bool geometric) {
 
 namespace {
 
-// The planning context of the contender's map: its obstacle field (FCL through c.fields or
-// c.fields3d) in the plane or, on a 3-D map, in RealVectorStateSpace(3).
+// The planning context of the contender's map: its obstacle field (FCL through c.fields) in
+// RealVectorStateSpace(n), n the map's dimension.
 std::shared_ptr<const PlanningContext> planningContext(const ContenderContext& c,
                                                        const PlannerSpec& ps) {
-  if (!c.map3d)
-    return std::make_shared<const PlanningContext>(
-        makePlanningContext(*c.map, c.fields->obstacles));
-  if (ps.family != PlannerFamily::kGeometric)
+  if (c.dimension() != 2 && ps.family != PlannerFamily::kGeometric)
     throw NotApplicable("ompl-control", "control planners have no 3-D construction");
-  if (!c.fields3d || !c.fields3d->obstacles)
-    throw NotApplicable("ompl:" + ps.name, "the 3-D map has no obstacle field");
-  return std::make_shared<const PlanningContext>(
-      makePlanningContext(*c.map3d, c.fields3d->obstacles));
+  return std::make_shared<const PlanningContext>(makePlanningContext(*c.map, c.fields->obstacles));
 }
 
 // The map's file, else its name (for messages).
 std::string mapLabel(const ContenderContext& c) {
-  const std::string& file = c.map3d ? c.map3d->file : c.map->file;
-  return file.empty() ? (c.map3d ? c.map3d->name : c.map->name) : file;
+  return c.map->file.empty() ? c.map->name : c.map->file;
 }
 
 }  // namespace

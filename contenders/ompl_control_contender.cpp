@@ -44,7 +44,7 @@ class OmplControlContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d)
+    if (c.dimension() == 3)
       return std::string(
           "the OMPL control planners plan the planar unicycle's controls; a 3-D "
           "map has no control-planner construction (use an ompl: planner)");

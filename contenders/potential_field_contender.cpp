@@ -35,10 +35,6 @@ class PotentialFieldContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) {
-      if (!c.fields3d || !c.fields3d->obstacles) return std::string("the 3-D map has no field");
-      return std::nullopt;  // every 3-D shape: one FCL field per obstacle
-    }
     if (!c.map) return "Example " + c.example + " has no obstacle map";
     return std::nullopt;
   }
@@ -50,10 +46,10 @@ class PotentialFieldContender final : public ContenderType {
     ContenderBuild b;
     try {
       q.validate();
-      b.controller = c.map3d ? makePotentialField(Vec(c.map3d->target), fclObstaclePieces(*c.map3d),
-                                                  c.fields3d->obstacles, q)
-                             : makePotentialField(Vec(c.map->target), fclObstaclePieces(*c.map),
-                                                  fclObstacleField(*c.map), q);
+      // Every shape of either dimension: one FCL field per obstacle, and the map's. Both of the
+      // contender's map (c.map: obstacles inflated by a look-ahead; c.fields are the map's own).
+      b.controller =
+          makePotentialField(c.map->target, fclObstaclePieces(*c.map), fclObstacleField(*c.map), q);
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

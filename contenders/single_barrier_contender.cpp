@@ -25,38 +25,19 @@ class SingleBarrierContender final : public ContenderType {
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {
-    if (c.map3d) return std::nullopt;
     if (!c.map)
       return "Example " + c.example + " has no obstacle map (only hybrid and switching apply)";
     return std::nullopt;
   }
+  // V over the map's barrier clearance (per-obstacle widths in the plane, one width in R^3).
   ContenderBuild build(const ContenderContext& c, const Parameters& p) const override {
-    if (c.map3d) return build3d(c, p);
     const MapFields& f = *c.fields;
     auto v = std::make_shared<BarrierLyapunov>(c.map->target, f.barrierClearance, f.barrier);
     auto obstacles = f.obstacles;
+    const int n = c.dimension();
     // Where y lies inside an obstacle V is infinite: drive straight out (see GradientController).
-    auto escape = [obstacles](const Vec& y, Vec& d) {
-      const Clearance k = obstacles->clearance(Eigen::Vector2d(y[0], y[1]));
-      d.resize(2);
-      d << k.gradient.x(), k.gradient.y();
-    };
-    ContenderBuild b;
-    b.controller = std::make_shared<GradientController>("single-barrier", v,
-                                                        ownSpeedLimit(p, c.vehicle), escape);
-    return b;
-  }
-
- private:
-  // R^3: the same V over the map's 3-D obstacle field (one barrier width).
-  static ContenderBuild build3d(const ContenderContext& c, const Parameters& p) {
-    const MapFields3d& f = *c.fields3d;
-    auto v = std::make_shared<BarrierLyapunov>(c.map3d->target, f.obstacles, f.barrier);
-    auto obstacles = f.obstacles;
-    auto escape = [obstacles](const Vec& y, Vec& d) {
-      const Clearance k = obstacles->clearance(Eigen::Vector3d(y[0], y[1], y[2]));
-      d.resize(3);
-      d << k.gradient.x(), k.gradient.y(), k.gradient.z();
+    auto escape = [obstacles, n](const Vec& y, Vec& d) {
+      d = obstacles->clearance(y.head(n)).gradient;
     };
     ContenderBuild b;
     b.controller = std::make_shared<GradientController>("single-barrier", v,

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "environments/obstacle_distance_field.hpp"
+#include "environments/fcl_obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -262,6 +262,7 @@ double jumpMarginAt(const Vec& target, const Vec& centre, double rho, double rad
 std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec& env,
                                                   const AvoidanceHybridParameters& p) {
   validate(p);
+  const bool planar = env.dimension() == 2;
   std::vector<AvoidedBall> balls;
   for (const ObstacleSpec& o : env.obstacles) {
     if (o.kind != ObstacleKind::kCircle)
@@ -269,57 +270,43 @@ std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec& env,
              "for disks (balls, ellipsoids in the journal version)";
     balls.push_back({o.name, Vec(o.center), o.radius});
   }
-  static const AvoidanceWords words{" (the paper assumes the target away from every obstacle)",
-                                    "annulus", "workspace", "annuli"};
-  return avoidanceProblem(balls, Vec(env.target), Vec(env.boundsLo), Vec(env.boundsHi),
-                          env.vehicleRadius, p, words, {});
-}
-
-std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec3d& env,
-                                                  const AvoidanceHybridParameters& p) {
-  validate(p);
-  std::vector<AvoidedBall> balls;
-  for (const ObstacleSpec3d& o : env.obstacles) {
-    if (o.kind != ObstacleKind3d::kSphere)
+  for (const SolidSpec& o : env.solids) {
+    if (o.kind != SolidKind::kSphere)
       return "obstacle '" + o.name + "' is not a sphere: the design's sets and guarantees are " +
              "for balls (ellipsoids in the journal version)";
     balls.push_back({o.name, Vec(o.center), o.radius});
   }
-  static const AvoidanceWords words{"", "shell", "bounds", "shells"};
+  static const AvoidanceWords planarWords{
+      " (the paper assumes the target away from every obstacle)", "annulus", "workspace", "annuli"};
+  static const AvoidanceWords spatialWords{"", "shell", "bounds", "shells"};
   const double rv = env.vehicleRadius;
+  // In R^3 the auxiliary direction must also end the avoidance inside D (SpatialAvoidance).
   auto endsInD = [&](const AvoidedBall& a, double L) {
     return SpatialAvoidance::refusal(a.name, L, a.radius + rv, p.activationDistance, p.exitCosine,
                                      p.auxiliaryAngle);
   };
-  return avoidanceProblem(balls, Vec(env.target), Vec(env.boundsLo), Vec(env.boundsHi), rv, p,
-                          words, endsInD);
+  if (planar)
+    return avoidanceProblem(balls, env.target, env.boundsLo, env.boundsHi, rv, p, planarWords, {});
+  return avoidanceProblem(balls, env.target, env.boundsLo, env.boundsHi, rv, p, spatialWords,
+                          endsInD);
 }
 
 std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec& env,
                                                       const AvoidanceHybridParameters& p,
                                                       std::shared_ptr<const DistanceField> field) {
   if (auto reason = avoidanceHybridApplies(env, p)) throw std::invalid_argument(*reason);
-  if (!field)
-    field =
-        std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
+  if (!field) field = fclObstacleField(env);
   std::vector<SphereBall> balls;
   for (const ObstacleSpec& o : env.obstacles)
     balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
-  const Vec target = Vec(env.target);
-  return std::make_shared<AvoidanceHybridController>(
-      std::move(field), std::move(balls), target, p,
-      std::make_shared<PlanarAvoidance>(target, p.gain));
-}
-
-std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec3d& env,
-                                                      std::shared_ptr<const DistanceField> field,
-                                                      const AvoidanceHybridParameters& p) {
-  if (auto reason = avoidanceHybridApplies(env, p)) throw std::invalid_argument(*reason);
-  std::vector<SphereBall> balls;
-  for (const ObstacleSpec3d& o : env.obstacles)
+  for (const SolidSpec& o : env.solids)
     balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
-  const Vec target = Vec(env.target);
-  auto law = std::make_shared<SpatialAvoidance>(target, balls, p.gain, p.auxiliaryAngle);
+  const Vec target = env.target;
+  std::shared_ptr<const AvoidanceLaw> law;
+  if (env.dimension() == 2)
+    law = std::make_shared<PlanarAvoidance>(target, p.gain);
+  else
+    law = std::make_shared<SpatialAvoidance>(target, balls, p.gain, p.auxiliaryAngle);
   return std::make_shared<AvoidanceHybridController>(std::move(field), std::move(balls), target, p,
                                                      std::move(law));
 }

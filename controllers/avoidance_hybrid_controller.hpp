@@ -47,7 +47,6 @@
 #include "core/closed_loop.hpp"
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
@@ -146,18 +145,13 @@ double jumpMarginAt(const Vec& target, const Vec& centre, double rho, double rad
 // SpatialAvoidance::refusal for every sphere.
 std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec& env,
                                                   const AvoidanceHybridParameters& p = {});
-std::optional<std::string> avoidanceHybridApplies(const EnvironmentSpec3d& env,
-                                                  const AvoidanceHybridParameters& p = {});
 
 // The controller on a map: its obstacles, vehicle radius and target, the law of its dimension;
-// field: the clearance from the map's obstacles (on a planar map FCL's ObstacleField of them when
-// null). Throws std::invalid_argument for invalid parameters (validate) and, with the reason of
+// field: the clearance from the map's obstacles (FCL's, fclObstacleField, when null). Throws
+// std::invalid_argument for invalid parameters (validate) and, with the reason of
 // avoidanceHybridApplies, where the design does not apply.
 std::shared_ptr<const Controller> makeAvoidanceHybrid(
     const EnvironmentSpec& env, const AvoidanceHybridParameters& p,
     std::shared_ptr<const DistanceField> field = nullptr);
-std::shared_ptr<const Controller> makeAvoidanceHybrid(const EnvironmentSpec3d& env,
-                                                      std::shared_ptr<const DistanceField> field,
-                                                      const AvoidanceHybridParameters& p);
 
 }  // namespace hb

@@ -233,63 +233,66 @@ void NavigationFunctionParameters::validate() const {
                                 ")");
 }
 
-std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env) {
-  if (!env.workspaceDisk) return "not a sphere world: the map has no workspace disk";
-  const double rv = env.vehicleRadius;
-  const SphereBall ws{Vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
-  if (!(ws.radius > 0)) return "not a sphere world: the vehicle does not fit in the workspace disk";
-  std::vector<SphereBall> disks;
-  std::vector<std::string> names;
-  for (const ObstacleSpec& o : env.obstacles) {
-    if (o.kind != ObstacleKind::kCircle)
-      return "not a sphere world: obstacle '" + o.name + "' is not a " + kDiskWords.shape;
-    disks.push_back({Vec(o.center), o.radius + rv});
-    names.push_back(o.name);
-  }
-  return sphereWorldProblem(Vec(env.target), ws, disks, names, kDiskWords);
-}
+namespace {
 
-SphereBall workspaceBall(const EnvironmentSpec3d& env) {
-  return {Vec(Eigen::Vector3d(0.5 * (env.boundsLo + env.boundsHi))),
-          0.5 * (env.boundsHi - env.boundsLo).minCoeff()};
-}
-
-std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec3d& env) {
-  const double rv = env.vehicleRadius;
-  SphereBall ws = workspaceBall(env);
-  ws.radius -= rv;
-  if (!(ws.radius > 0))
-    return "not a sphere world: the vehicle does not fit in the ball inscribed in the bounds";
+// A map read as a sphere world (Rimon and Koditschek): the workspace ball (the planar map's disk,
+// or the ball inscribed in a 3-D map's bounds) shrunk by the vehicle radius, and the obstacles as
+// balls grown by it; or why the map is not one.
+struct SphereWorld {
+  SphereBall workspace;
   std::vector<SphereBall> balls;
   std::vector<std::string> names;
-  for (const ObstacleSpec3d& o : env.obstacles) {
-    if (o.kind != ObstacleKind3d::kSphere)
-      return "not a sphere world: obstacle '" + o.name + "' is not a " + kBallWords.shape;
-    balls.push_back({Vec(o.center), o.radius + rv});
-    names.push_back(o.name);
+  std::optional<std::string> problem;
+};
+
+SphereWorld sphereWorldOf(const EnvironmentSpec& env) {
+  const bool planar = env.dimension() == 2;
+  const SphereWorldWords& words = planar ? kDiskWords : kBallWords;
+  const double rv = env.vehicleRadius;
+  SphereWorld w;
+  if (planar && !env.workspaceDisk) {
+    w.problem = "not a sphere world: the map has no workspace disk";
+    return w;
   }
-  return sphereWorldProblem(Vec(env.target), ws, balls, names, kBallWords);
+  w.workspace = planar ? SphereBall{Vec(env.workspaceDisk->center), env.workspaceDisk->radius}
+                       : workspaceBall(env);
+  w.workspace.radius -= rv;
+  if (!(w.workspace.radius > 0)) {
+    w.problem = planar ? "not a sphere world: the vehicle does not fit in the workspace disk"
+                       : "not a sphere world: the vehicle does not fit in the ball inscribed in "
+                         "the bounds";
+    return w;
+  }
+  const auto add = [&](const std::string& name, bool round, const auto& center, double radius) {
+    if (!round) w.problem = "not a sphere world: obstacle '" + name + "' is not a " + words.shape;
+    w.balls.push_back({Vec(center), radius + rv});
+    w.names.push_back(name);
+    return round;
+  };
+  for (const ObstacleSpec& o : env.obstacles)
+    if (!add(o.name, o.kind == ObstacleKind::kCircle, o.center, o.radius)) return w;
+  for (const SolidSpec& o : env.solids)
+    if (!add(o.name, o.kind == SolidKind::kSphere, o.center, o.radius)) return w;
+  w.problem = sphereWorldProblem(env.target, w.workspace, w.balls, w.names, words);
+  return w;
+}
+
+}  // namespace
+
+SphereBall workspaceBall(const EnvironmentSpec& env) {
+  return {Vec(0.5 * (env.boundsLo + env.boundsHi)), 0.5 * (env.boundsHi - env.boundsLo).minCoeff()};
+}
+
+std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env) {
+  return sphereWorldOf(env).problem;
 }
 
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
     const EnvironmentSpec& env, double kappa) {
-  if (const auto why = navigationFunctionApplies(env)) throw std::invalid_argument(*why);
-  const double rv = env.vehicleRadius;
-  std::vector<SphereBall> disks;
-  for (const ObstacleSpec& o : env.obstacles) disks.push_back({Vec(o.center), o.radius + rv});
-  const SphereBall ws{Vec(env.workspaceDisk->center), env.workspaceDisk->radius - rv};
-  return std::make_shared<const NavigationFunction>(Vec(env.target), ws, std::move(disks), kappa);
-}
-
-std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
-    const EnvironmentSpec3d& env, double kappa) {
-  if (const auto why = navigationFunctionApplies(env)) throw std::invalid_argument(*why);
-  SphereBall ws = workspaceBall(env);
-  ws.radius -= env.vehicleRadius;
-  std::vector<SphereBall> balls;
-  for (const ObstacleSpec3d& o : env.obstacles)
-    balls.push_back({Vec(o.center), o.radius + env.vehicleRadius});
-  return std::make_shared<const NavigationFunction>(Vec(env.target), ws, std::move(balls), kappa);
+  SphereWorld w = sphereWorldOf(env);
+  if (w.problem) throw std::invalid_argument(*w.problem);
+  return std::make_shared<const NavigationFunction>(env.target, w.workspace, std::move(w.balls),
+                                                    kappa);
 }
 
 namespace {
@@ -312,12 +315,6 @@ std::shared_ptr<const Controller> gradientFlow(std::shared_ptr<const NavigationF
 }  // namespace
 
 std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& env,
-                                                         const NavigationFunctionParameters& p) {
-  p.validate();
-  return gradientFlow(makeNavigationFunctionPotential(env, p.kappa), p);
-}
-
-std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec3d& env,
                                                          const NavigationFunctionParameters& p) {
   p.validate();
   return gradientFlow(makeNavigationFunctionPotential(env, p.kappa), p);

@@ -44,7 +44,6 @@
 #include "controllers/sphere_ball.hpp"
 #include "core/closed_loop.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
@@ -129,20 +128,18 @@ struct NavigationFunctionParameters {
 };
 
 // The workspace ball of a 3-D map: inscribed in its bounds (not shrunk by the vehicle).
-SphereBall workspaceBall(const EnvironmentSpec3d& env);
+SphereBall workspaceBall(const EnvironmentSpec& env);
 
 // The reason the navigation function does not apply to env, nullopt when it does: no workspace
-// disk (2-D); an obstacle that is not a circle (sphere); two balls (grown by the vehicle radius)
-// that overlap or touch, or one that touches or crosses the workspace boundary (shrunk by the
-// vehicle radius); the target not strictly inside the free space.
+// disk (2-D; a 3-D map's workspace is the ball inscribed in its bounds); an obstacle that is not a
+// circle (sphere); two balls (grown by the vehicle radius) that overlap or touch, or one that
+// touches or crosses the workspace boundary (shrunk by the vehicle radius); the target not strictly
+// inside the free space.
 std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec& env);
-std::optional<std::string> navigationFunctionApplies(const EnvironmentSpec3d& env);
 
 // phi on env's sphere world (throws std::invalid_argument with the reason when it does not apply).
 std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
     const EnvironmentSpec& env, double kappa);
-std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
-    const EnvironmentSpec3d& env, double kappa);
 
 // The contender: a GradientController (name "navigation-function"): with speed 0 the plain flow
 // on phi; with speed > 0 the normalised flow on psi (NavigationFunctionShape: grad psi is a
@@ -152,8 +149,6 @@ std::shared_ptr<const NavigationFunction> makeNavigationFunctionPotential(
 // measurement fall outside it. Throws std::invalid_argument for bad parameters or a map it does not
 // apply to.
 std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec& env,
-                                                         const NavigationFunctionParameters& p);
-std::shared_ptr<const Controller> makeNavigationFunction(const EnvironmentSpec3d& env,
                                                          const NavigationFunctionParameters& p);
 
 }  // namespace hb

@@ -87,7 +87,7 @@ ObstaclePiece obstaclePiece(const ObstacleSpec& o, double vehicleRadius,
   return p;
 }
 
-ObstaclePiece obstaclePiece(const ObstacleSpec3d& o, double vehicleRadius,
+ObstaclePiece obstaclePiece(const SolidSpec& o, double vehicleRadius,
                             std::shared_ptr<const DistanceField> field) {
   requireField(field, 3);
   ObstaclePiece p;

@@ -14,7 +14,6 @@
 #include "core/vec.hpp"
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
 
 namespace hb {
 
@@ -40,7 +39,7 @@ struct ObstaclePiece {
 //   holding the ball.
 ObstaclePiece obstaclePiece(const ObstacleSpec& o, double vehicleRadius,
                             std::shared_ptr<const DistanceField> field);
-ObstaclePiece obstaclePiece(const ObstacleSpec3d& o, double vehicleRadius,
+ObstaclePiece obstaclePiece(const SolidSpec& o, double vehicleRadius,
                             std::shared_ptr<const DistanceField> field);
 
 }  // namespace hb

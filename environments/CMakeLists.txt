@@ -5,13 +5,14 @@ find_package(assimp REQUIRED)  # Debian libassimp-dev: 3-D map meshes (OBJ, STL)
 add_library(hb_environments
   blocking_blade.cpp
   environment_loader.cpp
-  environment_loader3d.cpp
+  spatial_map_reader.cpp
   map_reader.cpp
   multi_target_environment.cpp
   obstacle_distance.cpp
   obstacle_field3d.cpp
   obstacle_widths.cpp
   fcl_broadphase_query.cpp
+  fcl_obstacle_field.cpp
   triangle_mesh3d.cpp
   barrier_widths.cpp
   support_pairs.cpp

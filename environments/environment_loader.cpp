@@ -26,6 +26,7 @@
 
 #include "environments/map_limits.hpp"
 #include "environments/map_reader.hpp"
+#include "environments/spatial_map_reader.hpp"
 #include "environments/yaml_fields.hpp"
 
 namespace hb {
@@ -359,7 +360,8 @@ StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) con
                 formatPoint(spec.boundsLo) + " - " + formatPoint(spec.boundsHi));
   }
   if (spec.workspaceDisk) {  // every sampled start must be a place the vehicle may be
-    for (const Point2& c : {r.lo, r.hi, Point2(r.lo.x(), r.hi.y()), Point2(r.hi.x(), r.lo.y())})
+    for (const Point2& c :
+         {Point2(r.lo), Point2(r.hi), Point2(r.lo.x(), r.hi.y()), Point2(r.hi.x(), r.lo.y())})
       requireInDisk(f, c, spec);
   }
   return r;
@@ -372,10 +374,9 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
          "must be a map with keys " + joinKeys(kTopKeys) + " (got " + describe(root) + ")");
   }
   MapView view = map(rootField);
-  if (const Field* d = view.find("dimension")) {
-    // `dimension: 2` is allowed (3-D maps are read by loadEnvironment3d, environment_loader3d.hpp)
-    // but left out of the listed keys, so the 2-D messages stay as they were.
-    if (integer(*d) != 2) fail(*d, "must be 2 for a 2-D map (got " + d->node.Scalar() + ")");
+  // `dimension: 2` (parseEnvironment checked it) is left out of the listed keys, so that the
+  // planar messages name only the keys a planar map needs.
+  if (view.find("dimension")) {
     view.order.erase(std::find(view.order.begin(), view.order.end(), "dimension"));
     view.members.erase("dimension");
   }
@@ -420,16 +421,30 @@ EnvironmentSpec Reader::environment(const YAML::Node& root) const {
   return spec;
 }
 
+// The map's `dimension:` (2 when absent or when the root is not a map: the planar reader then
+// names what is wrong); anything but 2 or 3 is a FileError naming the key.
+int mapDimensionOf(const YAML::Node& root, const std::string& fileName) {
+  if (!root.IsMap()) return 2;
+  const YamlReader reader(fileName);
+  const MapView view = reader.map(Field{root, "", 1});
+  const Field* d = view.find("dimension");
+  if (!d) return 2;
+  const int n = reader.integer(*d);
+  if (n != 2 && n != 3) reader.fail(*d, "must be 2 or 3 (got " + std::to_string(n) + ")");
+  return n;
+}
+
 }  // namespace
 
 EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string& fileName) {
   const YAML::Node root = parseYaml(yamlText, fileName);
   try {
-    EnvironmentSpec spec = Reader(fileName).environment(root);
+    EnvironmentSpec spec = mapDimensionOf(root, fileName) == 3 ? readSpatialMap(root, fileName)
+                                                               : Reader(fileName).environment(root);
     spec.file = fileName;
     return spec;
   } catch (const YAML::Exception& e) {
-    // The reader checks shapes before converting, so this is a safety net, not a path in use.
+    // The readers check shapes before converting, so this is a safety net, not a path in use.
     throw EnvironmentError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(yaml)", e.msg);
   }
 }

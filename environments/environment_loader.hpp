@@ -1,11 +1,15 @@
-// Environment files: reading an obstacle map from YAML into an EnvironmentSpec (the polygon
-// geometry it checks with lives in geometry/). Nothing here knows about FCL or distances between
-// obstacles: the checks that need them (a start inside an obstacle, barrier supports that meet)
-// live with the collision module. What the loader refuses is what a reader of the file alone can
-// see is wrong.
+// Map files: reading an obstacle map from YAML into an EnvironmentSpec of dimension 2 or 3 (the
+// file's `dimension:` key, 2 when absent). The file is parsed once; the planar reader
+// (environment_loader.cpp) or the spatial one (spatial_map_reader.hpp) reads its tree, both on
+// the shared MapReader (map_reader.hpp), each with its dimension's shape table (the polygon
+// geometry the planar one checks with lives in geometry/). Nothing here knows about FCL or
+// distances between obstacles: the checks that need them (a start inside an obstacle, barrier
+// supports that meet) live with the collision module. What the loader refuses is what a reader of
+// the file alone can see is wrong.
 //
-// File format (YAML 1.1 as read by yaml-cpp 0.7; coordinates in metres, angles in degrees):
+// Planar file format (YAML 1.1 as read by yaml-cpp 0.7; coordinates in metres, angles in degrees):
 //
+//   dimension: 2                # optional (2 or 3; anything else is refused)
 //   name: paper_ex52            # required; 1-64 of letters, digits, '_', '-', '.'; no leading '.'
 //   description: "..."          # optional string
 //   bounds: {lo: [-1, -2], hi: [4, 2]}   # required workspace box, lo < hi in each coordinate
@@ -39,6 +43,32 @@
 // parameters, counts; an obstacle wholly outside the workspace). Every refusal throws
 // EnvironmentError with a one-line message
 // `FILE:LINE: FIELD: reason`, e.g. `maps/x.yaml:12: obstacles[2].radius: must be > 0 (got -1)`.
+//
+// 3-D file format (`dimension: 3`; metres, rotations in radians), with the planar maps' conventions
+// and validation:
+//
+//   name: ball_ex52_3d          # required name
+//   description: "..."          # optional
+//   dimension: 3                # required for a 3-D map
+//   bounds: {lo: [x, y, z], hi: [x, y, z]}   # lo < hi, hi - lo >= kMinExtent per axis
+//   target: [x, y, z]           # inside bounds, outside every obstacle (by vehicle_radius)
+//   vehicle_radius: 0.0         # >= 0, up to the workspace diagonal
+//   vehicle: {...}              # as in 2-D maps (plants/vehicle_spec.hpp)
+//   controller: {barrier_width, mu, lambda, gamma}   # optional, the 2-D ranges
+//   obstacles:                  # names unique; each must overlap the bounds
+//     - {name: ball, type: sphere, center: [x, y, z], radius: r}
+//     - {name: crate, type: box, center: [..], size: [sx, sy, sz] | half_extents: [..],
+//        rotation: {axis: [ax, ay, az], angle: rad} | quaternion: [w, x, y, z]}
+//     - {name: post, type: cylinder | capsule, center: [..], radius: r, length: l, rotation: ..}
+//       # the axis is the local z axis; length is the axis segment's (a capsule adds r per end)
+//     - {name: rock, type: mesh, file: rock.obj, center: [..], rotation: .., scale: s}
+//       # .obj or .stl relative to the map file's folder, closed (watertight, consistently
+//       # oriented), <= kMaxMeshTriangles triangles, finite vertices, scale > 0 (default 1)
+//   starts: [{name, position: [x, y, z]}]   # inside bounds and free
+//
+// Refused besides the 2-D refusals: 2-D obstacle types (circle, polygon) and 2-element points,
+// a missing, empty, unreadable, unparsable, non-finite or non-closed mesh, a zero rotation axis
+// or quaternion, a start or target inside an obstacle (the vehicle ball overlapping it).
 #pragma once
 
 #include <optional>
@@ -55,10 +85,12 @@ namespace hb {
 // A map file that cannot be read or does not describe a valid map (see FileError).
 using EnvironmentError = FileError;
 
-// Reads and validates the map at `path`; spec.file = path. Throws EnvironmentError.
+// Reads and validates the map at `path`, of either dimension; spec.file = path. Throws
+// EnvironmentError.
 EnvironmentSpec loadEnvironment(const std::string& path);
 
-// Same, from text already in memory; `fileName` is used in messages and stored in spec.file.
+// Same, from text already in memory; `fileName` is used in messages and stored in spec.file, and
+// a 3-D map's mesh files are resolved relative to its folder.
 EnvironmentSpec parseEnvironment(const std::string& yamlText, const std::string& fileName);
 
 }  // namespace hb

@@ -1,7 +1,10 @@
-// EnvironmentSpec: an obstacle map as plain data, as read from an environment file (YAML) and
-// before any geometry library sees it. 2-D, coordinates in metres (the paper's units), angles in
-// radians, the workspace an axis-aligned box. Each item remembers the file line it came from so
-// that later checks (a start inside an obstacle, overlapping obstacles) can name it.
+// EnvironmentSpec: an obstacle map as plain data, as read from a map file (YAML) and before any
+// geometry library sees it, in its dimension n = 2 or 3 (the file's `dimension:` key): points are
+// Vec of size n, the workspace an axis-aligned box, coordinates in metres (the paper's units),
+// angles in radians. The obstacles sit in the dimension's shape table: ObstacleSpec (circles,
+// boxes, polygons) in the plane, SolidSpec (environments/solid_spec.hpp) in space; the other
+// table is empty. Each item remembers the file line it came from so that later checks (a start
+// inside an obstacle, overlapping obstacles) can name it.
 #pragma once
 
 #include <optional>
@@ -10,13 +13,16 @@
 
 #include <Eigen/Core>
 
-#include "plants/vehicle_spec.hpp"
+#include "core/vec.hpp"
+#include "environments/solid_spec.hpp"
 #include "geometry/point2.hpp"
+#include "plants/vehicle_spec.hpp"
 
 namespace hb {
 
 enum class ObstacleKind { kCircle, kBox, kPolygon };
 
+// A planar obstacle (the shape table of a 2-D map).
 struct ObstacleSpec {
   std::string name;
   ObstacleKind kind = ObstacleKind::kCircle;
@@ -34,14 +40,14 @@ struct ObstacleSpec {
 
 struct NamedStart {
   std::string name;
-  Point2 position = Point2::Zero();
+  Vec position = Vec::Zero(2);  // in the map's dimension
   int line = 0;
 };
 
 // A region to sample starts from: the box [lo, hi], `count` seeded uniform samples in free space.
 struct StartRegion {
   std::string name;
-  Point2 lo = Point2::Zero(), hi = Point2::Zero();
+  Vec lo = Vec::Zero(2), hi = Vec::Zero(2);
   int count = 10;
   int line = 0;
 };
@@ -66,16 +72,22 @@ struct EnvironmentSpec {
   std::string name;
   std::string file;         // where it was read from ("" when built in code)
   std::string description;  // free text from the file, may be empty
-  Point2 boundsLo = Point2(-1, -1), boundsHi = Point2(1, 1);
-  std::optional<WorkspaceDisk> workspaceDisk;  // inside the bounds; none: the box alone
-  Point2 target = Point2::Zero();
+  Vec boundsLo = Vec::Constant(2, -1.0), boundsHi = Vec::Constant(2, 1.0);
+  std::optional<WorkspaceDisk> workspaceDisk;  // planar maps only; none: the box alone
+  Vec target = Vec::Zero(2);
   int targetLine = 0;
   double vehicleRadius = 0.0;  // 0 = a point vehicle
   VehicleSpec vehicle;         // the map's `vehicle:` block (its speed bound; unbounded if none)
-  std::vector<ObstacleSpec> obstacles;
+  std::vector<ObstacleSpec> obstacles;  // dimension 2
+  std::vector<SolidSpec> solids;        // dimension 3
   std::vector<NamedStart> starts;
   std::vector<StartRegion> startRegions;
   MapControllerParameters controller;
+
+  // The map's dimension n: the size of its points.
+  int dimension() const { return static_cast<int>(boundsLo.size()); }
+  // The number of obstacles in the dimension's shape table.
+  std::size_t obstacleCount() const { return dimension() == 3 ? solids.size() : obstacles.size(); }
 };
 
 }  // namespace hb

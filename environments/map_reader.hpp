@@ -1,5 +1,5 @@
 // MapReader: what the planar and the 3-D map loaders (environment_loader.cpp,
-// environment_loader3d.cpp) read alike, written once for a map of `dimension` 2 or 3: points
+// spatial_map_reader.cpp) read alike, written once for a map of `dimension` 2 or 3: points
 // with the coordinate bound, lengths and ranges, bounded lists, the workspace box, the
 // `controller:` block (barrier width against the workspace diagonal, the paper's mu, lambda,
 // gamma) and unique names. The shape tables (circle, box, polygon; sphere, box, cylinder,

@@ -45,7 +45,7 @@ double tinyDistance(const Vec3& x) {
 // the winding number, and its FCL object (whose user data points back here).
 struct Entry {
   int index = -1;
-  ObstacleKind3d kind = ObstacleKind3d::kSphere;
+  SolidKind kind = SolidKind::kSphere;
   Vec3 center = Vec3::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // local -> world
   double radius = 0.0;
@@ -95,7 +95,7 @@ std::shared_ptr<Mesh> fclMesh(const TriangleMesh& m) {
   return model;
 }
 
-void setMesh(Entry& e, const ObstacleSpec3d& spec, const std::string& what) {
+void setMesh(Entry& e, const SolidSpec& spec, const std::string& what) {
   if (!spec.mesh || spec.mesh->triangles.empty())
     throw std::invalid_argument(what + ": mesh without triangles");
   const TriangleMesh& m = *spec.mesh;
@@ -122,7 +122,7 @@ fcl::Transform3d poseOf(const Entry& e) {
   return tf;
 }
 
-Entry makeEntry(const ObstacleSpec3d& spec, int index) {
+Entry makeEntry(const SolidSpec& spec, int index) {
   const std::string what = "obstacle " + std::to_string(index) + " '" + spec.name + "'";
   Entry e;
   e.index = index;
@@ -134,30 +134,30 @@ Entry makeEntry(const ObstacleSpec3d& spec, int index) {
   e.rotation = spec.rotation.normalized().toRotationMatrix();
   std::shared_ptr<fcl::CollisionGeometryd> shape;
   switch (spec.kind) {
-    case ObstacleKind3d::kSphere:
+    case SolidKind::kSphere:
       requirePositive(spec.radius, what, "radius");
       e.radius = spec.radius;
       shape = std::make_shared<fcl::Sphered>(spec.radius);
       break;
-    case ObstacleKind3d::kBox:
+    case SolidKind::kBox:
       requireFinite(spec.halfExtents, what);
       requirePositive(spec.halfExtents.minCoeff(), what, "half extents");
       e.halfExtents = spec.halfExtents;
       shape = std::make_shared<fcl::Boxd>(2 * spec.halfExtents);
       break;
-    case ObstacleKind3d::kCylinder:
-    case ObstacleKind3d::kCapsule:
+    case SolidKind::kCylinder:
+    case SolidKind::kCapsule:
       requirePositive(spec.radius, what, "radius");
       requirePositive(spec.length, what, "length");
       e.radius = spec.radius;
       e.halfLength = 0.5 * spec.length;
-      if (spec.kind == ObstacleKind3d::kCylinder) {
+      if (spec.kind == SolidKind::kCylinder) {
         shape = std::make_shared<fcl::Cylinderd>(spec.radius, spec.length);
       } else {
         shape = std::make_shared<fcl::Capsuled>(spec.radius, spec.length);
       }
       break;
-    case ObstacleKind3d::kMesh:
+    case SolidKind::kMesh:
       setMesh(e, spec, what);
       shape = fclMesh(*spec.mesh);
       break;
@@ -240,14 +240,14 @@ LocalAnswer capsuleLocal(const Entry& e, const Vec3& l) {
 
 LocalAnswer primitiveLocal(const Entry& e, const Vec3& l) {
   switch (e.kind) {
-    case ObstacleKind3d::kSphere:
+    case SolidKind::kSphere:
       return sphereLocal(e, l);
-    case ObstacleKind3d::kBox:
+    case SolidKind::kBox:
       return boxLocal(e, l);
-    case ObstacleKind3d::kCylinder:
+    case SolidKind::kCylinder:
       return cylinderLocal(e, l);
-    case ObstacleKind3d::kCapsule:
-    case ObstacleKind3d::kMesh:
+    case SolidKind::kCapsule:
+    case SolidKind::kMesh:
       break;
   }
   return capsuleLocal(e, l);
@@ -332,8 +332,8 @@ Candidate primitiveCandidate(const Entry& e, const fcl::CollisionObjectd& probe,
 
 Candidate evaluate(const Entry& e, const fcl::CollisionObjectd& probe, const Vec3& x,
                    MeshPath path) {
-  Candidate c = e.kind == ObstacleKind3d::kMesh ? meshCandidate(e, probe, x, path)
-                                                : primitiveCandidate(e, probe, x);
+  Candidate c = e.kind == SolidKind::kMesh ? meshCandidate(e, probe, x, path)
+                                           : primitiveCandidate(e, probe, x);
   c.obstacle = e.index;
   return c;
 }
@@ -384,7 +384,7 @@ using SpatialQuery = fcl_query::BroadphaseQuery<SpatialTraits>;
 
 struct ObstacleField3d::Impl {
   double vehicleRadius = 0.0;
-  std::vector<ObstacleSpec3d> specs;
+  std::vector<SolidSpec> specs;
   std::vector<Entry> entries;  // not resized after construction: FCL user data points here
   fcl::DynamicAABBTreeCollisionManagerd broadphase;
 
@@ -398,7 +398,7 @@ struct ObstacleField3d::Impl {
   }
 };
 
-ObstacleField3d::ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius) {
+ObstacleField3d::ObstacleField3d(std::vector<SolidSpec> obstacles, double vehicleRadius) {
   if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius))
     throw std::invalid_argument("ObstacleField3d: vehicle radius must be finite and >= 0");
   auto impl = std::make_shared<Impl>();
@@ -460,7 +460,7 @@ int ObstacleField3d::size() const {
 double ObstacleField3d::vehicleRadius() const {
   return impl_->vehicleRadius;
 }
-const std::vector<ObstacleSpec3d>& ObstacleField3d::obstacles() const {
+const std::vector<SolidSpec>& ObstacleField3d::obstacles() const {
   return impl_->specs;
 }
 

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "environments/distance_field.hpp"
-#include "environments/environment_spec3d.hpp"
+#include "environments/environment_spec.hpp"
 #include "environments/obstacle_filter.hpp"
 #include "environments/obstacle_widths.hpp"
 
@@ -32,7 +32,7 @@ class ObstacleField3d final : public DistanceField {
  public:
   // Throws std::invalid_argument for a negative vehicle radius or an obstacle without its data
   // (a mesh without triangles).
-  ObstacleField3d(std::vector<ObstacleSpec3d> obstacles, double vehicleRadius);
+  ObstacleField3d(std::vector<SolidSpec> obstacles, double vehicleRadius);
   int dimension() const override { return 3; }
   Clearance clearance(const Vec& x) const override;  // via the broadphase; x of size 3
   // query(x, {}, cutoff): what a barrier that vanishes beyond `cutoff` needs.
@@ -51,7 +51,7 @@ class ObstacleField3d final : public DistanceField {
   Clearance clearanceBruteForce(const Vec& x) const;  // every obstacle, for tests
   int size() const;
   double vehicleRadius() const;
-  const std::vector<ObstacleSpec3d>& obstacles() const;
+  const std::vector<SolidSpec>& obstacles() const;
 
  private:
   struct Impl;

@@ -1,5 +1,5 @@
 // Triangle meshes of 3-D map obstacles: reading an OBJ or STL file through assimp into a
-// TriangleMesh (environments/environment_spec3d.hpp) and classifying it. Vertices are welded by
+// TriangleMesh (environments/environment_spec.hpp) and classifying it. Vertices are welded by
 // exact position (STL repeats every vertex per facet), so `closed` means what it says: every
 // edge shared by exactly two triangles that traverse it in opposite directions (a consistently
 // oriented watertight surface, on which inside/outside is defined). Closed meshes are oriented
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "environments/environment_spec3d.hpp"
+#include "environments/solid_spec.hpp"
 
 namespace hb {
 

@@ -1,17 +1,34 @@
 #include "experiment/env_problem.hpp"
 
 #include "contenders/contender_registry.hpp"
+#include "environments/fcl_obstacle_field.hpp"
 #include "environments/hazard_sets.hpp"
-#include "environments/obstacle_distance_field.hpp"
 #include "plants/plant_registry.hpp"
 
 namespace hb {
 namespace {
 
-Vec toVec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
+// One decision boundary per saddle of the single-barrier V: the tangent of its stable manifold
+// (normal = the unstable direction); in R^3 also the saddle's unstable plane and stable tangent.
+void addSaddles(Problem& p, const MapFields& fields) {
+  for (const CriticalPoint& c : fields.singleBarrierCritical) {
+    if (c.kind != CriticalKind::kSaddle) continue;
+    const Vec s = c.position;
+    p.saddles.push_back(
+        {s, std::make_shared<HyperplaneBoundary>(s, Vec(c.unstableDirection)), {}, {}});
+  }
+  for (const CriticalPointNd& c : fields.singleBarrierCriticalNd) {
+    if (c.kind != CriticalKind::kSaddle) continue;
+    Problem::SaddleBoundary s;
+    s.saddle = c.position;
+    s.unstable = c.unstableBasis();
+    const Eigen::MatrixXd stable = c.stableBasis();
+    if (s.unstable.cols() == 0 || stable.cols() == 0) continue;
+    s.stable = stable.col(0);
+    s.boundary = std::make_shared<HyperplaneBoundary>(s.saddle, Vec(s.unstable.col(0)));
+    p.saddles.push_back(std::move(s));
+  }
+  if (!p.saddles.empty()) p.boundary = p.saddles.front().boundary;
 }
 
 }  // namespace
@@ -19,11 +36,11 @@ Vec toVec(const Point2& p) {
 Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
                        const ControllerSpec& spec, const std::optional<VehicleSpec>& vehicle) {
   Problem p;
+  const int n = env.dimension();
   const VehicleSpec v = vehicle.value_or(env.vehicle);
   p.contenderMap = std::make_shared<const EnvironmentSpec>(contenderMap(env, v));
   p.vehicle = v;
-  p.environment = MultiTargetEnvironment{
-      env.name, {toVec(env.target)}, Box{toVec(env.boundsLo), toVec(env.boundsHi)}};
+  p.environment = MultiTargetEnvironment{env.name, {env.target}, Box{env.boundsLo, env.boundsHi}};
   ContenderContext ctx;
   ctx.map = p.contenderMap.get();
   ctx.fields = &fields;
@@ -36,25 +53,18 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   p.plannerSpec = std::move(b.plannerSpec);
   p.family = type->family();
   p.parameters = std::move(b.resolved);
-  attachPlant(p, v);
-  for (const CriticalPoint& c : fields.singleBarrierCritical) {
-    if (c.kind != CriticalKind::kSaddle) continue;
-    const Vec s = toVec(c.position);
-    p.saddles.push_back(
-        {s, std::make_shared<HyperplaneBoundary>(s, toVec(c.unstableDirection)), {}, {}});
-  }
-  if (!p.saddles.empty()) p.boundary = p.saddles.front().boundary;
+  attachPlant(p, v, n);
+  addSaddles(p, fields);
   // The body's clearance: the contender's field when it sees the map as it is, else the map's own
   // obstacles for the vehicle's radius (the contender's are inflated by the look-ahead).
   std::shared_ptr<const DistanceField> body = fields.obstacles;
-  if (p.realiser->inflation() > 0)
-    body = std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius));
+  if (p.realiser->inflation() > 0) body = fclObstacleField(env);
   p.hazards = {std::make_shared<CollisionSet>(body), std::make_shared<WorkspaceExit>(env)};
   return p;
 }
 
 EnvironmentSpec contenderMap(const EnvironmentSpec& env, const VehicleSpec& vehicle) {
-  makeVehicle(vehicle);  // its errors first
+  makeVehicle(vehicle, env.dimension());  // its errors first
   EnvironmentSpec m = env;
   m.vehicleRadius += buildRealiser(vehicle)->inflation();
   return m;

@@ -8,52 +8,9 @@
 #include <Eigen/Geometry>
 
 #include "contenders/trap_search.hpp"
+#include "experiment/map_json.hpp"
 
 namespace hb {
-
-namespace {
-
-nlohmann::json pointJson(const Point2& p) {
-  return {p.x(), p.y()};
-}
-
-// The outline of a box or polygon (counter-clockwise), for plots.
-std::vector<Point2> outline(const ObstacleSpec& o) {
-  if (o.kind == ObstacleKind::kPolygon) return o.vertices;
-  std::vector<Point2> v;
-  const Eigen::Rotation2Dd r(o.angle);
-  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-    v.push_back(o.center + r * Point2(s.x() * o.halfExtents.x(), s.y() * o.halfExtents.y()));
-  if (o.kind == ObstacleKind::kCircle) v.clear();
-  return v;
-}
-
-}  // namespace
-
-const char* kindName(ObstacleKind k) {
-  switch (k) {
-    case ObstacleKind::kCircle:
-      return "circle";
-    case ObstacleKind::kBox:
-      return "box";
-    case ObstacleKind::kPolygon:
-      return "polygon";
-  }
-  return "?";
-}
-
-nlohmann::json obstacleJson(const ObstacleSpec& o) {
-  nlohmann::json j = {{"name", o.name}, {"type", kindName(o.kind)}, {"line", o.line}};
-  if (o.kind == ObstacleKind::kCircle) {
-    j["center"] = pointJson(o.center);
-    j["radius"] = o.radius;
-  } else {
-    nlohmann::json v = nlohmann::json::array();
-    for (const Point2& p : outline(o)) v.push_back(pointJson(p));
-    j["outline"] = v;
-  }
-  return j;
-}
 
 nlohmann::json criticalJson(const CriticalPoint& c) {
   return {{"kind", toString(c.kind)},
@@ -106,10 +63,10 @@ nlohmann::json distanceJson(const BoundaryDistance& d) {
 }
 
 nlohmann::json runJson(const TrapRun& t) {
-  return {{"start", pointJson(t.start)},
+  return {{"start", vecJson(t.start)},
           {"mode", t.mode},
           {"outcome", toString(t.outcome)},
-          {"final", pointJson(t.final)},
+          {"final", vecJson(t.final)},
           {"final_mode", t.finalMode},
           {"t", t.t},
           {"from_kink", t.fromKink},
@@ -134,7 +91,7 @@ nlohmann::json marginsJson(const std::vector<SiteMargins>& margins) {
       existence.push_back(distanceJson(d));
     for (const BoundaryDistance& d : m.margins.jumpPerPair) jump.push_back(distanceJson(d));
     out.push_back({{"pair", m.site.pair},
-                   {"saddle", pointJson(m.site.saddle)},
+                   {"saddle", vecJson(m.site.saddle)},
                    {"region",
                     {{"lo", {m.site.region.lo[0], m.site.region.lo[1]}},
                      {"hi", {m.site.region.hi[0], m.site.region.hi[1]}}}},
@@ -204,21 +161,10 @@ void printTrapsAndMargins(const HybridValidity& h, const std::vector<SiteMargins
 }
 
 nlohmann::json envJson(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
-  nlohmann::json j = {
-      {"name", env.name},
-      {"file", env.file},
-      {"bounds", {{"lo", pointJson(env.boundsLo)}, {"hi", pointJson(env.boundsHi)}}},
-      {"target", pointJson(env.target)},
-      {"vehicle_radius", env.vehicleRadius},
-      {"barrier_width", f.barrier.width()}};
-  j["obstacles"] = nlohmann::json::array();
-  for (const ObstacleSpec& o : env.obstacles) j["obstacles"].push_back(obstacleJson(o));
+  nlohmann::json j = mapJson(env, f);
   // Close obstacles' own barrier widths (environments/barrier_widths.hpp); absent when all are w.
   for (std::size_t i = 0; i < f.widths.obstacles.size(); ++i)
     j["obstacles"][i]["barrier_width"] = f.widths.obstacles[i];
-  j["starts"] = nlohmann::json::array();
-  for (const NamedStart& s : env.starts)
-    j["starts"].push_back({{"name", s.name}, {"position", pointJson(s.position)}});
   for (int q = 0; q < 2; ++q) {
     nlohmann::json w = nlohmann::json::array();
     for (const ObstacleSpec& o : f.wedges[static_cast<std::size_t>(q)])

@@ -1,5 +1,5 @@
-// The JSON report of an environment map (`hybridbench check-env --json`, and envs/<map>.json in
-// suite results): bounds, target, obstacles with plot outlines, starts, the blocking blades W_q,
+// The JSON report of a planar map (`hybridbench check-env --json`, and envs/<map>.json in suite
+// results): the map's own part (experiment/map_json.hpp), the blocking blades W_q,
 // the critical points of the single-barrier V and of V_q, and whether the hybrid construction is
 // valid, the trap search of the hybrid construction (contenders/trap_search.hpp) and its
 // robustness margins per saddle (analysis/map_margins.hpp). Coordinates in metres, in the
@@ -10,12 +10,11 @@
 
 #include "analysis/map_margins.hpp"
 #include "experiment/env_problem.hpp"
+#include "experiment/map_json.hpp"
 
 namespace hb {
 
-const char* kindName(ObstacleKind k);  // circle | box | polygon
 nlohmann::json criticalJson(const CriticalPoint& c);
-nlohmann::json obstacleJson(const ObstacleSpec& o);
 // The hybrid controller's margins per saddle (empty without saddles or when the controller
 // cannot be built on the map).
 std::vector<SiteMargins> mapMargins(const EnvironmentSpec& env, const MapFields& f,

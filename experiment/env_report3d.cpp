@@ -9,16 +9,6 @@
 namespace hb {
 namespace {
 
-nlohmann::json vec3(const Eigen::Vector3d& p) {
-  return {p.x(), p.y(), p.z()};
-}
-
-nlohmann::json vecJson(const Vec& v) {
-  nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(v[i]);
-  return j;
-}
-
 nlohmann::json columnsJson(const Eigen::MatrixXd& m) {
   nlohmann::json j = nlohmann::json::array();
   for (Eigen::Index c = 0; c < m.cols(); ++c) j.push_back(vecJson(m.col(c)));
@@ -38,10 +28,10 @@ nlohmann::json finiteOrNull(double v) {
 
 // The section through the target and the first saddle (or, without saddles, through the target
 // and the first obstacle's centre, across world z).
-nlohmann::json sectionJson(const EnvironmentSpec3d& env, const MapFields3d& f, int cells) {
+nlohmann::json sectionJson(const EnvironmentSpec& env, const MapFields& f, int cells) {
   Eigen::Vector3d origin = env.target, a = Eigen::Vector3d::UnitX(), b = Eigen::Vector3d::UnitY();
   const CriticalPointNd* saddle = nullptr;
-  for (const CriticalPointNd& c : f.singleBarrierCritical)
+  for (const CriticalPointNd& c : f.singleBarrierCriticalNd)
     if (c.kind == CriticalKind::kSaddle) {
       saddle = &c;
       break;
@@ -51,8 +41,8 @@ nlohmann::json sectionJson(const EnvironmentSpec3d& env, const MapFields3d& f, i
     towards = Eigen::Vector3d(saddle->position.head<3>()) - env.target;
     const Eigen::MatrixXd u = saddle->unstableBasis();
     if (u.cols() > 0) b = Eigen::Vector3d(u.col(0).head<3>());
-  } else if (!env.obstacles.empty()) {
-    towards = env.obstacles.front().center - env.target;
+  } else if (!env.solids.empty()) {
+    towards = env.solids.front().center - env.target;
     b = Eigen::Vector3d::UnitZ();
   }
   if (towards.norm() > 1e-12) a = towards.normalized();
@@ -63,8 +53,8 @@ nlohmann::json sectionJson(const EnvironmentSpec3d& env, const MapFields3d& f, i
   const double half = 0.5 * (env.boundsHi - env.boundsLo).norm();
   const Eigen::Vector3d centre = origin + 0.5 * towards;
   const int nu = std::max(3, cells), nv = std::max(3, cells * 2 / 3);
-  nlohmann::json grid = {{"origin", vec3(centre)},
-                         {"axes", {vec3(a), vec3(b)}},
+  nlohmann::json grid = {{"origin", vecJson(centre)},
+                         {"axes", {vecJson(a), vecJson(b)}},
                          {"u", nlohmann::json::array()},
                          {"v", nlohmann::json::array()}};
   const double hu = 0.6 * half, hv = 0.4 * half;
@@ -99,55 +89,6 @@ nlohmann::json sectionJson(const EnvironmentSpec3d& env, const MapFields3d& f, i
 
 }  // namespace
 
-const char* kindName(ObstacleKind3d k) {
-  switch (k) {
-    case ObstacleKind3d::kSphere:
-      return "sphere";
-    case ObstacleKind3d::kBox:
-      return "box";
-    case ObstacleKind3d::kCylinder:
-      return "cylinder";
-    case ObstacleKind3d::kCapsule:
-      return "capsule";
-    case ObstacleKind3d::kMesh:
-      return "mesh";
-  }
-  return "?";
-}
-
-nlohmann::json obstacleJson3d(const ObstacleSpec3d& o) {
-  const Eigen::Quaterniond& q = o.rotation;
-  nlohmann::json j = {{"name", o.name},
-                      {"type", kindName(o.kind)},
-                      {"line", o.line},
-                      {"center", vec3(o.center)},
-                      {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
-  switch (o.kind) {
-    case ObstacleKind3d::kSphere:
-      j["radius"] = o.radius;
-      break;
-    case ObstacleKind3d::kBox:
-      j["half_extents"] = vec3(o.halfExtents);
-      break;
-    case ObstacleKind3d::kCylinder:
-    case ObstacleKind3d::kCapsule:
-      j["radius"] = o.radius;
-      j["length"] = o.length;
-      break;
-    case ObstacleKind3d::kMesh:
-      if (o.mesh) {
-        j["file"] = o.mesh->file;
-        nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
-        for (const Eigen::Vector3d& p : o.mesh->vertices) v.push_back(vec3(p));
-        for (const Eigen::Vector3i& tri : o.mesh->triangles) t.push_back({tri[0], tri[1], tri[2]});
-        j["vertices"] = v;
-        j["triangles"] = t;
-      }
-      break;
-  }
-  return j;
-}
-
 nlohmann::json criticalJson3d(const CriticalPointNd& c) {
   return {{"kind", toString(c.kind)},
           {"position", vecJson(c.position)},
@@ -158,29 +99,18 @@ nlohmann::json criticalJson3d(const CriticalPointNd& c) {
           {"gradient_norm", c.gradientNorm}};
 }
 
-nlohmann::json envJson3d(const EnvironmentSpec3d& env, const MapFields3d& f,
+nlohmann::json envJson3d(const EnvironmentSpec& env, const MapFields& f,
                          const HysteresisParameters& h, int cells) {
-  nlohmann::json j = {{"name", env.name},
-                      {"file", env.file},
-                      {"dimension", 3},
-                      {"bounds", {{"lo", vec3(env.boundsLo)}, {"hi", vec3(env.boundsHi)}}},
-                      {"target", vec3(env.target)},
-                      {"vehicle_radius", env.vehicleRadius},
-                      {"barrier_width", f.barrier.width()},
-                      {"hysteresis", {{"mu", h.mu}, {"lambda", h.lambda}, {"gamma", h.gamma}}}};
-  j["obstacles"] = nlohmann::json::array();
-  for (const ObstacleSpec3d& o : env.obstacles) j["obstacles"].push_back(obstacleJson3d(o));
-  j["starts"] = nlohmann::json::array();
-  for (const NamedStart3d& s : env.starts)
-    j["starts"].push_back({{"name", s.name}, {"position", vec3(s.position)}});
+  nlohmann::json j = mapJson(env, f);
+  j["dimension"] = 3;
+  j["hysteresis"] = {{"mu", h.mu}, {"lambda", h.lambda}, {"gamma", h.gamma}};
   for (int q = 0; q < 2; ++q) {
     nlohmann::json w = nlohmann::json::array();
-    for (const ObstacleSpec3d& o : f.walls[static_cast<std::size_t>(q)])
-      w.push_back(obstacleJson3d(o));
+    for (const SolidSpec& o : f.walls[static_cast<std::size_t>(q)]) w.push_back(obstacleJson(o));
     j["walls"][std::to_string(q + 1)] = w;
   }
   nlohmann::json single = nlohmann::json::array();
-  for (const CriticalPointNd& c : f.singleBarrierCritical) single.push_back(criticalJson3d(c));
+  for (const CriticalPointNd& c : f.singleBarrierCriticalNd) single.push_back(criticalJson3d(c));
   j["critical_points"]["single_barrier"] = single;
   j["section"] = sectionJson(env, f, cells);
   return j;

@@ -13,7 +13,6 @@
 #include "core/noise_model.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
 #include "environments/multi_target_environment.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"
@@ -43,11 +42,9 @@ struct Problem {
   // mode-aware adversary aims at, in the decision point's coordinates).
   std::shared_ptr<const Controller> workspaceController;
   std::shared_ptr<const HybridSystem> workspaceSystem;
-  // The map as the contender sees it: obstacles inflated by the realiser's look-ahead distance
-  // (the map itself when that is 0). Null for the paper's examples.
+  // The map (either dimension) as the contender sees it: obstacles inflated by the realiser's
+  // look-ahead distance (the map itself when that is 0). Null for the paper's examples.
   std::shared_ptr<const EnvironmentSpec> contenderMap;
-  // A 3-D map's problem (experiment/env_problem3d.hpp): the map; null on 2-D problems.
-  std::shared_ptr<const EnvironmentSpec3d> map3d;
   std::shared_ptr<const DecisionBoundary> boundary;
   // Further terminal sets besides the goal (collision, left_workspace); hazards[0], if present,
   // is the collision set whose minimum along the arc is the trial's minimum clearance.

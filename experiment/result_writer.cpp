@@ -96,12 +96,6 @@ std::string arcCsv(const HybridArc& arc, const Plant& plant) {
   return s;
 }
 
-nlohmann::json vecJson(const Vec& v) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) j.push_back(v[i]);
-  return j;
-}
-
 nlohmann::json summaryJson(const std::string& name, const std::string& controller,
                            const TrialSpec& spec, const TrialResult& r) {
   const SimulationResult& s = r.sim;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/trial.hpp"
+#include "experiment/vec_json.hpp"  // vecJson, with the writers
 
 namespace hb {
 
@@ -18,8 +19,6 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& c
 // or v1, v2), q, the measurement's (y1, y2, then y_theta, ...), the noise's (e1, e2, then
 // e_theta, ...); q 1-based. On the single integrator: t, j, x1, x2, q, y1, y2, e1, e2.
 std::string arcCsv(const HybridArc& arc, const Plant& plant);
-
-nlohmann::json vecJson(const Vec& v);
 
 // outcome, time, jumps, final_state, final_mode, seed and the trial's inputs; for planner
 // contenders also path_length (travelled by x) and "plan" (planJson).

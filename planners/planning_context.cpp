@@ -3,24 +3,14 @@
 #include <vector>
 
 namespace hb {
-namespace {
-
-// What every map gives the planner: its box bounds, target and obstacle field.
-template <typename Map>
-PlanningContext boxContext(const Map& env, std::shared_ptr<const DistanceField> obstacles) {
+PlanningContext makePlanningContext(const EnvironmentSpec& env,
+                                    std::shared_ptr<const DistanceField> obstacles) {
   PlanningContext c;
   c.obstacles = std::move(obstacles);
   c.lo = env.boundsLo;
   c.hi = env.boundsHi;
   c.goal = env.target;
-  return c;
-}
-
-}  // namespace
-
-PlanningContext makePlanningContext(const EnvironmentSpec& env,
-                                    std::shared_ptr<const DistanceField> obstacles) {
-  PlanningContext c = boxContext(env, std::move(obstacles));
+  if (env.dimension() != 2) return c;  // homotopy classes are a planar notion
   std::vector<Point2> inside;
   for (const ObstacleSpec& o : env.obstacles) {
     if (o.kind != ObstacleKind::kPolygon) {
@@ -35,11 +25,6 @@ PlanningContext makePlanningContext(const EnvironmentSpec& env,
   }
   c.homotopy = std::make_shared<const HomotopyClasses>(std::move(inside));
   return c;
-}
-
-PlanningContext makePlanningContext(const EnvironmentSpec3d& env,
-                                    std::shared_ptr<const DistanceField> obstacles) {
-  return boxContext(env, std::move(obstacles));
 }
 
 }  // namespace hb

@@ -12,7 +12,6 @@
 #include "core/vec.hpp"
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/environment_spec3d.hpp"
 #include "planners/homotopy.hpp"
 
 namespace hb {
@@ -28,14 +27,10 @@ struct PlanningContext {
   double extent() const { return (hi - lo).maxCoeff(); }
 };
 
-// The context of a planar map: its bounds, target, obstacle field and homotopy classes (a point
-// inside each obstacle: the centre of a disk or box, the centroid of a polygon's first convex
-// part).
+// The context of a map: its box bounds, target and obstacle field, and on a planar map the
+// homotopy classes (a point inside each obstacle: the centre of a disk or box, the centroid of a
+// polygon's first convex part).
 PlanningContext makePlanningContext(const EnvironmentSpec& env,
-                                    std::shared_ptr<const DistanceField> obstacles);
-
-// The context of a 3-D map: its box bounds, target and obstacle field.
-PlanningContext makePlanningContext(const EnvironmentSpec3d& env,
                                     std::shared_ptr<const DistanceField> obstacles);
 
 }  // namespace hb

@@ -34,12 +34,12 @@ nlohmann::json exampleJson(const SuiteEnvironment& e) {
 void writeEnvironments(const SuitePlan& plan, const fs::path& dir) {
   fs::create_directories(dir / "envs");
   for (const auto& env : plan.envs) {
-    if (env->map3d) {
-      writeFileAtomically(dir / "envs" / (env->spec->name + ".json"),
-                          envJson3d(*env->map3d, *env->fields3d,
-                                    mapHysteresis3d(*env->map3d, HysteresisParameters{}))
-                                  .dump(2) +
-                              "\n");
+    if (env->map && env->map->dimension() == 3) {
+      writeFileAtomically(
+          dir / "envs" / (env->spec->name + ".json"),
+          envJson3d(*env->map, *env->fields, mapHysteresis(*env->map, HysteresisParameters{}))
+                  .dump(2) +
+              "\n");
       continue;
     }
     if (!env->map) {

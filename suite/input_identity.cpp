@@ -1,7 +1,7 @@
 // Input identity of a suite run (see input_identity.hpp).
 #include "suite/input_identity.hpp"
 
-#include "environments/environment_loader3d.hpp"
+#include "environments/environment_loader.hpp"
 
 #include <openssl/evp.h>
 
@@ -59,8 +59,7 @@ InputIdentity identifyInputs(const SuiteSpec& spec, const fs::path& program) {
     id.files.push_back(
         {"map " + e.name, e.file, sha256Hex(readInputFileOrRefuse(e.file, kMaxFileBytes))});
     // A 3-D map's mesh files are inputs too (a mesh edited between a kill and a resume).
-    if (mapDimension(e.file) != 3) continue;
-    for (const ObstacleSpec3d& o : loadEnvironment3d(e.file).obstacles)
+    for (const SolidSpec& o : loadEnvironment(e.file).solids)
       if (o.mesh && !o.mesh->file.empty())
         id.files.push_back({"mesh " + e.name + "/" + o.name, o.mesh->file,
                             sha256Hex(readInputFileOrRefuse(o.mesh->file, kMaxFileBytes))});

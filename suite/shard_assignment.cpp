@@ -68,6 +68,8 @@ double flowCost(const TrialGroup& g) {
     else
       c += kShapePerSecond * static_cast<double>(std::max<std::size_t>(1, o.convexParts.size()));
   }
+  for (const SolidSpec& o : g.env->map->solids)  // a 3-D map: a sphere costs as a disk
+    c += o.kind == SolidKind::kSphere ? kCirclePerSecond : kShapePerSecond;
   return c;
 }
 
@@ -82,7 +84,8 @@ double trialCost(const SuiteSpec& spec, const TrialGroup& g) {
   const bool held = attacksBoundary(g);
   const double duration =
       (held ? kHeldDurationFraction : kDurationFraction) * spec.simulation.horizon;
-  double cost = duration * flowCost(g) * (held && g.problem->system->numModes() > 1 ? kForcedJumps : 1.0);
+  double cost =
+      duration * flowCost(g) * (held && g.problem->system->numModes() > 1 ? kForcedJumps : 1.0);
   const NoiseSpec& noise = g.noise->spec;
   if (heldNoise(noise.kind) && noise.tau > 0)
     cost += kPerNoiseSwitch * flowCost(g) * duration / noise.tau;

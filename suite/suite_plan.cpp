@@ -10,7 +10,6 @@
 #include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/trial.hpp"
 
 namespace hb {
@@ -146,16 +145,10 @@ std::vector<NamedPoint> randomStarts(const SuiteSpec& spec, const SuiteEnvironme
 std::vector<NamedPoint> namedStarts(const SuiteSpec& spec, const SuiteEnvironmentData& env,
                                     const SuiteStartSet& s) {
   std::vector<NamedPoint> out;
-  if (env.map3d) {
-    for (const NamedStart3d& n : env.map3d->starts)
-      if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
-        out.push_back({n.name, Vec(n.position)});
-  }
-  if (!env.map && !env.map3d) return out;
-  if (env.map)
-    for (const NamedStart& n : env.map->starts)
-      if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
-        out.push_back({n.name, vec2(n.position.x(), n.position.y())});
+  if (!env.map) return out;
+  for (const NamedStart& n : env.map->starts)
+    if (s.names.empty() || std::count(s.names.begin(), s.names.end(), n.name))
+      out.push_back({n.name, n.position});
   for (const std::string& want : s.names)
     if (std::none_of(out.begin(), out.end(), [&](const NamedPoint& p) { return p.name == want; }))
       failAt(spec, s.line, "start_sets." + s.name,
@@ -216,7 +209,6 @@ std::optional<VehicleSpec> vehicleOverride(const SuiteSpec& spec, const SuiteEnv
 }
 
 VehicleSpec vehicleOf(const SuiteSpec& spec, const SuiteEnvironmentData& env) {
-  if (env.map3d) return vehicleOverride(spec, *env.spec).value_or(env.map3d->vehicle);
   return vehicleOverride(spec, *env.spec).value_or(env.map ? env.map->vehicle : VehicleSpec{});
 }
 
@@ -227,9 +219,6 @@ std::shared_ptr<const Problem> buildProblem(const SuiteSpec& suite, const SuiteC
                                             const SuiteEnvironmentData& env, std::string& reason) {
   const std::string field = "contenders[" + std::to_string(c.entry) + "]";
   try {
-    if (env.map3d)
-      return std::make_shared<Problem>(makeMap3dProblem(*env.map3d, *env.fields3d, c.controller,
-                                                        vehicleOverride(suite, *env.spec)));
     if (!env.map)
       return std::make_shared<Problem>(makeExample51(c.controller, vehicleOf(suite, env)));
     return std::make_shared<Problem>(
@@ -326,16 +315,11 @@ std::unique_ptr<SuiteEnvironmentData> loadEnvironmentData(const SuiteSpec& spec,
                                                           const SuiteEnvironment& e) {
   auto d = std::make_unique<SuiteEnvironmentData>();
   d->spec = &e;
-  if (e.example.empty() && mapDimension(e.file) == 3) {
-    // 3-D maps have no realiser inflation: the single integrator decides from its own state.
-    d->map3d = loadEnvironment3d(e.file);
-    d->fields3d = std::make_shared<MapFields3d>(buildMapFields3d(*d->map3d));
-    return d;
-  }
   if (e.example.empty()) {
     d->map = loadEnvironment(e.file);
     auto fields = std::make_shared<MapFields>(buildMapFields(*d->map));
-    checkFreeSpace(*d->map, *fields);
+    // A 3-D map's loader checked its target and starts (environment_loader.hpp).
+    if (d->map->dimension() == 2) checkFreeSpace(*d->map, *fields);
     EnvironmentSpec seen;
     try {
       seen = contenderMap(*d->map, vehicleOf(spec, *d));

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "experiment/env_problem.hpp"
-#include "experiment/env_problem3d.hpp"
 #include "experiment/saddle_starts.hpp"
 #include "suite/suite_spec.hpp"
 
@@ -23,11 +22,9 @@ namespace hb {
 
 struct SuiteEnvironmentData {
   const SuiteEnvironment* spec = nullptr;
-  std::optional<EnvironmentSpec> map;  // empty for a paper example and a 3-D map
+  std::optional<EnvironmentSpec> map;  // of either dimension; empty for a paper example
   std::shared_ptr<const MapFields> fields;
-  std::optional<EnvironmentSpec3d> map3d;  // a `dimension: 3` map file
-  std::shared_ptr<const MapFields3d> fields3d;
-  int dimension() const { return map3d ? 3 : 2; }
+  int dimension() const { return map ? map->dimension() : 2; }
 };
 
 struct TrialGroup {

@@ -1,7 +1,7 @@
 // Closed-form DistanceField's for the 3-D tests that must not depend on FCL's field (an
 // independent reference, and a stand-in until ObstacleField3d is merged): SphereField3d of a few
 // balls (the clearance of a point is the least |x - c_i| - r_i) and ShapeField3d of spheres and
-// rotated boxes given as ObstacleSpec3d (the standard signed distances), minus a vehicle radius.
+// rotated boxes given as SolidSpec (the standard signed distances), minus a vehicle radius.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "environments/distance_field.hpp"
-#include "environments/environment_spec3d.hpp"
+#include "environments/environment_spec.hpp"
 
 namespace hb::test {
 
@@ -49,10 +49,10 @@ class SphereField3d final : public DistanceField {
 
 class ShapeField3d final : public DistanceField {
  public:
-  ShapeField3d(std::vector<ObstacleSpec3d> shapes, double vehicleRadius)
+  ShapeField3d(std::vector<SolidSpec> shapes, double vehicleRadius)
       : shapes_(std::move(shapes)), r_(vehicleRadius) {
     for (const auto& s : shapes_)
-      if (s.kind != ObstacleKind3d::kSphere && s.kind != ObstacleKind3d::kBox)
+      if (s.kind != SolidKind::kSphere && s.kind != SolidKind::kBox)
         throw std::invalid_argument("ShapeField3d: spheres and boxes only");
   }
   int dimension() const override { return 3; }
@@ -70,9 +70,9 @@ class ShapeField3d final : public DistanceField {
   }
 
  private:
-  static Clearance one(const ObstacleSpec3d& s, const Eigen::Vector3d& x) {
+  static Clearance one(const SolidSpec& s, const Eigen::Vector3d& x) {
     Clearance c;
-    if (s.kind == ObstacleKind3d::kSphere) {
+    if (s.kind == SolidKind::kSphere) {
       const Eigen::Vector3d r = x - s.center;
       c.gradient = r.norm() > 0 ? Eigen::Vector3d(r.normalized()) : Eigen::Vector3d::UnitX();
       c.distance = r.norm() - s.radius;
@@ -98,11 +98,11 @@ class ShapeField3d final : public DistanceField {
     c.nearest = x - c.distance * c.gradient;
     return c;
   }
-  std::vector<ObstacleSpec3d> shapes_;
+  std::vector<SolidSpec> shapes_;
   double r_;
 };
 
-inline std::shared_ptr<const DistanceField> makeShapeField(std::vector<ObstacleSpec3d> shapes,
+inline std::shared_ptr<const DistanceField> makeShapeField(std::vector<SolidSpec> shapes,
                                                            double vehicleRadius) {
   return std::make_shared<ShapeField3d>(std::move(shapes), vehicleRadius);
 }

@@ -18,13 +18,13 @@
 #include "core/single_integrator.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/distance_field.hpp"
-#include "environments/environment_spec3d.hpp"
+#include "environments/environment_spec.hpp"
 
 namespace hb::test3d {
 
 class SphereField3d final : public DistanceField {
  public:
-  SphereField3d(std::vector<ObstacleSpec3d> spheres, double vehicleRadius)
+  SphereField3d(std::vector<SolidSpec> spheres, double vehicleRadius)
       : s_(std::move(spheres)), rv_(vehicleRadius) {}
   int dimension() const override { return 3; }
   Clearance clearance(const Vec& point) const override {
@@ -45,14 +45,14 @@ class SphereField3d final : public DistanceField {
   }
 
  private:
-  std::vector<ObstacleSpec3d> s_;
+  std::vector<SolidSpec> s_;
   double rv_;
 };
 
-inline ObstacleSpec3d sphere(const char* name, Eigen::Vector3d c, double r) {
-  ObstacleSpec3d o;
+inline SolidSpec sphere(const char* name, Eigen::Vector3d c, double r) {
+  SolidSpec o;
   o.name = name;
-  o.kind = ObstacleKind3d::kSphere;
+  o.kind = SolidKind::kSphere;
   o.center = c;
   o.radius = r;
   return o;
@@ -60,33 +60,33 @@ inline ObstacleSpec3d sphere(const char* name, Eigen::Vector3d c, double r) {
 
 // Example 5.2 lifted to a ball: a ball of radius 1 at the origin, target (3, 0, 0), bounds
 // [-4, 4]^3, vehicle radius 0.1; or with `forest` four more balls.
-inline EnvironmentSpec3d ballMap(bool forest = false) {
-  EnvironmentSpec3d e;
+inline EnvironmentSpec ballMap(bool forest = false) {
+  EnvironmentSpec e;
   e.name = forest ? "forest3d_test" : "ball3d_test";
   e.boundsLo = Eigen::Vector3d::Constant(-4);
   e.boundsHi = Eigen::Vector3d::Constant(4);
   e.target = Eigen::Vector3d(3, 0, 0);
   e.vehicleRadius = 0.1;
-  e.obstacles = {sphere("ball", Eigen::Vector3d::Zero(), 1.0)};
+  e.solids = {sphere("ball", Eigen::Vector3d::Zero(), 1.0)};
   if (forest) {
-    e.obstacles.push_back(sphere("b1", Eigen::Vector3d(0.5, 2.2, 0.3), 0.5));
-    e.obstacles.push_back(sphere("b2", Eigen::Vector3d(-0.3, -1.5, 2.0), 0.6));
-    e.obstacles.push_back(sphere("b3", Eigen::Vector3d(1.0, -0.6, -2.4), 0.5));
-    e.obstacles.push_back(sphere("b4", Eigen::Vector3d(-2.4, 1.0, -1.0), 0.4));
+    e.solids.push_back(sphere("b1", Eigen::Vector3d(0.5, 2.2, 0.3), 0.5));
+    e.solids.push_back(sphere("b2", Eigen::Vector3d(-0.3, -1.5, 2.0), 0.6));
+    e.solids.push_back(sphere("b3", Eigen::Vector3d(1.0, -0.6, -2.4), 0.5));
+    e.solids.push_back(sphere("b4", Eigen::Vector3d(-2.4, 1.0, -1.0), 0.4));
   }
   return e;
 }
 
-inline std::shared_ptr<const DistanceField> field(const EnvironmentSpec3d& e) {
-  return std::make_shared<SphereField3d>(e.obstacles, e.vehicleRadius);
+inline std::shared_ptr<const DistanceField> field(const EnvironmentSpec& e) {
+  return std::make_shared<SphereField3d>(e.solids, e.vehicleRadius);
 }
 
-inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec3d& e) {
+inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec& e) {
   std::vector<ObstaclePiece> out;
-  for (const ObstacleSpec3d& o : e.obstacles)
-    out.push_back(obstaclePiece(
-        o, e.vehicleRadius,
-        std::make_shared<SphereField3d>(std::vector<ObstacleSpec3d>{o}, e.vehicleRadius)));
+  for (const SolidSpec& o : e.solids)
+    out.push_back(
+        obstaclePiece(o, e.vehicleRadius,
+                      std::make_shared<SphereField3d>(std::vector<SolidSpec>{o}, e.vehicleRadius)));
   return out;
 }
 
@@ -129,7 +129,7 @@ inline Vec v3(double a, double b, double c) {
 }
 
 // A zero-noise run on x' = sat(u), |x'| <= maxSpeed, recording the arc.
-inline SimulationResult run(const EnvironmentSpec3d& e, const std::shared_ptr<const Controller>& c,
+inline SimulationResult run(const EnvironmentSpec& e, const std::shared_ptr<const Controller>& c,
                             const Vec& x0, double maxSpeed = 1.0, double horizon = 60.0) {
   const ClosedLoop loop(std::make_shared<SingleIntegrator>(3, maxSpeed), c);
   const GoalBalls goal({v3(e.target.x(), e.target.y(), e.target.z())}, 0.05);

@@ -508,20 +508,20 @@ TEST(AvoidanceHybridControl, AllocatesNothing) {
 
 using namespace hb::test3d;
 
-EnvironmentSpec3d separated() {
-  EnvironmentSpec3d e = ballMap();
-  e.obstacles.push_back(sphere("north", Eigen::Vector3d(0.5, 2.6, 0.3), 0.5));
-  e.obstacles.push_back(sphere("low", Eigen::Vector3d(-1.0, -0.8, -2.6), 0.6));
+EnvironmentSpec separated() {
+  EnvironmentSpec e = ballMap();
+  e.solids.push_back(sphere("north", Eigen::Vector3d(0.5, 2.6, 0.3), 0.5));
+  e.solids.push_back(sphere("low", Eigen::Vector3d(-1.0, -0.8, -2.6), 0.6));
   return e;
 }
 
-std::shared_ptr<const AvoidanceHybridController> make(const EnvironmentSpec3d& e) {
+std::shared_ptr<const AvoidanceHybridController> make(const EnvironmentSpec& e) {
   return std::static_pointer_cast<const AvoidanceHybridController>(
-      makeAvoidanceHybrid(e, field(e), AvoidanceHybridParameters{}));
+      makeAvoidanceHybrid(e, AvoidanceHybridParameters{}, field(e)));
 }
 
 TEST(AvoidanceHybridIn3d, ReachesTheTargetFromGenericAndAxisStarts) {
-  for (const EnvironmentSpec3d& e : {ballMap(), separated()}) {
+  for (const EnvironmentSpec& e : {ballMap(), separated()}) {
     ASSERT_FALSE(avoidanceHybridApplies(e)) << *avoidanceHybridApplies(e);
     const auto c = make(e);
     std::vector<Vec> starts = genericStarts();
@@ -530,17 +530,17 @@ TEST(AvoidanceHybridIn3d, ReachesTheTargetFromGenericAndAxisStarts) {
     for (const Vec& x0 : starts) {
       if (field(e)->clearance(x0).distance <= 0.05) continue;
       const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);
-      EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " " << e.obstacles.size();
+      EXPECT_EQ(r.outcome, Outcome::kReached) << x0.transpose() << " " << e.solids.size();
       EXPECT_GT(r.minTerminalValue[1], 0.0);
       EXPECT_LE(maxArcSpeed(r), 0.8 * (1 + 1e-6));
       EXPECT_EQ(r.j % 2, 0);
-      EXPECT_LE(r.j, 2 * static_cast<int>(e.obstacles.size()));
+      EXPECT_LE(r.j, 2 * static_cast<int>(e.solids.size()));
     }
   }
 }
 
 TEST(AvoidanceHybridIn3d, AvoidanceSlidesAlongTheSphereAndSetsCoverTheSpace) {
-  const EnvironmentSpec3d e = separated();
+  const EnvironmentSpec e = separated();
   const auto c = make(e);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-4, 4);
@@ -564,7 +564,7 @@ TEST(AvoidanceHybridIn3d, AvoidanceSlidesAlongTheSphereAndSetsCoverTheSpace) {
 }
 
 TEST(AvoidanceHybridIn3d, MarginIsTheMeridianPlaneClosedForm) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   const auto c = make(e);
   const double m2 = jumpMargin(v2(3, 0), v2(0, 0), 1.1, AvoidanceHybridParameters{});
   EXPECT_DOUBLE_EQ(c->jumpMargin(), m2);
@@ -573,13 +573,13 @@ TEST(AvoidanceHybridIn3d, MarginIsTheMeridianPlaneClosedForm) {
 }
 
 TEST(AvoidanceHybridIn3d, AppliesRefusesWithTheReason) {
-  EnvironmentSpec3d e = ballMap();
-  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
-  box.kind = ObstacleKind3d::kBox;
-  e.obstacles.push_back(box);
+  EnvironmentSpec e = ballMap();
+  SolidSpec box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
+  box.kind = SolidKind::kBox;
+  e.solids.push_back(box);
   EXPECT_NE(avoidanceHybridApplies(e)->find("'crate' is not a sphere"), std::string::npos);
   e = ballMap();
-  e.obstacles.push_back(sphere("close", Eigen::Vector3d(0, 1.9, 0), 0.4));
+  e.solids.push_back(sphere("close", Eigen::Vector3d(0, 1.9, 0), 0.4));
   EXPECT_NE(avoidanceHybridApplies(e)->find("apart"), std::string::npos);
   e = ballMap();
   e.target = Eigen::Vector3d(1.3, 0, 0);

@@ -8,7 +8,6 @@
 #include "controllers/blade_hybrid_controller.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "tests/sanitizer_build.hpp"
@@ -138,7 +137,8 @@ TEST(BladeHybrid, RunsOnEveryShippedMap) {
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (entry.path().extension() != ".yaml") continue;
-    if (mapDimension(entry.path().string()) != 2) continue;  // 3-D maps: their own tests
+    if (loadEnvironment(entry.path().string()).dimension() != 2)
+      continue;  // 3-D maps: their own tests
     ++maps;
     if (!testing::sweptHere(entry.path().stem().string(),
                             {"paper_ex52", "hysteresis_rl", "u_trap"}))

@@ -593,14 +593,14 @@ CbfQpParameters full3(double xx, double xy, double xz, double yy, double yz, dou
 }
 
 // The controller the contender builds on a 3-D map (no nearest-first field), or with one.
-std::shared_ptr<const CbfQpController> make3(const EnvironmentSpec3d& e, CbfQpParameters p,
+std::shared_ptr<const CbfQpController> make3(const EnvironmentSpec& e, CbfQpParameters p,
                                              bool nearestFirst = false) {
   return std::make_shared<CbfQpController>(vec3(e.target), pieces(e),
                                            nearestFirst ? field(e) : nullptr, p);
 }
 
 TEST(CbfQpIn3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
-  const EnvironmentSpec3d e = ballMap(true);
+  const EnvironmentSpec e = ballMap(true);
   const auto f = pieces(e);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-4, 4);
@@ -635,7 +635,7 @@ TEST(CbfQpIn3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
 }
 
 TEST(CbfQpIn3d, OneActiveConstraintIsTheProjectionOntoItsHalfSpace) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   const auto c = make3(e, isotropic(1.0, 2.0));
   const Eigen::Vector3d y(-1.5, 0.4, 0.3);  // behind the ball: u_nom points into it
   const Eigen::Vector3d n = y.normalized();
@@ -650,7 +650,7 @@ TEST(CbfQpIn3d, OneActiveConstraintIsTheProjectionOntoItsHalfSpace) {
 
 // Far from the obstacles the answer is the anisotropic nominal -K (y - x_goal).
 TEST(CbfQpIn3d, FarFromObstaclesItIsTheAnisotropicNominal) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   const CbfQpParameters p = full3(1, 0.2, 0.1, 2, -0.3, 0.5);
   const auto c = make3(e, p);
   Eigen::Matrix3d k;
@@ -664,7 +664,7 @@ TEST(CbfQpIn3d, FarFromObstaclesItIsTheAnisotropicNominal) {
 
 TEST(CbfQpIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
   for (const bool forest : {false, true}) {
-    const EnvironmentSpec3d e = ballMap(forest);
+    const EnvironmentSpec e = ballMap(forest);
     for (const CbfQpParameters& p : {CbfQpParameters{}, full3(1, 0, 0.2, 2, 0, 1)}) {
       const auto c = make3(e, p);
       for (const Vec& x0 : genericStarts()) {
@@ -679,7 +679,7 @@ TEST(CbfQpIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
 }
 
 TEST(CbfQpIn3d, InsideAnObstacleItDrivesOut) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   const auto c = make3(e, {});
   const CbfQpStep s = c->step(v3(0, 0.9, 0));  // 0.2 m deep in the grown ball
   EXPECT_EQ(s.outcome, CbfQpOutcome::kFiltered);

@@ -1,5 +1,5 @@
 // The 3-D branches of the baseline contenders (contenders/*_contender.cpp) on a 3-D ball map
-// given as ContenderContext::map3d / fields3d (the obstacle field a closed-form sphere field
+// given as ContenderContext::map / fields (the obstacle field a closed-form sphere field
 // here): navigation-function, avoidance-hybrid and ompl:<planner> apply and build 3-D
 // controllers (or a 3-D planning context whose plan-and-track trial reaches the target); the
 // contenders without a 3-D construction refuse with a reason; non-sphere 3-D maps are refused by
@@ -9,7 +9,7 @@
 #include "contenders/contender_registry.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "controllers/potential_field.hpp"
-#include "experiment/env_problem3d.hpp"
+#include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "tests/sphere_world3d.hpp"
 
@@ -19,13 +19,13 @@ namespace {
 using namespace hb::test3d;
 
 struct Context3d {
-  EnvironmentSpec3d map = ballMap();
-  MapFields3d fields;
+  EnvironmentSpec map = ballMap();
+  MapFields fields;
   ContenderContext c;
   Context3d() {
     fields.obstacles = field(map);
-    c.map3d = &map;
-    c.fields3d = &fields;
+    c.map = &map;
+    c.fields = &fields;
   }
 };
 
@@ -84,7 +84,7 @@ TEST(Contenders3d, OmplContenderBuildsA3dPlanningContext) {
   ControllerSpec cs;
   cs.kind = "ompl:RRTConnect";
   cs.params = v;
-  const Problem p = makeMap3dProblem(k.map, k.fields, cs, VehicleSpec::singleIntegrator(1.0));
+  const Problem p = makeMapProblem(k.map, k.fields, cs, VehicleSpec::singleIntegrator(1.0));
   TrialSpec t;
   t.start = v3(-3, 0.1, 0);
   t.noise.kind = "zero";
@@ -101,10 +101,10 @@ TEST(Contenders3d, ContendersWithoutA3dConstructionRefuseWithAReason) {
   const auto why = ContenderRegistry::global().get("ompl-control:RRT").applies(k.c);
   ASSERT_TRUE(why);
   EXPECT_NE(why->find("3-D"), std::string::npos);
-  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
-  box.kind = ObstacleKind3d::kBox;
+  SolidSpec box = sphere("crate", Eigen::Vector3d(-2.5, 2.5, 0), 0.3);
+  box.kind = SolidKind::kBox;
   box.halfExtents = Eigen::Vector3d::Constant(0.3);
-  k.map.obstacles.push_back(box);
+  k.map.solids.push_back(box);
   for (const std::string name : {"navigation-function", "avoidance-hybrid"}) {
     const auto r = ContenderRegistry::global().get(name).applies(k.c);
     ASSERT_TRUE(r) << name;

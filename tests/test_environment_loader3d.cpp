@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "environments/obstacle_field3d.hpp"
 
 namespace hb {
@@ -21,21 +20,21 @@ const std::string kBad = kSource + "/tests/maps3d/";
 TEST(EnvironmentLoader3d, ShippedMapsLoadWithFreeTargetAndStarts) {
   for (const char* name : {"ball_ex52_3d", "sphere_forest_3d", "room_3d", "mesh_3d"}) {
     const std::string file = kMaps + name + ".yaml";
-    ASSERT_EQ(mapDimension(file), 3) << name;
-    const EnvironmentSpec3d spec = loadEnvironment3d(file);
+    ASSERT_EQ(loadEnvironment(file).dimension(), 3) << name;
+    const EnvironmentSpec spec = loadEnvironment(file);
     EXPECT_EQ(spec.name, name);
     EXPECT_GE(spec.starts.size(), 3u) << name;
-    EXPECT_FALSE(spec.obstacles.empty()) << name;
-    const ObstacleField3d field(spec.obstacles, spec.vehicleRadius);
+    EXPECT_FALSE(spec.solids.empty()) << name;
+    const ObstacleField3d field(spec.solids, spec.vehicleRadius);
     EXPECT_GT(field.clearance(spec.target).distance, 0) << name;
-    for (const NamedStart3d& s : spec.starts) {
+    for (const NamedStart& s : spec.starts) {
       EXPECT_GT(field.clearance(s.position).distance, 0) << name << " " << s.name;
     }
   }
 }
 
 TEST(EnvironmentLoader3d, TwoDimensionalMapsKeepDimensionTwo) {
-  EXPECT_EQ(mapDimension(kMaps + "paper_ex52.yaml"), 2);
+  EXPECT_EQ(loadEnvironment(kMaps + "paper_ex52.yaml").dimension(), 2);
   EXPECT_NO_THROW(
       parseEnvironment("name: t\ndimension: 2\nbounds: {lo: [0, 0], hi: [1, 1]}\n"
                        "target: [0.5, 0.5]\n",
@@ -43,17 +42,17 @@ TEST(EnvironmentLoader3d, TwoDimensionalMapsKeepDimensionTwo) {
 }
 
 TEST(EnvironmentLoader3d, SphereForestIsASphereWorld) {
-  const EnvironmentSpec3d spec = loadEnvironment3d(kMaps + "sphere_forest_3d.yaml");
-  ASSERT_GE(spec.obstacles.size(), 8u);
-  for (std::size_t i = 0; i < spec.obstacles.size(); ++i) {
-    const ObstacleSpec3d& a = spec.obstacles[i];
-    EXPECT_EQ(a.kind, ObstacleKind3d::kSphere);
+  const EnvironmentSpec spec = loadEnvironment(kMaps + "sphere_forest_3d.yaml");
+  ASSERT_GE(spec.solids.size(), 8u);
+  for (std::size_t i = 0; i < spec.solids.size(); ++i) {
+    const SolidSpec& a = spec.solids[i];
+    EXPECT_EQ(a.kind, SolidKind::kSphere);
     for (int k = 0; k < 3; ++k) {  // inside the box
       EXPECT_GE(a.center[k] - a.radius, spec.boundsLo[k]);
       EXPECT_LE(a.center[k] + a.radius, spec.boundsHi[k]);
     }
-    for (std::size_t j = i + 1; j < spec.obstacles.size(); ++j) {
-      const ObstacleSpec3d& b = spec.obstacles[j];
+    for (std::size_t j = i + 1; j < spec.solids.size(); ++j) {
+      const SolidSpec& b = spec.solids[j];
       EXPECT_GT((a.center - b.center).norm(), a.radius + b.radius) << a.name << " " << b.name;
     }
   }
@@ -68,18 +67,18 @@ TEST(EnvironmentLoader3d, TinyRotationAxesGiveUnitQuaternions) {
         "obstacles:\n  - {name: crate, type: box, center: [0, 0, 0], size: [1, 1, 1], "
         "rotation: {axis: " +
         std::string(axis) + ", angle: 0.5}}\n";
-    const EnvironmentSpec3d spec = parseEnvironment3d(text, "tiny.yaml");
-    const Eigen::Quaterniond q = spec.obstacles[0].rotation;
+    const EnvironmentSpec spec = parseEnvironment(text, "tiny.yaml");
+    const Eigen::Quaterniond q = spec.solids[0].rotation;
     EXPECT_NEAR(q.norm(), 1.0, 1e-15) << axis;
     EXPECT_NEAR(Eigen::AngleAxisd(q).angle(), 0.5, 1e-14) << axis;
   }
 }
 
 TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
-  const EnvironmentSpec3d room = loadEnvironment3d(kMaps + "room_3d.yaml");
-  const ObstacleSpec3d& crate = room.obstacles[2];
+  const EnvironmentSpec room = loadEnvironment(kMaps + "room_3d.yaml");
+  const SolidSpec& crate = room.solids[2];
   EXPECT_EQ(crate.name, "crate");
-  EXPECT_EQ(crate.kind, ObstacleKind3d::kBox);
+  EXPECT_EQ(crate.kind, SolidKind::kBox);
   EXPECT_NEAR((crate.halfExtents - Eigen::Vector3d(0.4, 0.3, 0.5)).norm(), 0, 1e-15);
   EXPECT_NEAR(crate.rotation.angularDistance(
                   Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))),
@@ -88,9 +87,9 @@ TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
   EXPECT_DOUBLE_EQ(room.vehicleRadius, 0.1);
   EXPECT_DOUBLE_EQ(*room.controller.barrierWidth, 0.5);
 
-  const EnvironmentSpec3d m = loadEnvironment3d(kMaps + "mesh_3d.yaml");
-  const ObstacleSpec3d& ico = m.obstacles[0];
-  ASSERT_EQ(ico.kind, ObstacleKind3d::kMesh);
+  const EnvironmentSpec m = loadEnvironment(kMaps + "mesh_3d.yaml");
+  const SolidSpec& ico = m.solids[0];
+  ASSERT_EQ(ico.kind, SolidKind::kMesh);
   ASSERT_TRUE(ico.mesh);
   EXPECT_EQ(ico.mesh->triangles.size(), 20u);
   EXPECT_TRUE(ico.mesh->closed);
@@ -98,11 +97,11 @@ TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
   for (const auto& v : ico.mesh->vertices)
     EXPECT_NEAR(v.norm(), 0.8, 1e-7);  // scaled (assimp reads floats)
   // The field sees the mesh: the centre is inside, at depth the inradius.
-  const ObstacleField3d field(m.obstacles, 0.0);
+  const ObstacleField3d field(m.solids, 0.0);
   const double inradius = 0.8 * 0.7946544722917661;  // of a regular icosahedron, R = 1
   EXPECT_NEAR(field.clearance(Eigen::Vector3d::Zero()).distance, -inradius, 1e-7);
-  EXPECT_EQ(m.obstacles[1].kind, ObstacleKind3d::kCapsule);
-  EXPECT_DOUBLE_EQ(m.obstacles[1].length, 1.2);
+  EXPECT_EQ(m.solids[1].kind, SolidKind::kCapsule);
+  EXPECT_DOUBLE_EQ(m.solids[1].length, 1.2);
 }
 
 struct Refusal {
@@ -137,8 +136,8 @@ const Refusal kRefusals[] = {
 
 // Loads a map file as the CLI would: by its dimension.
 void loadAny(const std::string& file) {
-  if (mapDimension(file) == 3) {
-    loadEnvironment3d(file);
+  if (loadEnvironment(file).dimension() == 3) {
+    loadEnvironment(file);
   } else {
     loadEnvironment(file);
   }

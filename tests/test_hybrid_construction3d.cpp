@@ -21,18 +21,18 @@
 namespace hb {
 namespace {
 
-EnvironmentSpec3d ballMap(const Eigen::Vector3d& tilt = Eigen::Vector3d::Zero()) {
-  EnvironmentSpec3d e;
+EnvironmentSpec ballMap(const Eigen::Vector3d& tilt = Eigen::Vector3d::Zero()) {
+  EnvironmentSpec e;
   e.name = "ex52_ball";
   e.boundsLo = Eigen::Vector3d(-1, -1.5, -1.5);
   e.boundsHi = Eigen::Vector3d(4, 1.5, 1.5);
   e.target = Eigen::Vector3d(3, 0, 0) + tilt;
-  ObstacleSpec3d ball;
+  SolidSpec ball;
   ball.name = "ball";
-  ball.kind = ObstacleKind3d::kSphere;
+  ball.kind = SolidKind::kSphere;
   ball.center = Eigen::Vector3d(1, 0, 0);
   ball.radius = 1.0 / (20.0 * std::sqrt(2.0));
-  e.obstacles = {ball};
+  e.solids = {ball};
   e.controller.barrierWidth = 1.0;
   e.controller.mu = 1.1;
   e.controller.lambda = 0.09;
@@ -40,12 +40,12 @@ EnvironmentSpec3d ballMap(const Eigen::Vector3d& tilt = Eigen::Vector3d::Zero())
 }
 
 struct World {
-  EnvironmentSpec3d env;
-  MapFields3d fields;
-  explicit World(EnvironmentSpec3d e)
+  EnvironmentSpec env;
+  MapFields fields;
+  explicit World(EnvironmentSpec e)
       : env(std::move(e)), fields(buildMapFields3dWith(env, test::makeShapeField)) {}
   const CriticalPointNd& saddle() const {
-    for (const auto& c : fields.singleBarrierCritical)
+    for (const auto& c : fields.singleBarrierCriticalNd)
       if (c.kind == CriticalKind::kSaddle) return c;
     throw std::logic_error("no saddle");
   }
@@ -73,7 +73,7 @@ SimulationResult simulate(const Controller& c, NoiseModel& noise, const World& w
 
 TEST(HybridConstruction3d, OneSaddleBehindTheBallAndAPairOfWalls) {
   const World& w = ex52();
-  ASSERT_EQ(w.fields.singleBarrierCritical.size(), 2u);
+  ASSERT_EQ(w.fields.singleBarrierCriticalNd.size(), 2u);
   const CriticalPointNd& s = w.saddle();
   EXPECT_EQ(s.morseIndex(), 2);
   EXPECT_NEAR(s.position[1], 0.0, 1e-8);
@@ -101,8 +101,8 @@ TEST(HybridConstruction3d, TrapCheckFindsOnlyTheTarget) {
 }
 
 TEST(HybridConstruction3d, AVehicleBallKeepsTheConstructionValid) {
-  EnvironmentSpec3d e = ballMap();
-  e.obstacles[0].radius = 0.2;
+  EnvironmentSpec e = ballMap();
+  e.solids[0].radius = 0.2;
   e.vehicleRadius = 0.01;
   const World w(e);
   ASSERT_EQ(w.fields.walls[0].size(), 1u);
@@ -158,9 +158,9 @@ TEST_P(HybridUnderAttack, ReachesTheTargetWhereTheSingleBarrierIsHeld) {
   const auto single = GradientController(
       "single-barrier",
       std::make_shared<BarrierLyapunov>(w.env.target, w.fields.obstacles, w.fields.barrier));
-  const auto hybrid = makeHybrid3d(
-      w.env, w.fields,
-      GetParam().paperHysteresis ? mapHysteresis3d(w.env, {}) : HysteresisParameters{});
+  const auto hybrid =
+      makeHybrid3d(w.env, w.fields,
+                   GetParam().paperHysteresis ? mapHysteresis(w.env, {}) : HysteresisParameters{});
   for (const Vec& x0 : saddleStarts(s, eps)) {
     StableManifoldAdversary a1(eps, s.position, s.unstableBasis());
     const auto held = simulate(single, a1, w, x0);

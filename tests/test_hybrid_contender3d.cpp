@@ -1,5 +1,5 @@
 // The hybrid and single-barrier contenders on a 3-D map (ContenderContext with map3d and
-// fields3d, map null) built by buildMapFields3d over FCL's ObstacleField3d: both apply, neither
+// fields3d, map null) built by buildMapFields over FCL's ObstacleField3d: both apply, neither
 // mistakes the map for Example 5.1, the hybrid is the two-mode construction with the map's
 // hysteresis, and the FCL fields give the closed-form fields' saddle.
 #include <gtest/gtest.h>
@@ -14,19 +14,19 @@
 namespace hb {
 namespace {
 
-EnvironmentSpec3d ballMap() {
-  EnvironmentSpec3d e;
+EnvironmentSpec ballMap() {
+  EnvironmentSpec e;
   e.name = "ex52_ball";
   e.file = "ex52_ball_3d.yaml";
   e.boundsLo = Eigen::Vector3d(-1, -1.5, -1.5);
   e.boundsHi = Eigen::Vector3d(4, 1.5, 1.5);
   e.target = Eigen::Vector3d(3, 0, 0);
-  ObstacleSpec3d ball;
+  SolidSpec ball;
   ball.name = "ball";
-  ball.kind = ObstacleKind3d::kSphere;
+  ball.kind = SolidKind::kSphere;
   ball.center = Eigen::Vector3d(1, 0, 0);
   ball.radius = 1.0 / (20.0 * std::sqrt(2.0));
-  e.obstacles = {ball};
+  e.solids = {ball};
   e.controller.barrierWidth = 1.0;
   e.controller.mu = 1.1;
   e.controller.lambda = 0.09;
@@ -34,12 +34,12 @@ EnvironmentSpec3d ballMap() {
 }
 
 struct Fixture3d {
-  EnvironmentSpec3d env = ballMap();
-  MapFields3d fields = buildMapFields3d(env);
+  EnvironmentSpec env = ballMap();
+  MapFields fields = buildMapFields(env);
   ContenderContext context() const {
     ContenderContext c;
-    c.map3d = &env;
-    c.fields3d = &fields;
+    c.map = &env;
+    c.fields = &fields;
     return c;
   }
 };
@@ -88,13 +88,13 @@ TEST(SingleBarrierContender3d, AppliesAndDescendsTheBarrier) {
   EXPECT_NEAR(u.norm(), 1.0, 1e-9);
 }
 
-TEST(MapFields3d, FclFieldsGiveTheClosedFormSaddleAndAValidConstruction) {
+TEST(MapFields, FclFieldsGiveTheClosedFormSaddleAndAValidConstruction) {
   const Fixture3d& f = fixture();
-  const MapFields3d closed = buildMapFields3dWith(f.env, test::makeShapeField);
-  ASSERT_EQ(f.fields.singleBarrierCritical.size(), closed.singleBarrierCritical.size());
-  for (std::size_t i = 0; i < closed.singleBarrierCritical.size(); ++i)
+  const MapFields closed = buildMapFields3dWith(f.env, test::makeShapeField);
+  ASSERT_EQ(f.fields.singleBarrierCriticalNd.size(), closed.singleBarrierCriticalNd.size());
+  for (std::size_t i = 0; i < closed.singleBarrierCriticalNd.size(); ++i)
     EXPECT_LT(
-        (f.fields.singleBarrierCritical[i].position - closed.singleBarrierCritical[i].position)
+        (f.fields.singleBarrierCriticalNd[i].position - closed.singleBarrierCriticalNd[i].position)
             .norm(),
         1e-6);
   ASSERT_EQ(f.fields.walls[0].size(), 1u);

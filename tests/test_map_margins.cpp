@@ -13,11 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "contenders/trap_search.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/env_report.hpp"
-#include "contenders/trap_search.hpp"
-#include "environments/environment_loader.hpp"
 
 namespace hb {
 namespace {

@@ -430,7 +430,7 @@ TEST(WorkspaceDiskExit, LeavingTheDiskByTheVehicleRadiusIsLeftWorkspace) {
 using namespace hb::test3d;
 
 TEST(NavigationFunctionIn3d, ZeroAtTheTargetOneOnEveryBoundary) {
-  const EnvironmentSpec3d e = ballMap(true);
+  const EnvironmentSpec e = ballMap(true);
   for (const double kappa : {2.0, 10.0, 100.0}) {
     const auto phi = makeNavigationFunctionPotential(e, kappa);
     EXPECT_EQ(phi->value(v3(3, 0, 0)), 0.0);
@@ -464,7 +464,7 @@ TEST(NavigationFunctionIn3d, ZeroAtTheTargetOneOnEveryBoundary) {
 }
 
 TEST(NavigationFunctionIn3d, GradientMatchesFiniteDifferencesAndShapeHasItsDirection) {
-  const EnvironmentSpec3d e = ballMap(true);
+  const EnvironmentSpec e = ballMap(true);
   const auto phi = makeNavigationFunctionPotential(e, 4.0);
   const NavigationFunctionShape psi(phi);
   std::mt19937 rng(5);
@@ -493,7 +493,7 @@ TEST(NavigationFunctionIn3d, GradientMatchesFiniteDifferencesAndShapeHasItsDirec
 
 TEST(NavigationFunctionIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
   for (const bool forest : {false, true}) {
-    const EnvironmentSpec3d e = ballMap(forest);
+    const EnvironmentSpec e = ballMap(forest);
     NavigationFunctionParameters p;
     p.kappa = 10.0;
     p.speed = 1.0;
@@ -508,19 +508,19 @@ TEST(NavigationFunctionIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpe
 }
 
 TEST(NavigationFunctionIn3d, RefusesWhatIsNotASphereWorld) {
-  EnvironmentSpec3d e = ballMap();
+  EnvironmentSpec e = ballMap();
   EXPECT_FALSE(navigationFunctionApplies(e));
-  ObstacleSpec3d box = sphere("crate", Eigen::Vector3d(-2, 0, 0), 0.3);
-  box.kind = ObstacleKind3d::kBox;
+  SolidSpec box = sphere("crate", Eigen::Vector3d(-2, 0, 0), 0.3);
+  box.kind = SolidKind::kBox;
   box.halfExtents = Eigen::Vector3d::Constant(0.3);
-  e.obstacles.push_back(box);
+  e.solids.push_back(box);
   ASSERT_TRUE(navigationFunctionApplies(e));
   EXPECT_NE(navigationFunctionApplies(e)->find("'crate' is not a sphere"), std::string::npos);
   e = ballMap();
-  e.obstacles.push_back(sphere("touching", Eigen::Vector3d(0, 1.5, 0), 0.4));
+  e.solids.push_back(sphere("touching", Eigen::Vector3d(0, 1.5, 0), 0.4));
   EXPECT_NE(navigationFunctionApplies(e)->find("overlap or touch"), std::string::npos);
   e = ballMap();
-  e.obstacles.push_back(sphere("rim", Eigen::Vector3d(0, 3.5, 0), 0.4));
+  e.solids.push_back(sphere("rim", Eigen::Vector3d(0, 3.5, 0), 0.4));
   EXPECT_NE(navigationFunctionApplies(e)->find("workspace ball"), std::string::npos);
   e = ballMap();
   e.target = Eigen::Vector3d(3.9, 3.9, 0);  // in the box, outside its inscribed ball

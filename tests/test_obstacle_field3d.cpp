@@ -31,28 +31,28 @@ Eigen::Quaterniond randomRotation(std::mt19937_64& rng) {
   return q.normalized();
 }
 
-ObstacleSpec3d sphere(Vec3 c, double r) {
-  ObstacleSpec3d s;
+SolidSpec sphere(Vec3 c, double r) {
+  SolidSpec s;
   s.name = "sphere";
-  s.kind = ObstacleKind3d::kSphere;
+  s.kind = SolidKind::kSphere;
   s.center = c;
   s.radius = r;
   return s;
 }
 
-ObstacleSpec3d box(Vec3 c, Vec3 half, Eigen::Quaterniond q) {
-  ObstacleSpec3d s;
+SolidSpec box(Vec3 c, Vec3 half, Eigen::Quaterniond q) {
+  SolidSpec s;
   s.name = "box";
-  s.kind = ObstacleKind3d::kBox;
+  s.kind = SolidKind::kBox;
   s.center = c;
   s.halfExtents = half;
   s.rotation = q;
   return s;
 }
 
-ObstacleSpec3d rod(ObstacleKind3d kind, Vec3 c, double r, double length, Eigen::Quaterniond q) {
-  ObstacleSpec3d s;
-  s.name = kind == ObstacleKind3d::kCylinder ? "cylinder" : "capsule";
+SolidSpec rod(SolidKind kind, Vec3 c, double r, double length, Eigen::Quaterniond q) {
+  SolidSpec s;
+  s.name = kind == SolidKind::kCylinder ? "cylinder" : "capsule";
   s.kind = kind;
   s.center = c;
   s.radius = r;
@@ -62,36 +62,36 @@ ObstacleSpec3d rod(ObstacleKind3d kind, Vec3 c, double r, double length, Eigen::
 }
 
 // Independent signed distance functions (the usual SDF formulas), world frame.
-double closedForm(const ObstacleSpec3d& s, const Vec3& x) {
+double closedForm(const SolidSpec& s, const Vec3& x) {
   const Vec3 l = s.rotation.normalized().conjugate() * (x - s.center);
   switch (s.kind) {
-    case ObstacleKind3d::kSphere:
+    case SolidKind::kSphere:
       return l.norm() - s.radius;
-    case ObstacleKind3d::kBox: {
+    case SolidKind::kBox: {
       const Vec3 q = l.cwiseAbs() - s.halfExtents;
       return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     }
-    case ObstacleKind3d::kCylinder: {
+    case SolidKind::kCylinder: {
       const Eigen::Vector2d d(l.head<2>().norm() - s.radius, std::abs(l.z()) - 0.5 * s.length);
       return std::min(d.maxCoeff(), 0.0) + d.cwiseMax(0.0).norm();
     }
-    case ObstacleKind3d::kCapsule: {
+    case SolidKind::kCapsule: {
       const double h = 0.5 * s.length;
       return (l - Vec3(0, 0, std::clamp(l.z(), -h, h))).norm() - s.radius;
     }
-    case ObstacleKind3d::kMesh:
+    case SolidKind::kMesh:
       break;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-double closedForm(const std::vector<ObstacleSpec3d>& obstacles, const Vec3& x) {
+double closedForm(const std::vector<SolidSpec>& obstacles, const Vec3& x) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& s : obstacles) best = std::min(best, closedForm(s, x));
   return best;
 }
 
-Vec3 finiteDifference(const std::vector<ObstacleSpec3d>& obstacles, const Vec3& x) {
+Vec3 finiteDifference(const std::vector<SolidSpec>& obstacles, const Vec3& x) {
   const double h = 1e-6;
   Vec3 g;
   for (int i = 0; i < 3; ++i) {
@@ -104,7 +104,7 @@ Vec3 finiteDifference(const std::vector<ObstacleSpec3d>& obstacles, const Vec3& 
 
 // A point where the closed form is smooth (its gradient a unit vector, the same on both sides),
 // so that the gradient can be checked there.
-bool smoothAt(const std::vector<ObstacleSpec3d>& obstacles, const Vec3& x) {
+bool smoothAt(const std::vector<SolidSpec>& obstacles, const Vec3& x) {
   const Vec3 g = finiteDifference(obstacles, x);
   const Vec3 g2 = finiteDifference(obstacles, x + 1e-4 * Vec3(0.3, -0.5, 0.7));
   return std::abs(g.norm() - 1.0) < 1e-6 && (g - g2).norm() < 1e-3;
@@ -117,15 +117,15 @@ struct Errors {
 
 // Checks one answer against the closed form: distance, nearest point (at |sd| from x and on the
 // obstacle's boundary) and, where the closed form is smooth, the gradient.
-void check(const ObstacleField3d& field, const std::vector<ObstacleSpec3d>& obstacles,
-           const Vec3& x, Errors& err) {
+void check(const ObstacleField3d& field, const std::vector<SolidSpec>& obstacles, const Vec3& x,
+           Errors& err) {
   const Clearance c = field.clearance(x);
   const double r = field.vehicleRadius();
   const double expected = closedForm(obstacles, x) - r;
   err.distance = std::max(err.distance, std::abs(c.distance - expected));
   ASSERT_NEAR(c.distance, expected, kTol) << x.transpose();
   ASSERT_GE(c.obstacle, 0);
-  const ObstacleSpec3d& o = obstacles[static_cast<std::size_t>(c.obstacle)];
+  const SolidSpec& o = obstacles[static_cast<std::size_t>(c.obstacle)];
   const double onBoundary = std::abs(closedForm(o, c.nearest));
   const double gap = std::abs((x - c.nearest).norm() - std::abs(c.distance + r));
   err.nearest = std::max({err.nearest, onBoundary, gap});
@@ -147,10 +147,10 @@ void report(const char* what, const Errors& e) {
 
 // A random point on the boundary of s with its outward normal (from the closed form's gradient),
 // found by projecting a random point along the closed form's gradient.
-bool boundaryPoint(const ObstacleSpec3d& s, std::mt19937_64& rng, Vec3& p, Vec3& n) {
+bool boundaryPoint(const SolidSpec& s, std::mt19937_64& rng, Vec3& p, Vec3& n) {
   std::normal_distribution<double> g(0.0, 1.0);
   Vec3 x = s.center + Vec3(g(rng), g(rng), g(rng)) * 1.5;
-  const std::vector<ObstacleSpec3d> one{s};
+  const std::vector<SolidSpec> one{s};
   for (int i = 0; i < 6; ++i) {
     const Vec3 grad = finiteDifference(one, x);
     if (std::abs(grad.norm() - 1.0) > 1e-6) return false;
@@ -162,20 +162,20 @@ bool boundaryPoint(const ObstacleSpec3d& s, std::mt19937_64& rng, Vec3& p, Vec3&
   return true;
 }
 
-std::vector<ObstacleSpec3d> shapesOfEveryKind(std::mt19937_64& rng) {
+std::vector<SolidSpec> shapesOfEveryKind(std::mt19937_64& rng) {
   return {
       sphere(Vec3(0.3, -0.2, 0.1), 1.2),
       box(Vec3(0.1, 0.2, -0.3), Vec3(0.5, 1.0, 0.25), randomRotation(rng)),
-      rod(ObstacleKind3d::kCylinder, Vec3(-0.2, 0.4, 0.0), 0.6, 1.4, randomRotation(rng)),
-      rod(ObstacleKind3d::kCapsule, Vec3(0.5, 0.0, 0.2), 0.4, 1.0, randomRotation(rng)),
+      rod(SolidKind::kCylinder, Vec3(-0.2, 0.4, 0.0), 0.6, 1.4, randomRotation(rng)),
+      rod(SolidKind::kCapsule, Vec3(0.5, 0.0, 0.2), 0.4, 1.0, randomRotation(rng)),
   };
 }
 
 TEST(ObstacleField3d, EachPrimitiveMatchesClosedFormAtRandomPoints) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-1.8, 1.8);
-  for (const ObstacleSpec3d& s : shapesOfEveryKind(rng)) {
-    const std::vector<ObstacleSpec3d> one{s};
+  for (const SolidSpec& s : shapesOfEveryKind(rng)) {
+    const std::vector<SolidSpec> one{s};
     const ObstacleField3d field(one, 0.0);
     Errors err;
     int inside = 0;
@@ -193,8 +193,8 @@ TEST(ObstacleField3d, EachPrimitiveMatchesClosedFormAtRandomPoints) {
 TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
   std::mt19937_64 rng(7);
   const double offsets[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.3, 1.0};
-  for (const ObstacleSpec3d& s : shapesOfEveryKind(rng)) {
-    const std::vector<ObstacleSpec3d> one{s};
+  for (const SolidSpec& s : shapesOfEveryKind(rng)) {
+    const std::vector<SolidSpec> one{s};
     const ObstacleField3d field(one, 0.0);
     Errors err;
     int points = 0;
@@ -219,7 +219,7 @@ TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
 }
 
 TEST(ObstacleField3d, InsideGradientPointsOut) {
-  const std::vector<ObstacleSpec3d> one{sphere(Vec3(1, 2, 3), 1.0)};
+  const std::vector<SolidSpec> one{sphere(Vec3(1, 2, 3), 1.0)};
   const ObstacleField3d field(one, 0.0);
   const Clearance c = field.clearance(Vec3(1, 2, 3.5));
   EXPECT_NEAR(c.distance, -0.5, 1e-15);
@@ -230,9 +230,9 @@ TEST(ObstacleField3d, InsideGradientPointsOut) {
   EXPECT_NEAR(field.clearance(Vec3(1, 2, 3)).distance, -1.0, 1e-15);
 }
 
-std::vector<ObstacleSpec3d> forest(std::mt19937_64& rng, int n) {
+std::vector<SolidSpec> forest(std::mt19937_64& rng, int n) {
   std::uniform_real_distribution<double> pos(-10.0, 10.0), size(0.2, 1.5);
-  std::vector<ObstacleSpec3d> obstacles;
+  std::vector<SolidSpec> obstacles;
   for (int i = 0; i < n; ++i) {
     const Vec3 c(pos(rng), pos(rng), pos(rng));
     switch (i % 4) {
@@ -244,11 +244,11 @@ std::vector<ObstacleSpec3d> forest(std::mt19937_64& rng, int n) {
         break;
       case 2:
         obstacles.push_back(
-            rod(ObstacleKind3d::kCylinder, c, size(rng), 2 * size(rng), randomRotation(rng)));
+            rod(SolidKind::kCylinder, c, size(rng), 2 * size(rng), randomRotation(rng)));
         break;
       default:
         obstacles.push_back(
-            rod(ObstacleKind3d::kCapsule, c, size(rng), 2 * size(rng), randomRotation(rng)));
+            rod(SolidKind::kCapsule, c, size(rng), 2 * size(rng), randomRotation(rng)));
     }
   }
   return obstacles;
@@ -256,7 +256,7 @@ std::vector<ObstacleSpec3d> forest(std::mt19937_64& rng, int n) {
 
 TEST(ObstacleField3d, BroadphaseEqualsBruteForceAndClosedFormOverManyObstacles) {
   std::mt19937_64 rng(3);
-  const std::vector<ObstacleSpec3d> obstacles = forest(rng, 60);  // overlapping ones included
+  const std::vector<SolidSpec> obstacles = forest(rng, 60);  // overlapping ones included
   for (const double r : {0.0, 0.35}) {
     const ObstacleField3d field(obstacles, r);
     ASSERT_EQ(field.size(), 60);
@@ -284,11 +284,11 @@ bool evenIndex(int index, const void*) {
 // traversal) against brute force over the obstacles each one ranks.
 TEST(ObstacleField3d, FilteredCutOffAndNormalisedQueriesMatchBruteForce) {
   std::mt19937_64 rng(5);
-  const std::vector<ObstacleSpec3d> obstacles = forest(rng, 40);
+  const std::vector<SolidSpec> obstacles = forest(rng, 40);
   const double r = 0.2;
   const ObstacleField3d field(obstacles, r);
   std::vector<ObstacleField3d> alone;
-  for (const ObstacleSpec3d& o : obstacles) alone.emplace_back(std::vector<ObstacleSpec3d>{o}, r);
+  for (const SolidSpec& o : obstacles) alone.emplace_back(std::vector<SolidSpec>{o}, r);
   std::vector<double> w;
   std::uniform_real_distribution<double> width(0.2, 2.0);
   for (std::size_t i = 0; i < obstacles.size(); ++i) w.push_back(width(rng));
@@ -345,7 +345,7 @@ TEST(ObstacleField3d, ConcurrentQueriesGiveTheSerialAnswers) {
 }
 
 TEST(ObstacleField3d, VehicleRadiusShiftsTheClearance) {
-  const std::vector<ObstacleSpec3d> one{
+  const std::vector<SolidSpec> one{
       box(Vec3::Zero(), Vec3(1, 1, 1), Eigen::Quaterniond::Identity())};
   const ObstacleField3d point(one, 0.0), ball(one, 0.25);
   EXPECT_DOUBLE_EQ(ball.vehicleRadius(), 0.25);
@@ -367,8 +367,8 @@ TEST(ObstacleField3d, EmptyFieldAndBadInput) {
   EXPECT_THROW(
       ObstacleField3d({box(Vec3::Zero(), Vec3(1, 0, 1), Eigen::Quaterniond::Identity())}, 0.0),
       std::invalid_argument);
-  ObstacleSpec3d mesh;
-  mesh.kind = ObstacleKind3d::kMesh;
+  SolidSpec mesh;
+  mesh.kind = SolidKind::kMesh;
   EXPECT_THROW(ObstacleField3d({mesh}, 0.0), std::invalid_argument);
 }
 

@@ -18,7 +18,6 @@
 
 #include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "planners/ompl_planner.hpp"
@@ -52,7 +51,7 @@ std::string mapPath(const std::string& name) {
 std::vector<std::string> shippedMaps() {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps"))
-    if (e.path().extension() == ".yaml" && mapDimension(e.path().string()) == 2)
+    if (e.path().extension() == ".yaml" && loadEnvironment(e.path().string()).dimension() == 2)
       out.push_back(e.path().string());  // 3-D maps: their own tests
   std::sort(out.begin(), out.end());
   return out;
@@ -438,7 +437,7 @@ PlannerSpec spec3d(const std::string& name) {
 }  // namespace
 
 TEST(PlannerPaths, ValidPathsAroundA3dBallSameSeedSamePath) {
-  const EnvironmentSpec3d e = ballMap(true);
+  const EnvironmentSpec e = ballMap(true);
   const PlanningContext ctx = makePlanningContext(e, field(e));
   ASSERT_EQ(ctx.dimension(), 3);
   EXPECT_FALSE(ctx.homotopy);
@@ -463,7 +462,7 @@ TEST(PlannerPaths, ValidPathsAroundA3dBallSameSeedSamePath) {
 }
 
 TEST(PlannerNoPlan, InvalidStartAndGoalIn3dAreNamed) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   const PlanningContext ctx = makePlanningContext(e, field(e));
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(0, 0, 1.0), 1).failure, "start_invalid");
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(5, 0, 0), 1).failure, "start_invalid");

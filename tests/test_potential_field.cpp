@@ -242,7 +242,7 @@ TEST(PotentialFieldParameters, ValidateNamesTheField) {
 using namespace hb::test3d;
 
 TEST(PotentialFieldIn3d, ValueAndGradientOfOneBall) {
-  const EnvironmentSpec3d e = ballMap();
+  const EnvironmentSpec e = ballMap();
   PotentialFieldParameters p;
   p.kAtt = 2.0;
   p.eta = 0.3;
@@ -270,7 +270,7 @@ TEST(PotentialFieldIn3d, ValueAndGradientOfOneBall) {
 
 TEST(PotentialFieldIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
   for (const bool forest : {false, true}) {
-    const EnvironmentSpec3d e = ballMap(forest);
+    const EnvironmentSpec e = ballMap(forest);
     const auto c =
         makePotentialField(vec3(e.target), pieces(e), field(e), PotentialFieldParameters{});
     for (const Vec& x0 : genericStarts()) {

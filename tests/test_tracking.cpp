@@ -9,9 +9,7 @@
 
 #include "bench/cli/problem_loader.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
-#include "experiment/env_problem3d.hpp"
 #include "experiment/trial.hpp"
 #include "planners/path_tracker.hpp"
 #include "tests/sphere_world3d.hpp"
@@ -124,7 +122,7 @@ TrialSpec trialFrom(const Vec& start, const std::string& noise, double eps, std:
 TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
   for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (e.path().extension() != ".yaml") continue;
-    if (mapDimension(e.path().string()) != 2) continue;  // 3-D maps: their own tests
+    if (loadEnvironment(e.path().string()).dimension() != 2) continue;  // 3-D maps: their own tests
     const MapProblem m = plannerProblem(e.path().string(), "RRTConnect", budget(5000));
     for (const NamedStart& s : m.env.starts) {
       const TrialSpec t = trialFrom(vec2(s.position.x(), s.position.y()), "zero", 0.0, 1);
@@ -201,14 +199,14 @@ TEST(PathTracker, CarrotAndJumpSetOnASpatialPath) {
 }
 
 TEST(PlanAndTrack, ReachesTheTargetAroundA3dBall) {
-  const EnvironmentSpec3d e = hb::test3d::ballMap(true);
-  MapFields3d fields;
+  const EnvironmentSpec e = hb::test3d::ballMap(true);
+  MapFields fields;
   fields.obstacles = hb::test3d::field(e);
   ControllerSpec cs;
   cs.kind = "ompl:RRTConnect";
   cs.params.set("plan_iterations", 3000);
   cs.params.set("plan_time", 30);
-  const Problem p = makeMap3dProblem(e, fields, cs, VehicleSpec::singleIntegrator(0.8));
+  const Problem p = makeMapProblem(e, fields, cs, VehicleSpec::singleIntegrator(0.8));
   ASSERT_TRUE(p.planning);
   EXPECT_EQ(p.planning->dimension(), 3);
   for (const Vec& x0 : hb::test3d::genericStarts()) {

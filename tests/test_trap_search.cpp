@@ -13,7 +13,6 @@
 
 #include "cli_run.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
 #include "tests/sanitizer_build.hpp"
 
@@ -80,7 +79,8 @@ TEST(TrapSearch, EveryShippedMapPasses) {
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
     if (entry.path().extension() != ".yaml") continue;
-    if (mapDimension(entry.path().string()) != 2) continue;  // 3-D maps: their own tests
+    if (loadEnvironment(entry.path().string()).dimension() != 2)
+      continue;  // 3-D maps: their own tests
     ++maps;
     if (!testing::sweptHere(entry.path().stem().string(),
                             {"paper_ex52", "sphere_world", "forest20", "u_trap"}))

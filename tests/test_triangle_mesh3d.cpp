@@ -114,14 +114,14 @@ TEST(TriangleMesh3d, MeshObstacleMatchesTheBoxPrimitive) {
   classifyTriangleMesh(*mesh);
   ASSERT_TRUE(mesh->closed);
   const Eigen::Quaterniond q = Eigen::Quaterniond(0.9, 0.2, -0.3, 0.25).normalized();
-  ObstacleSpec3d m;
+  SolidSpec m;
   m.name = "mesh";
-  m.kind = ObstacleKind3d::kMesh;
+  m.kind = SolidKind::kMesh;
   m.center = Vec3(0.3, -0.1, 0.2);
   m.rotation = q;
   m.mesh = mesh;
-  ObstacleSpec3d b = m;
-  b.kind = ObstacleKind3d::kBox;
+  SolidSpec b = m;
+  b.kind = SolidKind::kBox;
   b.mesh = nullptr;
   b.halfExtents = h;
   const ObstacleField3d meshField({m}, 0.1), boxField({b}, 0.1);

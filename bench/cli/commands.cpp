@@ -1,7 +1,6 @@
 #include "bench/cli/commands.hpp"
 
 #include "bench/cli/map3d_commands.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_report.hpp"
 
 #include <algorithm>
@@ -108,11 +107,12 @@ Command addSimulate(CLI::App& app) {
     writeFileAtomically(dir / "arc.csv", arcCsv(r.sim.arc, *problem.plant));
     nlohmann::json s = summaryJson(name->empty() ? dir.filename().string() : *name,
                                    o->controller.kind, o->trial, r);
-    if (lp.env || lp.env3d)
+    if (lp.env)
       s["env"] = o->env;
     else
       s["example"] = o->example;
-    if (lp.env) s["barrier_width"] = lp.env->controller.barrierWidth.value_or(1.0);
+    if (lp.env && lp.env->dimension() == 2)
+      s["barrier_width"] = lp.env->controller.barrierWidth.value_or(1.0);
     // The contender's parameters as used (defaults and the map's values resolved).
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [k, v] : problem.parameters) params[k] = v;
@@ -293,7 +293,7 @@ Command addSets(CLI::App& app) {
     checkOutputFile(*out);
     o->controller.kind = "hybrid";
     const LoadedProblem lp = loadProblem(*cmd, *o);
-    if (lp.env3d)
+    if (lp.env && lp.env->dimension() == 3)
       throw UsageError(
           "--env: sets samples planar maps; for a 3-D map `check-env --json` "
           "reports V, V_1, V_2 on its section through the target and the saddle");
@@ -481,14 +481,6 @@ void printCritical(const char* label, const std::vector<CriticalPoint>& points) 
         c.unstableDirection.y());
 }
 
-int mapDimensionOrThrow(const std::string& path) {
-  try {
-    return mapDimension(path);
-  } catch (const EnvironmentError& e) {
-    throw UsageError(e.what());
-  }
-}
-
 EnvironmentSpec loadEnvOrThrow(const std::string& path) {
   try {
     return loadEnvironment(path);
@@ -549,11 +541,14 @@ Command addSaddles(CLI::App& app) {
                   "Vehicle speed bound (m/s) the contender is built for; default the map's");
   cmd->footer(contendersHelp());
   return [cmd, o, json, modes, contender] {
-    if (mapDimensionOrThrow(o->env) == 3) {
+    const EnvironmentSpec spec = loadEnvOrThrow(o->env);
+    if (spec.dimension() == 3) {
       if (!contender->empty() || *modes)
         throw UsageError(std::string(contender->empty() ? "--modes" : "--contender") +
                          ": 2-D maps only (this map is 3-D)");
-      return saddles3d(o->env, *json);
+      const MapFields fields = buildMapFields(spec);
+      inputsValidated();
+      return saddles3d(fields, *json);
     }
     if (!contender->empty()) {
       o->controller.kind = *contender;
@@ -574,7 +569,6 @@ Command addSaddles(CLI::App& app) {
                     p["in_jump_set"].get<bool>() ? "  (in the jump set: not a trap)" : "");
       return 0;
     }
-    const EnvironmentSpec spec = loadEnvOrThrow(o->env);
     const MapFields fields = buildMapFields(spec);
     inputsValidated();
     const auto single = criticalPoints(spec, fields);
@@ -676,9 +670,12 @@ Command addCheckEnv(CLI::App& app) {
   cmd->add_option("file", *file, "Environment file (YAML)")->required();
   cmd->add_flag("--json", *json, "Print the report as JSON (geometry, regions, critical points)");
   return [file, json] {
-    if (mapDimensionOrThrow(*file) == 3) return checkEnv3d(*file, *json);
     const EnvironmentSpec env = loadEnvOrThrow(*file);
     const MapFields fields = buildMapFields(env);
+    if (env.dimension() == 3) {  // its loader checked the free space
+      inputsValidated();
+      return checkEnv3d(env, fields, *json);
+    }
     checkFreeSpace(env, fields);
     inputsValidated();
     const HybridValidity h = checkHybridConstruction(env, fields);

@@ -8,28 +8,15 @@
 #include "bench/cli/commands.hpp"
 #include "contenders/contender_registry.hpp"
 #include "contenders/hybrid_construction3d.hpp"
-#include "core/errors.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_report3d.hpp"
 
 namespace hb {
 namespace {
 
 struct Loaded3d {
-  EnvironmentSpec3d env;
-  MapFields3d fields;
+  const EnvironmentSpec& env;
+  const MapFields& fields;
 };
-
-Loaded3d load3d(const std::string& file) {
-  try {
-    Loaded3d l;
-    l.env = loadEnvironment3d(file);
-    l.fields = buildMapFields3d(l.env);
-    return l;
-  } catch (const FileError& e) {
-    throw UsageError(e.what());
-  }
-}
 
 void printCritical3d(const char* label, const std::vector<CriticalPointNd>& points) {
   std::printf("%s: %zu critical point(s)\n", label, points.size());
@@ -50,8 +37,8 @@ void printCritical3d(const char* label, const std::vector<CriticalPointNd>& poin
 // Whether each registered contender applies to the map ("" = it does, else the reason).
 std::vector<std::pair<std::string, std::string>> applicability3d(const Loaded3d& l) {
   ContenderContext ctx;
-  ctx.map3d = &l.env;
-  ctx.fields3d = &l.fields;
+  ctx.map = &l.env;
+  ctx.fields = &l.fields;
   ctx.vehicle = l.env.vehicle;
   ctx.targets = {Vec(l.env.target)};
   std::vector<std::pair<std::string, std::string>> out;
@@ -61,36 +48,34 @@ std::vector<std::pair<std::string, std::string>> applicability3d(const Loaded3d&
 }
 
 void printReport3d(const Loaded3d& l) {
-  const EnvironmentSpec3d& e = l.env;
+  const EnvironmentSpec& e = l.env;
   std::printf("%s (%s), 3-D\n", e.name.c_str(), e.file.c_str());
   std::printf(
       "  workspace [%g, %g] x [%g, %g] x [%g, %g], target (%g, %g, %g), vehicle radius %g, "
       "barrier width %g\n",
-      e.boundsLo.x(), e.boundsHi.x(), e.boundsLo.y(), e.boundsHi.y(), e.boundsLo.z(),
-      e.boundsHi.z(), e.target.x(), e.target.y(), e.target.z(), e.vehicleRadius,
-      l.fields.barrier.width());
-  std::printf("  obstacles: %zu\n", e.obstacles.size());
-  for (const ObstacleSpec3d& o : e.obstacles)
+      e.boundsLo[0], e.boundsHi[0], e.boundsLo[1], e.boundsHi[1], e.boundsLo[2], e.boundsHi[2],
+      e.target[0], e.target[1], e.target[2], e.vehicleRadius, l.fields.barrier.width());
+  std::printf("  obstacles: %zu\n", e.solids.size());
+  for (const SolidSpec& o : e.solids)
     std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
   std::printf("  free space: target clearance %.4g\n",
               l.fields.obstacles->clearance(e.target).distance);
-  for (const NamedStart3d& s : e.starts)
-    std::printf("    start %-10s (%g, %g, %g) clearance %.4g\n", s.name.c_str(), s.position.x(),
-                s.position.y(), s.position.z(), l.fields.obstacles->clearance(s.position).distance);
-  printCritical3d("  single-barrier V", l.fields.singleBarrierCritical);
+  for (const NamedStart& s : e.starts)
+    std::printf("    start %-10s (%g, %g, %g) clearance %.4g\n", s.name.c_str(), s.position[0],
+                s.position[1], s.position[2], l.fields.obstacles->clearance(s.position).distance);
+  printCritical3d("  single-barrier V", l.fields.singleBarrierCriticalNd);
   std::printf("  regions: %zu blocking wall pair(s), one per saddle of V\n",
               l.fields.walls[0].size());
 }
 
 }  // namespace
 
-int checkEnv3d(const std::string& file, bool json) {
-  const Loaded3d l = load3d(file);
-  inputsValidated();
+int checkEnv3d(const EnvironmentSpec& env, const MapFields& fields, bool json) {
+  const Loaded3d l{env, fields};
   const HybridValidity3d h = checkHybridConstruction3d(l.env, l.fields);
   const auto applies = applicability3d(l);
   if (json) {
-    nlohmann::json j = envJson3d(l.env, l.fields, mapHysteresis3d(l.env, HysteresisParameters{}));
+    nlohmann::json j = envJson3d(l.env, l.fields, mapHysteresis(l.env, HysteresisParameters{}));
     j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};
     for (int q = 0; q < 2; ++q) {
       nlohmann::json m = nlohmann::json::array();
@@ -116,17 +101,15 @@ int checkEnv3d(const std::string& file, bool json) {
   return h.valid ? 0 : 3;
 }
 
-int saddles3d(const std::string& file, bool json) {
-  const Loaded3d l = load3d(file);
-  inputsValidated();
+int saddles3d(const MapFields& fields, bool json) {
   if (json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const CriticalPointNd& c : l.fields.singleBarrierCritical)
+    for (const CriticalPointNd& c : fields.singleBarrierCriticalNd)
       out.push_back(criticalJson3d(c));
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  printCritical3d("single-barrier V", l.fields.singleBarrierCritical);
+  printCritical3d("single-barrier V", fields.singleBarrierCriticalNd);
   return 0;
 }
 

@@ -4,15 +4,16 @@
 // apply) as text or as the JSON of experiment/env_report3d.hpp.
 #pragma once
 
-#include <string>
+#include "contenders/map_fields.hpp"
+#include "environments/environment_spec.hpp"
 
 namespace hb {
 
-// `check-env FILE` on a 3-D map: exit 0, or 3 when the two-region hybrid construction refuses it
-// (as for 2-D maps).
-int checkEnv3d(const std::string& file, bool json);
+// `check-env FILE` on a 3-D map (loaded, with its fields): exit 0, or 3 when the two-region
+// hybrid construction refuses it (as for 2-D maps).
+int checkEnv3d(const EnvironmentSpec& env, const MapFields& fields, bool json);
 
 // `saddles --env FILE` on a 3-D map.
-int saddles3d(const std::string& file, bool json);
+int saddles3d(const MapFields& fields, bool json);
 
 }  // namespace hb

@@ -4,9 +4,7 @@
 
 #include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "experiment/env_problem.hpp"
-#include "experiment/env_problem3d.hpp"
 
 namespace hb {
 
@@ -20,19 +18,12 @@ LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o) {
       return lp;
     }
     try {
-      if (mapDimension(o.env) == 3) {
-        lp.env3d = loadEnvironment3d(o.env);
-        const MapFields3d fields3d = buildMapFields3d(*lp.env3d);
-        lp.problem = makeMap3dProblem(*lp.env3d, fields3d, o.controller,
-                                      resolveVehicle(cmd, o, lp.env3d->vehicle));
-        return lp;
-      }
       lp.env = loadEnvironment(o.env);
     } catch (const EnvironmentError& e) {
       throw UsageError(e.what());
     }
     MapFields fields = buildMapFields(*lp.env);
-    checkFreeSpace(*lp.env, fields);
+    if (lp.env->dimension() == 2) checkFreeSpace(*lp.env, fields);  // 3-D: by its loader
     const std::optional<VehicleSpec> vehicle = resolveVehicle(cmd, o, lp.env->vehicle);
     // A look-ahead realiser's contender sees the map with inflated obstacles.
     const EnvironmentSpec seen = contenderMap(*lp.env, vehicle.value_or(lp.env->vehicle));
@@ -49,16 +40,9 @@ Vec resolveStart(const LoadedProblem& lp, const std::string& text) {
   if (!text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' ||
                         text[0] == '.' || text[0] == '+'))
     return parseVector("--start", text);
-  if (lp.env3d)
-    for (const NamedStart3d& s : lp.env3d->starts)
-      if (s.name == text) return Vec(s.position);
   if (lp.env)
     for (const NamedStart& s : lp.env->starts)
-      if (s.name == text) {
-        Vec v(2);
-        v << s.position.x(), s.position.y();
-        return lp.problem.startState(v);
-      }
+      if (s.name == text) return lp.problem.startState(s.position);
   for (const NamedPoint& s : saddleStarts(lp.problem))
     if (s.name == text) return lp.problem.startState(s.x);
   throw UsageError("--start: '" + text + "' is neither the plant's state (" +

@@ -14,8 +14,7 @@ namespace hb {
 
 struct LoadedProblem {
   Problem problem;
-  std::optional<EnvironmentSpec> env;
-  std::optional<EnvironmentSpec3d> env3d;  // a `dimension: 3` map: then env is empty
+  std::optional<EnvironmentSpec> env;  // the map, of either dimension; empty for an example
 };
 
 LoadedProblem loadProblem(const CLI::App& cmd, CommonOptions& o);

@@ -6,19 +6,19 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/micro/bench_trial_spec.hpp"
-#include "contenders/map_fields3d.hpp"
+#include "contenders/map_fields.hpp"
 #include "core/rng.hpp"
-#include "environments/environment_loader3d.hpp"
+#include "environments/environment_loader.hpp"
 #include "environments/obstacle_field3d.hpp"
-#include "experiment/env_problem3d.hpp"
+#include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 
 namespace hb {
 namespace {
 
 struct Forest3d {
-  EnvironmentSpec3d env;
-  MapFields3d fields;
+  EnvironmentSpec env;
+  MapFields fields;
   Problem single, hybrid;
 };
 
@@ -26,13 +26,13 @@ const Forest3d& forest() {
   static const Forest3d f = [] {
     Forest3d out;
     out.env =
-        loadEnvironment3d(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_forest_3d.yaml");
-    out.fields = buildMapFields3d(out.env);
+        loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_forest_3d.yaml");
+    out.fields = buildMapFields(out.env);
     ControllerSpec s;
     s.kind = "single-barrier";
-    out.single = makeMap3dProblem(out.env, out.fields, s);
+    out.single = makeMapProblem(out.env, out.fields, s);
     s.kind = "hybrid";
-    out.hybrid = makeMap3dProblem(out.env, out.fields, s);
+    out.hybrid = makeMapProblem(out.env, out.fields, s);
     return out;
   }();
   return f;

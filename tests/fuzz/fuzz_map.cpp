@@ -17,7 +17,6 @@
 
 #include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/environment_loader3d.hpp"
 #include "environments/obstacle_field3d.hpp"
 #include "experiment/env_problem.hpp"
 #include "tests/fuzz/fuzz_seeds.hpp"
@@ -35,31 +34,24 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
-// A `dimension: 3` map (issue 12): the 3-D loader with its validation (shapes, rotations, mesh
+// A `dimension: 3` map: the loader's 3-D validation (shapes, rotations, mesh
 // files, which do not exist in the sandbox and are refused) and the FCL field at the target and
 // the starts. The 3-D critical-point search is left out: seconds per map, not milliseconds.
-bool fuzz3d(const std::string& text) {
-  if (text.find("dimension") == std::string::npos) return false;
-  try {
-    const hb::EnvironmentSpec3d env = hb::parseEnvironment3d(text, "fuzz.yaml");
-    const hb::ObstacleField3d field(env.obstacles, env.vehicleRadius);
-    double d = field.clearance(env.target).distance;
-    for (const hb::NamedStart3d& s : env.starts)
-      d = std::min(d, field.clearance(s.position).distance);
-    if (verbose)
-      std::fprintf(stderr, "fuzz_map: 3-D %s: least clearance %g\n", env.name.c_str(), d);
-    return true;
-  } catch (const hb::FileError&) {
-  } catch (const hb::UsageError&) {
-  }
-  return false;
+static void fuzz3d(const hb::EnvironmentSpec& env) {
+  const hb::ObstacleField3d field(env.solids, env.vehicleRadius);
+  double d = field.clearance(env.target).distance;
+  for (const hb::NamedStart& s : env.starts) d = std::min(d, field.clearance(s.position).distance);
+  if (verbose) std::fprintf(stderr, "fuzz_map: 3-D %s: least clearance %g\n", env.name.c_str(), d);
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (fuzz3d(text)) return 0;
   try {
     const hb::EnvironmentSpec env = hb::parseEnvironment(text, "fuzz.yaml");
+    if (env.dimension() == 3) {
+      fuzz3d(env);
+      return 0;
+    }
     const hb::MapFields fields = hb::buildMapFields(env);
     hb::checkFreeSpace(env, fields);
     const hb::HybridValidity h = hb::checkHybridConstruction(env, fields);

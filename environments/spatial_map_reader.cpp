@@ -1,7 +1,7 @@
-// 3-D environment files (see environment_loader3d.hpp for the format): the 2-D loader's reader
-// conventions (yaml_fields.hpp) with 3-D points, rotations, primitives and mesh files; the
-// start/target freedom check runs ObstacleField3d on what was read.
-#include "environments/environment_loader3d.hpp"
+// The reader of 3-D map files (environments/environment_loader.hpp gives the format): the planar
+// reader's conventions (map_reader.hpp) with 3-D points, rotations, the solid shape table and mesh
+// files; the start/target freedom check runs ObstacleField3d on what was read.
+#include "environments/spatial_map_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -42,47 +42,47 @@ bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
-class Reader3d : public MapReader {
+class SpatialReader : public MapReader {
  public:
-  Reader3d(std::string file, std::filesystem::path folder)
+  SpatialReader(std::string file, std::filesystem::path folder)
       : MapReader(std::move(file), 3), folder_(std::move(folder)) {}
 
-  EnvironmentSpec3d environment(const YAML::Node& root) const;
+  EnvironmentSpec environment(const YAML::Node& root) const;
 
  private:
   Vec3 position(const Field& f) const { return MapReader::position(f); }
-  void bounds(const Field& f, EnvironmentSpec3d& spec) const;
-  ObstacleSpec3d obstacle(const Field& f, const EnvironmentSpec3d& spec) const;
+  void bounds(const Field& f, EnvironmentSpec& spec) const;
+  SolidSpec obstacle(const Field& f, const EnvironmentSpec& spec) const;
   Eigen::Quaterniond rotation(const MapView& view) const;
-  void box(const MapView& view, const Field& f, ObstacleSpec3d& ob) const;
-  void mesh(const MapView& view, ObstacleSpec3d& ob) const;
-  NamedStart3d start(const Field& f, const EnvironmentSpec3d& spec) const;
-  void requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const;
-  void requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
+  void box(const MapView& view, const Field& f, SolidSpec& ob) const;
+  void mesh(const MapView& view, SolidSpec& ob) const;
+  NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
+  void requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec& spec) const;
+  void requireFree(const Field& f, const Vec3& p, const EnvironmentSpec& spec,
                    const ObstacleField3d& field, const std::string& what) const;
 
   std::filesystem::path folder_;
 };
 
-void Reader3d::bounds(const Field& f, EnvironmentSpec3d& spec) const {
+void SpatialReader::bounds(const Field& f, EnvironmentSpec& spec) const {
   Vec lo, hi;
   MapReader::bounds(f, lo, hi);
   spec.boundsLo = lo;
   spec.boundsHi = hi;
 }
 
-void Reader3d::requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec) const {
+void SpatialReader::requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec& spec) const {
   if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
     fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
                 formatPoint(spec.boundsHi));
   }
 }
 
-void Reader3d::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3d& spec,
+void SpatialReader::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec& spec,
                            const ObstacleField3d& field, const std::string& what) const {
   const Clearance c = field.clearance(p);
   if (c.distance > 0) return;
-  const ObstacleSpec3d& o = spec.obstacles[static_cast<std::size_t>(c.obstacle)];
+  const SolidSpec& o = spec.solids[static_cast<std::size_t>(c.obstacle)];
   fail(f, what + " " + formatPoint(p) + " is inside obstacle '" + o.name + "' (line " +
               std::to_string(o.line) + "; clearance " + formatValue(c.distance) +
               " with vehicle_radius " + formatValue(spec.vehicleRadius) + ")");
@@ -90,7 +90,7 @@ void Reader3d::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec3
 
 // `rotation: {axis, angle}` (radians) or `quaternion: [w, x, y, z]`, either normalised here;
 // identity when neither is given.
-Eigen::Quaterniond Reader3d::rotation(const MapView& view) const {
+Eigen::Quaterniond SpatialReader::rotation(const MapView& view) const {
   const Field* r = view.find("rotation");
   const Field* q = view.find("quaternion");
   if (r && q) fail(*q, "give rotation or quaternion, not both");
@@ -123,7 +123,7 @@ Eigen::Quaterniond Reader3d::rotation(const MapView& view) const {
   return Eigen::Quaterniond::Identity();
 }
 
-void Reader3d::box(const MapView& view, const Field& f, ObstacleSpec3d& ob) const {
+void SpatialReader::box(const MapView& view, const Field& f, SolidSpec& ob) const {
   const Field* full = view.find("size");
   const Field* half = view.find("half_extents");
   if (!full && !half) fail(f, "a box needs size or half_extents");
@@ -138,7 +138,7 @@ void Reader3d::box(const MapView& view, const Field& f, ObstacleSpec3d& ob) cons
   if (full) ob.halfExtents /= 2;
 }
 
-void Reader3d::mesh(const MapView& view, ObstacleSpec3d& ob) const {
+void SpatialReader::mesh(const MapView& view, SolidSpec& ob) const {
   const Field fileField = required(view, "file");
   const std::string name = text(fileField);
   if (name.empty()) fail(fileField, "must name a mesh file");
@@ -172,24 +172,24 @@ void Reader3d::mesh(const MapView& view, ObstacleSpec3d& ob) const {
   ob.mesh = std::make_shared<const TriangleMesh>(std::move(m));
 }
 
-ObstacleSpec3d Reader3d::obstacle(const Field& f, const EnvironmentSpec3d& spec) const {
+SolidSpec SpatialReader::obstacle(const Field& f, const EnvironmentSpec& spec) const {
   const MapView view = map(f);
-  ObstacleSpec3d ob;
+  SolidSpec ob;
   ob.line = f.line;
   const Field typeField = required(view, "type");
   const std::string type = text(typeField);
   if (type == "sphere") {
     checkKeys(view, kSphereKeys, " for a sphere");
-    ob.kind = ObstacleKind3d::kSphere;
+    ob.kind = SolidKind::kSphere;
   } else if (type == "box") {
     checkKeys(view, kBoxKeys, " for a box");
-    ob.kind = ObstacleKind3d::kBox;
+    ob.kind = SolidKind::kBox;
   } else if (type == "cylinder" || type == "capsule") {
     checkKeys(view, kRodKeys, " for a " + type);
-    ob.kind = type == "cylinder" ? ObstacleKind3d::kCylinder : ObstacleKind3d::kCapsule;
+    ob.kind = type == "cylinder" ? SolidKind::kCylinder : SolidKind::kCapsule;
   } else if (type == "mesh") {
     checkKeys(view, kMeshKeys, " for a mesh");
-    ob.kind = ObstacleKind3d::kMesh;
+    ob.kind = SolidKind::kMesh;
   } else if (type == "circle" || type == "polygon") {
     fail(typeField, "\"" + type +
                         "\" is a 2-D obstacle type: this map has dimension 3 (allowed: sphere, "
@@ -200,20 +200,20 @@ ObstacleSpec3d Reader3d::obstacle(const Field& f, const EnvironmentSpec3d& spec)
   }
   ob.name = name(required(view, "name"));
   ob.center = position(required(view, "center"));
-  if (ob.kind != ObstacleKind3d::kSphere) ob.rotation = rotation(view);
+  if (ob.kind != SolidKind::kSphere) ob.rotation = rotation(view);
   switch (ob.kind) {
-    case ObstacleKind3d::kSphere:
+    case SolidKind::kSphere:
       ob.radius = size(required(view, "radius"));
       break;
-    case ObstacleKind3d::kBox:
+    case SolidKind::kBox:
       box(view, f, ob);
       break;
-    case ObstacleKind3d::kCylinder:
-    case ObstacleKind3d::kCapsule:
+    case SolidKind::kCylinder:
+    case SolidKind::kCapsule:
       ob.radius = size(required(view, "radius"));
       ob.length = size(required(view, "length"));
       break;
-    case ObstacleKind3d::kMesh:
+    case SolidKind::kMesh:
       mesh(view, ob);
       break;
   }
@@ -225,10 +225,10 @@ ObstacleSpec3d Reader3d::obstacle(const Field& f, const EnvironmentSpec3d& spec)
   return ob;
 }
 
-NamedStart3d Reader3d::start(const Field& f, const EnvironmentSpec3d& spec) const {
+NamedStart SpatialReader::start(const Field& f, const EnvironmentSpec& spec) const {
   const MapView view = map(f);
   checkKeys(view, kStartKeys, "");
-  NamedStart3d s;
+  NamedStart s;
   s.line = f.line;
   s.name = name(required(view, "name"));
   const Field pos = required(view, "position");
@@ -237,11 +237,11 @@ NamedStart3d Reader3d::start(const Field& f, const EnvironmentSpec3d& spec) cons
   return s;
 }
 
-EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
+EnvironmentSpec SpatialReader::environment(const YAML::Node& root) const {
   const Field rootField{root, "", 1};
   const MapView view = map(rootField);
   checkKeys(view, kTopKeys, "");
-  EnvironmentSpec3d spec;
+  EnvironmentSpec spec;
   spec.name = name(required(view, "name"));
   if (const Field* d = view.find("description")) spec.description = text(*d);
   bounds(required(view, "bounds"), spec);
@@ -260,13 +260,13 @@ EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
   const std::vector<Field> obstacleFields = items("obstacles", lim::kMaxObstacles, "obstacles");
   std::size_t triangles = 0;
   for (const Field& item : obstacleFields) {
-    spec.obstacles.push_back(obstacle(item, spec));
-    if (spec.obstacles.back().mesh) triangles += spec.obstacles.back().mesh->triangles.size();
+    spec.solids.push_back(obstacle(item, spec));
+    if (spec.solids.back().mesh) triangles += spec.solids.back().mesh->triangles.size();
     if (triangles > 4 * kMaxMeshTriangles)
       fail(item, "the map's meshes have more than " + std::to_string(4 * kMaxMeshTriangles) +
                      " triangles in all");
   }
-  checkUniqueNames(spec.obstacles, obstacleFields, file());
+  checkUniqueNames(spec.solids, obstacleFields, file());
   const std::vector<Field> startFields = items("starts", lim::kMaxStarts, "starts");
   for (const Field& item : startFields) spec.starts.push_back(start(item, spec));
   checkUniqueNames(spec.starts, startFields, file());
@@ -275,7 +275,7 @@ EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
              kControllerKeys, spec.controller);
 
   // Freedom of the target and the starts, by the same field the contenders use.
-  const ObstacleField3d field(spec.obstacles, spec.vehicleRadius);
+  const ObstacleField3d field(spec.solids, spec.vehicleRadius);
   requireFree(targetField, spec.target, spec, field, "target");
   for (std::size_t i = 0; i < spec.starts.size(); ++i) {
     const Field pos{startFields[i].node["position"], startFields[i].path + ".position",
@@ -287,45 +287,9 @@ EnvironmentSpec3d Reader3d::environment(const YAML::Node& root) const {
 
 }  // namespace
 
-int mapDimensionOf(const YAML::Node& root, const std::string& fileName) {
-  if (!root.IsMap()) return 2;  // the 2-D loader gives the message
-  const YamlReader reader(fileName);
-  const MapView view = reader.map(Field{root, "", 1});
-  const Field* d = view.find("dimension");
-  if (!d) return 2;
-  const int n = reader.integer(*d);
-  if (n != 2 && n != 3) {
-    reader.fail(*d, "must be 2 or 3 (got " + std::to_string(n) + ")");
-  }
-  return n;
-}
-
-int mapDimension(const std::string& file) {
-  return mapDimensionOf(parseYaml(readTextFile(file), file), file);
-}
-
-EnvironmentSpec3d parseEnvironment3d(const std::string& yamlText, const std::string& fileName) {
-  const YAML::Node root = parseYaml(yamlText, fileName);
-  if (!root.IsMap()) {
-    throw FileError(fileName, 1, "(root)", "must be a map with keys " + joinKeys(kTopKeys));
-  }
-  if (mapDimensionOf(root, fileName) != 3) {
-    const int line = root["dimension"] ? lineOf(root["dimension"], 1) : 1;
-    throw FileError(fileName, line, "dimension",
-                    "a 3-D map needs `dimension: 3` (this map has dimension 2)");
-  }
-  try {
-    const std::filesystem::path folder = std::filesystem::path(fileName).parent_path();
-    EnvironmentSpec3d spec = Reader3d(fileName, folder).environment(root);
-    spec.file = fileName;
-    return spec;
-  } catch (const YAML::Exception& e) {
-    throw FileError(fileName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(yaml)", e.msg);
-  }
-}
-
-EnvironmentSpec3d loadEnvironment3d(const std::string& file) {
-  return parseEnvironment3d(readTextFile(file), file);
+EnvironmentSpec readSpatialMap(const YAML::Node& root, const std::string& fileName) {
+  const std::filesystem::path folder = std::filesystem::path(fileName).parent_path();
+  return SpatialReader(fileName, folder).environment(root);
 }
 
 }  // namespace hb
