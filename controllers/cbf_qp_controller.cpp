@@ -202,7 +202,7 @@ double CbfQpController::pruneMargin(int i, const Eigen::Matrix<double, N, 1>& y,
   return worst + alpha_ * lower - 1e-12 * (1.0 + un);
 }
 
-CbfQpStep CbfQpController::finish(CbfQpStep s, const Vec& y) const {
+void CbfQpController::finish(CbfQpStep& s, const Vec& y) const {
   if (s.outcome != CbfQpOutcome::kFiltered) {
     // Drive straight out of the obstacle of least clearance.
     Vec dir = Vec::Zero(y.size());
@@ -216,7 +216,6 @@ CbfQpStep CbfQpController::finish(CbfQpStep s, const Vec& y) const {
     s.activeCount = 0;
   }
   counts_[static_cast<std::size_t>(s.outcome)].fetch_add(1, std::memory_order_relaxed);
-  return s;
 }
 
 namespace {
@@ -268,7 +267,10 @@ CbfQpStep CbfQpController::stepIn(const Vec& yv) const {
   VecN u = nominal;
   s.u = nominal;
   const int n = obstacleCount();
-  if (n == 0) return finish(s, yv);
+  if (n == 0) {
+    finish(s, yv);
+    return s;
+  }
   // The nearest obstacle first, through the broadphase with a cutoff: if every clearance is at
   // least |u_nom| / alpha no constraint can bind (n . u_nom >= -|u_nom| >= -alpha h) and u_nom
   // is the answer; otherwise the nearest one's row is exact and starts the QP.
@@ -276,14 +278,19 @@ CbfQpStep CbfQpController::stepIn(const Vec& yv) const {
     const double cutoff = nominal.norm() / alpha_;
     const Clearance q0 = nearest_->clearanceBelow(yv, cutoff);
     ++s.queried;
-    if (q0.obstacle < 0 || !(q0.distance < cutoff)) return finish(s, yv);
+    if (q0.obstacle < 0 || !(q0.distance < cutoff)) {
+      finish(s, yv);
+      return s;
+    }
     s.leastClearance = q0.distance;
     s.leastObstacle = q0.obstacle;
     const VecN g0 = fixed<N>(q0.gradient);
     rowObstacle[static_cast<std::size_t>(qp.addConstraint(g0, -alpha_ * q0.distance))] =
         q0.obstacle;
-    if (g0.dot(u) < -alpha_ * q0.distance && !solveInto<N>(qp, rowObstacle, s, u))
-      return s.outcome == CbfQpOutcome::kFiltered ? s : finish(s, yv);
+    if (g0.dot(u) < -alpha_ * q0.distance && !solveInto<N>(qp, rowObstacle, s, u)) {
+      if (s.outcome != CbfQpOutcome::kFiltered) finish(s, yv);
+      return s;
+    }
   }
   // Then one obstacle per round, the one the bounds leave least sure, re-solving when the
   // current minimiser violates its row: after the nearest constraint most obstacles that u_nom
@@ -305,7 +312,10 @@ CbfQpStep CbfQpController::stepIn(const Vec& yv) const {
     if (next < 0) break;
     if (qp.size() == kRows) {
       s.outcome = CbfQpOutcome::kOverCapacity;
-      return finish(s, yv);
+      {
+        finish(s, yv);
+        return s;
+      }
     }
     const Clearance q = pieces_[static_cast<std::size_t>(next)].field->clearance(yv);
     ++s.queried;
@@ -317,11 +327,14 @@ CbfQpStep CbfQpController::stepIn(const Vec& yv) const {
     rowObstacle[static_cast<std::size_t>(qp.addConstraint(g, -alpha_ * q.distance))] = next;
     // Still satisfied by the current minimiser: nothing to re-solve.
     if (g.dot(u) >= -alpha_ * q.distance) continue;
-    if (!solveInto<N>(qp, rowObstacle, s, u))
-      return s.outcome == CbfQpOutcome::kFiltered ? s : finish(s, yv);
+    if (!solveInto<N>(qp, rowObstacle, s, u)) {
+      if (s.outcome != CbfQpOutcome::kFiltered) finish(s, yv);
+      return s;
+    }
   }
   s.u = u;
-  return finish(s, yv);
+  finish(s, yv);
+  return s;
 }
 
 template <int N>
@@ -345,12 +358,14 @@ CbfQpStep CbfQpController::unprunedIn(const Vec& yv) const {
   if (r.status != QpStatus::kOptimal) {
     s.outcome =
         r.status == QpStatus::kInfeasible ? CbfQpOutcome::kInfeasible : CbfQpOutcome::kSolverLimit;
-    return finish(s, yv);
+    finish(s, yv);
+    return s;
   }
   s.u = r.u;
   s.activeCount = r.activeCount;
   for (int j = 0; j < r.activeCount; ++j) s.active[static_cast<std::size_t>(j)] = r.active[j];
-  return finish(s, yv);
+  finish(s, yv);
+  return s;
 }
 
 CbfQpStep CbfQpController::step(const Vec& y) const {

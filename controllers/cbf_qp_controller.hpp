@@ -145,7 +145,7 @@ class CbfQpController final : public Controller {
   template <int N>
   double pruneMargin(int i, const Eigen::Matrix<double, N, 1>& y,
                      const Eigen::Matrix<double, N, 1>& u, double un) const;
-  CbfQpStep finish(CbfQpStep s, const Vec& y) const;
+  void finish(CbfQpStep& s, const Vec& y) const;  // the fallback and the outcome count
 
   GainMatrix gain_;
   double alpha_, escapeSpeed_;

@@ -55,14 +55,22 @@ class Kernel {
     const double* s = path_.arcLength().data();  // read once: the search loop stays in registers
     const int last = static_cast<int>(path_.arcLength().size()) - 1;
     if (t >= s[last]) return point(static_cast<std::size_t>(last));
-    int lo = std::max(from, 0), hi = last;
+    int lo = std::max(from, 0);
     if (t <= s[lo]) return point(static_cast<std::size_t>(lo));
+    // Bisection to the largest lo with s[lo] <= t (s[last] > t), as TrackedPath::at. A branch,
+    // not a conditional move: with a branch the CPU runs ahead on its guess and loads the next
+    // probe early, which on a long path (the arc lengths out of L1) beats waiting for each compare
+    // (measured: BM_Tracker_Control/10000, 47 ns with the conditional moves GCC chose, 36 with
+    // the branch). The empty asm keeps the compiler from if-converting the branch.
+    int hi = last;
     while (hi - lo > 1) {
       const int mid = lo + (hi - lo) / 2;
-      if (s[mid] <= t)
+      if (s[mid] <= t) {
         lo = mid;
-      else
+        asm volatile("");
+      } else {
         hi = mid;
+      }
     }
     const double len = s[lo + 1] - s[lo];
     const auto i = static_cast<std::size_t>(lo);
