@@ -1,5 +1,5 @@
-// Test helpers for the 3-D baselines (tests/test_*3d*.cpp): a closed-form DistanceField of
-// spheres (the vehicle ball's clearance |x - c| - r - r_v, gradient (x - c)/|x - c|), the
+// Test helpers for the 3-D baselines (tests/test_*3d*.cpp): the closed-form DistanceField of a
+// sphere map (ShapeField3d: the vehicle ball's clearance |x - c| - r - r_v), the
 // ObstaclePiece list of a sphere map, a ball map, and a zero-noise closed-loop run on the
 // speed-bounded single integrator with goal, collision and leaving-the-bounds terminal sets.
 // Independent of FCL (environments/obstacle_field3d.hpp) so the controllers are tested against
@@ -19,35 +19,12 @@
 #include "core/terminal_set.hpp"
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec.hpp"
+#include "tests/sphere_field3d.hpp"
 
 namespace hb::test3d {
 
-class SphereField3d final : public DistanceField {
- public:
-  SphereField3d(std::vector<SolidSpec> spheres, double vehicleRadius)
-      : s_(std::move(spheres)), rv_(vehicleRadius) {}
-  int dimension() const override { return 3; }
-  Clearance clearance(const Vec& point) const override {
-    const Eigen::Vector3d x = point.head<3>();
-    Clearance c;
-    c.distance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < s_.size(); ++i) {
-      const Eigen::Vector3d d = x - s_[i].center;
-      const double n = d.norm(), h = n - s_[i].radius - rv_;
-      if (h < c.distance) {
-        c.distance = h;
-        c.gradient = n > 0 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::UnitX();
-        c.nearest = s_[i].center + s_[i].radius * c.gradient;
-        c.obstacle = static_cast<int>(i);
-      }
-    }
-    return c;
-  }
-
- private:
-  std::vector<SolidSpec> s_;
-  double rv_;
-};
+// The closed-form field of a sphere map (tests/sphere_field3d.hpp's ShapeField3d).
+using test::ShapeField3d;
 
 inline SolidSpec sphere(const char* name, Eigen::Vector3d c, double r) {
   SolidSpec o;
@@ -78,7 +55,7 @@ inline EnvironmentSpec ballMap(bool forest = false) {
 }
 
 inline std::shared_ptr<const DistanceField> field(const EnvironmentSpec& e) {
-  return std::make_shared<SphereField3d>(e.solids, e.vehicleRadius);
+  return std::make_shared<ShapeField3d>(e.solids, e.vehicleRadius);
 }
 
 inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec& e) {
@@ -86,7 +63,7 @@ inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec& e) {
   for (const SolidSpec& o : e.solids)
     out.push_back(
         obstaclePiece(o, e.vehicleRadius,
-                      std::make_shared<SphereField3d>(std::vector<SolidSpec>{o}, e.vehicleRadius)));
+                      std::make_shared<ShapeField3d>(std::vector<SolidSpec>{o}, e.vehicleRadius)));
   return out;
 }
 

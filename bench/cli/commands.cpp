@@ -1,6 +1,8 @@
 #include "bench/cli/commands.hpp"
 
+#include "bench/cli/contender_applicability.hpp"
 #include "bench/cli/map3d_commands.hpp"
+#include "bench/cli/map_summary_text.hpp"
 #include "experiment/env_report.hpp"
 
 #include <algorithm>
@@ -599,24 +601,7 @@ Command addSaddles(CLI::App& app) {
 namespace {
 
 void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const HybridValidity& h) {
-  std::printf("%s (%s)\n", env.name.c_str(), env.file.c_str());
-  std::printf(
-      "  workspace [%g, %g] x [%g, %g], target (%g, %g), vehicle radius %g, barrier width %g\n",
-      env.boundsLo.x(), env.boundsHi.x(), env.boundsLo.y(), env.boundsHi.y(), env.target.x(),
-      env.target.y(), env.vehicleRadius, f.barrier.width());
-  std::printf("  obstacles: %zu\n", env.obstacles.size());
-  for (const ObstacleSpec& o : env.obstacles)
-    std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
-  if (!f.widths.uniform()) {  // close obstacles (environments/README.md, "Close obstacles")
-    std::printf("  per-obstacle barrier widths, min(width, gap / 2):");
-    for (std::size_t i = 0; i < env.obstacles.size(); ++i)
-      std::printf(" %s %.4g", env.obstacles[i].name.c_str(), f.widths.obstacles[i]);
-    std::printf("\n");
-  }
-  std::printf("  free space: target clearance %.4g\n", f.obstacles->clearance(env.target).distance);
-  for (const NamedStart& s : env.starts)
-    std::printf("    start %-10s (%g, %g) clearance %.4g\n", s.name.c_str(), s.position.x(),
-                s.position.y(), f.obstacles->clearance(s.position).distance);
+  printMapSummary(env, f);
   printCritical("  single-barrier V", f.singleBarrierCritical);
   std::printf("  regions: %zu blocking blade pair(s), one per saddle of V\n", f.wedges[0].size());
   printCritical("  V_1", h.critical[0]);
@@ -629,35 +614,6 @@ void printEnvReport(const EnvironmentSpec& env, const MapFields& f, const Hybrid
   }
   // No margins for a construction refused before the trap search (see envJson).
   printTrapsAndMargins(h, h.valid || h.traps ? mapMargins(env, f) : std::vector<SiteMargins>{});
-}
-
-}  // namespace
-
-namespace {
-
-// Whether each registered contender applies to the map ("" = it does, else the reason); the
-// hybrid's from the construction check already made, the OMPL planners as one line.
-std::vector<std::pair<std::string, std::string>> contenderApplicability(const EnvironmentSpec& env,
-                                                                        const MapFields& fields,
-                                                                        const HybridValidity& h) {
-  ContenderContext ctx;
-  ctx.map = &env;
-  ctx.fields = &fields;
-  ctx.vehicle = env.vehicle;
-  std::vector<std::pair<std::string, std::string>> out;
-  bool planners = false;
-  for (const auto& t : ContenderRegistry::global().all()) {
-    if (t->family() == "ompl") {
-      if (planners) continue;
-      planners = true;
-      out.push_back({"ompl:<planner>", t->applies(ctx).value_or("")});
-    } else if (t->name() == "hybrid") {
-      out.push_back({"hybrid", h.valid ? "" : h.reasons.front()});
-    } else {
-      out.push_back({t->name(), t->applies(ctx).value_or("")});
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -679,7 +635,8 @@ Command addCheckEnv(CLI::App& app) {
     checkFreeSpace(env, fields);
     inputsValidated();
     const HybridValidity h = checkHybridConstruction(env, fields);
-    const auto applicability = contenderApplicability(env, fields, h);
+    const auto applicability =
+        contenderApplicability(env, fields, h.valid ? "" : h.reasons.front());
     if (*json) {
       nlohmann::json j = envJson(env, fields, h);
       for (const auto& [name, reason] : applicability)

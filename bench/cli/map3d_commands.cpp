@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "bench/cli/commands.hpp"
-#include "contenders/contender_registry.hpp"
+#include "bench/cli/contender_applicability.hpp"
+#include "bench/cli/map_summary_text.hpp"
 #include "contenders/hybrid_construction3d.hpp"
 #include "experiment/env_report3d.hpp"
 
@@ -34,35 +35,8 @@ void printCritical3d(const char* label, const std::vector<CriticalPointNd>& poin
   }
 }
 
-// Whether each registered contender applies to the map ("" = it does, else the reason).
-std::vector<std::pair<std::string, std::string>> applicability3d(const Loaded3d& l) {
-  ContenderContext ctx;
-  ctx.map = &l.env;
-  ctx.fields = &l.fields;
-  ctx.vehicle = l.env.vehicle;
-  ctx.targets = {Vec(l.env.target)};
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& t : ContenderRegistry::global().all())
-    out.push_back({t->name(), t->applies(ctx).value_or("")});
-  return out;
-}
-
 void printReport3d(const Loaded3d& l) {
-  const EnvironmentSpec& e = l.env;
-  std::printf("%s (%s), 3-D\n", e.name.c_str(), e.file.c_str());
-  std::printf(
-      "  workspace [%g, %g] x [%g, %g] x [%g, %g], target (%g, %g, %g), vehicle radius %g, "
-      "barrier width %g\n",
-      e.boundsLo[0], e.boundsHi[0], e.boundsLo[1], e.boundsHi[1], e.boundsLo[2], e.boundsHi[2],
-      e.target[0], e.target[1], e.target[2], e.vehicleRadius, l.fields.barrier.width());
-  std::printf("  obstacles: %zu\n", e.solids.size());
-  for (const SolidSpec& o : e.solids)
-    std::printf("    %-12s %-8s line %d\n", o.name.c_str(), kindName(o.kind), o.line);
-  std::printf("  free space: target clearance %.4g\n",
-              l.fields.obstacles->clearance(e.target).distance);
-  for (const NamedStart& s : e.starts)
-    std::printf("    start %-10s (%g, %g, %g) clearance %.4g\n", s.name.c_str(), s.position[0],
-                s.position[1], s.position[2], l.fields.obstacles->clearance(s.position).distance);
+  printMapSummary(l.env, l.fields);
   printCritical3d("  single-barrier V", l.fields.singleBarrierCriticalNd);
   std::printf("  regions: %zu blocking wall pair(s), one per saddle of V\n",
               l.fields.walls[0].size());
@@ -73,7 +47,7 @@ void printReport3d(const Loaded3d& l) {
 int checkEnv3d(const EnvironmentSpec& env, const MapFields& fields, bool json) {
   const Loaded3d l{env, fields};
   const HybridValidity3d h = checkHybridConstruction3d(l.env, l.fields);
-  const auto applies = applicability3d(l);
+  const auto applies = contenderApplicability(env, fields, h.valid ? "" : h.reasons.front());
   if (json) {
     nlohmann::json j = envJson3d(l.env, l.fields, mapHysteresis(l.env, HysteresisParameters{}));
     j["hybrid"] = {{"valid", h.valid}, {"reasons", h.reasons}};

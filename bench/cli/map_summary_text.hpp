@@ -1,0 +1,14 @@
+// printMapSummary: the first lines of check-env's text report, the same for a map of either
+// dimension: name and file, workspace box, target, vehicle radius, barrier width, the obstacles
+// of its shape table (with close obstacles' own barrier widths), and the clearance at the target
+// and at each named start. Coordinates in metres, as %g.
+#pragma once
+
+#include "contenders/map_fields.hpp"
+#include "environments/environment_spec.hpp"
+
+namespace hb {
+
+void printMapSummary(const EnvironmentSpec& env, const MapFields& fields);
+
+}  // namespace hb
