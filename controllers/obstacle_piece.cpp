@@ -64,13 +64,6 @@ void requireField(const std::shared_ptr<const DistanceField>& field, int n) {
 
 // The box test first: it needs no square root and is the tighter one for long boxes and
 // polygons; `lo - (rho + r_v)` is formed as the planar potential field always formed it.
-bool ObstaclePiece::fartherThan(const Vec& x, double rho) const {
-  const double grow = rho + vehicleRadius;
-  for (int i = 0; i < x.size(); ++i)
-    if (x[i] < lo[i] - grow || x[i] > hi[i] + grow) return true;
-  return (x - centre).norm() - radius - vehicleRadius > rho;
-}
-
 ObstaclePiece obstaclePiece(const ObstacleSpec& o, double vehicleRadius,
                             std::shared_ptr<const DistanceField> field) {
   requireField(field, 2);

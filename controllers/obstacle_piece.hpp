@@ -26,8 +26,15 @@ struct ObstaclePiece {
 
   int dimension() const { return static_cast<int>(centre.size()); }
   // True only where clearance(x) > rho for certain: x outside the box grown by rho + r_v, or
-  // |x - centre| - radius - r_v > rho. Where it is false the obstacle may be nearer.
-  bool fartherThan(const Vec& x, double rho) const;
+  // |x - centre| - radius - r_v > rho. Where it is false the obstacle may be nearer. Inline and
+  // of fixed size: the per-step kernels call it once per obstacle.
+  template <int N>
+  bool fartherThan(const Eigen::Matrix<double, N, 1>& x, double rho) const {
+    const double grow = rho + vehicleRadius;
+    for (int i = 0; i < N; ++i)
+      if (x[i] < lo[i] - grow || x[i] > hi[i] + grow) return true;
+    return (x - centre.head<N>()).norm() - radius - vehicleRadius > rho;
+  }
 };
 
 // The piece of one obstacle with the given field (which must answer for that obstacle alone,

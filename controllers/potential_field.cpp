@@ -55,11 +55,12 @@ PotentialField::PotentialField(const Vec& target, std::vector<ObstaclePiece> pie
 template <int N>
 double PotentialField::evaluateN(const Vec& x, Vec* grad) const {
   using P = Eigen::Matrix<double, N, 1>;
-  const P e = x.head<N>() - target_.head<N>();
+  const P xn = x.head<N>();
+  const P e = xn - target_.head<N>();
   double u = 0.5 * p_.kAtt * e.squaredNorm();
   P g = p_.kAtt * e;
   for (const ObstaclePiece& piece : pieces_) {
-    if (piece.fartherThan(x, p_.rho0)) continue;
+    if (piece.fartherThan<N>(xn, p_.rho0)) continue;
     const Clearance c = piece.field->clearance(x);
     if (!(c.distance > 0)) return kInf;
     if (c.distance > p_.rho0) continue;
