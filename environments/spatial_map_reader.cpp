@@ -71,7 +71,8 @@ void SpatialReader::bounds(const Field& f, EnvironmentSpec& spec) const {
   spec.boundsHi = hi;
 }
 
-void SpatialReader::requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec& spec) const {
+void SpatialReader::requireInBounds(const Field& f, const Vec3& p,
+                                    const EnvironmentSpec& spec) const {
   if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
     fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
                 formatPoint(spec.boundsHi));
@@ -79,7 +80,7 @@ void SpatialReader::requireInBounds(const Field& f, const Vec3& p, const Environ
 }
 
 void SpatialReader::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec& spec,
-                           const ObstacleField3d& field, const std::string& what) const {
+                                const ObstacleField3d& field, const std::string& what) const {
   const Clearance c = field.clearance(p);
   if (c.distance > 0) return;
   const SolidSpec& o = spec.solids[static_cast<std::size_t>(c.obstacle)];
