@@ -13,6 +13,7 @@ add_library(hb_analysis
   planar_newton.cpp
   robustness_margins.cpp
   segment_buckets.cpp
+  stable_manifold_curve.cpp
   success_rate.cpp
   tolerance_search.cpp
   zero_set_distance.cpp)

@@ -147,6 +147,7 @@ std::vector<Vector2d> multistartSeeds(const MultistartSearch& o) {
     const double y = rng.uniform(o.lo.y(), o.hi.y());
     out.emplace_back(x, y);
   }
+  out.insert(out.end(), o.extraSeeds.begin(), o.extraSeeds.end());
   return out;
 }
 

@@ -34,6 +34,9 @@ struct MultistartSearch {
   int randomSeeds = 200;        // uniform random seeds in the box
   double mergeDistance = 1e-5;  // accepted points closer than this are one point
   int maxIterations = 100;      // Newton / LM iterations per seed
+  // Further seeds, after the grid and the random ones: points where the caller expects a root
+  // (another field's critical points nearby, say).
+  std::vector<Eigen::Vector2d> extraSeeds;
 };
 
 // Where a run ended: x with F and dF/dx there. Not yet accepted: the caller decides.

@@ -31,6 +31,17 @@ std::string toString(ToleranceStatus s) {
   return "?";
 }
 
+int bisectionStepsNeeded(const std::vector<double>& grid, double resolution) {
+  int steps = 0;
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    int k = 0;
+    // Halve as midpoint() does; the printable rounding of a probe moves it by 1e-10 relative.
+    for (double w = grid[i] - grid[i - 1]; w > resolution && k < 1100; w *= 0.5) ++k;
+    steps = std::max(steps, k);
+  }
+  return steps;
+}
+
 ToleranceSearch::ToleranceSearch(std::vector<double> grid, double resolution, int maxSteps,
                                  int probeDigits)
     : grid_(std::move(grid)),
@@ -111,6 +122,9 @@ void ToleranceSearch::startBisection() {
   }
   const auto f = static_cast<std::size_t>(fail - gridResult_.begin());
   est_.gridFail = est_.epsFail = grid_[f];
+  const auto again = std::find(fail, gridResult_.end(), 1);
+  if (again != gridResult_.end())
+    est_.gridRecovery = grid_[static_cast<std::size_t>(again - gridResult_.begin())];
   if (f == 0) {
     est_.status = ToleranceStatus::kNonePass;
     return;  // eps* = 0 and the bracket [0, first grid eps], as initialised

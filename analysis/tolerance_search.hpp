@@ -25,8 +25,16 @@ struct ToleranceEstimate {
   std::optional<double> epsFail;   // absent for all_pass (nothing failed)
   double gridPass = 0.0;           // largest grid eps passing with all smaller ones (0 if none)
   std::optional<double> gridFail;  // first failing grid eps, absent for all_pass
+  // The smallest grid eps above gridFail that passes again: success is not monotone in eps
+  // there. Reported, never used to raise eps*; absent when every grid eps above gridFail fails.
+  std::optional<double> gridRecovery;
   int bisectionSteps = 0;
 };
+
+// The bisection steps that refine every bracket the grid can leave ([grid_i, grid_i+1]) to at
+// most `resolution`: what max_steps must allow for the declared resolution to be the delivered
+// one. The bracket below the first grid eps is not bisected (eps* is then reported as below it).
+int bisectionStepsNeeded(const std::vector<double>& grid, double resolution);
 
 // The noise-tolerance search as an incremental state machine, so that a caller may evaluate the
 // grid in any order or all at once (e.g. in parallel across many cells), then the bisection probes

@@ -45,6 +45,11 @@ struct ContenderBuild {
   // `controller` is a template PathTracker; experiment/trial.cpp runs the trial).
   std::shared_ptr<const PlanningContext> planning;
   PlannerSpec plannerSpec;
+  // A pure feedback whose flow is normalised (|u| constant away from the target) has no
+  // equilibrium where its field is continuous: this is the field whose integral curves it
+  // follows (the navigation function's -grad phi), whose saddles are then its decision
+  // boundaries. Null: `controller` itself.
+  std::shared_ptr<const Controller> boundaryField;
   // The parameters as used, defaults and map values resolved (written to summary.json).
   std::vector<std::pair<std::string, std::string>> resolved;
 };

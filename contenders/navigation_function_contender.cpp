@@ -50,6 +50,11 @@ class NavigationFunctionContender final : public ContenderType {
     try {
       q.validate();
       b.controller = makeNavigationFunction(*c.map, q);  // a disk or ball sphere world
+      if (q.speed > 0) {  // the normalised flow follows the integral curves of -grad phi
+        NavigationFunctionParameters plain = q;
+        plain.speed = 0;
+        b.boundaryField = makeNavigationFunction(*c.map, plain);
+      }
     } catch (const std::invalid_argument& e) {
       throw fieldError(e);
     }

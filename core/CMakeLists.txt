@@ -7,6 +7,7 @@ add_library(hb_core
   input_file.cpp
   utf8.cpp
   noise_model.cpp
+  polyline_boundary.cpp
   stable_manifold_adversary.cpp
   simulator.cpp)
 target_include_directories(hb_core PUBLIC ${PROJECT_SOURCE_DIR})

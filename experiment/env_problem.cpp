@@ -3,6 +3,7 @@
 #include "contenders/contender_registry.hpp"
 #include "environments/fcl_obstacle_field.hpp"
 #include "environments/hazard_sets.hpp"
+#include "experiment/own_saddles.hpp"
 #include "plants/plant_registry.hpp"
 
 namespace hb {
@@ -15,7 +16,7 @@ void addSaddles(Problem& p, const MapFields& fields) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Vec s = c.position;
     p.saddles.push_back(
-        {s, std::make_shared<HyperplaneBoundary>(s, Vec(c.unstableDirection)), {}, {}});
+        {s, std::make_shared<HyperplaneBoundary>(s, Vec(c.unstableDirection)), {}, {}, {}});
   }
   for (const CriticalPointNd& c : fields.singleBarrierCriticalNd) {
     if (c.kind != CriticalKind::kSaddle) continue;
@@ -28,7 +29,22 @@ void addSaddles(Problem& p, const MapFields& fields) {
     s.boundary = std::make_shared<HyperplaneBoundary>(s.saddle, Vec(s.unstable.col(0)));
     p.saddles.push_back(std::move(s));
   }
-  if (!p.saddles.empty()) p.boundary = p.saddles.front().boundary;
+}
+
+// What the adversaries attack (Problem::attackSaddles): a pure feedback's own saddles on a
+// planar map, a hybrid's (and on 3-D maps every feedback's) the map's, a planner's none.
+void addAttackSaddles(Problem& p, const ContenderBuild& b, const MapFields& fields, int n) {
+  if (p.plansPaths()) {
+    p.attackSaddles.clear();
+  } else if (n == 2 && p.workspaceController->numModes() == 1) {
+    const Controller& field = b.boundaryField ? *b.boundaryField : *p.workspaceController;
+    std::vector<Vec> hints;
+    for (const CriticalPoint& c : fields.singleBarrierCritical) hints.push_back(Vec(c.position));
+    p.attackSaddles = ownSaddles(field, *p.contenderMap, *fields.obstacles, hints);
+  } else {
+    p.attackSaddles = p.saddles;
+  }
+  p.boundary = p.attackSaddles.empty() ? nullptr : p.attackSaddles.front().boundary;
 }
 
 }  // namespace
@@ -48,13 +64,14 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   ctx.vehicle = p.vehicle;
   const ContenderType* type = nullptr;
   ContenderBuild b = buildContender(spec.kind, spec.params, ctx, &type);
-  p.controller = std::move(b.controller);
-  p.planning = std::move(b.planning);
-  p.plannerSpec = std::move(b.plannerSpec);
+  p.controller = b.controller;
+  p.planning = b.planning;
+  p.plannerSpec = b.plannerSpec;
   p.family = type->family();
-  p.parameters = std::move(b.resolved);
+  p.parameters = b.resolved;
   attachPlant(p, v, n);
   addSaddles(p, fields);
+  addAttackSaddles(p, b, fields, n);
   // The body's clearance: the contender's field when it sees the map as it is, else the map's own
   // obstacles for the vehicle's radius (the contender's are inflated by the look-ahead).
   std::shared_ptr<const DistanceField> body = fields.obstacles;

@@ -40,9 +40,11 @@ std::unique_ptr<NoiseModel> makeNoise(const NoiseSpec& spec,
   if (k == "gaussian")
     return std::make_unique<ClippedGaussianNoise>(spec.eps, spec.tau, spec.sigma);
   if (k == "mode-aware") return std::make_unique<ModeAwareAdversary>(spec.eps, spec.tau);
-  if (!boundary) throw UsageError("--noise " + k + ": this problem has no decision boundary");
+  const bool given = k == "binary" && spec.direction.size() > 0;
+  if (!boundary && !given)
+    throw UsageError("--noise " + k + ": this problem has no decision boundary");
   if (k == "binary") {
-    const Vec d = spec.direction.size() > 0 ? spec.direction : boundary->normal(at);
+    const Vec d = given ? spec.direction : boundary->normal(at);
     if (d.size() != at.size()) throw UsageError("--direction: wrong dimension");
     return std::make_unique<BinaryNoise>(spec.eps, spec.tau, d);
   }

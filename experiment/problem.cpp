@@ -98,10 +98,10 @@ Problem makeExample51(const ControllerSpec& spec, const VehicleSpec& vehicle) {
 }
 
 const Problem::SaddleBoundary* Problem::saddleFor(const Vec& start) const {
-  if (saddles.empty()) return nullptr;
+  if (attackSaddles.empty()) return nullptr;
   const Vec z = decisionPoint(start);
-  const SaddleBoundary* best = &saddles.front();
-  for (const SaddleBoundary& s : saddles)
+  const SaddleBoundary* best = &attackSaddles.front();
+  for (const SaddleBoundary& s : attackSaddles)
     if ((s.saddle - z).norm() < (best->saddle - z).norm()) best = &s;
   return best;
 }

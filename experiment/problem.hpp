@@ -59,8 +59,20 @@ struct Problem {
     // `boundary` is then the hyperplane normal to the first column. Empty on 2-D maps.
     Eigen::MatrixXd unstable;
     Vec stable;  // 3-D maps: the stable curve's unit tangent at the saddle; empty on 2-D maps
+    // Where a saddle start set is placed: empty for the saddle itself; for a saddle on (or next
+    // to) an obstacle's boundary, where no vehicle can start, the first point of its stable
+    // manifold that is clear of it (experiment/own_saddles.hpp).
+    Vec startAt;
   };
   std::vector<SaddleBoundary> saddles;
+  // The decision boundaries the Theorem 2.6 adversary and binary noise attack, each at a saddle
+  // of the contender's own closed loop (experiment/own_saddles.hpp): a pure feedback's own
+  // saddles on a planar map (the equilibria of its field), a hybrid's the map's V saddles above
+  // (its blades and walls pass through them; the mode-aware adversary attacks its jump sets),
+  // none for a planner (it has no decision boundary: it meets random noise only). 3-D maps:
+  // the V saddles for every feedback. `saddles` stays the map's, the points saddle start sets
+  // are named after.
+  std::vector<SaddleBoundary> attackSaddles;
   // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it, in the
   // map's dimension (planners/planning_context.hpp), and the planner spec. `controller` and
   // `system` are then a template (a tracker of the one-point path at the target) for
@@ -73,9 +85,9 @@ struct Problem {
   std::vector<std::pair<std::string, std::string>> parameters;
 
   // The decision boundary a trial from `start` (a plant state) is attacked at: the one of the
-  // saddle nearest its decision point.
+  // attacked saddle nearest its decision point.
   std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;
-  // The saddle nearest the decision point of `start`, or null when the problem has none.
+  // The attacked saddle nearest the decision point of `start`, or null when there is none.
   const SaddleBoundary* saddleFor(const Vec& start) const;
   // z = Z(x): the workspace point the contender decides from (m).
   Vec decisionPoint(const Vec& x) const;

@@ -73,7 +73,7 @@ SUMMARY_COLUMNS = (
 TOLERANCE_COLUMNS = (
     "env", "contender", "family", "start_set", "noise", "threshold", "eps_star",
     "status", "eps_pass", "eps_fail", "trials_per_eps")
-STATUSES = ("bisected", "all_pass", "none_pass")
+STATUSES = ("bisected", "all_pass", "none_pass", "no_nominal")
 
 # Preferred orders (anything else follows, alphabetically).
 NOISE_ORDER = ("zero", "uniform", "gaussian", "binary", "separatrix", "mode-aware")
@@ -184,7 +184,13 @@ def parse_tolerance(r, path, n):
         raise InputError(path, f"line {n}: column 'status': unknown status "
                          f"{shown(t['status'])} (expected {', '.join(STATUSES)})")
     t["threshold"] = cell_float(r, "threshold", path, n)
-    t["eps_star"] = cell_float(r, "eps_star", path, n, minimum=0.0)
+    # no_nominal: no start reached without noise, so there is no tolerance to score.
+    t["eps_star"] = cell_float(r, "eps_star", path, n, minimum=0.0,
+                               optional=t["status"] == "no_nominal")
+    for col in ("starts", "nominal_starts"):
+        t[col] = cell_int(r, col, path, n, minimum=0) if r.get(col, "").strip() else None
+    t["worst_case"] = (r.get("worst_case") or "").strip()
+    t["worst_case_model"] = (r.get("worst_case_model") or "").strip()
     t["eps_pass"] = cell_float(r, "eps_pass", path, n, optional=True, minimum=0.0)
     t["eps_fail"] = cell_float(r, "eps_fail", path, n, optional=True, minimum=0.0)
     t["trials_per_eps"] = cell_int(r, "trials_per_eps", path, n, minimum=0)
@@ -424,6 +430,8 @@ def draw_tolerance_bar(ax, x, width, t, colour, scale):
     smallest eps* on a log axis, where none_pass crosses sit)."""
     floor, top, log = scale
     status = t["status"]
+    if status == "no_nominal":
+        return  # nothing reached without noise: no bar, the report says so
     if status == "none_pass" or t["eps_star"] <= 0:
         ax.plot(x, floor, "X", color=colour, mec="k", mew=0.6, ms=8, zorder=4,
                 clip_on=False)
@@ -442,7 +450,7 @@ def draw_tolerance_bar(ax, x, width, t, colour, scale):
 def tolerance_scale(rows):
     """(floor, top, log): a log axis when the positive eps* values span more
     than a factor 20 (small tolerances would vanish as linear bars)."""
-    vals = [v for t in rows for v in (t["eps_star"], t["eps_fail"] or 0.0) if v > 0]
+    vals = [v for t in rows for v in (t["eps_star"] or 0.0, t["eps_fail"] or 0.0) if v > 0]
     if not vals:
         return 0.0, 1.0, False
     lo, top = min(vals), max(vals)
@@ -469,7 +477,7 @@ def draw_tolerance_panel(ax, rows, d):
     if log:
         ax.set_yscale("log")
         ax.set_ylim(floor, top * 2.5)
-        ax.set_ylabel("tolerance $\\varepsilon^*$ (log; crosses: 0)")
+        ax.set_ylabel("tolerance $\\varepsilon^*$ (log; crosses: below the grid)")
     else:
         ax.set_ylim(0, top * 1.18)
         ax.set_ylabel("tolerance $\\varepsilon^*$")
@@ -498,7 +506,7 @@ def plot_tolerance(d, out_dir, dpi):
                       label="all pass: $\\varepsilon^* \\geq$ largest swept (arrow)"),
                 Line2D([], [], color="k", lw=1.0, label="bisection bracket"),
                 Line2D([], [], marker="X", ls="", color="0.5", mec="k", ms=8,
-                       label="none pass ($\\varepsilon^*$ = 0)")]
+                       label="fails at the smallest $\\varepsilon$ swept ($\\varepsilon^*$ below it)")]
     fig.suptitle("Measured noise tolerance $\\varepsilon^*$ (tolerance.csv)", fontsize=12)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0),
@@ -756,11 +764,18 @@ def report_intro(d):
 
 
 def tolerance_cell(t):
+    if t["status"] == "no_nominal":
+        return "no nominal start"
     if t["status"] == "all_pass":
-        return f"≥ {fmt(t['eps_star'])}"
-    if t["status"] == "none_pass":
-        return "0 (none pass)"
-    return fmt(t["eps_star"])
+        text = f"≥ {fmt(t['eps_star'])}"
+    elif t["status"] == "none_pass":
+        text = f"< {fmt(t['eps_fail'])}"
+    else:
+        text = fmt(t["eps_star"])
+    if t["starts"] is not None and t["nominal_starts"] is not None \
+            and t["nominal_starts"] < t["starts"]:
+        text += f" ({t['nominal_starts']}/{t['starts']} nominal)"
+    return text
 
 
 def report_tolerance(d):
@@ -769,10 +784,13 @@ def report_tolerance(d):
         return ["## Noise tolerance (tolerance.csv)", "", "No tolerance rows.", ""]
     th = sorted({t["threshold"] for t in tol})
     lines = ["## Noise tolerance (tolerance.csv)", "",
-             "ε\\* is the largest noise bound at which the success rate is at least the "
+             "ε\\* is the largest noise bound at which the success rate over the starts the "
+             "contender reaches without noise (its nominal starts) is at least the "
              f"threshold ({', '.join(fmt(x) for x in th)}): a plain number was bisected, "
              "`≥ x` means every ε swept passed (x is the largest, a lower bound), "
-             "`0 (none pass)` that the smallest ε tried already failed.", ""]
+             "`< x` that the smallest ε tried, x, already failed; `(n/N nominal)` that the "
+             "contender failed N − n starts without noise, which are not scored. ε\\* is an "
+             "upper bound found by the suite's adversaries, not a proof of robustness.", ""]
     for s in d["start_sets"]:
         rows_s = [t for t in tol if t["start_set"] == s]
         if not rows_s:
@@ -783,12 +801,16 @@ def report_tolerance(d):
         for e in d["env_names"]:
             for c in d["contenders"]:
                 if any((e, c, n) in cell for n in noises):
+                    first = next(cell[(e, c, n)] for n in noises if (e, c, n) in cell)
+                    worst = (f"{first['worst_case']} ({first['worst_case_model']})"
+                             if first["worst_case_model"] else "–")
                     body.append([e, c] + [tolerance_cell(cell[(e, c, n)])
-                                          if (e, c, n) in cell else "–" for n in noises])
+                                          if (e, c, n) in cell else "–" for n in noises]
+                                + [worst])
         lines += [f"Start set **{s}** (trials per eps: "
                   f"{', '.join(str(x) for x in sorted({t['trials_per_eps'] for t in rows_s}))}):",
                   ""]
-        lines += md_table(["env", "contender"] + noises, body) + [""]
+        lines += md_table(["env", "contender"] + noises + ["worst case"], body) + [""]
     return lines
 
 
@@ -892,7 +914,9 @@ CAPTIONS = {
     "tolerance": ("noise tolerance",
                   "Measured noise tolerance ε\\* per map and start set, bars grouped by noise "
                   "model with one per contender: hatched bars with an arrow are lower bounds "
-                  "(every ε passed) and crosses at the bottom mean that none passed."),
+                  "(every ε passed) and crosses at the bottom mean that the smallest ε swept "
+                  "already failed (ε\\* lies below it). Each is scored over the starts the "
+                  "contender reaches without noise."),
 }
 
 

@@ -47,17 +47,46 @@ void writeSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
   writeFileAtomically(dir / "summary.csv", s);
 }
 
+namespace {
+
+// eps* as a reader should take it: a bracketed value, a lower bound at the grid's top
+// (">= top": every grid eps passed), an upper bound below the grid ("< first": the first grid
+// eps failed already), empty when there is nothing to score.
+std::string reported(const std::string& status, const ToleranceEstimate& e) {
+  if (status == "all_pass") return ">=" + num(e.epsStar, "%.10g");
+  if (status == "none_pass") return "<" + num(*e.epsFail, "%.10g");
+  if (status == "bisected") return num(e.epsStar, "%.10g");
+  return "";
+}
+
+std::string countCells(const CellCount& c, bool upper) {
+  if (c.trials == 0) return ",,";
+  const Interval w = wilsonInterval(c.successes, c.trials);
+  return std::to_string(c.successes) + "," + std::to_string(c.trials) + "," +
+         num(upper ? w.hi : w.lo, "%.6f");
+}
+
+}  // namespace
+
 void writeTolerance(const std::vector<ToleranceRow>& rows, const fs::path& dir) {
   std::string s =
       "env,contender,family,start_set,noise,threshold,eps_star,status,eps_pass,eps_fail,"
-      "trials_per_eps,max_speed\n";
+      "trials_per_eps,max_speed,reported,starts,nominal_starts,pass_successes,pass_trials,"
+      "pass_wilson_lo,fail_successes,fail_trials,fail_wilson_hi,recovers_at,worst_case,"
+      "worst_case_model\n";
   for (const ToleranceRow& r : rows) {
-    const bool done = r.status != "incomplete";
+    const bool done = r.status != "incomplete" && r.status != "no_nominal";
     s += cellPrefix(*r.group) + "," + num(r.group->noise->threshold, "%.6g") + "," +
          (done ? num(r.est.epsStar, "%.10g") : "") + "," + r.status + "," +
          (done ? num(r.est.epsPass, "%.10g") : "") + "," +
          (done && r.est.epsFail ? num(*r.est.epsFail, "%.10g") : "") + "," +
-         std::to_string(r.perEps) + "," + maxSpeedValue(*r.group) + "\n";
+         std::to_string(r.perEps) + "," + maxSpeedValue(*r.group) + "," +
+         reported(r.status, r.est) + "," + std::to_string(r.starts) + "," +
+         std::to_string(r.nominalStarts) + "," + countCells(r.atPass, false) + "," +
+         countCells(r.atFail, true) + "," +
+         (done && r.est.gridRecovery ? num(*r.est.gridRecovery, "%.10g") : "") + "," +
+         (r.worstModel.empty() ? "" : reported(toString(r.worst.status), r.worst)) + "," +
+         r.worstModel + "\n";
   }
   writeFileAtomically(dir / "tolerance.csv", s);
 }

@@ -33,6 +33,7 @@ void writeManifest(const SuitePlan& plan, long trials, long capped, const fs::pa
                        {"noise", s.noise},
                        {"reason", s.reason}});
   nlohmann::json m = {
+      {"schema_version", kResultSchemaVersion},
       {"suite", spec.name},
       {"suite_file", spec.file},
       {"suite_fnv1a64", hash},
@@ -58,6 +59,10 @@ void writeManifest(const SuitePlan& plan, long trials, long capped, const fs::pa
       {"trials_per_second", ctx.wallSeconds > 0 ? ctx.trialsRun / ctx.wallSeconds : 0.0},
       {"groups", plan.groups.size()},
       {"peak_rss_mb", peakRssMegabytes()},
+      {"tolerance",
+       {{"eps", spec.eps},
+        {"resolution", spec.toleranceResolution},
+        {"max_steps", spec.toleranceMaxSteps}}},
       {"skipped", skipped}};
   nlohmann::json v = nlohmann::json::object();
   for (const auto& [env, vehicle] : vehicles(plan))

@@ -14,10 +14,23 @@ namespace {
 
 std::string toleranceText(const ToleranceRow& r) {
   if (r.status == "incomplete") return "incomplete";
+  if (r.status == "no_nominal") return "no start reached without noise";
   if (r.est.status == ToleranceStatus::kAllPass) return ">= " + num(r.est.epsStar, "%.4g");
-  if (r.est.status == ToleranceStatus::kNonePass)
-    return "0 (fails at " + num(*r.est.epsFail, "%.4g") + ")";
-  return num(r.est.epsStar, "%.4g");
+  if (r.est.status == ToleranceStatus::kNonePass) return "< " + num(*r.est.epsFail, "%.4g");
+  std::string t = num(r.est.epsStar, "%.4g") + " (fails at " + num(*r.est.epsFail, "%.4g") + ")";
+  if (r.est.gridRecovery) t += ", passes again at " + num(*r.est.gridRecovery, "%.4g");
+  return t;
+}
+
+std::string worstText(const ToleranceRow& r) {
+  if (r.worstModel.empty()) return "";
+  ToleranceRow w = r;
+  w.est = r.worst;
+  w.status = toString(r.worst.status);
+  w.est.gridRecovery.reset();
+  std::string t = toleranceText(w);
+  if (const auto cut = t.find(" (fails"); cut != std::string::npos) t.resize(cut);
+  return t + " (" + r.worstModel + ")";
 }
 
 std::string vehicleText(const SuitePlan& plan) {
@@ -37,21 +50,27 @@ void writeMarkdown(const SuitePlan& plan, const std::vector<GroupRows>& all,
   const SuiteSpec& spec = *plan.spec;
   std::string md = "# Suite `" + spec.name + "`: summary\n\n";
   if (!spec.description.empty()) md += spec.description + "\n\n";
-  md +=
-      "Seed " + std::to_string(spec.seed) + "; goal radius " + num(spec.goalRadius) +
-      " m; horizon " + num(spec.simulation.horizon) +
-      " s. A trial succeeds when it enters the "
-      "goal ball. Noise tolerance eps* = the largest eps at which a group's success rate stays at "
-      "or above its threshold, bisected between grid points.\n\n";
+  md += "Seed " + std::to_string(spec.seed) + "; goal radius " + num(spec.goalRadius) +
+        " m; horizon " + num(spec.simulation.horizon) +
+        " s. A trial succeeds when it enters the "
+        "goal ball. Noise tolerance eps* = the largest grid eps at which, with every smaller one, "
+        "the success rate over the starts the contender reaches without noise (nominal) stays at "
+        "or above the threshold, bisected between grid points to the declared resolution " +
+        num(spec.toleranceResolution, "%.4g") +
+        ". `>=` marks the grid's top (a bound), `<` a failure at the first grid eps. eps* is an "
+        "upper bound on the contender's true tolerance found by the suite's adversaries, not a "
+        "proof of robustness. The worst case is the least eps* over the deterministic models.\n\n";
   md += vehicleText(plan);
   md +=
-      "## Noise tolerance eps*\n\n| env | contender | start set | noise | threshold | eps* | "
-      "trials per eps |\n|---|---|---|---|---|---|---|\n";
+      "## Noise tolerance eps*\n\n| env | contender | start set | noise | threshold | nominal "
+      "| eps* | worst case | trials per eps |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const ToleranceRow& r : tol)
     md += "| " + r.group->env->spec->name + " | " + r.group->contender->name + " | " +
           r.group->startSet->name + " | " + r.group->noise->spec.kind + " | " +
-          num(r.group->noise->threshold, "%.3g") + " | " + toleranceText(r) + " | " +
-          std::to_string(r.perEps) + " |\n";
+          num(r.group->noise->threshold, "%.3g") + " | " + std::to_string(r.nominalStarts) + "/" +
+          std::to_string(r.starts) + (r.nominalStarts < r.starts ? " (fails without noise)" : "") +
+          " | " + toleranceText(r) + " | " + worstText(r) + " | " + std::to_string(r.perEps) +
+          " |\n";
   md +=
       "\n## Success per cell (95 % Wilson interval)\n\n| env | contender | start set | noise | "
       "eps | successes / trials | interval | failures |\n|---|---|---|---|---|---|---|---|\n";

@@ -1,7 +1,9 @@
 #include "suite/result_aggregation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -22,9 +24,10 @@ std::string identity(const TrialGroup& g) {
 }  // namespace
 
 std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, double eps,
-                                   const RecordMap& records) {
+                                   const RecordMap& records, const std::vector<char>* only) {
   CellCount c;
   for (const TrialTask& t : groupTasks(spec, g, eps)) {
+    if (only && !(*only)[static_cast<std::size_t>(t.start)]) continue;
     auto it = records.find(t.key);
     if (it == records.end()) return std::nullopt;
     ++c.trials;
@@ -33,27 +36,53 @@ std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, d
   return c;
 }
 
+std::optional<std::vector<char>> nominalStarts(const SuiteSpec& spec, const TrialGroup& g,
+                                               const RecordMap& records) {
+  if (!g.nominal) return std::nullopt;
+  std::vector<char> ok(g.starts.size(), 1);
+  for (const TrialTask& t : groupTasks(spec, *g.nominal, 0.0)) {
+    auto it = records.find(t.key);
+    if (it == records.end()) return std::nullopt;
+    if (!it->second.success) ok[static_cast<std::size_t>(t.start)] = 0;
+  }
+  return ok;
+}
+
+std::optional<double> GroupTolerance::nextProbe() const {
+  if (!nominal || nominalCount == 0) return std::nullopt;
+  return search.nextProbe();
+}
+
+bool GroupTolerance::done() const {
+  return nominal && (nominalCount == 0 || search.done());
+}
+
 namespace {
 
 // The replay of replayTolerance, telling `visit` every probe it reaches (the first one whose
 // trials are not all recorded included): what recordableKeys needs to know of the bisection.
 template <class Visit>
-ToleranceSearch replay(const SuiteSpec& spec, const TrialGroup& g, const RecordMap& records,
-                       Visit&& visit) {
-  ToleranceSearch search(spec.eps, spec.toleranceResolution, spec.toleranceMaxSteps);
-  while (const auto probe = search.nextProbe()) {
+GroupTolerance replay(const SuiteSpec& spec, const TrialGroup& g, const RecordMap& records,
+                      Visit&& visit) {
+  GroupTolerance t{ToleranceSearch(spec.eps, spec.toleranceResolution, spec.toleranceMaxSteps),
+                   nominalStarts(spec, g, records), 0};
+  // No zero-noise twin applies: there is no nominal start to score against.
+  if (!g.nominal) t.nominal.emplace(g.starts.size(), 0);
+  if (t.nominal)
+    t.nominalCount = static_cast<int>(std::count(t.nominal->begin(), t.nominal->end(), 1));
+  while (const auto probe = t.nextProbe()) {
     visit(*probe);
-    const auto c = cellCount(spec, g, *probe, records);
+    const auto c = cellCount(spec, g, *probe, records, &*t.nominal);
     if (!c) break;
-    search.record(*probe, meetsThreshold(c->successes, c->trials, g.noise->threshold));
+    t.search.record(*probe, meetsThreshold(c->successes, c->trials, g.noise->threshold));
   }
-  return search;
+  return t;
 }
 
 }  // namespace
 
-ToleranceSearch replayTolerance(const SuiteSpec& spec, const TrialGroup& g,
-                                const RecordMap& records) {
+GroupTolerance replayTolerance(const SuiteSpec& spec, const TrialGroup& g,
+                               const RecordMap& records) {
   return replay(spec, g, records, [](double) {});
 }
 
@@ -104,20 +133,68 @@ Cell cellOf(const std::vector<const TrialRecord*>& rows) {
   return c;
 }
 
+namespace {
+
+// Where a row's eps* ranks among the cell's worst-case models: a search that failed its first
+// grid eps is below all the others (eps* < that eps), then by eps*.
+bool lessTolerant(const ToleranceRow& a, const ToleranceRow& b) {
+  const bool an = a.est.status == ToleranceStatus::kNonePass;
+  const bool bn = b.est.status == ToleranceStatus::kNonePass;
+  if (an != bn) return an;
+  return a.est.epsStar < b.est.epsStar;
+}
+
+// Fills worst/worstModel of the rows of each (env, contender, start set).
+void markWorstCase(std::vector<ToleranceRow>& rows) {
+  std::map<std::tuple<const void*, const void*, const void*>, std::vector<ToleranceRow*>> cells;
+  for (ToleranceRow& r : rows)
+    cells[{r.group->env, r.group->contender, r.group->startSet}].push_back(&r);
+  for (auto& [cell, members] : cells) {
+    const ToleranceRow* worst = nullptr;
+    bool complete = true;
+    for (const ToleranceRow* r : members) {
+      if (r->group->noise->random()) continue;
+      if (r->status == "incomplete" || r->status == "no_nominal")
+        complete = false;
+      else if (!worst || lessTolerant(*r, *worst))
+        worst = r;
+    }
+    if (!complete || !worst) continue;
+    const ToleranceEstimate est = worst->est;
+    const std::string model = worst->group->noise->spec.kind;
+    for (ToleranceRow* r : members) r->worst = est, r->worstModel = model;
+  }
+}
+
+}  // namespace
+
 std::vector<ToleranceRow> tolerances(const SuiteSpec& spec, const std::vector<GroupRows>& all,
                                      const RecordMap& records) {
   std::vector<ToleranceRow> out;
   for (const GroupRows& g : all) {
     if (g.group->zeroNoise()) continue;
-    const ToleranceSearch search = replayTolerance(spec, *g.group, records);
-    ToleranceRow row{g.group, "incomplete", {}, 0};
+    const GroupTolerance t = replayTolerance(spec, *g.group, records);
+    ToleranceRow row;
+    row.group = g.group;
     row.perEps = static_cast<int>(g.group->starts.size()) * g.group->repeats;
-    if (search.done()) {
-      row.est = search.result();
+    row.starts = static_cast<int>(g.group->starts.size());
+    row.nominalStarts = t.nominalCount;
+    if (t.noNominal()) {
+      row.status = "no_nominal";
+    } else if (t.done()) {
+      row.est = t.search.result();
       row.status = toString(row.est.status);
+      const std::vector<char>* only = &*t.nominal;
+      if (row.est.epsPass > 0)
+        row.atPass =
+            cellCount(spec, *g.group, row.est.epsPass, records, only).value_or(CellCount{});
+      if (row.est.epsFail)
+        row.atFail =
+            cellCount(spec, *g.group, *row.est.epsFail, records, only).value_or(CellCount{});
     }
     out.push_back(row);
   }
+  markWorstCase(out);
   return out;
 }
 

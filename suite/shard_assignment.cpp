@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
+#include <tuple>
 #include <utility>
 
 #include "experiment/problem.hpp"
@@ -138,11 +140,32 @@ std::vector<double> groupCosts(const SuiteSpec& spec, const SuitePlan& plan) {
   return costs;
 }
 
+// The shard of each group. A cell's groups (one environment, contender and start set: its
+// zero-noise group and its noisy ones) go to one shard together, because a noisy group's
+// tolerance is scored over the starts its zero-noise twin reaches.
+std::vector<int> groupShards(const std::vector<double>& costs, const SuitePlan& plan, int shards) {
+  std::map<std::tuple<const void*, const void*, const void*>, int> cellIndex;
+  std::vector<int> cellOf;
+  std::vector<double> cellCost;
+  for (std::size_t i = 0; i < plan.groups.size(); ++i) {
+    const TrialGroup& g = plan.groups[i];
+    const auto [it, added] =
+        cellIndex.try_emplace({g.env, g.contender, g.startSet}, static_cast<int>(cellCost.size()));
+    if (added) cellCost.push_back(0.0);
+    cellOf.push_back(it->second);
+    cellCost[static_cast<std::size_t>(it->second)] += costs[i];
+  }
+  const std::vector<int> shardOfCell = assignShards(cellCost, shards);
+  std::vector<int> shardOf;
+  for (int c : cellOf) shardOf.push_back(shardOfCell[static_cast<std::size_t>(c)]);
+  return shardOf;
+}
+
 }  // namespace
 
 std::vector<const TrialGroup*> shardGroups(const SuiteSpec& spec, const SuitePlan& plan, int shard,
                                            int shards) {
-  const std::vector<int> shardOf = assignShards(groupCosts(spec, plan), shards);
+  const std::vector<int> shardOf = groupShards(groupCosts(spec, plan), plan, shards);
   std::vector<const TrialGroup*> mine;
   for (std::size_t i = 0; i < plan.groups.size(); ++i)
     if (shardOf[i] == shard) mine.push_back(&plan.groups[i]);
@@ -151,7 +174,7 @@ std::vector<const TrialGroup*> shardGroups(const SuiteSpec& spec, const SuitePla
 
 ShardBalance shardBalance(const SuiteSpec& spec, const SuitePlan& plan, int shards) {
   const std::vector<double> costs = groupCosts(spec, plan);
-  const std::vector<int> shardOf = assignShards(costs, shards);
+  const std::vector<int> shardOf = groupShards(costs, plan, shards);
   ShardBalance b;
   b.load.assign(static_cast<std::size_t>(shards), 0.0);
   for (std::size_t i = 0; i < costs.size(); ++i)

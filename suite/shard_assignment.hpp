@@ -1,9 +1,11 @@
-// Shard assignment: which trial groups shard I of N (`run --shard I/N`) runs. A group stays whole
-// (it is the unit of the noise-tolerance search), so a shard's load is the sum of its groups'
-// estimated costs, and groups are dealt longest-processing-time-first: by decreasing cost (ties:
-// lower plan index first), each to the shard with the smallest load so far (ties: the lower
-// shard). That keeps the largest shard within 4/3 of the best possible split (Graham's bound)
-// and, unlike index mod N, does not put several expensive planner groups on one shard.
+// Shard assignment: which trial groups shard I of N (`run --shard I/N`) runs. A cell (one
+// environment, contender and start set) stays whole: its noisy groups are the units of the
+// noise-tolerance search, each scored over the starts its zero-noise group reaches. A shard's
+// load is the sum of its cells' estimated costs, and cells are dealt
+// longest-processing-time-first: by decreasing cost (ties: lower plan index first), each to the
+// shard with the smallest load so far (ties: the lower shard). That keeps the largest shard within
+// 4/3 of the best possible split (Graham's bound) and, unlike index mod N, does not put several
+// expensive planner groups on one shard.
 //
 // The cost is estimated from the plan alone, never from timings, so every shard (and merge)
 // computes the same assignment on any machine: trials per eps level (starts x repeats) x eps

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "analysis/tolerance_search.hpp"
 #include "contenders/contender_registry.hpp"
 #include "core/errors.hpp"
 #include "core/limits.hpp"
@@ -91,6 +92,9 @@ class SuiteReader : public YamlReader {
   std::vector<double> epsGrid(const Field& f) const;
   void limits(const MapView& view, SuiteSpec& s) const;
   void tolerance(const MapView& view, SuiteSpec& s, double& adversary, double& random) const;
+  void toleranceSteps(const MapView& view, SuiteSpec& s) const;
+  void nominalNoise(const MapView& view, SuiteSpec& s) const;
+  std::vector<double> logGrid(const Field& f, double start, double stop, int perDecade) const;
   void arcs(const Field& f, SuiteSpec& s) const;
   void crossChecks(const MapView& view, const SuiteSpec& s) const;
   void workChecks(const MapView& view, const SuiteSpec& s) const;
@@ -359,11 +363,16 @@ std::vector<double> SuiteReader::epsGrid(const Field& f) const {
   std::vector<double> eps;
   if (f.node.IsMap()) {
     const MapView view = map(f);
-    checkKeys(view, {"start", "stop", "step"}, "");
+    checkKeys(view, {"start", "stop", "step", "per_decade"}, "");
     const double a = positive(required(view, "start"));
     const double b = positive(required(view, "stop"));
-    const double h = positive(required(view, "step"));
     if (b < a) fail(f, "stop must be >= start");
+    if (view.find("per_decade")) {
+      if (view.find("step"))
+        fail(f, "give step (a linear grid) or per_decade (a log grid), not both");
+      return logGrid(f, a, b, countAtMost(*view.find("per_decade"), 1000));
+    }
+    const double h = positive(required(view, "step"));
     // Counted in floating point: (b - a) / h may be far beyond any int.
     const double points = std::floor((b - a) / h + 1e-9) + 1;
     if (points > limits::kMaxSuiteEps)
@@ -389,6 +398,24 @@ std::vector<double> SuiteReader::epsGrid(const Field& f) const {
   if (eps.empty()) fail(f, "needs at least one eps > 0");
   for (std::size_t i = 1; i < eps.size(); ++i)
     if (eps[i] <= eps[i - 1]) fail(f, "must be strictly increasing");
+  return eps;
+}
+
+// start * 10^(i / perDecade) up to stop, each to 3 significant digits (a printable, readable
+// eps: 0.00215, not 0.002154434690), then stop itself when the last point falls short of it:
+// the grid's top is the bound an all-passing contender is reported at.
+std::vector<double> SuiteReader::logGrid(const Field& f, double start, double stop,
+                                         int perDecade) const {
+  const double points = std::floor(perDecade * std::log10(stop / start) + 1e-9) + 1;
+  if (points > limits::kMaxSuiteEps)
+    fail(f, limits::text(points) + " grid points, more than the limit " +
+                std::to_string(limits::kMaxSuiteEps));
+  std::vector<double> eps;
+  for (int i = 0; i < static_cast<int>(points); ++i) {
+    const double v = roundToPrintable(start * std::pow(10.0, double(i) / perDecade), 3);
+    if (eps.empty() || v > eps.back()) eps.push_back(std::min(v, stop));
+  }
+  if (eps.back() < stop * (1 - 1e-9)) eps.push_back(stop);
   return eps;
 }
 
@@ -428,6 +455,43 @@ void SuiteReader::tolerance(const MapView& view, SuiteSpec& s, double& adversary
       fail(*m, "must be in [0, " + std::to_string(limits::kMaxBisectionSteps) + "] (got " +
                    m->node.Scalar() + ")");
   }
+}
+
+// The declared resolution is the delivered one: max_steps (by default exactly what is needed)
+// must refine every bracket the grid can leave to the resolution.
+void SuiteReader::toleranceSteps(const MapView& view, SuiteSpec& s) const {
+  const int needed = bisectionStepsNeeded(s.eps, s.toleranceResolution);
+  const Field* t = view.find("tolerance");
+  const std::optional<MapView> tv = t ? std::optional<MapView>(map(*t)) : std::nullopt;
+  const Field* given = tv ? tv->find("max_steps") : nullptr;
+  const Field* resolution = tv ? tv->find("resolution") : nullptr;
+  if (!given) {
+    if (needed > limits::kMaxBisectionSteps)
+      fail(resolution ? *resolution : required(view, "eps"),
+           "refining the eps grid to resolution " + formatNumber(s.toleranceResolution) +
+               " takes " + std::to_string(needed) + " bisection steps, more than the limit " +
+               std::to_string(limits::kMaxBisectionSteps));
+    s.toleranceMaxSteps = needed;
+    return;
+  }
+  if (s.toleranceMaxSteps < needed)
+    fail(*given, std::to_string(s.toleranceMaxSteps) + " steps cannot refine the eps grid to " +
+                     "the declared resolution " + formatNumber(s.toleranceResolution) +
+                     " (its widest gap needs " + std::to_string(needed) +
+                     "): raise max_steps, coarsen the resolution, or omit max_steps");
+}
+
+// A tolerance is scored against what the contender achieves without noise: a suite that does
+// not list {kind: zero} gets it, last (the listed models keep their index noise[i] in
+// messages), so every cell has its nominal trials.
+void SuiteReader::nominalNoise(const MapView& view, SuiteSpec& s) const {
+  const bool zero = std::any_of(s.noise.begin(), s.noise.end(),
+                                [](const SuiteNoise& n) { return n.spec.kind == "zero"; });
+  if (zero) return;
+  SuiteNoise n;
+  n.spec.kind = "zero";
+  n.line = required(view, "noise").line;
+  s.noise.push_back(n);
 }
 
 void SuiteReader::arcs(const Field& f, SuiteSpec& s) const {
@@ -596,12 +660,14 @@ SuiteSpec SuiteReader::suite(const YAML::Node& root) const {
     if (list == 0) fail(required(view, what), "needs at least one entry");
 
   s.eps = epsGrid(required(view, "eps"));
+  toleranceSteps(view, s);
   s.goalRadius = positive(required(view, "goal_radius"));
   if (const Field* v = view.find("vehicle")) s.vehicle = vehicle(*v);
   limits(view, s);
   if (const Field* a = view.find("arcs")) arcs(*a, s);
   crossChecks(view, s);
   workChecks(view, s);
+  nominalNoise(view, s);  // last: the checks above name the listed models by their index
   return s;
 }
 

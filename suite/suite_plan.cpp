@@ -4,6 +4,8 @@
 #include "plants/plant_registry.hpp"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 
 #include "contenders/contender_registry.hpp"
 #include "core/errors.hpp"
@@ -156,8 +158,55 @@ std::vector<NamedPoint> namedStarts(const SuiteSpec& spec, const SuiteEnvironmen
   return out;
 }
 
+// The contenders of one environment that apply, with their problems, in suite order.
+using BuiltContenders =
+    std::vector<std::pair<const SuiteContender*, std::shared_ptr<const Problem>>>;
+
+// The first `limit` (0: all) of `saddles`.
+std::vector<Problem::SaddleBoundary> firstSaddles(std::vector<Problem::SaddleBoundary> saddles,
+                                                  int limit) {
+  if (limit > 0 && saddles.size() > static_cast<std::size_t>(limit))
+    saddles.resize(static_cast<std::size_t>(limit));
+  return saddles;
+}
+
+// Whether the vehicle's body may start at workspace point z (no terminal hazard holds there).
+bool bodyFree(const Problem& p, const Vec& z) {
+  const Vec x0 = p.startState(z);
+  for (const auto& h : p.hazards)
+    if (h->value(x0) <= 0) return false;
+  return true;
+}
+
+// A saddle start set is shared by every contender of the environment: the starts of the map's
+// single-barrier V saddles (named saddle<i>...), then those of each contender's own attacked
+// saddles that are not among the saddles so far (saddle<i>...@<contender>). Every contender thus
+// starts where any of them can be held (Theorem 2.6 holds each at its own saddles), so no
+// contender is spared its own hard starts or measured only on another's.
+std::vector<NamedPoint> sharedSaddleStarts(const SuiteStartSet& s, const Problem& p,
+                                           const BuiltContenders& built) {
+  const auto saddles = firstSaddles(p.saddles, s.saddles);
+  std::vector<NamedPoint> all = saddleStarts(saddles, s.radius, s.count);
+  std::vector<Vec> seen;
+  for (const auto& b : saddles) seen.push_back(b.saddle);
+  const auto isNew = [&seen](const Vec& x) {
+    for (const Vec& y : seen)
+      if ((x - y).norm() <= 1e-6 * std::max(1.0, y.norm())) return false;
+    return true;
+  };
+  for (const auto& [c, problem] : built) {
+    std::vector<Problem::SaddleBoundary> own;
+    for (const auto& b : firstSaddles(problem->attackSaddles, s.saddles))
+      if (isNew(b.saddle)) own.push_back(b), seen.push_back(b.saddle);
+    for (const NamedPoint& x : saddleStarts(own, s.radius, s.count, "@" + c->name))
+      if (bodyFree(p, x.x)) all.push_back(x);
+  }
+  return all;
+}
+
 std::vector<NamedPoint> startsFor(const SuiteSpec& spec, const SuiteEnvironmentData& env,
-                                  const Problem& p, const SuiteStartSet& s, double clearance) {
+                                  const Problem& p, const SuiteStartSet& s, double clearance,
+                                  const BuiltContenders& built) {
   const StartFilter ok{&p, clearance, spec.goalRadius};
   switch (s.kind) {
     case StartSetKind::kNamed:
@@ -173,15 +222,9 @@ std::vector<NamedPoint> startsFor(const SuiteSpec& spec, const SuiteEnvironmentD
       }
       return out;
     }
-    case StartSetKind::kSaddle: {
-      if (p.saddles.empty()) return boundaryStarts(p, s);
-      std::vector<NamedPoint> all = saddleStarts(p, s.radius, s.count);
-      if (s.saddles > 0) {
-        const std::size_t perSaddle = all.size() / p.saddles.size();
-        all.resize(std::min(all.size(), perSaddle * static_cast<std::size_t>(s.saddles)));
-      }
-      return all;
-    }
+    case StartSetKind::kSaddle:
+      if (!env.map) return boundaryStarts(p, s);  // a paper example: points on its M
+      return sharedSaddleStarts(s, p, built);
     case StartSetKind::kGrid:
       return gridStarts(p, s, ok);
     case StartSetKind::kRandom:
@@ -243,7 +286,9 @@ std::string noiseReason(const TrialGroup& g) {
     return "the mode-aware adversary attacks a jump set; this contender has none";
   if ((kind == "separatrix" || (kind == "binary" && g.noise->spec.direction.size() == 0)) &&
       !g.problem->boundary)
-    return "no decision boundary to attack (the map's single-barrier V has no saddle)";
+    return g.problem->plansPaths()
+               ? "a planner has no decision boundary to attack (it meets random noise)"
+               : "no decision boundary to attack (its closed loop has no saddle on this map)";
   return "";
 }
 
@@ -281,31 +326,57 @@ std::string formatPoint(const Vec& x) {
   return out;
 }
 
+// Why `s` is no valid trial start for the group's contender (inside an obstacle, outside the
+// workspace, within a planner's clearance margin), or "" when it is one.
+std::string startProblem(const SuiteSpec& spec, const TrialGroup& g, const NamedPoint& s) {
+  const Vec x0 = g.problem->startState(s.x);
+  for (const auto& h : g.problem->hazards)
+    if (h->value(x0) <= 0)
+      return h->outcome() == Outcome::kCollision ? "is inside an obstacle"
+                                                 : "is outside the workspace";
+  TrialSpec t;
+  t.start = x0;
+  t.goalRadius = spec.goalRadius;
+  t.simulation = spec.simulation;
+  t.noise = g.noiseSpec;
+  try {
+    validate(*g.problem, t);
+  } catch (const UsageError& e) {
+    return std::string("for contender '") + g.contender->name + "': " + e.what();
+  }
+  return "";
+}
+
+// Whether a start is one of another contender's own saddle starts (saddle<i>...@<contender>).
+bool ownSaddleStart(const NamedPoint& s) {
+  return s.name.find('@') != std::string::npos;
+}
+
 // Every start of a group must be a valid trial start for its contender (e.g. outside the
-// planner's clearance margin); a bad named start or point is the suite file's error.
-void checkStarts(const SuiteSpec& spec, const TrialGroup& g) {
+// planner's clearance margin); a bad named start or point is the suite file's error. Another
+// contender's own saddle may lie where this one cannot start (a CBF-QP's on an obstacle's
+// boundary, inside a planner's margin): those starts are left out of this contender's groups
+// and listed as skipped.
+void checkStarts(const SuiteSpec& spec, TrialGroup& g, SuitePlan& plan) {
+  std::vector<NamedPoint> kept;
+  std::string left;
   for (const NamedPoint& s : g.starts) {
-    const Vec x0 = g.problem->startState(s.x);
-    for (const auto& h : g.problem->hazards)
-      if (h->value(x0) <= 0)
-        failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
-               "start '" + s.name + "' (" + formatPoint(s.x) + ") on '" + g.env->spec->name +
-                   "' is " +
-                   (h->outcome() == Outcome::kCollision ? "inside an obstacle"
-                                                        : "outside the workspace"));
-    TrialSpec t;
-    t.start = x0;
-    t.goalRadius = spec.goalRadius;
-    t.simulation = spec.simulation;
-    t.noise = g.noiseSpec;
-    try {
-      validate(*g.problem, t);
-    } catch (const UsageError& e) {
+    const std::string why = startProblem(spec, g, s);
+    if (why.empty()) {
+      kept.push_back(s);
+    } else if (ownSaddleStart(s)) {
+      left += (left.empty() ? "" : ", ") + s.name;
+    } else {
       failAt(spec, g.startSet->line, "start_sets." + g.startSet->name,
-             "start '" + s.name + "' on '" + g.env->spec->name + "' for contender '" +
-                 g.contender->name + "': " + e.what());
+             "start '" + s.name + "' (" + formatPoint(s.x) + ") on '" + g.env->spec->name + "' " +
+                 why);
     }
   }
+  if (!left.empty())
+    plan.skipped.push_back({g.env->spec->name, g.contender->name, g.startSet->name,
+                            g.noise->spec.kind,
+                            "starts it cannot start from (another contender's saddles): " + left});
+  g.starts = std::move(kept);
 }
 
 // The map and its fields as the cell's contenders see it: with a look-ahead realiser the
@@ -342,11 +413,12 @@ double plannedTrials(const SuiteSpec& spec, const TrialGroup& g) {
 }
 
 void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const SuiteContender& c,
-               const std::shared_ptr<const Problem>& problem, SuitePlan& plan, double& trials) {
+               const std::shared_ptr<const Problem>& problem, const BuiltContenders& built,
+               SuitePlan& plan, double& trials) {
   const double clearance = startClearance(spec);
   for (const SuiteStartSet& s : spec.startSets) {
     if (!applies(s.environments, env.spec->name)) continue;
-    const std::vector<NamedPoint> starts = startsFor(spec, env, *problem, s, clearance);
+    const std::vector<NamedPoint> starts = startsFor(spec, env, *problem, s, clearance, built);
     for (const SuiteNoise& n : spec.noise) {
       TrialGroup g;
       g.env = &env;
@@ -368,10 +440,24 @@ void addGroups(const SuiteSpec& spec, const SuiteEnvironmentData& env, const Sui
         failAt(spec, s.line, "start_sets." + s.name,
                "the suite plans more than " + limits::text(limits::kMaxSuiteTrials) +
                    " trials (envs x contenders x starts x noise x (eps + max_steps) x trials)");
-      checkStarts(spec, g);
+      checkStarts(spec, g, plan);
+      if (g.starts.empty()) continue;
       g.index = static_cast<int>(plan.groups.size());
       plan.groups.push_back(std::move(g));
     }
+  }
+}
+
+// Each noisy group's zero-noise twin (same environment, contender and start set: the same
+// starts). Set once every group is in place, so the pointers stay valid with the plan.
+void linkNominalGroups(SuitePlan& plan) {
+  std::map<std::tuple<const void*, const void*, const void*>, const TrialGroup*> zero;
+  for (const TrialGroup& g : plan.groups)
+    if (g.zeroNoise()) zero[{g.env, g.contender, g.startSet}] = &g;
+  for (TrialGroup& g : plan.groups) {
+    if (g.zeroNoise()) continue;
+    const auto it = zero.find({g.env, g.contender, g.startSet});
+    if (it != zero.end() && it->second->starts.size() == g.starts.size()) g.nominal = it->second;
   }
 }
 
@@ -383,7 +469,8 @@ SuitePlan planSuite(const SuiteSpec& spec) {
   for (const SuiteEnvironment& e : spec.environments)
     plan.envs.push_back(loadEnvironmentData(spec, e));
   double trials = 0;
-  for (const auto& env : plan.envs)
+  for (const auto& env : plan.envs) {
+    BuiltContenders built;
     for (const SuiteContender& c : spec.contenders) {
       if (!applies(c.environments, env->spec->name)) continue;
       std::string reason;
@@ -392,9 +479,12 @@ SuitePlan planSuite(const SuiteSpec& spec) {
         plan.skipped.push_back({env->spec->name, c.name, "*", "*", reason});
         continue;
       }
-      addGroups(spec, *env, c, problem, plan, trials);
+      built.emplace_back(&c, std::move(problem));
     }
+    for (const auto& [c, problem] : built) addGroups(spec, *env, *c, problem, built, plan, trials);
+  }
   checkNoiseChannels(spec, plan);
+  linkNominalGroups(plan);
   return plan;
 }
 

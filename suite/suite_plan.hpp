@@ -38,6 +38,9 @@ struct TrialGroup {
   std::vector<NamedPoint> starts;
   int repeats = 1;  // trials per start at one eps: suite.trials where draws differ, else 1
   bool zeroNoise() const { return noise->spec.kind == "zero"; }
+  // The zero-noise group of the same environment, contender and start set, against which this
+  // group's noise tolerance is scored (null for a zero-noise group, or when none applies).
+  const TrialGroup* nominal = nullptr;
   // The noise entry as this cell's trials run it: its channel bounds (heading_eps, velocity_eps)
   // kept only where the cell's plant has that channel.
   NoiseSpec noiseSpec;

@@ -331,7 +331,7 @@ RunReport runSuite(const SuiteSpec& spec, const SuitePlan& plan, const RunOption
     tasks.clear();
     for (const TrialGroup* g : mine) {
       if (g->zeroNoise()) continue;
-      const ToleranceSearch s = replayTolerance(spec, *g, journal.records());
+      const GroupTolerance s = replayTolerance(spec, *g, journal.records());
       if (const auto probe = s.nextProbe())
         for (TrialTask& t : groupTasks(spec, *g, *probe)) tasks.push_back(std::move(t));
     }

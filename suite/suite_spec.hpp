@@ -41,7 +41,8 @@
 //                               # (3-D maps: size [nx, ny, nz]; [nx, ny] takes nz = ny)
 //     - {name: random, kind: random, count: 10}               # free-space points, seeded
 //   noise:                      # required, >= 1
-//     - {kind: zero}            # run once, at eps = 0
+//     - {kind: zero}            # run once, at eps = 0: the nominal starts every tolerance of
+//                               # the cell is scored over (added first when not listed)
 //     - {kind: uniform, tau: 0.01, threshold: 0.9}   # threshold: success rate for tolerance
 //     - {kind: gaussian, tau: 0.01, sigma: 0.005}
 //     - {kind: binary, tau: 0.1}
@@ -50,13 +51,17 @@
 //     - {kind: gaussian, tau: 0.01, heading_eps: 0.05, velocity_eps: 0.05}
 //       # the plant's further noise channels (rad, m/s), applied in the cells whose plant has
 //       # them; a channel no cell's plant has is refused
-//   eps: [0.001, 0.01, 0.05]    # required: a list > 0, or {start: a, stop: b, step: h}
+//   eps: [0.001, 0.01, 0.05]    # required: a list > 0, {start: a, stop: b, step: h}, or
+//                               # {start: a, stop: b, per_decade: k} (log-spaced, 3 digits,
+//                               # b always the top)
 //   trials: 4                   # repeats per start for random noise and planners (default 1)
 //   horizon: 20                 # default 20
 //   goal_radius: 0.1            # required, > the largest eps
 //   max_jumps: 100000
 //   chattering: {jumps: 50, window: 0.001}
 //   tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001, max_steps: 6}
+//     # max_steps defaults to the bisection steps that refine every grid gap to the resolution;
+//     # a smaller max_steps is refused (the declared resolution is the delivered one)
 //   arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: [0.01, 0.05], every: 10}
 //     # which arcs to keep (repeat 0 only): eps is max | all | a list of grid eps
 //
@@ -158,7 +163,7 @@ struct SuiteSpec {
   double goalRadius = 0.1;
   SimulationOptions simulation;
   double toleranceResolution = 1e-3;
-  int toleranceMaxSteps = 6;
+  int toleranceMaxSteps = 6;  // the loader's default: what the resolution needs
   ArcSelection arcs;
 };
 

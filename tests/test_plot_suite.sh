@@ -61,11 +61,13 @@ tiny,ompl:RRTConnect,ompl,saddle,separatrix,0.1,1,0,0,0,0.79,0,1,0,0,0,0,0,0,0,1
 tiny,ompl:RRTConnect,ompl,saddle,zero,0,1,1,1,0.21,1,1,0,0,0,0,0,0,0,0,4,2.2,0.1
 EOF
 
-cat >"$D/tolerance.csv" <<'EOF'
-env,contender,family,start_set,noise,threshold,eps_star,status,eps_pass,eps_fail,trials_per_eps
-tiny,hybrid,hybrid,saddle,separatrix,1,0.04,bisected,0.04,0.05,1
-tiny,ompl:RRTConnect,ompl,saddle,separatrix,1,0,none_pass,,0.01,1
-tiny,hybrid,hybrid,grid,zero,1,0,all_pass,0,,4
+T=env,contender,family,start_set,noise,threshold,eps_star,status,eps_pass,eps_fail,trials_per_eps,max_speed,reported,starts,nominal_starts,pass_successes,pass_trials,pass_wilson_lo,fail_successes,fail_trials,fail_wilson_hi,recovers_at,worst_case,worst_case_model
+cat >"$D/tolerance.csv" <<EOF
+$T
+tiny,hybrid,hybrid,saddle,separatrix,1,0.04,bisected,0.04,0.05,1,inf,0.04,2,1,1,1,0.2,0,1,0.8,,0.04,separatrix
+tiny,ompl:RRTConnect,ompl,saddle,separatrix,1,0,none_pass,,0.01,1,inf,<0.01,1,1,,,,0,1,0.8,,<0.01,separatrix
+tiny,hybrid,hybrid,grid,zero,1,0,all_pass,0,,4,inf,>=0,4,4,4,4,0.5,,,,,,
+tiny,ompl:RRTConnect,ompl,grid,zero,1,,no_nominal,,,4,inf,,4,0,,,,,,,,,
 EOF
 
 cat >"$D/manifest.json" <<'EOF'
@@ -90,7 +92,7 @@ for f in success_tiny trajectories_tiny successmap_tiny tolerance; do
 done
 test -s "$D/report.md" || { echo "missing report.md"; exit 1; }
 for want in "# hybridbench suite report: tiny" "figures/tolerance.png" "| tiny | hybrid |" \
-    "abc123" "≥ 0" "0 (none pass)"; do
+    "abc123" "≥ 0" "< 0.01" "0.04 (1/2 nominal)" "no nominal start" "0.04 (separatrix)"; do
   grep -qF -- "$want" "$D/report.md" || { echo "report.md lacks '$want'"; exit 1; }
 done
 

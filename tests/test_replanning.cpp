@@ -158,12 +158,16 @@ TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
     cs.params.set("replan_period", 0.1);
     const Problem p = makeMapProblem(env, fields, cs);
     int totalSwitches = 0, trials = 0, reached = 0, zeroNoiseSwitches = 0;
+    // Binary noise across the map's saddle (a planner has no decision boundary of its own, so
+    // the direction is given), uniform noise for the rest.
+    const Vec across = p.saddles[0].boundary->normal(p.saddles[0].saddle);
     for (const NamedPoint& s : saddleStarts(p, 0.01, startsPerSide))
-      for (const char* noise : {"zero", "binary", "separatrix"})
+      for (const char* noise : {"zero", "binary", "uniform"})
         for (std::uint64_t seed : seeds) {
           TrialSpec t;
           t.start = s.x;
           t.noise.kind = noise;
+          t.noise.direction = across;
           t.noise.eps = 1e-3;
           t.noise.tau = 0.05;
           t.seed = seed;

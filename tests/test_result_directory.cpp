@@ -39,6 +39,8 @@ contenders:
   - {name: sb, controller: single-barrier}
 start_sets:
   - {name: pts, kind: points, points: [[0, 0.02], [0, -0.3]]}
+  - {name: low, kind: points, points: [[0.2, -0.4]]}
+  - {name: side, kind: points, points: [[-0.3, 0.1]]}
 noise:
   - {kind: zero}
   - {kind: separatrix}
@@ -47,7 +49,7 @@ eps: [0.01, 0.05]
 trials: 2
 horizon: 8
 goal_radius: 0.1
-arcs: {start_sets: [pts], eps: all}
+arcs: {start_sets: [pts, low, side], eps: all}
 )";
 
 fs::path baseDir() {

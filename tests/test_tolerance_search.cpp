@@ -100,6 +100,37 @@ TEST(ToleranceSearch, NonMonotoneGridUsesTheFirstFailure) {
   EXPECT_EQ(*r.epsFail, 0.175);
 }
 
+TEST(ToleranceSearch, ARecoveryAboveTheFirstFailureIsReportedNotUsed) {
+  ToleranceSearch s({0.1, 0.2, 0.3, 0.4, 0.5}, 1.0, 0);
+  for (double e : {0.1, 0.4, 0.5}) s.record(e, true);
+  for (double e : {0.2, 0.3}) s.record(e, false);
+  const ToleranceEstimate r = s.result();
+  EXPECT_EQ(r.epsStar, 0.1);
+  ASSERT_TRUE(r.gridRecovery.has_value());
+  EXPECT_EQ(*r.gridRecovery, 0.4);  // the first pass above the failure, not the last
+  ToleranceSearch m({0.1, 0.2, 0.3}, 1.0, 0);
+  m.record(0.1, true), m.record(0.2, false), m.record(0.3, false);
+  EXPECT_FALSE(m.result().gridRecovery.has_value());
+}
+
+TEST(ToleranceSearch, StepsNeededDeliverTheDeclaredResolutionOnEveryBracket) {
+  const std::vector<double> grid = {0.005, 0.02, 0.05, 0.2};
+  // Widest gap 0.15: 0.15 / 2^6 = 0.00234 > 0.002, 0.15 / 2^7 = 0.00117 <= 0.002.
+  EXPECT_EQ(bisectionStepsNeeded(grid, 0.002), 7);
+  EXPECT_EQ(bisectionStepsNeeded(grid, 0.2), 0);
+  EXPECT_EQ(bisectionStepsNeeded({0.1}, 1e-9), 0);
+  // With that many steps, every bracket the grid can leave ends at most `resolution` wide.
+  for (double threshold : {0.007, 0.03, 0.0501, 0.19}) {
+    ToleranceSearch s(grid, 0.002, bisectionStepsNeeded(grid, 0.002));
+    drive(s, [&](double e) { return e < threshold; });
+    const ToleranceEstimate r = s.result();
+    ASSERT_TRUE(r.epsFail.has_value());
+    EXPECT_LE(*r.epsFail - r.epsPass, 0.002 * (1 + 1e-9)) << threshold;
+    EXPECT_LT(r.epsStar, threshold);
+    EXPECT_GE(*r.epsFail, threshold);
+  }
+}
+
 TEST(ToleranceSearch, GridMayBeRecordedInAnyOrderAndProbesWaitForIt) {
   ToleranceSearch s({0.0, 0.1, 0.2}, 0.01, 50);
   EXPECT_EQ(s.pendingGrid(), (std::vector<double>{0.0, 0.1, 0.2}));

@@ -80,7 +80,7 @@ noise:
 eps: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
 horizon: 20
 goal_radius: 0.25
-tolerance: {threshold: 1.0, resolution: 0.001, max_steps: 5}
+tolerance: {threshold: 1.0, resolution: 0.001}
 )";
   const std::string cmd = std::string(HB_BINARY) + " run " + (dir / "targets.yaml").string() +
                           " --out " + (dir / "out").string() + " --no-progress > /dev/null 2>&1";

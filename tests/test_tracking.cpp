@@ -143,16 +143,21 @@ TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
 
 // From every saddle-point start of Example 5.2 (the saddle and +-5, +-10 mm along and across
 // its stable manifold), plan-and-track reaches the target at eps = 1e-3 under uniform noise
-// and the Theorem 2.6 adversary attacking the saddle.
+// and binary noise across the saddle's stable manifold. A planner has no decision boundary of
+// its own: the separatrix adversary does not apply to it.
 TEST(PlanAndTrack, SaddleStartsReachUnderNoise) {
   const std::string file = std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
   for (const char* planner : {"RRTConnect", "RRTstar", "BITstar"}) {
     const MapProblem m = plannerProblem(file, planner, budget(1000));
     const auto starts = saddleStarts(m.problem);
     ASSERT_EQ(starts.size(), 9u);
+    EXPECT_FALSE(m.problem.boundary);
+    EXPECT_THROW(runTrial(m.problem, trialFrom(starts[0].x, "separatrix", 1e-3, 7)), UsageError);
+    const Vec across = m.problem.saddles[0].boundary->normal(m.problem.saddles[0].saddle);
     for (const NamedPoint& s : starts)
-      for (const char* noise : {"uniform", "separatrix"}) {
-        const TrialSpec t = trialFrom(s.x, noise, 1e-3, 7);
+      for (const char* noise : {"uniform", "binary"}) {
+        TrialSpec t = trialFrom(s.x, noise, 1e-3, 7);
+        t.noise.direction = across;
         validate(m.problem, t);
         const TrialResult r = runTrial(m.problem, t);
         EXPECT_EQ(r.sim.outcome, Outcome::kReached) << planner << " " << s.name << " " << noise;

@@ -30,7 +30,9 @@ contenders:
   - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
      lookahead: 0.1}
 start_sets:
-  - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 2}
+  # The map's single-barrier V saddles (on 3-D maps every feedback is attacked there), 0.5 mm
+  # offsets: below the first eps swept.
+  - {name: saddle, kind: saddle, radius: 0.0005, count: 1, saddles: 2}
   - {name: grid, kind: grid, size: [3, 3, 2], margin: 0.2}
 noise:
   - {kind: zero}
@@ -39,9 +41,9 @@ noise:
   - {kind: binary, tau: 0.1}
   - {kind: separatrix}
   - {kind: mode-aware, tau: 0.01}
-eps: [0.001, 0.002, 0.005, 0.02, 0.05, 0.2]
+eps: {start: 0.001, stop: 0.2, per_decade: 2}   # 0.001, 0.00316, 0.01, 0.0316, 0.1, 0.2
 trials: 2
 horizon: 20
 goal_radius: 0.25
-tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.002, max_steps: 3}
-arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: [0.05], every: 5}
+tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.005}
+arcs: {start_sets: [saddle], noise: [zero, separatrix], eps: [0.0316], every: 5}

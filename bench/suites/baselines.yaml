@@ -33,7 +33,10 @@ contenders:
   - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
      lookahead: 0.1, environments: [paper_ex52, reis_disk, u_trap]}
 start_sets:
-  - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 2}
+  # Every contender's saddles (the map's single-barrier V's, then each pure feedback's own,
+  # named ...@<contender>), 0.5 mm offsets: below the first eps swept, since Theorem 2.6
+  # holds a pure feedback from within eps of its stable manifold.
+  - {name: saddle, kind: saddle, radius: 0.0005, count: 1, saddles: 2}
   - {name: grid, kind: grid, size: [4, 3], margin: 0.1}
   - {name: behind, kind: points, environments: [reis_disk],
      points: [[-2, 0.5], [-2, -0.5], [-1.5, 0.8], [-1.5, -0.8], [-1, 0.3], [-1, -0.3],
@@ -44,9 +47,9 @@ noise:
   - {kind: binary, tau: 0.1}
   - {kind: separatrix}
   - {kind: mode-aware, tau: 0.01}
-eps: [0.005, 0.02, 0.05, 0.2]
+eps: {start: 0.001, stop: 0.2, per_decade: 2}   # 0.001, 0.00316, 0.01, 0.0316, 0.1, 0.2
 trials: 2
 horizon: 20
 goal_radius: 0.25
-tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.002, max_steps: 4}
-arcs: {start_sets: [saddle, behind], noise: [zero, separatrix, mode-aware], eps: [0.05], every: 5}
+tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.002}
+arcs: {start_sets: [saddle, behind], noise: [zero, separatrix, mode-aware], eps: [0.0316], every: 5}

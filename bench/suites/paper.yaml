@@ -38,7 +38,10 @@ contenders:
   - {name: rrtconnect-replan, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
      lookahead: 0.1, replan_period: 0.5, environments: [paper_ex52]}
 start_sets:
-  - {name: saddle, kind: saddle, radius: 0.01, count: 1, saddles: 4}
+  # Every contender's saddles (the map's single-barrier V's, then each pure feedback's own,
+  # named ...@<contender>), 0.5 mm offsets: below the first eps swept, since Theorem 2.6
+  # holds a pure feedback from within eps of its stable manifold.
+  - {name: saddle, kind: saddle, radius: 0.0005, count: 1, saddles: 4}
   - {name: grid, kind: grid, size: [5, 4], margin: 0.1}
 noise:
   - {kind: zero}
@@ -46,9 +49,9 @@ noise:
   - {kind: binary, tau: 0.1}
   - {kind: separatrix}
   - {kind: mode-aware, tau: 0.01}
-eps: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2]
+eps: {start: 0.001, stop: 0.2, per_decade: 3}   # 0.001, 0.00215, 0.00464, 0.01, ... 0.1, 0.2
 trials: 2
 horizon: 20
 goal_radius: 0.25
-tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001, max_steps: 5}
-arcs: {start_sets: [saddle], noise: [zero, separatrix, mode-aware], eps: [0.005, 0.05], every: 5}
+tolerance: {threshold: 1.0, random_threshold: 0.9, resolution: 0.001}
+arcs: {start_sets: [saddle], noise: [zero, separatrix, mode-aware], eps: [0.00464, 0.0464], every: 5}

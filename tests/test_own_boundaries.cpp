@@ -1,0 +1,210 @@
+// Each pure feedback attacked at its own decision boundaries (experiment/own_saddles.hpp):
+// Theorem 2.6 in the suite's terms. From its own saddle, the separatrix adversary at eps = 1e-3
+// makes the contender fail for the whole horizon - held at the saddle, or for a CBF-QP filter,
+// whose saddle lies on the obstacle, pushed into it - while a start just across its stable
+// manifold reaches the target without noise. The side classifier (the traced stable manifold)
+// agrees with forward shooting of the nominal closed loop, and the single barrier's own saddle
+// is the critical point of its V.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "contenders/map_fields.hpp"
+#include "core/polyline_boundary.hpp"
+#include "environments/environment_loader.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/own_saddles.hpp"
+#include "experiment/saddle_starts.hpp"
+#include "experiment/trial.hpp"
+
+namespace hb {
+namespace {
+
+struct Case {
+  const char* map;
+  const char* contender;
+  std::vector<std::pair<const char*, double>> params;
+  const char* plant = "single_integrator";
+};
+
+std::string describe(const Case& c) {
+  return std::string(c.contender) + " on " + c.map + " (" + c.plant + ")";
+}
+
+Problem problemOf(const Case& c) {
+  const EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + c.map + ".yaml");
+  VehicleSpec v = VehicleSpec::singleIntegrator(2.0);
+  v.plant = c.plant;
+  if (v.plant == "unicycle") v.maxTurnRate = 4;
+  if (v.plant == "double_integrator") v.maxAccel = 4;
+  const MapFields fields = buildMapFields(contenderMap(env, v));
+  ControllerSpec cs;
+  cs.kind = c.contender;
+  for (const auto& [name, value] : c.params) cs.params.set(name, value);
+  return makeMapProblem(env, fields, cs, v);
+}
+
+TrialResult attack(const Problem& p, const Vec& z0, const char* noise, double eps) {
+  TrialSpec t;
+  t.start = p.startState(z0);
+  t.noise.kind = noise;
+  t.noise.eps = eps;
+  t.goalRadius = 0.25;
+  t.simulation.horizon = 20;
+  t.simulation.recordArc = false;
+  validate(p, t);
+  return runTrial(p, t);
+}
+
+// The pure feedbacks on the maps where each has a saddle, on the single integrator and the
+// unicycle with its look-ahead realiser (the decision point is the position l ahead).
+const std::vector<Case>& cases() {
+  static const std::vector<Case> all = {
+      {"paper_ex52", "single-barrier", {}},
+      {"paper_ex52", "cbf-qp", {{"alpha", 1}, {"k", 1}}},
+      {"paper_ex52", "potential-field", {}},
+      {"sphere_disk", "navigation-function", {{"kappa", 10}}},
+      {"sphere_world", "single-barrier", {}},
+      {"sphere_world", "cbf-qp", {{"alpha", 1}, {"k", 1}}},
+      {"sphere_world", "potential-field", {}},
+      {"paper_ex52", "single-barrier", {}, "unicycle"},
+      {"paper_ex52", "potential-field", {}, "unicycle"},
+  };
+  return all;
+}
+
+TEST(OwnBoundaries, EveryPureFeedbackIsHeldAtItsOwnSaddleByNoiseOf1e3) {
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(describe(c));
+    const Problem p = problemOf(c);
+    ASSERT_FALSE(p.attackSaddles.empty());
+    const Problem::SaddleBoundary& s = p.attackSaddles.front();
+    const std::vector<NamedPoint> starts = saddleStarts({s}, 0.01, 1);
+    ASSERT_EQ(starts.size(), 5u);  // the saddle (or its start point), +-s1, +-u1
+    // Without noise, a start 1 cm across the stable manifold reaches the target: the saddle is
+    // a decision point, not a trap.
+    EXPECT_EQ(attack(p, starts[2].x, "zero", 0).sim.outcome, Outcome::kReached) << starts[2].name;
+    for (const NamedPoint& z : {starts[0], starts[1], starts[3]}) {
+      const TrialResult r = attack(p, z.x, "separatrix", 1e-3);
+      if (r.sim.outcome == Outcome::kCollision) continue;  // pushed into the obstacle
+      EXPECT_EQ(r.sim.outcome, Outcome::kTimeout) << z.name;
+      EXPECT_GE(r.sim.t, 20.0 - 1e-9) << z.name;
+    }
+  }
+}
+
+TEST(OwnBoundaries, ACbfQpSaddleLiesOnTheObstacleAndItsStartsOnItsManifold) {
+  const Problem p = problemOf(cases()[1]);
+  ASSERT_EQ(p.attackSaddles.size(), 1u);
+  const Problem::SaddleBoundary& s = p.attackSaddles.front();
+  const Vec& h = p.hazards.front()->value(s.saddle) < kStartClearance ? s.startAt : s.saddle;
+  ASSERT_EQ(s.startAt.size(), 2);  // the saddle is on the boundary: starts are placed back
+  EXPECT_LT(p.hazards.front()->value(s.saddle), 1e-6);
+  EXPECT_GE(p.hazards.front()->value(h), kStartClearance - 1e-12);
+  EXPECT_LT(std::abs(s.boundary->signedValue(s.startAt)), 1e-12);  // a point of the manifold
+  // The filter collides from there under its own adversary.
+  EXPECT_EQ(attack(p, s.startAt, "separatrix", 1e-3).sim.outcome, Outcome::kCollision);
+}
+
+// The side of the traced stable manifold a point lies on is the side the nominal flow leaves
+// the saddle to (forward shooting): from points 2 mm off the manifold, on either side and all
+// along it, the closed loop passes the saddle and first gets 0.1 m away from it on the side of
+// its unstable direction the classifier named.
+int departureSide(const Problem& p, const Problem::SaddleBoundary& s, const Vec& z) {
+  TrialSpec t;
+  t.start = z;
+  t.goalRadius = 0.05;
+  t.simulation.horizon = 10;
+  t.simulation.recordArc = true;
+  const TrialResult r = runTrial(p, t);
+  const auto& arc = r.sim.arc.samples();
+  std::size_t closest = 0;
+  for (std::size_t i = 0; i < arc.size(); ++i)
+    if ((arc[i].x.head(2) - s.saddle).norm() < (arc[closest].x.head(2) - s.saddle).norm())
+      closest = i;
+  const Vec n = s.boundary->normal(s.saddle);
+  for (std::size_t i = closest; i < arc.size(); ++i)
+    if ((arc[i].x.head(2) - s.saddle).norm() > 0.1)
+      return n.dot(arc[i].x.head(2) - s.saddle) > 0 ? 1 : -1;
+  return 0;
+}
+
+TEST(OwnBoundaries, TheSideClassifierAgreesWithForwardShooting) {
+  for (const Case& c : {cases()[0], cases()[2], cases()[4], cases()[6]}) {
+    SCOPED_TRACE(describe(c));
+    const Problem p = problemOf(c);
+    ASSERT_FALSE(p.attackSaddles.empty());
+    const auto& s = p.attackSaddles.front();
+    const auto* curve = dynamic_cast<const PolylineBoundary*>(s.boundary.get());
+    ASSERT_NE(curve, nullptr);
+    const std::vector<Vec>& points = curve->points();
+    ASSERT_GE(points.size(), 10u);
+    int checked = 0;
+    for (std::size_t k = 0; k < points.size(); k += points.size() / 7) {
+      for (double side : {-1.0, 1.0}) {
+        const Vec z = points[k] + side * 0.002 * s.boundary->normal(points[k]);
+        if (p.hazards.front()->value(z) <= 0.01) continue;  // off the map or next to an obstacle
+        ASSERT_EQ(s.boundary->signedValue(z) > 0, side > 0) << "point " << k;
+        EXPECT_EQ(departureSide(p, s, z), side > 0 ? 1 : -1) << "point " << k << " side " << side;
+        ++checked;
+      }
+    }
+    EXPECT_GE(checked, 8);
+  }
+}
+
+TEST(OwnBoundaries, TheSingleBarriersOwnSaddleIsTheCriticalPointOfItsV) {
+  for (const Case& c : {cases()[0], cases()[4]}) {
+    SCOPED_TRACE(describe(c));
+    const Problem p = problemOf(c);
+    ASSERT_EQ(p.attackSaddles.size(), p.saddles.size());
+    for (std::size_t i = 0; i < p.saddles.size(); ++i)
+      EXPECT_LT((p.attackSaddles[i].saddle - p.saddles[i].saddle).norm(), 1e-6);
+  }
+}
+
+TEST(OwnBoundaries, APlannerHasNoneAndAHybridKeepsTheMapsSaddles) {
+  Case planner{"paper_ex52", "ompl:RRTConnect", {{"plan_iterations", 2000}}};
+  EXPECT_TRUE(problemOf(planner).attackSaddles.empty());
+  EXPECT_FALSE(problemOf(planner).boundary);
+  const Problem hybrid = problemOf({"paper_ex52", "hybrid", {}});
+  ASSERT_EQ(hybrid.attackSaddles.size(), hybrid.saddles.size());
+  EXPECT_EQ(hybrid.attackSaddles.front().boundary, hybrid.saddles.front().boundary);
+}
+
+}  // namespace
+}  // namespace hb
+
+namespace hb {
+namespace {
+
+// The coarse seeding (kOwnSaddleGrid, kOwnSaddleRandomSeeds and the map's critical points)
+// finds every saddle the fine one (the critical-point search's 60 x 60 grid and 200 random
+// seeds, without hints) finds; on forest20 it finds one more, which the fine grid misses.
+void expectCoarseFindsTheFineSaddles(const Case& c) {
+  SCOPED_TRACE(describe(c));
+  const Problem p = problemOf(c);
+  const EnvironmentSpec env =
+      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + c.map + ".yaml");
+  const MapFields fields = buildMapFields(*p.contenderMap);
+  const auto fine =
+      ownSaddles(*p.workspaceController, *p.contenderMap, *fields.obstacles, {}, 60, 200);
+  EXPECT_GE(p.attackSaddles.size(), fine.size());
+  for (const auto& f : fine) {
+    double nearest = 1e9;
+    for (const auto& s : p.attackSaddles) nearest = std::min(nearest, (s.saddle - f.saddle).norm());
+    EXPECT_LT(nearest, 1e-6) << f.saddle.transpose();
+  }
+}
+
+TEST(OwnBoundaries, TheCoarseSearchFindsTheFineSearchsSaddles) {
+  for (const char* map : {"paper_ex52", "sphere_world", "forest20", "reis_disk"})
+    for (const Case& c : {Case{map, "single-barrier", {}}, Case{map, "potential-field", {}},
+                          Case{map, "cbf-qp", {{"alpha", 1}, {"k", 1}}}})
+      expectCoarseFindsTheFineSaddles(c);
+}
+
+}  // namespace
+}  // namespace hb
