@@ -7,10 +7,12 @@ the project's contract) and writes DIR/figures/*.png and DIR/report.md:
   success_<env>.png     success rate against eps, one panel per noise model,
                         one colour per contender, one line style per start
                         set, the 95 % Wilson band (summary.csv) shaded
-  tolerance.png         the measured noise tolerance eps* (tolerance.csv):
-                        one panel per env and start set, bars grouped by noise
+  tolerance.png         the measured noise tolerance eps* (tolerance.csv,
+                        scored over each contender's nominal starts): one
+                        panel per env and start set, bars grouped by noise
                         model, one bar per contender; all_pass drawn as a
-                        lower bound (arrow), none_pass as a cross at 0
+                        lower bound (arrow), none_pass as a cross below the
+                        grid, no_nominal not drawn
   trajectories_<env>.png  the selected arcs (arcs/<env>/<contender>/*.csv) on
                         the map (envs/<env>.json), one panel per noise model
                         and eps, endpoints marked by the trial's outcome

@@ -19,6 +19,9 @@ def least(sites, key):
 
 
 def fmt(x):
+    if isinstance(x, str):  # a reported eps*: a number, or one after ">=" or "<"
+        head = x.rstrip("0123456789.e-+")
+        return head + f"{float(x[len(head):]):.4g}"
     return "-" if x is None else f"{x:.4g}"
 
 
@@ -28,8 +31,9 @@ def main():
     eps = {}
     with open(root / "tolerance.csv") as f:
         for r in csv.DictReader(f):
-            if r["start_set"] == start_set and r["eps_star"] != "":
-                eps[(r["env"], r["contender"], r["noise"])] = float(r["eps_star"])
+            # `reported`: eps* with its bound (">=0.2" at the grid's top, "<0.001" below it).
+            if r["start_set"] == start_set and r.get("reported", "") != "":
+                eps[(r["env"], r["contender"], r["noise"])] = r["reported"]
     noises = ["separatrix", "mode-aware", "binary", "uniform"]
     print("| map | existence margin | jump margin | jump / 2 | hybrid eps*: " +
           " / ".join(noises) + " | single barrier eps*: " + " / ".join(noises[:1] + noises[2:]) +
