@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -39,11 +40,20 @@ std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, d
 std::optional<std::vector<char>> nominalStarts(const SuiteSpec& spec, const TrialGroup& g,
                                                const RecordMap& records) {
   if (!g.nominal) return std::nullopt;
-  std::vector<char> ok(g.starts.size(), 1);
+  // By name: the twin holds the same start set, but a start one group could not take would
+  // shift the indices.
+  std::map<std::string, bool> reached;
   for (const TrialTask& t : groupTasks(spec, *g.nominal, 0.0)) {
     auto it = records.find(t.key);
     if (it == records.end()) return std::nullopt;
-    if (!it->second.success) ok[static_cast<std::size_t>(t.start)] = 0;
+    const std::string& name = g.nominal->starts[static_cast<std::size_t>(t.start)].name;
+    const auto [at, added] = reached.try_emplace(name, it->second.success);
+    if (!added) at->second = at->second && it->second.success;
+  }
+  std::vector<char> ok;
+  for (const NamedPoint& s : g.starts) {
+    const auto it = reached.find(s.name);
+    ok.push_back(it != reached.end() && it->second ? 1 : 0);
   }
   return ok;
 }

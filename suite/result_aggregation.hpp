@@ -31,8 +31,8 @@ std::optional<CellCount> cellCount(const SuiteSpec& spec, const TrialGroup& g, d
                                    const std::vector<char>* only = nullptr);
 
 // Which starts of a noisy group its contender reaches without noise: those whose every trial in
-// the group's zero-noise twin (TrialGroup::nominal) succeeded. Nothing while one of those trials
-// is not recorded, or when the group has no twin.
+// the group's zero-noise twin (TrialGroup::nominal, matched by start name) succeeded. Nothing while
+// one of those trials is not recorded, or when the group has no twin.
 std::optional<std::vector<char>> nominalStarts(const SuiteSpec& spec, const TrialGroup& g,
                                                const RecordMap& records);
 

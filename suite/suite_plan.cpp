@@ -457,7 +457,7 @@ void linkNominalGroups(SuitePlan& plan) {
   for (TrialGroup& g : plan.groups) {
     if (g.zeroNoise()) continue;
     const auto it = zero.find({g.env, g.contender, g.startSet});
-    if (it != zero.end() && it->second->starts.size() == g.starts.size()) g.nominal = it->second;
+    if (it != zero.end()) g.nominal = it->second;
   }
 }
 

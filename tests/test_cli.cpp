@@ -175,6 +175,17 @@ TEST(CliEnv, SaddlesJsonDescribesEachCriticalPoint) {
   EXPECT_EQ(saddles, 1);
 }
 
+// A contender's equilibria for a speed-bounded vehicle: saddles registers --max-speed alone of
+// the vehicle flags, and the others are not looked up.
+TEST(CliEnv, SaddlesOfAContenderTakeAVehicleSpeed) {
+  const CliRun r =
+      run("saddles --env " + mapFile("paper_ex52") + " --contender cbf-qp --max-speed 2 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  int saddles = 0;
+  for (const auto& e : nlohmann::json::parse(r.out)) saddles += e["kind"] == "saddle";
+  EXPECT_EQ(saddles, 1);
+}
+
 TEST(CliEnv, BadEnvironmentFilesGetFileLineFieldAndExitTwo) {
   const fs::path dir = tempDir("bad_env");
   fs::create_directories(dir);

@@ -1,6 +1,6 @@
 // Each pure feedback attacked at its own decision boundaries (experiment/own_saddles.hpp):
 // Theorem 2.6 in the suite's terms. From its own saddle, the separatrix adversary at eps = 1e-3
-// makes the contender fail for the whole horizon - held at the saddle, or for a CBF-QP filter,
+// makes the contender fail for the whole 10 s horizon - held at the saddle, or for a CBF-QP filter,
 // whose saddle lies on the obstacle, pushed into it - while a start just across its stable
 // manifold reaches the target without noise. The side classifier (the traced stable manifold)
 // agrees with forward shooting of the nominal closed loop, and the single barrier's own saddle
@@ -46,13 +46,18 @@ Problem problemOf(const Case& c) {
   return makeMapProblem(env, fields, cs, v);
 }
 
-TrialResult attack(const Problem& p, const Vec& z0, const char* noise, double eps) {
+// The attacked trials' horizon: held that long is held (a start that is not held reaches the
+// goal in a few seconds); the nominal check runs 20 s.
+constexpr double kHorizon = 10.0;
+
+TrialResult attack(const Problem& p, const Vec& z0, const char* noise, double eps,
+                   double horizon = kHorizon) {
   TrialSpec t;
   t.start = p.startState(z0);
   t.noise.kind = noise;
   t.noise.eps = eps;
   t.goalRadius = 0.25;
-  t.simulation.horizon = 20;
+  t.simulation.horizon = horizon;
   t.simulation.recordArc = false;
   validate(p, t);
   return runTrial(p, t);
@@ -85,12 +90,13 @@ TEST(OwnBoundaries, EveryPureFeedbackIsHeldAtItsOwnSaddleByNoiseOf1e3) {
     ASSERT_EQ(starts.size(), 5u);  // the saddle (or its start point), +-s1, +-u1
     // Without noise, a start 1 cm across the stable manifold reaches the target: the saddle is
     // a decision point, not a trap.
-    EXPECT_EQ(attack(p, starts[2].x, "zero", 0).sim.outcome, Outcome::kReached) << starts[2].name;
+    EXPECT_EQ(attack(p, starts[2].x, "zero", 0, 20).sim.outcome, Outcome::kReached)
+        << starts[2].name;
     for (const NamedPoint& z : {starts[0], starts[1], starts[3]}) {
       const TrialResult r = attack(p, z.x, "separatrix", 1e-3);
       if (r.sim.outcome == Outcome::kCollision) continue;  // pushed into the obstacle
       EXPECT_EQ(r.sim.outcome, Outcome::kTimeout) << z.name;
-      EXPECT_GE(r.sim.t, 20.0 - 1e-9) << z.name;
+      EXPECT_GE(r.sim.t, kHorizon - 1e-9) << z.name;
     }
   }
 }
@@ -116,7 +122,7 @@ int departureSide(const Problem& p, const Problem::SaddleBoundary& s, const Vec&
   TrialSpec t;
   t.start = z;
   t.goalRadius = 0.05;
-  t.simulation.horizon = 10;
+  t.simulation.horizon = 6;  // past the saddle: the departure takes about 1 s
   t.simulation.recordArc = true;
   const TrialResult r = runTrial(p, t);
   const auto& arc = r.sim.arc.samples();

@@ -25,6 +25,7 @@ set(hb_sweeps
   "^PlanAndTrack\\.ZeroNoiseReachesTheTargetOnEveryShippedMap$"
   "^CbfQpMaps\\.NeverCollidesOnClutterAndForest$"
   "^ReisEquilibrium\\.EveryNoiseModelOnTheStartGrid$"
+  "^OwnBoundaries\\.TheCoarseSearchFindsTheFineSearchsSaddles$"
   # the same closed-form check for other (mu, lambda): the first instance stays a unit test
   "^MuLambda/Example51Margins\\.MatchApolloniusCircles/[1-9][0-9]*$"
 )

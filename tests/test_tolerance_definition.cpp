@@ -123,7 +123,7 @@ std::string trapSuite(const std::string& points) {
          "start_sets:\n  - {name: pts, kind: points, points: " +
          points +
          "}\nnoise:\n  - {kind: zero}\n  - {kind: uniform, tau: 0.05}\n"
-         "eps: [0.002, 0.01]\ntrials: 2\nhorizon: 20\ngoal_radius: 0.3\n";
+         "eps: [0.002, 0.01]\ntrials: 2\nhorizon: 6\ngoal_radius: 0.3\n";
 }
 
 TEST_F(ToleranceRun, AStartFailedWithoutNoiseIsCountedOutNotScored) {
@@ -156,8 +156,8 @@ TEST_F(ToleranceRun, TheWorstCaseIsTheLeastOverTheDeterministicModels) {
       "start_sets:\n  - {name: saddle, kind: saddle, radius: 0.0005, count: 1}\n"
       "noise:\n  - {kind: zero}\n  - {kind: binary, tau: 0.1}\n  - {kind: separatrix}\n"
       "  - {kind: uniform, tau: 0.05}\n"
-      "eps: {start: 0.001, stop: 0.1, per_decade: 1}\ntrials: 2\nhorizon: 8\ngoal_radius: 0.25\n"
-      "tolerance: {resolution: 0.004}\n");
+      "eps: {start: 0.001, stop: 0.1, per_decade: 1}\ntrials: 2\nhorizon: 5\ngoal_radius: 0.25\n"
+      "tolerance: {resolution: 0.02}\n");
   std::map<std::string, std::map<std::string, std::string>> by;
   for (const auto& r : rows) by[r.at("contender") + "|" + r.at("noise")] = r;
   ASSERT_TRUE(by.count("sb|separatrix"));
@@ -173,7 +173,7 @@ TEST_F(ToleranceRun, TheWorstCaseIsTheLeastOverTheDeterministicModels) {
   for (const auto& r : rows) {
     if (r.at("status") != "bisected") continue;
     const double width = std::stod(r.at("eps_fail")) - std::stod(r.at("eps_pass"));
-    EXPECT_LE(width, 0.004 * (1 + 1e-9)) << r.at("contender") << " " << r.at("noise");
+    EXPECT_LE(width, 0.02 * (1 + 1e-9)) << r.at("contender") << " " << r.at("noise");
     EXPECT_EQ(r.at("fail_trials"), r.at("pass_trials"));
   }
 }

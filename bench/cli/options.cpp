@@ -78,10 +78,11 @@ std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptio
   if (!any) return std::nullopt;
   // A flag the plant does not read (--max-accel on a unicycle) is refused, not ignored.
   std::vector<std::string> keys;
+  // A command may register only some of the flags (saddles has --max-speed alone).
   for (const char* k : {"max_turn_rate", "max_accel", "realiser", "look_ahead", "heading_gain",
                         "velocity_gain", "initial_heading"})
-    if (cmd.count(vehicleFlag(k)) > 0) keys.push_back(k);
-  if (cmd.count("--forward-only") > 0) keys.push_back("reverse");
+    if (given(vehicleFlag(k).c_str())) keys.push_back(k);
+  if (given("--forward-only")) keys.push_back("reverse");
   if (const auto why = checkVehicle(v, keys))
     throw UsageError(
         (why->first == "reverse" ? std::string("--forward-only") : vehicleFlag(why->first)) + ": " +
