@@ -26,6 +26,9 @@ set(hb_sweeps
   "^CbfQpMaps\\.NeverCollidesOnClutterAndForest$"
   "^ReisEquilibrium\\.EveryNoiseModelOnTheStartGrid$"
   "^OwnBoundaries\\.TheCoarseSearchFindsTheFineSearchsSaddles$"
+  # whole suites through the executable; the smoke and result-directory suites run the same
+  # nominal scoring under the sanitizers
+  "^ToleranceRun\\..*$"
   # the same closed-form check for other (mu, lambda): the first instance stays a unit test
   "^MuLambda/Example51Margins\\.MatchApolloniusCircles/[1-9][0-9]*$"
 )
