@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -38,7 +38,7 @@ std::vector<std::pair<double, int>> contextCandidates(
     if (j == k) continue;
     const auto& blades = pairs[static_cast<std::size_t>(j)];
     const ObstacleField f({blades[0], blades[1]}, vehicleRadius);
-    const double d = f.query(centre).distance;
+    const double d = f.planarQuery(centre).distance;
     if (d <= reach) near.emplace_back(d, j);
   }
   std::sort(near.begin(), near.end());

@@ -1,6 +1,6 @@
 // The two-region hybrid construction of Section IV in R^3 (contenders/README.md, "3-D"): the map
 // fields with a pair of blocking walls at every saddle of the single barrier (built over any
-// DistanceField factory: FCL's ObstacleField3d in buildMapFields, closed forms in tests), the
+// DistanceField factory: FCL's ObstacleField in buildMapFields, closed forms in tests), the
 // numerical trap check of both V_q, and the two-mode HybridLyapunovController with
 // V_q = BarrierLyapunov on the complement of O_q. Metres, the map's world frame.
 #pragma once
@@ -22,7 +22,7 @@ using DistanceFieldFactory = std::function<std::shared_ptr<const DistanceField>(
     std::vector<SolidSpec> obstacles, double vehicleRadius)>;
 
 // The MapFields of a 3-D map over `makeField` (what buildMapFields gives a 3-D map with FCL's
-// ObstacleField3d, contenders/map_fields.hpp): a single barrier width (the map's
+// ObstacleField, contenders/map_fields.hpp): a single barrier width (the map's
 // barrier_width, else 1 m; no per-obstacle widths in 3-D), the critical points of the single
 // barrier (criticalPoints3d), and per saddle the walls of contenders/blocking_walls3d.hpp: edge
 // at depth min(max(|s - a|, 1.5 m_in), half the obstacle's depth along -b) inside the anchor

@@ -11,8 +11,7 @@
 #include "environments/barrier_widths.hpp"
 #include "environments/blocking_blade.hpp"
 #include "environments/map_limits.hpp"
-#include "environments/obstacle_distance_field.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -22,8 +21,7 @@ constexpr double kDefaultWedgeHalfAngle = 37.5 * M_PI / 180.0;
 // broadphasePiece: see ObstacleField (cuts the long blades for the broadphase only).
 std::shared_ptr<const DistanceField> makeField(std::vector<ObstacleSpec> obstacles, double r,
                                                double broadphasePiece = 0.0) {
-  return std::make_shared<ObstacleDistanceField>(
-      ObstacleField(std::move(obstacles), r, broadphasePiece));
+  return std::make_shared<ObstacleField>(std::move(obstacles), r, broadphasePiece);
 }
 
 // The normalised clearance of environments/barrier_clearance_field.hpp.
@@ -40,7 +38,7 @@ std::shared_ptr<const DistanceField> makeBarrierField(std::vector<ObstacleSpec> 
 MapFields buildMapFields(const EnvironmentSpec& env) {
   if (env.dimension() == 3) {
     return buildMapFields3dWith(env, [](std::vector<SolidSpec> solids, double radius) {
-      return std::make_shared<ObstacleField3d>(std::move(solids), radius);
+      return std::make_shared<ObstacleField>(std::move(solids), radius);
     });
   }
   const double width = env.controller.barrierWidth.value_or(map_limits::kDefaultBarrierWidth);

@@ -1,7 +1,6 @@
 #include "contenders/obstacle_pieces.hpp"
 
-#include "environments/obstacle_distance_field.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 
@@ -12,12 +11,11 @@ std::vector<ObstaclePiece> fclObstaclePieces(const EnvironmentSpec& env) {
   std::vector<ObstaclePiece> out;
   out.reserve(env.obstacleCount());
   for (const ObstacleSpec& o : env.obstacles) {
-    auto field =
-        std::make_shared<ObstacleDistanceField>(ObstacleField(std::vector<ObstacleSpec>{o}, r));
+    auto field = std::make_shared<ObstacleField>(std::vector<ObstacleSpec>{o}, r);
     out.push_back(obstaclePiece(o, r, std::move(field)));
   }
   for (const SolidSpec& o : env.solids) {
-    auto field = std::make_shared<ObstacleField3d>(std::vector<SolidSpec>{o}, r);
+    auto field = std::make_shared<ObstacleField>(std::vector<SolidSpec>{o}, r);
     out.push_back(obstaclePiece(o, r, std::move(field)));
   }
   return out;

@@ -1,8 +1,7 @@
 // The per-obstacle clearance fields of a map for the baselines that treat obstacles one at a
 // time (CBF-QP: one constraint each; potential field: one FIRAS term each): one FCL field per
-// obstacle (environments/obstacle_distance.hpp on a planar map, environments/obstacle_field3d.hpp
-// on a 3-D one), with the map's vehicle radius, and its bounding box and ball
-// (controllers/obstacle_piece.hpp). Metres, world frame.
+// obstacle (environments/obstacle_field.hpp, in the map's dimension), with the map's vehicle
+// radius, and its bounding box and ball (controllers/obstacle_piece.hpp). Metres, world frame.
 #pragma once
 
 #include <memory>
@@ -10,7 +9,7 @@
 
 #include "controllers/obstacle_piece.hpp"
 #include "environments/environment_spec.hpp"
-#include "environments/fcl_obstacle_field.hpp"  // fclObstacleField, beside the pieces
+#include "environments/obstacle_field.hpp"  // fclObstacleField, beside the pieces
 
 namespace hb {
 

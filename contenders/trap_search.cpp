@@ -12,8 +12,7 @@
 #include "core/closed_loop.hpp"
 #include "core/simulator.hpp"
 #include "environments/hazard_sets.hpp"
-#include "environments/obstacle_distance.hpp"
-#include "environments/obstacle_distance_field.hpp"
+#include "environments/obstacle_field.hpp"
 #include "geometry/segment.hpp"
 
 namespace hb {
@@ -69,7 +68,7 @@ ObstacleField modeField(const EnvironmentSpec& env, const MapFields& f, int q) {
 
 double partDistance(const ObstacleField& field, int part, const Point2& x, ClearanceQuery* out) {
   auto only = [](int index, const void* ctx) { return index == *static_cast<const int*>(ctx); };
-  const ClearanceQuery c = field.query(x, ObstacleFilter{only, &part});
+  const ClearanceQuery c = field.planarQuery(x, ObstacleFilter{only, &part});
   if (out) *out = c;
   return c.distance;
 }
@@ -113,7 +112,7 @@ std::vector<Point2> kinkCandidates(const EnvironmentSpec& env, const MapFields& 
   std::vector<double> dist(nearest.size());
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
-      const ClearanceQuery c = field.query(node(i, j));
+      const ClearanceQuery c = field.planarQuery(node(i, j));
       nearest[j * (n + 1) + i] = c.obstacle;
       dist[j * (n + 1) + i] = c.distance;
     }
@@ -134,7 +133,7 @@ std::vector<Point2> kinkCandidates(const EnvironmentSpec& env, const MapFields& 
 
 // Critical points of V_q besides the target (modes other than the two extremes).
 std::vector<CriticalPoint> modeCritical(const EnvironmentSpec& env, const MapFields& f, int q) {
-  const auto field = std::make_shared<ObstacleDistanceField>(modeField(env, f, q));
+  const auto field = std::make_shared<ObstacleField>(modeField(env, f, q));
   const BarrierLyapunov v(env.target, field, f.barrier);
   CriticalPointOptions o;
   o.lo = env.boundsLo;

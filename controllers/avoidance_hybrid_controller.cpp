@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "environments/fcl_obstacle_field.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {

@@ -122,16 +122,17 @@ Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
   const ModeFilter f{&parts_.group, q};
   const ObstacleFilter filter{includeInMode, &f};
   if (widths_)  // d̄_q scaled to the barrier's width: B(d̄_q) = B_{w_k}(d_k) for the part k
-    return toReferenceWidth(field_.queryNormalised(y, *widths_, filter), *widths_,
+    return toReferenceWidth(field_.planarQueryNormalised(y, *widths_, filter), *widths_,
                             barrier_.width());
-  const ClearanceQuery c = field_.query(y, filter);
+  const ClearanceQuery c = field_.planarQuery(y, filter);
   return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
 }
 
 Clearance BladeHybridController::nearClearance(const Point2& y, int q) const {
   if (widths_) return regionClearance(y, q);  // normalised queries take no cutoff
   const ModeFilter f{&parts_.group, q};
-  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeInMode, &f}, barrier_.width());
+  const ClearanceQuery c =
+      field_.planarQuery(y, ObstacleFilter{includeInMode, &f}, barrier_.width());
   return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
 }
 
@@ -229,7 +230,7 @@ bool includeObstacles(int index, const void* context) {
 }  // namespace
 
 Clearance BladeHybridController::obstacleClearance(const Point2& y) const {
-  const ClearanceQuery c = field_.query(y, ObstacleFilter{includeObstacles, &parts_.group});
+  const ClearanceQuery c = field_.planarQuery(y, ObstacleFilter{includeObstacles, &parts_.group});
   return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
 }
 

@@ -39,7 +39,7 @@
 #include "controllers/barrier_lyapunov.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "core/closed_loop.hpp"
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 

@@ -40,7 +40,7 @@
 // zero. A non-finite y gives a NaN u (the simulator's `non_finite` outcome).
 //
 // control() allocates nothing: the QP and the per-call obstacle lists live on the stack, and the
-// FCL queries of environments/obstacle_distance.hpp and obstacle_field3d.hpp do not allocate.
+// FCL queries of environments/obstacle_field.hpp do not allocate.
 // Thread safe (const).
 #pragma once
 

@@ -8,11 +8,11 @@ add_library(hb_environments
   spatial_map_reader.cpp
   map_reader.cpp
   multi_target_environment.cpp
-  obstacle_distance.cpp
-  obstacle_field3d.cpp
+  obstacle_field.cpp
+  planar_shape_table.cpp
+  spatial_shape_table.cpp
   obstacle_widths.cpp
   fcl_broadphase_query.cpp
-  fcl_obstacle_field.cpp
   triangle_mesh3d.cpp
   barrier_widths.cpp
   support_pairs.cpp

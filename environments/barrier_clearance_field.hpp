@@ -14,7 +14,7 @@
 // distance keeps the sign of the clearance (> 0 free, <= 0 in collision), nearest is obstacle
 // k's nearest point; the gradient is not a unit vector where w_k < w. Where every w_i = w this
 // is exactly the clearance of the nearest obstacle (the scale is 1.0), but buildMapFields then
-// uses the plain ObstacleDistanceField anyway. Metres, world frame.
+// uses the plain ObstacleField anyway. In the field's dimension. Metres, world frame.
 #pragma once
 
 #include <cmath>
@@ -22,13 +22,14 @@
 #include <utility>
 
 #include "environments/distance_field.hpp"
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 
-// The query of obstacle k scaled to the reference width (see above).
-inline Clearance toReferenceWidth(const ClearanceQuery& q, const ObstacleWidths& widths,
-                                  double referenceWidth) {
+// The query of obstacle k scaled to the reference width (see above); Query is a Clearance or the
+// planar ClearanceQuery.
+template <class Query>
+Clearance toReferenceWidth(const Query& q, const ObstacleWidths& widths, double referenceWidth) {
   if (q.obstacle < 0) return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
   const double scale = referenceWidth / widths[q.obstacle];
   return Clearance{q.distance * scale, q.nearest, q.gradient * scale, q.obstacle};
@@ -45,10 +46,9 @@ class BarrierClearanceField final : public DistanceField {
     if (!(reference_ > 0) || !std::isfinite(reference_))
       throw std::invalid_argument("BarrierClearanceField: reference width must be > 0");
   }
-  int dimension() const override { return 2; }
+  int dimension() const override { return field_.dimension(); }
   Clearance clearance(const Vec& x) const override {
-    return toReferenceWidth(field_.queryNormalised(Point2(x[0], x[1]), widths_), widths_,
-                            reference_);
+    return toReferenceWidth(field_.queryNormalised(x, widths_), widths_, reference_);
   }
   const ObstacleField& field() const { return field_; }
   const ObstacleWidths& widths() const { return widths_; }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 
@@ -55,7 +55,7 @@ ObstacleSpec clippedAtObstacles(const ObstacleSpec& blade, const Point2& apex,
   const double minStep = 0.25 * depth;
   double t = 0;
   for (int i = 0; i < 100000 && t < length; ++i) {
-    const double c = obstacles.query(apex + t * d, others).distance;
+    const double c = obstacles.planarQuery(apex + t * d, others).distance;
     if (c <= 0) {  // inside the first obstacle met: end `depth` further in
       ObstacleSpec s = blade;
       const double l = std::min(length, t + depth);

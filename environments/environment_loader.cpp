@@ -78,7 +78,6 @@ const std::vector<std::string> kWorkspaceKeys = {"type", "center", "radius"};
 const std::vector<std::string> kCircleKeys = {"name", "type", "center", "radius"};
 const std::vector<std::string> kBoxKeys = {"name", "type", "center", "size", "angle_deg"};
 const std::vector<std::string> kPolygonKeys = {"name", "type", "vertices", "parts"};
-const std::vector<std::string> kStartKeys = {"name", "position"};
 const std::vector<std::string> kRegionKeys = {"name", "lo", "hi", "count"};
 const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma",
                                                   "wedge_half_angle_deg"};
@@ -102,9 +101,9 @@ class Reader : public MapReader {
   void box(const MapView& view, ObstacleSpec& ob) const;
   void polygon(const MapView& view, ObstacleSpec& ob) const;
   std::vector<std::vector<Point2>> parts(const Field& f, const std::vector<Point2>& outline) const;
-  NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
   StartRegion startRegion(const Field& f, const EnvironmentSpec& spec) const;
-  void requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const;
+  // The bounds box, and the workspace disk when the map has one.
+  void requireInBounds(const Field& f, const Vec& p, const EnvironmentSpec& spec) const override;
 
   mutable std::size_t totalVertices_ = 0;  // over all polygons and parts so far
 };
@@ -163,12 +162,9 @@ void Reader::bounds(const Field& f, EnvironmentSpec& spec) const {
   spec.boundsHi = hi;
 }
 
-void Reader::requireInBounds(const Field& f, const Point2& p, const EnvironmentSpec& spec) const {
-  if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
-    fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
-                formatPoint(spec.boundsHi));
-  }
-  if (spec.workspaceDisk) requireInDisk(f, p, spec);
+void Reader::requireInBounds(const Field& f, const Vec& p, const EnvironmentSpec& spec) const {
+  MapReader::requireInBounds(f, p, spec);
+  if (spec.workspaceDisk) requireInDisk(f, Point2(p[0], p[1]), spec);
 }
 
 // `workspace: {type: circle, center, radius}`: a disk inside the bounds (touching them allowed).
@@ -321,18 +317,6 @@ std::vector<std::vector<Point2>> Reader::parts(const Field& f,
                 ", polygon area " + formatValue(area) + ")");
   }
   return out;
-}
-
-NamedStart Reader::start(const Field& f, const EnvironmentSpec& spec) const {
-  const MapView view = map(f);
-  checkKeys(view, kStartKeys, "");
-  NamedStart s;
-  s.line = f.line;
-  s.name = name(required(view, "name"));
-  const Field pos = required(view, "position");
-  s.position = position(pos);
-  requireInBounds(pos, s.position, spec);
-  return s;
 }
 
 StartRegion Reader::startRegion(const Field& f, const EnvironmentSpec& spec) const {

@@ -1,5 +1,5 @@
-// FclBroadphaseQuery: the one broadphase traversal of the FCL obstacle fields, planar
-// (environments/obstacle_distance.hpp) and 3-D (obstacle_field3d.hpp): a nearest-obstacle query
+// FclBroadphaseQuery: the one broadphase traversal of ObstacleField's shape tables, planar
+// (environments/planar_shape_table.hpp) and 3-D (spatial_shape_table.hpp): a nearest-obstacle query
 // over FCL's DynamicAABBTree with an obstacle filter, a cutoff and the width-normalised ranking,
 // and the allocation-free mesh distance both use. What differs by dimension comes in `Traits`:
 //   Traits::Point, Traits::Entry (an obstacle: .index), Traits::Candidate (.signedDistance,

@@ -3,7 +3,7 @@
 // `FILE:LINE: FIELD: reason`, so that whatever it accepts, check-env and run finish in bounded
 // time and memory: coordinates stay far from overflow (squares and FCL's AABB tree sums of
 // 1e6 m are exact enough; 1e200 overflowed FCL's tree construction), sizes stay above the
-// resolution of the distance queries (FCL's lift of 2^-20 m, see obstacle_distance.cpp), and
+// resolution of the distance queries (FCL's lift of 2^-20 m, see planar_shape_table.cpp), and
 // counts bound the loader's O(vertices^2) polygon checks and the work of check-env.
 // Lengths in metres, angles in degrees (as in the file).
 #pragma once
@@ -50,7 +50,7 @@ inline constexpr std::size_t kMaxTotalVertices = 20000;
 inline constexpr std::size_t kMaxStarts = 10000;
 inline constexpr std::size_t kMaxStartRegions = 1000;
 inline constexpr int kMaxRegionCount = 100000;  // start_regions[].count
-// Names: see YamlReader::name (1..64 characters of [A-Za-z0-9_.-], starting with a letter or digit); the
-// file's size: kMaxFileBytes (16 MiB), both in yaml_fields.hpp.
+// Names: see YamlReader::name (1..64 characters of [A-Za-z0-9_.-], starting with a letter or
+// digit); the file's size: kMaxFileBytes (16 MiB), both in yaml_fields.hpp.
 
 }  // namespace hb::map_limits

@@ -137,4 +137,25 @@ void MapReader::barrierWidth(const MapView& view, const Field& blame, double dia
            range + ": give one");
 }
 
+void MapReader::requireInBounds(const Field& f, const Vec& p, const EnvironmentSpec& spec) const {
+  const bool inside =
+      (p.array() >= spec.boundsLo.array()).all() && (p.array() <= spec.boundsHi.array()).all();
+  if (!inside)
+    fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
+                formatPoint(spec.boundsHi));
+}
+
+NamedStart MapReader::start(const Field& f, const EnvironmentSpec& spec) const {
+  static const std::vector<std::string> kStartKeys = {"name", "position"};
+  const MapView view = map(f);
+  checkKeys(view, kStartKeys, "");
+  NamedStart s;
+  s.line = f.line;
+  s.name = name(required(view, "name"));
+  const Field pos = required(view, "position");
+  s.position = position(pos);
+  requireInBounds(pos, s.position, spec);
+  return s;
+}
+
 }  // namespace hb

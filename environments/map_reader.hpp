@@ -2,9 +2,9 @@
 // spatial_map_reader.cpp) read alike, written once for a map of `dimension` 2 or 3: points
 // with the coordinate bound, lengths and ranges, bounded lists, the workspace box, the
 // `controller:` block (barrier width against the workspace diagonal, the paper's mu, lambda,
-// gamma) and unique names. The shape tables (circle, box, polygon; sphere, box, cylinder,
-// capsule, mesh) stay with each loader. Every refusal is a FileError `FILE:LINE: FIELD: reason`
-// (yaml_fields.hpp); ranges are map_limits.hpp's. Metres.
+// gamma), named starts and unique names. The shape tables (circle, box, polygon; sphere, box,
+// cylinder, capsule, mesh) stay with each loader. Every refusal is a FileError `FILE:LINE: FIELD:
+// reason` (yaml_fields.hpp); ranges are map_limits.hpp's. Metres.
 #pragma once
 
 #include <map>
@@ -38,6 +38,11 @@ class MapReader : public YamlReader {
   // gamma > 0, and the planar maps' wedge half angle in (0, 45] degrees when allowed.
   void controller(const Field* c, const Field& root, double diagonal,
                   const std::vector<std::string>& allowed, MapControllerParameters& out) const;
+  // Refuses a point p, read from f, outside the map's bounds box. A loader whose maps have a
+  // narrower workspace (the planar workspace disk) adds its own test.
+  virtual void requireInBounds(const Field& f, const Vec& p, const EnvironmentSpec& spec) const;
+  // `{name, position}`: a named start at a point requireInBounds admits.
+  NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
 
  private:
   void barrierWidth(const MapView& view, const Field& blame, double diagonal,

@@ -1,6 +1,6 @@
 // The reader of 3-D map files (environments/environment_loader.hpp gives the format): the planar
 // reader's conventions (map_reader.hpp) with 3-D points, rotations, the solid shape table and mesh
-// files; the start/target freedom check runs ObstacleField3d on what was read.
+// files; the start/target freedom check runs ObstacleField on what was read.
 #include "environments/spatial_map_reader.hpp"
 
 #include <algorithm>
@@ -14,7 +14,7 @@
 
 #include "environments/map_limits.hpp"
 #include "environments/map_reader.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 #include "environments/triangle_mesh3d.hpp"
 #include "environments/vehicle_reader.hpp"
 
@@ -35,12 +35,7 @@ const std::vector<std::string> kRodKeys = {"name",   "type",     "center",    "r
 const std::vector<std::string> kMeshKeys = {"name",     "type",       "file", "center",
                                             "rotation", "quaternion", "scale"};
 const std::vector<std::string> kRotationKeys = {"axis", "angle"};
-const std::vector<std::string> kStartKeys = {"name", "position"};
 const std::vector<std::string> kControllerKeys = {"barrier_width", "mu", "lambda", "gamma"};
-
-bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
-}
 
 class SpatialReader : public MapReader {
  public:
@@ -56,10 +51,8 @@ class SpatialReader : public MapReader {
   Eigen::Quaterniond rotation(const MapView& view) const;
   void box(const MapView& view, const Field& f, SolidSpec& ob) const;
   void mesh(const MapView& view, SolidSpec& ob) const;
-  NamedStart start(const Field& f, const EnvironmentSpec& spec) const;
-  void requireInBounds(const Field& f, const Vec3& p, const EnvironmentSpec& spec) const;
   void requireFree(const Field& f, const Vec3& p, const EnvironmentSpec& spec,
-                   const ObstacleField3d& field, const std::string& what) const;
+                   const ObstacleField& field, const std::string& what) const;
 
   std::filesystem::path folder_;
 };
@@ -71,16 +64,8 @@ void SpatialReader::bounds(const Field& f, EnvironmentSpec& spec) const {
   spec.boundsHi = hi;
 }
 
-void SpatialReader::requireInBounds(const Field& f, const Vec3& p,
-                                    const EnvironmentSpec& spec) const {
-  if (!inBox(p, spec.boundsLo, spec.boundsHi)) {
-    fail(f, formatPoint(p) + " lies outside bounds " + formatPoint(spec.boundsLo) + " - " +
-                formatPoint(spec.boundsHi));
-  }
-}
-
 void SpatialReader::requireFree(const Field& f, const Vec3& p, const EnvironmentSpec& spec,
-                                const ObstacleField3d& field, const std::string& what) const {
+                                const ObstacleField& field, const std::string& what) const {
   const Clearance c = field.clearance(p);
   if (c.distance > 0) return;
   const SolidSpec& o = spec.solids[static_cast<std::size_t>(c.obstacle)];
@@ -226,18 +211,6 @@ SolidSpec SpatialReader::obstacle(const Field& f, const EnvironmentSpec& spec) c
   return ob;
 }
 
-NamedStart SpatialReader::start(const Field& f, const EnvironmentSpec& spec) const {
-  const MapView view = map(f);
-  checkKeys(view, kStartKeys, "");
-  NamedStart s;
-  s.line = f.line;
-  s.name = name(required(view, "name"));
-  const Field pos = required(view, "position");
-  s.position = position(pos);
-  requireInBounds(pos, s.position, spec);
-  return s;
-}
-
 EnvironmentSpec SpatialReader::environment(const YAML::Node& root) const {
   const Field rootField{root, "", 1};
   const MapView view = map(rootField);
@@ -276,7 +249,7 @@ EnvironmentSpec SpatialReader::environment(const YAML::Node& root) const {
              kControllerKeys, spec.controller);
 
   // Freedom of the target and the starts, by the same field the contenders use.
-  const ObstacleField3d field(spec.solids, spec.vehicleRadius);
+  const ObstacleField field(spec.solids, spec.vehicleRadius);
   requireFree(targetField, spec.target, spec, field, "target");
   for (std::size_t i = 0; i < spec.starts.size(); ++i) {
     const Field pos{startFields[i].node["position"], startFields[i].path + ".position",

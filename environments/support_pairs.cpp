@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -98,7 +98,7 @@ double goldenMinimum(F f, double lo, double hi) {
 // only bounds it from above. Not above the sampled value.
 double refinedClearance(const ObstacleSpec& o, const std::vector<Point2>& ring, std::size_t k,
                         const ObstacleField& other, double sampled) {
-  const auto at = [&](const Point2& p) { return other.query(p).distance; };
+  const auto at = [&](const Point2& p) { return other.planarQuery(p).distance; };
   const std::size_t n = ring.size();
   double best = sampled;
   if (o.kind == ObstacleKind::kCircle) {

@@ -1,8 +1,8 @@
 #include "experiment/env_problem.hpp"
 
 #include "contenders/contender_registry.hpp"
-#include "environments/fcl_obstacle_field.hpp"
 #include "environments/hazard_sets.hpp"
+#include "environments/obstacle_field.hpp"
 #include "experiment/own_saddles.hpp"
 #include "plants/plant_registry.hpp"
 

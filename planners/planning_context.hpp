@@ -1,7 +1,7 @@
 // PlanningContext: a map as the OMPL planners see it, in R^n with n = dimension() (2 for a
 // planar map, 3 for a 3-D one), as RealVectorStateSpace(n) and the obstacles' DistanceField are:
 // the box bounds lo <= x <= hi, the goal, and the clearance of the vehicle (its radius already
-// subtracted by the field: FCL's ObstacleField / ObstacleField3d in the contenders). Planar maps
+// subtracted by the field: FCL's ObstacleField in the contenders). Planar maps
 // also give the homotopy classes of paths among their obstacles (planners/homotopy.hpp), which
 // replanning counts switches of; a 3-D map has none (winding numbers are a planar notion), so
 // its plans report no homotopy switches. Metres, the map's world frame.

@@ -7,7 +7,7 @@ include(GoogleTest)
 # link of the whole stack cost about as much as compiling a unit (tests/README.md, "CI budget").
 # HB_SANITIZE_BUILD (tests/sanitizer_build.hpp): the few sweeps reduced under the sanitizers.
 set(HB_ALLOCATION_TEST_SOURCES test_allocation.cpp test_avoidance_hybrid.cpp test_cbf_qp.cpp
-                               test_obstacle_distance.cpp)
+                               test_obstacle_field.cpp)
 file(GLOB HB_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} test_*.cpp)
 list(REMOVE_ITEM HB_TEST_SOURCES ${HB_ALLOCATION_TEST_SOURCES})
 add_executable(hb_tests ${HB_TEST_SOURCES})

@@ -1,5 +1,5 @@
 // Closed-form DistanceField's for the 3-D tests that must not depend on FCL's field (an
-// independent reference for FCL's ObstacleField3d): SphereField3d of a few
+// independent reference for FCL's ObstacleField): SphereField3d of a few
 // balls (the clearance of a point is the least |x - c_i| - r_i) and ShapeField3d of spheres and
 // rotated boxes given as SolidSpec (the standard signed distances), minus a vehicle radius.
 #pragma once

@@ -2,7 +2,7 @@
 // sphere map (ShapeField3d: the vehicle ball's clearance |x - c| - r - r_v), the
 // ObstaclePiece list of a sphere map, a ball map, and a zero-noise closed-loop run on the
 // speed-bounded single integrator with goal, collision and leaving-the-bounds terminal sets.
-// Independent of FCL (environments/obstacle_field3d.hpp) so the controllers are tested against
+// Independent of FCL (environments/obstacle_field.hpp) so the controllers are tested against
 // an exact field.
 #pragma once
 

@@ -19,7 +19,7 @@
 #include "controllers/cbf_equilibria.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 
@@ -197,11 +197,11 @@ TEST(CbfQp, ConstraintsHoldAtTheAnswer) {
     const CbfQpStep s = c.step(y);
     ASSERT_EQ(s.outcome, CbfQpOutcome::kFiltered);
     for (std::size_t j = 0; j < one.size(); ++j) {
-      const ClearanceQuery q = one[j].query(y);
+      const ClearanceQuery q = one[j].planarQuery(y);
       EXPECT_GE(q.gradient.dot(s.u), -2.0 * q.distance - 1e-9);
     }
     for (int j = 0; j < s.activeCount; ++j) {
-      const ClearanceQuery q = one[static_cast<std::size_t>(s.active[j])].query(y);
+      const ClearanceQuery q = one[static_cast<std::size_t>(s.active[j])].planarQuery(y);
       EXPECT_NEAR(q.gradient.dot(s.u), -2.0 * q.distance, 1e-9);
     }
   }

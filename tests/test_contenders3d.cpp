@@ -44,7 +44,7 @@ TEST(Contenders3d, SphereWorldContendersBuildControllersThatReachTheTarget) {
 }
 
 TEST(Contenders3d, FclPiecesGiveTheClosedFormController) {
-  // cbf-qp and potential-field query one FCL ObstacleField3d per obstacle: on spheres their u
+  // cbf-qp and potential-field query one FCL ObstacleField per obstacle: on spheres their u
   // equals the controllers' on the closed-form sphere fields.
   Context3d k;
   k.map = ballMap(true);

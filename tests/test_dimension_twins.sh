@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The dimension is data: one code path serves 2-D and 3-D maps, so no library source beside a
 # planar one repeats it for 3-D. This test fails when a source file outside tests/ whose name
-# ends in `3d` (foo3d.cpp, foo_3d.hpp) is not listed in tests/dimension_files.txt, where each
+# holds `3d` as a word part (foo3d.cpp, foo_3d.hpp, map3d_commands.cpp) is not listed in
+# tests/dimension_files.txt, where each
 # such file says why it is genuinely three-dimensional, and when a listed file is gone (so the
 # list only shrinks with the tree). Usage: test_dimension_twins.sh SOURCE_DIR
 set -euo pipefail
@@ -10,7 +11,7 @@ list=tests/dimension_files.txt
 allowed=$(grep -v '^#' "$list" | awk 'NF {print $1}' | sort)
 found=$(find core geometry environments controllers planners plants contenders experiment suite \
   analysis bench -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) |
-  grep -E '_?3d\.(cpp|hpp|h)$' | sort || true)
+  grep -E '3d[._]' | sort || true)
 status=0
 for f in $(comm -23 <(echo "$found") <(echo "$allowed")); do
   echo "$f: a source named for one dimension; write it once over Vec beside its planar" \

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -25,7 +25,7 @@ TEST(EnvironmentLoader3d, ShippedMapsLoadWithFreeTargetAndStarts) {
     EXPECT_EQ(spec.name, name);
     EXPECT_GE(spec.starts.size(), 3u) << name;
     EXPECT_FALSE(spec.solids.empty()) << name;
-    const ObstacleField3d field(spec.solids, spec.vehicleRadius);
+    const ObstacleField field(spec.solids, spec.vehicleRadius);
     EXPECT_GT(field.clearance(spec.target).distance, 0) << name;
     for (const NamedStart& s : spec.starts) {
       EXPECT_GT(field.clearance(s.position).distance, 0) << name << " " << s.name;
@@ -97,7 +97,7 @@ TEST(EnvironmentLoader3d, ReadsRotationsSizesAndMeshes) {
   for (const auto& v : ico.mesh->vertices)
     EXPECT_NEAR(v.norm(), 0.8, 1e-7);  // scaled (assimp reads floats)
   // The field sees the mesh: the centre is inside, at depth the inradius.
-  const ObstacleField3d field(m.solids, 0.0);
+  const ObstacleField field(m.solids, 0.0);
   const double inradius = 0.8 * 0.7946544722917661;  // of a regular icosahedron, R = 1
   EXPECT_NEAR(field.clearance(Eigen::Vector3d::Zero()).distance, -inradius, 1e-7);
   EXPECT_EQ(m.solids[1].kind, SolidKind::kCapsule);

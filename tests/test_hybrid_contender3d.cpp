@@ -1,5 +1,5 @@
 // The hybrid and single-barrier contenders on a 3-D map (ContenderContext with map3d and
-// fields3d, map null) built by buildMapFields over FCL's ObstacleField3d: both apply, neither
+// fields3d, map null) built by buildMapFields over FCL's ObstacleField: both apply, neither
 // mistakes the map for Example 5.1, the hybrid is the two-mode construction with the map's
 // hysteresis, and the FCL fields give the closed-form fields' saddle.
 #include <gtest/gtest.h>

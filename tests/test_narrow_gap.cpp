@@ -13,14 +13,14 @@
 #include <random>
 #include <vector>
 
-#include "experiment/env_problem.hpp"
 #include "bench/cli/problem_loader.hpp"
-#include "experiment/trial.hpp"
 #include "controllers/barrier_lyapunov.hpp"
 #include "environments/barrier_clearance_field.hpp"
 #include "environments/barrier_widths.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_distance_field.hpp"
+#include "environments/obstacle_field.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/trial.hpp"
 
 namespace hb {
 namespace {
@@ -149,7 +149,7 @@ TEST(NarrowGap, NormalisedQueryAgreesWithABruteForceLoopOverAllObstacles) {
       const ObstacleWidths widths(w);
       for (int k = 0; k < 3000; ++k) {
         const Point2 x(u(rng), u(rng));
-        const ClearanceQuery q = field.queryNormalised(x, widths);
+        const ClearanceQuery q = field.planarQueryNormalised(x, widths);
         const Reference ref = bruteForce(alone, w, x);
         ASSERT_GE(q.obstacle, 0);
         const double got = q.distance / w[static_cast<std::size_t>(q.obstacle)];
@@ -247,8 +247,7 @@ TEST(NarrowGap, MapsWithoutCloseObstaclesKeepOneWidthAndThePlainField) {
     const MapFields f = buildMapFields(env);
     EXPECT_TRUE(f.widths.uniform()) << name;
     EXPECT_EQ(f.barrierClearance, f.obstacles) << name;
-    EXPECT_NE(std::dynamic_pointer_cast<const ObstacleDistanceField>(f.regionComplement[0]),
-              nullptr)
+    EXPECT_NE(std::dynamic_pointer_cast<const ObstacleField>(f.regionComplement[0]), nullptr)
         << name;
   }
 }

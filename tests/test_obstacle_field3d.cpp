@@ -1,4 +1,4 @@
-// ObstacleField3d (FCL 0.7 in 3-D) against independent closed-form signed distance functions:
+// ObstacleField (FCL 0.7 in 3-D) against independent closed-form signed distance functions:
 // spheres, rotated boxes, cylinders and capsules at random points, at points 1e-6 .. 1 m from the
 // boundary along the outward and inward normals, and inside; nearest points (on the boundary, at
 // |sd| from x) and gradients (against central differences of the closed form); the broadphase
@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {
@@ -117,7 +117,7 @@ struct Errors {
 
 // Checks one answer against the closed form: distance, nearest point (at |sd| from x and on the
 // obstacle's boundary) and, where the closed form is smooth, the gradient.
-void check(const ObstacleField3d& field, const std::vector<SolidSpec>& obstacles, const Vec3& x,
+void check(const ObstacleField& field, const std::vector<SolidSpec>& obstacles, const Vec3& x,
            Errors& err) {
   const Clearance c = field.clearance(x);
   const double r = field.vehicleRadius();
@@ -176,7 +176,7 @@ TEST(ObstacleField3d, EachPrimitiveMatchesClosedFormAtRandomPoints) {
   std::uniform_real_distribution<double> u(-1.8, 1.8);
   for (const SolidSpec& s : shapesOfEveryKind(rng)) {
     const std::vector<SolidSpec> one{s};
-    const ObstacleField3d field(one, 0.0);
+    const ObstacleField field(one, 0.0);
     Errors err;
     int inside = 0;
     for (int i = 0; i < 4000; ++i) {
@@ -195,7 +195,7 @@ TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
   const double offsets[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.3, 1.0};
   for (const SolidSpec& s : shapesOfEveryKind(rng)) {
     const std::vector<SolidSpec> one{s};
-    const ObstacleField3d field(one, 0.0);
+    const ObstacleField field(one, 0.0);
     Errors err;
     int points = 0;
     for (int i = 0; i < 1000; ++i) {
@@ -220,7 +220,7 @@ TEST(ObstacleField3d, NearBoundaryPointsOutsideAndInside) {
 
 TEST(ObstacleField3d, InsideGradientPointsOut) {
   const std::vector<SolidSpec> one{sphere(Vec3(1, 2, 3), 1.0)};
-  const ObstacleField3d field(one, 0.0);
+  const ObstacleField field(one, 0.0);
   const Clearance c = field.clearance(Vec3(1, 2, 3.5));
   EXPECT_NEAR(c.distance, -0.5, 1e-15);
   EXPECT_NEAR((c.gradient - Vec3::UnitZ()).norm(), 0.0, 1e-15);
@@ -258,14 +258,14 @@ TEST(ObstacleField3d, BroadphaseEqualsBruteForceAndClosedFormOverManyObstacles) 
   std::mt19937_64 rng(3);
   const std::vector<SolidSpec> obstacles = forest(rng, 60);  // overlapping ones included
   for (const double r : {0.0, 0.35}) {
-    const ObstacleField3d field(obstacles, r);
+    const ObstacleField field(obstacles, r);
     ASSERT_EQ(field.size(), 60);
     std::uniform_real_distribution<double> u(-11.0, 11.0);
     Errors err;
     for (int i = 0; i < 3000; ++i) {
       const Vec3 x(u(rng), u(rng), u(rng));
       const Clearance a = field.clearance(x);
-      const Clearance b = field.clearanceBruteForce(x);
+      const Clearance b = field.queryBruteForce(x);
       EXPECT_EQ(a.distance, b.distance) << x.transpose();
       EXPECT_EQ(a.obstacle, b.obstacle) << x.transpose();
       EXPECT_EQ(a.nearest, b.nearest);
@@ -286,8 +286,8 @@ TEST(ObstacleField3d, FilteredCutOffAndNormalisedQueriesMatchBruteForce) {
   std::mt19937_64 rng(5);
   const std::vector<SolidSpec> obstacles = forest(rng, 40);
   const double r = 0.2;
-  const ObstacleField3d field(obstacles, r);
-  std::vector<ObstacleField3d> alone;
+  const ObstacleField field(obstacles, r);
+  std::vector<ObstacleField> alone;
   for (const SolidSpec& o : obstacles) alone.emplace_back(std::vector<SolidSpec>{o}, r);
   std::vector<double> w;
   std::uniform_real_distribution<double> width(0.2, 2.0);
@@ -327,7 +327,7 @@ TEST(ObstacleField3d, FilteredCutOffAndNormalisedQueriesMatchBruteForce) {
 
 TEST(ObstacleField3d, ConcurrentQueriesGiveTheSerialAnswers) {
   std::mt19937_64 rng(9);
-  const ObstacleField3d field(forest(rng, 40), 0.1);
+  const ObstacleField field(forest(rng, 40), 0.1);
   std::uniform_real_distribution<double> u(-11.0, 11.0);
   std::vector<Vec3> points(2000);
   for (Vec3& x : points) x = Vec3(u(rng), u(rng), u(rng));
@@ -347,7 +347,7 @@ TEST(ObstacleField3d, ConcurrentQueriesGiveTheSerialAnswers) {
 TEST(ObstacleField3d, VehicleRadiusShiftsTheClearance) {
   const std::vector<SolidSpec> one{
       box(Vec3::Zero(), Vec3(1, 1, 1), Eigen::Quaterniond::Identity())};
-  const ObstacleField3d point(one, 0.0), ball(one, 0.25);
+  const ObstacleField point(one, 0.0), ball(one, 0.25);
   EXPECT_DOUBLE_EQ(ball.vehicleRadius(), 0.25);
   for (const Vec3& x : {Vec3(2, 0, 0), Vec3(1.1, 0.2, -0.3), Vec3(0.5, 0, 0), Vec3(3, 3, 3)}) {
     EXPECT_NEAR(ball.clearance(x).distance, point.clearance(x).distance - 0.25, 1e-15);
@@ -357,19 +357,19 @@ TEST(ObstacleField3d, VehicleRadiusShiftsTheClearance) {
 }
 
 TEST(ObstacleField3d, EmptyFieldAndBadInput) {
-  const ObstacleField3d empty({}, 0.0);
+  const ObstacleField empty(std::vector<SolidSpec>{}, 0.0);
   const Clearance c = empty.clearance(Vec3(1, 2, 3));
   EXPECT_EQ(c.distance, std::numeric_limits<double>::infinity());
   EXPECT_EQ(c.obstacle, -1);
   EXPECT_EQ(c.nearest, Vec3(1, 2, 3));
-  EXPECT_THROW(ObstacleField3d({}, -1.0), std::invalid_argument);
-  EXPECT_THROW(ObstacleField3d({sphere(Vec3::Zero(), 0.0)}, 0.0), std::invalid_argument);
+  EXPECT_THROW(ObstacleField(std::vector<SolidSpec>{}, -1.0), std::invalid_argument);
+  EXPECT_THROW(ObstacleField({sphere(Vec3::Zero(), 0.0)}, 0.0), std::invalid_argument);
   EXPECT_THROW(
-      ObstacleField3d({box(Vec3::Zero(), Vec3(1, 0, 1), Eigen::Quaterniond::Identity())}, 0.0),
+      ObstacleField({box(Vec3::Zero(), Vec3(1, 0, 1), Eigen::Quaterniond::Identity())}, 0.0),
       std::invalid_argument);
   SolidSpec mesh;
   mesh.kind = SolidKind::kMesh;
-  EXPECT_THROW(ObstacleField3d({mesh}, 0.0), std::invalid_argument);
+  EXPECT_THROW(ObstacleField({mesh}, 0.0), std::invalid_argument);
 }
 
 }  // namespace

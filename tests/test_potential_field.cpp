@@ -24,7 +24,7 @@
 #include "core/terminal_set.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
-#include "environments/obstacle_distance_field.hpp"
+#include "environments/obstacle_field.hpp"
 #include "tests/map_baselines.hpp"
 #include "tests/sanitizer_build.hpp"
 #include "tests/sphere_world3d.hpp"
@@ -50,8 +50,7 @@ SimulationResult run(const EnvironmentSpec& env, const std::shared_ptr<const Con
                      const Vec& x0, double horizon = 60.0) {
   const ClosedLoop loop(std::make_shared<SingleIntegrator>(2, 2.0), c);
   const GoalBalls goal({v2(env.target.x(), env.target.y())}, 0.05);
-  const CollisionSet collision(
-      std::make_shared<ObstacleDistanceField>(ObstacleField(env.obstacles, env.vehicleRadius)));
+  const CollisionSet collision(std::make_shared<ObstacleField>(env));
   const WorkspaceExit exit(env);
   SimulationOptions o;
   o.horizon = horizon;

@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 #include "environments/support_pairs.hpp"
 #include "tests/sanitizer_build.hpp"
 

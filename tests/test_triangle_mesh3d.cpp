@@ -1,5 +1,5 @@
 // Triangle meshes of 3-D maps: reading OBJ and STL through assimp (welding, closedness,
-// convexity, orientation, refusals), and a mesh obstacle in ObstacleField3d against the fcl::Boxd
+// convexity, orientation, refusals), and a mesh obstacle in ObstacleField against the fcl::Boxd
 // primitive at the same pose (distance, inside sign, nearest point, gradient).
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,7 +18,7 @@
 #include <random>
 #include <string>
 
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 #include "environments/triangle_mesh3d.hpp"
 
 namespace hb {
@@ -124,7 +124,7 @@ TEST(TriangleMesh3d, MeshObstacleMatchesTheBoxPrimitive) {
   b.kind = SolidKind::kBox;
   b.mesh = nullptr;
   b.halfExtents = h;
-  const ObstacleField3d meshField({m}, 0.1), boxField({b}, 0.1);
+  const ObstacleField meshField({m}, 0.1), boxField({b}, 0.1);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   double maxErr = 0, maxGrad = 0;
@@ -132,7 +132,7 @@ TEST(TriangleMesh3d, MeshObstacleMatchesTheBoxPrimitive) {
   for (int i = 0; i < 4000; ++i) {
     const Vec3 x = m.center + Vec3(u(rng), u(rng), u(rng));
     const Clearance a = meshField.clearance(x), c = boxField.clearance(x);
-    const Clearance bf = meshField.clearanceBruteForce(x);
+    const Clearance bf = meshField.queryBruteForce(x);
     ASSERT_NEAR(bf.distance, c.distance, 1e-9) << "brute force " << x.transpose();
     ASSERT_NEAR(a.distance, c.distance, 1e-9) << x.transpose();
     ASSERT_EQ(a.distance, bf.distance);

@@ -9,7 +9,7 @@
 #include "contenders/map_fields.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 

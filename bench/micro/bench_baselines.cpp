@@ -13,7 +13,7 @@
 #include "controllers/navigation_function.hpp"
 #include "controllers/potential_field.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {

@@ -11,7 +11,7 @@
 #include "contenders/obstacle_pieces.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 

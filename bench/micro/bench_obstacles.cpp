@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 namespace hb {
 namespace {

@@ -17,7 +17,7 @@
 
 #include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
-#include "environments/obstacle_field3d.hpp"
+#include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "tests/fuzz/fuzz_seeds.hpp"
 
@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 // files, which do not exist in the sandbox and are refused) and the FCL field at the target and
 // the starts. The 3-D critical-point search is left out: seconds per map, not milliseconds.
 static void fuzz3d(const hb::EnvironmentSpec& env) {
-  const hb::ObstacleField3d field(env.solids, env.vehicleRadius);
+  const hb::ObstacleField field(env.solids, env.vehicleRadius);
   double d = field.clearance(env.target).distance;
   for (const hb::NamedStart& s : env.starts) d = std::min(d, field.clearance(s.position).distance);
   if (verbose) std::fprintf(stderr, "fuzz_map: 3-D %s: least clearance %g\n", env.name.c_str(), d);

@@ -27,7 +27,7 @@
 #include <thread>
 #include <vector>
 
-#include "environments/obstacle_distance.hpp"
+#include "environments/obstacle_field.hpp"
 
 // Counts heap allocations of the whole binary (FCL's shared library included) for the
 // allocation test.
@@ -126,8 +126,8 @@ BoundarySample sampleBoundary(const ObstacleSpec& s, std::mt19937_64& rng) {
 
 // Checks one answer for internal consistency and against closedForm; returns |error|.
 double checkPoint(const ObstacleField& f, const Point2& x) {
-  const ClearanceQuery q = f.query(x);
-  const ClearanceQuery b = f.queryBruteForce(x);
+  const ClearanceQuery q = f.planarQuery(x);
+  const ClearanceQuery b = f.planarQueryBruteForce(x);
   const double closed = f.closedForm(x);
   const double err = std::abs(q.distance - closed);
   EXPECT_NEAR(q.distance, closed, kTol) << x.transpose();
@@ -166,7 +166,7 @@ double checkNearBoundary(const ObstacleField& f, const ObstacleSpec& s, bool exa
     const double off = std::pow(10.0, logS(rng));
     const Point2 out = b.p + off * b.n;
     maxErr = std::max(maxErr, checkPoint(f, out));
-    const ClearanceQuery q = f.query(out);
+    const ClearanceQuery q = f.planarQuery(out);
     if (exactOffset || off < 1e-3) {
       EXPECT_NEAR(q.distance, off - r, kTol) << out.transpose();
       maxErr = std::max(maxErr, std::abs(q.distance - (off - r)));
@@ -175,7 +175,7 @@ double checkNearBoundary(const ObstacleField& f, const ObstacleSpec& s, bool exa
     if (off < maxDepth) {
       const Point2 in = b.p - off * b.n;
       maxErr = std::max(maxErr, checkPoint(f, in));
-      const ClearanceQuery qi = f.query(in);
+      const ClearanceQuery qi = f.planarQuery(in);
       EXPECT_NEAR(qi.distance, -off - r, kTol) << in.transpose();  // sign and depth
       maxErr = std::max(maxErr, std::abs(qi.distance - (-off - r)));
       EXPECT_LT((qi.gradient - b.n).norm(), 1e-6) << in.transpose();  // outward inside too
@@ -229,7 +229,7 @@ TEST(ObstacleDistance, PointsExactlyOnTheBoundary) {
     for (std::size_t i = 0; i < s.vertices.size(); ++i) {
       const Point2 a = s.vertices[i], b = s.vertices[(i + 1) % s.vertices.size()];
       for (const Point2& x : {a, Point2(0.5 * (a + b))}) {
-        const ClearanceQuery q = f.query(x);
+        const ClearanceQuery q = f.planarQuery(x);
         EXPECT_NEAR(q.distance, 0.0, 1e-12) << x.transpose();
         EXPECT_NEAR(q.gradient.norm(), 1.0, 1e-12);
         EXPECT_LT((q.nearest - x).norm(), 1e-12);
@@ -239,7 +239,7 @@ TEST(ObstacleDistance, PointsExactlyOnTheBoundary) {
   const ObstacleField c({circle({1, 0}, 0.5), box({-2, 0}, {0.5, 0.25}, 0.3)}, 0.0);
   for (const Point2& x : {Point2(1.5, 0), Point2(1, -0.5),
                           Point2(Point2(-2, 0) + Eigen::Rotation2Dd(0.3) * Point2(0.5, 0.25))}) {
-    const ClearanceQuery q = c.query(x);
+    const ClearanceQuery q = c.planarQuery(x);
     EXPECT_NEAR(q.distance, 0.0, 1e-12) << x.transpose();
     EXPECT_NEAR(q.gradient.norm(), 1.0, 1e-12);
   }
@@ -253,7 +253,7 @@ TEST(ObstacleDistance, VehicleRadiusShiftsTheClearance) {
   std::uniform_real_distribution<double> u(-2, 3);
   for (int i = 0; i < 2000; ++i) {
     const Point2 x(u(rng), u(rng));
-    const ClearanceQuery a = point.query(x), b = disk.query(x);
+    const ClearanceQuery a = point.planarQuery(x), b = disk.planarQuery(x);
     EXPECT_DOUBLE_EQ(b.distance, a.distance - 0.25);
     EXPECT_EQ(a.obstacle, b.obstacle);
     EXPECT_EQ(a.nearest, b.nearest);
@@ -275,6 +275,52 @@ std::vector<ObstacleSpec> mixedMap() {
   return specs;
 }
 
+// One field for both dimensions: on a planar map the Vec queries (what barriers and hazard sets
+// read through DistanceField) are the planar table's answers exactly, filters and cutoffs and
+// normalised ranking included; the planar-only queries refuse a 3-D field.
+TEST(ObstacleDistance, VecQueriesAreThePlanarTablesAnswers) {
+  const ObstacleField f(mixedMap(), 0.1);
+  EXPECT_EQ(f.dimension(), 2);
+  EXPECT_TRUE(f.solids().empty());
+  std::vector<double> w(static_cast<std::size_t>(f.size()));
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 0.2 + 0.1 * static_cast<double>(i % 3);
+  const ObstacleWidths widths(w);
+  const auto odd = [](int i, const void*) { return i % 2 == 1; };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-7, 7);
+  for (int i = 0; i < 2000; ++i) {
+    const Point2 p(u(rng), u(rng));
+    const Vec x = p;
+    const auto same = [&](const Clearance& a, const ClearanceQuery& b) {
+      EXPECT_EQ(a.distance, b.distance) << p.transpose();
+      EXPECT_EQ(a.obstacle, b.obstacle) << p.transpose();
+      ASSERT_EQ(a.nearest.size(), 2);
+      EXPECT_EQ(Point2(a.nearest[0], a.nearest[1]), b.nearest) << p.transpose();
+      EXPECT_EQ(Point2(a.gradient[0], a.gradient[1]), b.gradient) << p.transpose();
+    };
+    same(f.clearance(x), f.planarQuery(p));
+    same(f.clearanceBelow(x, 0.3), f.planarQuery(p, {}, 0.3));
+    same(f.query(x, ObstacleFilter{odd, nullptr}), f.planarQuery(p, ObstacleFilter{odd, nullptr}));
+    same(f.queryNormalised(x, widths), f.planarQueryNormalised(p, widths));
+    same(f.queryBruteForce(x), f.planarQueryBruteForce(p));
+  }
+  EXPECT_THROW(f.queryNormalised(Vec(Point2(0, 0)), ObstacleWidths(std::vector<double>{1.0})),
+               std::invalid_argument);
+
+  SolidSpec ball;
+  ball.name = "ball";
+  ball.kind = SolidKind::kSphere;
+  ball.center = Eigen::Vector3d(0, 0, 0);
+  ball.radius = 1.0;
+  const ObstacleField space(std::vector<SolidSpec>{ball}, 0.0);
+  EXPECT_EQ(space.dimension(), 3);
+  EXPECT_TRUE(space.obstacles().empty());
+  EXPECT_EQ(space.solids().size(), 1u);
+  EXPECT_THROW(space.planarQuery(Point2(2, 0)), std::logic_error);
+  EXPECT_THROW(space.closedForm(Point2(2, 0)), std::logic_error);
+  EXPECT_DOUBLE_EQ(space.clearance(Vec(Eigen::Vector3d(2, 0, 0))).distance, 1.0);
+}
+
 TEST(ObstacleDistance, BroadphaseMatchesBruteForceAndClosedForm) {
   for (double r : {0.0, 0.1}) {
     const ObstacleField f(mixedMap(), r);
@@ -283,7 +329,7 @@ TEST(ObstacleDistance, BroadphaseMatchesBruteForceAndClosedForm) {
     double maxErr = 0;
     for (int i = 0; i < 20000; ++i) {
       const Point2 x(u(rng), u(rng));
-      const ClearanceQuery q = f.query(x), b = f.queryBruteForce(x);
+      const ClearanceQuery q = f.planarQuery(x), b = f.planarQueryBruteForce(x);
       EXPECT_EQ(q.distance, b.distance) << x.transpose();
       EXPECT_EQ(q.obstacle, b.obstacle) << x.transpose();
       maxErr = std::max(maxErr, std::abs(q.distance - f.closedForm(x)));
@@ -294,7 +340,7 @@ TEST(ObstacleDistance, BroadphaseMatchesBruteForceAndClosedForm) {
         const BoundarySample bs = sampleBoundary(s, rng);
         const double off = std::pow(10.0, -6.0 + 6.0 * std::uniform_real_distribution<>(0, 1)(rng));
         for (const Point2& x : {Point2(bs.p + off * bs.n), Point2(bs.p - off * bs.n)}) {
-          const ClearanceQuery q = f.query(x), b = f.queryBruteForce(x);
+          const ClearanceQuery q = f.planarQuery(x), b = f.planarQueryBruteForce(x);
           EXPECT_EQ(q.distance, b.distance) << x.transpose();
           maxErr = std::max(maxErr, checkPoint(f, x));
         }
@@ -322,7 +368,7 @@ TEST(ObstacleDistance, BroadphaseOnAManyObstacleMap) {
   double maxErr = 0;
   for (int i = 0; i < 3000; ++i) {
     const Point2 x(u(rng), u(rng));
-    const ClearanceQuery q = f.query(x), b = f.queryBruteForce(x);
+    const ClearanceQuery q = f.planarQuery(x), b = f.planarQueryBruteForce(x);
     EXPECT_EQ(q.distance, b.distance) << x.transpose();
     maxErr = std::max(maxErr, std::abs(q.distance - f.closedForm(x)));
   }
@@ -346,7 +392,8 @@ TEST(ObstacleDistance, LongBoxesCutForTheBroadphaseGiveTheSameAnswers) {
       const BoundarySample bs = sampleBoundary(specs[60 + (i / 2) % 41], rng);
       x = bs.p + (i % 4 == 1 ? 1e-4 : -1e-4) * bs.n;
     }
-    const ClearanceQuery a = plain.query(x), b = cut.query(x), c = cut.queryBruteForce(x);
+    const ClearanceQuery a = plain.planarQuery(x), b = cut.planarQuery(x),
+                         c = cut.planarQueryBruteForce(x);
     ASSERT_EQ(a.distance, b.distance) << x.transpose();
     EXPECT_EQ(a.obstacle, b.obstacle) << x.transpose();
     EXPECT_EQ(a.nearest, b.nearest) << x.transpose();
@@ -358,10 +405,10 @@ TEST(ObstacleDistance, LongBoxesCutForTheBroadphaseGiveTheSameAnswers) {
 TEST(ObstacleDistance, OverlappingObstaclesReportTheDeeper) {
   // Inside both boxes the answer is the deeper penetration, found by the broadphase too.
   const ObstacleField f({box({0, 0}, {1, 1}, 0), box({0.5, 0}, {0.1, 0.1}, 0)}, 0.0);
-  const ClearanceQuery q = f.query({0.5, 0.0});
+  const ClearanceQuery q = f.planarQuery({0.5, 0.0});
   EXPECT_NEAR(q.distance, -0.5, 1e-15);
   EXPECT_EQ(q.obstacle, 0);
-  const ClearanceQuery q2 = f.query({0.58, 0.0});
+  const ClearanceQuery q2 = f.planarQuery({0.58, 0.0});
   EXPECT_NEAR(q2.distance, -0.42, 1e-15);
   EXPECT_EQ(q2.obstacle, 0);
 }
@@ -376,9 +423,10 @@ TEST(ObstacleDistance, GradientMatchesFiniteDifferences) {
   for (int i = 0; i < 5000; ++i) {
     const Point2 x(u(rng), u(rng));
     auto fd = [&](double step) -> Point2 {
-      return Point2(
-                 (f.query(x + Point2(step, 0)).distance - f.query(x - Point2(step, 0)).distance),
-                 (f.query(x + Point2(0, step)).distance - f.query(x - Point2(0, step)).distance)) /
+      return Point2((f.planarQuery(x + Point2(step, 0)).distance -
+                     f.planarQuery(x - Point2(step, 0)).distance),
+                    (f.planarQuery(x + Point2(0, step)).distance -
+                     f.planarQuery(x - Point2(0, step)).distance)) /
              (2 * step);
     };
     const Point2 g1 = fd(h), g2 = fd(1e-3);
@@ -386,7 +434,7 @@ TEST(ObstacleDistance, GradientMatchesFiniteDifferences) {
     // Away from kinks the two step sizes agree (the field is piecewise smooth); skip the rest.
     if ((g1 - g2).norm() > 1e-4) continue;
     ++smooth;
-    const Point2 g = f.query(x).gradient;
+    const Point2 g = f.planarQuery(x).gradient;
     maxErr = std::max(maxErr, (g - g1).norm());
     EXPECT_LT((g - g1).norm(), 1e-6) << x.transpose();
   }
@@ -405,7 +453,7 @@ TEST(ObstacleDistance, KinkBetweenTwoEquallyNearObstacles) {
   for (double y : {-0.7, 0.0, 0.4}) {
     const Point2 x(0.0, y);
     const double d = std::hypot(1.0, y) - radius;
-    const ClearanceQuery q = f.query(x);
+    const ClearanceQuery q = f.planarQuery(x);
     EXPECT_NEAR(q.distance, d, 1e-15);
     const Point2 left = (x - Point2(-1, 0)).normalized(), right = (x - Point2(1, 0)).normalized();
     EXPECT_TRUE((q.gradient - left).norm() < 1e-12 || (q.gradient - right).norm() < 1e-12)
@@ -413,7 +461,8 @@ TEST(ObstacleDistance, KinkBetweenTwoEquallyNearObstacles) {
     EXPECT_TRUE(q.obstacle == 0 || q.obstacle == 1);
     // Continuity across the kink: each side tends to the same value, with the gradient jumping.
     for (double delta : {1e-3, 1e-6, 1e-9}) {
-      const ClearanceQuery l = f.query(x - Point2(delta, 0)), r = f.query(x + Point2(delta, 0));
+      const ClearanceQuery l = f.planarQuery(x - Point2(delta, 0)),
+                           r = f.planarQuery(x + Point2(delta, 0));
       EXPECT_LE(std::abs(l.distance - q.distance), 1.0001 * delta);
       EXPECT_LE(std::abs(r.distance - q.distance), 1.0001 * delta);
       EXPECT_EQ(l.obstacle, 0);
@@ -425,11 +474,11 @@ TEST(ObstacleDistance, KinkBetweenTwoEquallyNearObstacles) {
   }
   // The same inside one obstacle: a box's diagonal, where two faces are equally deep.
   const ObstacleField b({box({0, 0}, {1, 1}, 0)}, 0.0);
-  const ClearanceQuery q = b.query({0.5, 0.5});
+  const ClearanceQuery q = b.planarQuery({0.5, 0.5});
   EXPECT_NEAR(q.distance, -0.5, 1e-15);
   EXPECT_TRUE((q.gradient - Point2(1, 0)).norm() < 1e-12 ||
               (q.gradient - Point2(0, 1)).norm() < 1e-12);
-  EXPECT_NEAR(b.query({0.5 + 1e-9, 0.5}).distance, q.distance, 1.0001e-9);
+  EXPECT_NEAR(b.planarQuery({0.5 + 1e-9, 0.5}).distance, q.distance, 1.0001e-9);
 }
 
 TEST(ObstacleDistance, PaperMapDistance) {
@@ -437,13 +486,13 @@ TEST(ObstacleDistance, PaperMapDistance) {
   const double delta = 1.0 / (20 * std::sqrt(2.0));
   const ObstacleField f({circle({1, 0}, delta)}, 0.0);
   for (const Point2& z : {Point2(0, -0.01), Point2(0.1, 0.05), Point2(0.824, 0.1), Point2(3, 0)}) {
-    EXPECT_NEAR(f.query(z).distance, (z - Point2(1, 0)).norm() - delta, 1e-15);
+    EXPECT_NEAR(f.planarQuery(z).distance, (z - Point2(1, 0)).norm() - delta, 1e-15);
   }
 }
 
 TEST(ObstacleDistance, EmptyFieldAndInvalidInput) {
-  const ObstacleField empty({}, 0.1);
-  const ClearanceQuery q = empty.query({0.2, 0.3});
+  const ObstacleField empty(std::vector<ObstacleSpec>{}, 0.1);
+  const ClearanceQuery q = empty.planarQuery({0.2, 0.3});
   EXPECT_TRUE(std::isinf(q.distance) && q.distance > 0);
   EXPECT_EQ(q.obstacle, -1);
   EXPECT_EQ(q.gradient, Point2::Zero());
@@ -462,7 +511,7 @@ TEST(ObstacleDistance, ClockwisePolygonsAndFromPolygons) {
   const double e = checkRandomPoints(f, {-25, -25}, {25, 25}, 3000, 4);
   EXPECT_LT(e, kTol);
   // The outward normal on the boundary does not depend on the outline's orientation.
-  EXPECT_LT((f.query({1.5, 0}).gradient - Point2(0, -1)).norm(), 1e-12);
+  EXPECT_LT((f.planarQuery({1.5, 0}).gradient - Point2(0, -1)).norm(), 1e-12);
 }
 
 TEST(ObstacleDistance, ConcurrentQueriesAgreeWithSerialOnes) {
@@ -472,7 +521,7 @@ TEST(ObstacleDistance, ConcurrentQueriesAgreeWithSerialOnes) {
   std::vector<Point2> points(20000);
   for (Point2& p : points) p = Point2(u(rng), u(rng));
   std::vector<ClearanceQuery> serial;
-  for (const Point2& p : points) serial.push_back(f.query(p));
+  for (const Point2& p : points) serial.push_back(f.planarQuery(p));
   const int threads = 4;
   std::atomic<int> mismatches{0};
   std::vector<std::thread> pool;
@@ -481,7 +530,7 @@ TEST(ObstacleDistance, ConcurrentQueriesAgreeWithSerialOnes) {
       for (int rep = 0; rep < 3; ++rep) {
         for (std::size_t i = t; i < points.size() + t; ++i) {  // each thread its own order
           const std::size_t k = i % points.size();
-          const ClearanceQuery q = f.query(points[k]);
+          const ClearanceQuery q = f.planarQuery(points[k]);
           if (q.distance != serial[k].distance || q.obstacle != serial[k].obstacle ||
               q.gradient != serial[k].gradient || q.nearest != serial[k].nearest) {
             ++mismatches;
@@ -500,18 +549,18 @@ TEST(ObstacleDistance, QueriesDoNotAllocate) {
   std::uniform_real_distribution<double> u(-7, 7);
   std::vector<Point2> points(5000);
   for (Point2& p : points) p = Point2(u(rng), u(rng));
-  (void)f.query(points[0]);  // first use initialises FCL's static lookup tables
+  (void)f.planarQuery(points[0]);  // first use initialises FCL's static lookup tables
   double sum = 0;
   const long before = hb::testing::allocationCount();
-  for (const Point2& p : points) sum += f.query(p).distance;
+  for (const Point2& p : points) sum += f.planarQuery(p).distance;
   EXPECT_EQ(hb::testing::allocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
   // queryBruteForce goes through the public fcl::distance, which allocates twice per polygon
   // (it fits the probe's OBBRSS with std::vectors); query does not.
   const ObstacleField poly({pentagon()}, 0.0);
-  (void)poly.queryBruteForce(points[0]);
+  (void)poly.planarQueryBruteForce(points[0]);
   const long beforeBrute = hb::testing::allocationCount();
-  (void)poly.queryBruteForce(points[1]);
+  (void)poly.planarQueryBruteForce(points[1]);
   EXPECT_EQ(hb::testing::allocationCount() - beforeBrute, 2);
 }
 
@@ -533,9 +582,9 @@ TEST(ObstacleDistance, CutOffQueriesAreExactBelowTheCutoff) {
   for (int i = 0; i < 6000; ++i) {
     const Point2 x = i % 3 ? Point2(u(rng), u(rng)) : Point2(0.1 * u(rng), 0.1 * u(rng));
     for (const ObstacleFilter& filter : {ObstacleFilter{}, ObstacleFilter{odd, nullptr}}) {
-      const ClearanceQuery a = f.query(x, filter);
+      const ClearanceQuery a = f.planarQuery(x, filter);
       const double cutoff = i % 5 == 0 ? a.distance : a.distance + uc(rng) - 1.0;
-      const ClearanceQuery b = f.query(x, filter, cutoff);
+      const ClearanceQuery b = f.planarQuery(x, filter, cutoff);
       if (a.distance < cutoff) {
         ++below;
         ASSERT_EQ(a.distance, b.distance) << x.transpose();
@@ -547,8 +596,8 @@ TEST(ObstacleDistance, CutOffQueriesAreExactBelowTheCutoff) {
         EXPECT_GE(b.distance, cutoff) << x.transpose();
       }
     }
-    EXPECT_EQ(f.query(x, ObstacleFilter{}, std::numeric_limits<double>::infinity()).distance,
-              f.query(x).distance);
+    EXPECT_EQ(f.planarQuery(x, ObstacleFilter{}, std::numeric_limits<double>::infinity()).distance,
+              f.planarQuery(x).distance);
   }
   EXPECT_GT(below, 3000);
   EXPECT_GT(beyond, 3000);

@@ -1,10 +1,10 @@
-// ObstacleField3d: FCL collision objects for the obstacles of a 3-D map (primitives with their
+// SpatialShapeTable: FCL collision objects for the obstacles of a 3-D map (primitives with their
 // pose, meshes as BVHModel<OBBRSS>), a DynamicAABBTree broadphase over them, and the signed
 // post-processing: FCL in unsigned mode answers for points outside a primitive (closed forms inside
 // FCL, see /work/shared/notes/fcl-0.7.md) and reports contact (-1, no nearest point) inside, so
 // inside tests, depths and boundary points come from each primitive's closed form here. A mesh's
 // surface distance is FCL's in and out; its inside is a closed mesh's generalised winding number.
-#include "environments/obstacle_field3d.hpp"
+#include "environments/spatial_shape_table.hpp"
 
 #include "environments/fcl_broadphase_query.hpp"
 
@@ -382,7 +382,7 @@ using SpatialQuery = fcl_query::BroadphaseQuery<SpatialTraits>;
 
 }  // namespace
 
-struct ObstacleField3d::Impl {
+struct SpatialShapeTable::Impl {
   double vehicleRadius = 0.0;
   std::vector<SolidSpec> specs;
   std::vector<Entry> entries;  // not resized after construction: FCL user data points here
@@ -398,53 +398,44 @@ struct ObstacleField3d::Impl {
   }
 };
 
-ObstacleField3d::ObstacleField3d(std::vector<SolidSpec> obstacles, double vehicleRadius) {
+SpatialShapeTable::SpatialShapeTable(std::vector<SolidSpec> obstacles, double vehicleRadius)
+    : impl_(std::make_unique<Impl>()) {
   if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius))
-    throw std::invalid_argument("ObstacleField3d: vehicle radius must be finite and >= 0");
-  auto impl = std::make_shared<Impl>();
-  impl->vehicleRadius = vehicleRadius;
-  impl->specs = std::move(obstacles);
-  impl->entries.reserve(impl->specs.size());
-  for (std::size_t i = 0; i < impl->specs.size(); ++i) {
-    impl->entries.push_back(makeEntry(impl->specs[i], static_cast<int>(i)));
+    throw std::invalid_argument("ObstacleField: vehicle radius must be finite and >= 0");
+  impl_->vehicleRadius = vehicleRadius;
+  impl_->specs = std::move(obstacles);
+  impl_->entries.reserve(impl_->specs.size());
+  for (std::size_t i = 0; i < impl_->specs.size(); ++i) {
+    impl_->entries.push_back(makeEntry(impl_->specs[i], static_cast<int>(i)));
   }
   std::vector<fcl::CollisionObjectd*> objects;
-  for (Entry& e : impl->entries) {
+  for (Entry& e : impl_->entries) {
     e.object->setUserData(&e);
     objects.push_back(e.object.get());
   }
-  impl->broadphase.registerObjects(objects);
-  impl->broadphase.setup();
-  impl_ = std::move(impl);
+  impl_->broadphase.registerObjects(objects);
+  impl_->broadphase.setup();
 }
 
-Clearance ObstacleField3d::clearance(const Vec& x) const {
-  return query(x, ObstacleFilter{});
-}
+SpatialShapeTable::~SpatialShapeTable() = default;
 
-Clearance ObstacleField3d::query(const Vec& point, const ObstacleFilter& filter,
-                                 double cutoff) const {
-  const Vec3 x(point[0], point[1], point[2]);
+Clearance SpatialShapeTable::query(const Vec3& x, const ObstacleFilter& filter,
+                                   double cutoff) const {
   Probe probe(x);
   SpatialQuery q(x, probe.object(), filter);
   if (cutoff + impl_->vehicleRadius < kInf) q.setCutoff(cutoff + impl_->vehicleRadius);
   return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
-Clearance ObstacleField3d::queryNormalised(const Vec& point, const ObstacleWidths& widths,
-                                           const ObstacleFilter& filter) const {
-  if (widths.size() != size())
-    throw std::invalid_argument("ObstacleField3d: " + std::to_string(widths.size()) +
-                                " widths for " + std::to_string(size()) + " obstacles");
-  const Vec3 x(point[0], point[1], point[2]);
+Clearance SpatialShapeTable::queryNormalised(const Vec3& x, const ObstacleWidths& widths,
+                                             const ObstacleFilter& filter) const {
   Probe probe(x);
   SpatialQuery q(x, probe.object(), filter);
   q.setNormalised(widths, impl_->vehicleRadius);
   return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
-Clearance ObstacleField3d::clearanceBruteForce(const Vec& point) const {
-  const Vec3 x(point[0], point[1], point[2]);
+Clearance SpatialShapeTable::queryBruteForce(const Vec3& x) const {
   Probe probe(x);
   Candidate best;
   for (const Entry& e : impl_->entries) {
@@ -454,13 +445,13 @@ Clearance ObstacleField3d::clearanceBruteForce(const Vec& point) const {
   return impl_->finish(best, x);
 }
 
-int ObstacleField3d::size() const {
+int SpatialShapeTable::size() const {
   return static_cast<int>(impl_->specs.size());
 }
-double ObstacleField3d::vehicleRadius() const {
+double SpatialShapeTable::vehicleRadius() const {
   return impl_->vehicleRadius;
 }
-const std::vector<SolidSpec>& ObstacleField3d::obstacles() const {
+const std::vector<SolidSpec>& SpatialShapeTable::obstacles() const {
   return impl_->specs;
 }
 

@@ -1,7 +1,7 @@
-// ObstacleField: FCL collision objects for the map's obstacles, a broadphase over them, and the
-// 2-D post-processing (inside tests, depth, gradient) that turns FCL's unsigned 3-D distances into
-// the exact signed 2-D clearance. See the header for the definition and the design.
-#include "environments/obstacle_distance.hpp"
+// PlanarShapeTable: FCL collision objects for a planar map's obstacles, a broadphase over them,
+// and the 2-D post-processing (inside tests, depth, gradient) that turns FCL's unsigned 3-D
+// distances into the exact signed 2-D clearance. See the header for the design.
+#include "environments/planar_shape_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -364,7 +364,7 @@ double closedPolygon(const ObstacleSpec& s, const Point2& x) {
 
 }  // namespace
 
-struct ObstacleField::Impl {
+struct PlanarShapeTable::Impl {
   double vehicleRadius = 0.0;
   std::vector<ObstacleSpec> specs;
   std::vector<Entry> entries;  // not resized after construction: FCL user data points here
@@ -380,8 +380,8 @@ struct ObstacleField::Impl {
   }
 };
 
-ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
-                             double broadphasePiece)
+PlanarShapeTable::PlanarShapeTable(std::vector<ObstacleSpec> obstacles, double vehicleRadius,
+                                   double broadphasePiece)
     : impl_(std::make_unique<Impl>()) {
   if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius)) {
     throw std::invalid_argument("ObstacleField: vehicle radius must be finite and >= 0");
@@ -407,51 +407,25 @@ ObstacleField::ObstacleField(std::vector<ObstacleSpec> obstacles, double vehicle
   impl_->broadphase.setup();
 }
 
-ObstacleField ObstacleField::fromPolygons(const std::vector<std::vector<Point2>>& polygons,
-                                          double vehicleRadius) {
-  std::vector<ObstacleSpec> specs;
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    ObstacleSpec s;
-    s.name = "polygon " + std::to_string(i);
-    s.kind = ObstacleKind::kPolygon;
-    s.vertices = polygons[i];  // convexParts left empty: the outline may be non-convex
-    specs.push_back(std::move(s));
-  }
-  return ObstacleField(std::move(specs), vehicleRadius);
-}
+PlanarShapeTable::~PlanarShapeTable() = default;
 
-ObstacleField::ObstacleField(ObstacleField&&) noexcept = default;
-ObstacleField& ObstacleField::operator=(ObstacleField&&) noexcept = default;
-ObstacleField::~ObstacleField() = default;
-
-ClearanceQuery ObstacleField::query(const Point2& x) const {
-  return query(x, ObstacleFilter{});
-}
-
-ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter) const {
-  return query(x, filter, kInf);
-}
-
-ClearanceQuery ObstacleField::query(const Point2& x, const ObstacleFilter& filter,
-                                    double cutoff) const {
+ClearanceQuery PlanarShapeTable::query(const Point2& x, const ObstacleFilter& filter,
+                                       double cutoff) const {
   Probe probe(x);
   PlanarQuery q(x, probe.object(), filter);
   if (cutoff + impl_->vehicleRadius < kInf) q.setCutoff(cutoff + impl_->vehicleRadius);
   return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
-ClearanceQuery ObstacleField::queryNormalised(const Point2& x, const ObstacleWidths& widths,
-                                              const ObstacleFilter& filter) const {
-  if (widths.size() != size())
-    throw std::invalid_argument("ObstacleField: " + std::to_string(widths.size()) + " widths for " +
-                                std::to_string(size()) + " obstacles");
+ClearanceQuery PlanarShapeTable::queryNormalised(const Point2& x, const ObstacleWidths& widths,
+                                                 const ObstacleFilter& filter) const {
   Probe probe(x);
   PlanarQuery q(x, probe.object(), filter);
   q.setNormalised(widths, impl_->vehicleRadius);
   return impl_->finish(q.run(impl_->broadphase, probe.mutableObject()), x);
 }
 
-ClearanceQuery ObstacleField::queryBruteForce(const Point2& x) const {
+ClearanceQuery PlanarShapeTable::queryBruteForce(const Point2& x) const {
   Probe probe(x);
   Candidate best;
   for (const Entry& e : impl_->entries) {
@@ -461,7 +435,7 @@ ClearanceQuery ObstacleField::queryBruteForce(const Point2& x) const {
   return impl_->finish(best, x);
 }
 
-double ObstacleField::closedForm(const Point2& x) const {
+double PlanarShapeTable::closedForm(const Point2& x) const {
   double best = kInf;
   for (const ObstacleSpec& s : impl_->specs) {
     switch (s.kind) {
@@ -479,13 +453,13 @@ double ObstacleField::closedForm(const Point2& x) const {
   return best - impl_->vehicleRadius;
 }
 
-double ObstacleField::vehicleRadius() const {
+double PlanarShapeTable::vehicleRadius() const {
   return impl_->vehicleRadius;
 }
-int ObstacleField::size() const {
+int PlanarShapeTable::size() const {
   return static_cast<int>(impl_->specs.size());
 }
-const std::vector<ObstacleSpec>& ObstacleField::obstacles() const {
+const std::vector<ObstacleSpec>& PlanarShapeTable::obstacles() const {
   return impl_->specs;
 }
 
