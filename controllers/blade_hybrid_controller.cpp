@@ -118,22 +118,31 @@ BladeHybridController::BladeHybridController(
     widths_.emplace(std::move(w));
 }
 
-Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
+namespace {
+
+Clearance toClearance(const ClearanceQuery& c) {
+  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+}
+
+}  // namespace
+
+ClearanceQuery BladeHybridController::planarRegion(const Point2& y, int q) const {
   const ModeFilter f{&parts_.group, q};
   const ObstacleFilter filter{includeInMode, &f};
   if (widths_)  // d̄_q scaled to the barrier's width: B(d̄_q) = B_{w_k}(d_k) for the part k
     return toReferenceWidth(field_.planarQueryNormalised(y, *widths_, filter), *widths_,
                             barrier_.width());
-  const ClearanceQuery c = field_.planarQuery(y, filter);
-  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+  return field_.planarQuery(y, filter);
 }
 
-Clearance BladeHybridController::nearClearance(const Point2& y, int q) const {
-  if (widths_) return regionClearance(y, q);  // normalised queries take no cutoff
+Clearance BladeHybridController::regionClearance(const Point2& y, int q) const {
+  return toClearance(planarRegion(y, q));
+}
+
+ClearanceQuery BladeHybridController::nearClearance(const Point2& y, int q) const {
+  if (widths_) return planarRegion(y, q);  // normalised queries take no cutoff
   const ModeFilter f{&parts_.group, q};
-  const ClearanceQuery c =
-      field_.planarQuery(y, ObstacleFilter{includeInMode, &f}, barrier_.width());
-  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+  return field_.planarQuery(y, ObstacleFilter{includeInMode, &f}, barrier_.width());
 }
 
 double BladeHybridController::valueFrom(const Point2& y, double clearance) const {
@@ -142,7 +151,7 @@ double BladeHybridController::valueFrom(const Point2& y, double clearance) const
 
 double BladeHybridController::lyapunov(const Vec& y, int q) const {
   const Point2 p = point(y);
-  return valueFrom(p, regionClearance(p, q).distance);
+  return valueFrom(p, planarRegion(p, q).distance);
 }
 
 int BladeHybridController::pairOfPart(int part) const {
@@ -176,9 +185,9 @@ const BladeHybridController::Evaluation& BladeHybridController::evaluate(const V
   const double w = barrier_.width();
   if (slot.serial != serial_ || slot.y0 != y0 || slot.y1 != y1 || slot.q != q) {
     slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
-    const Clearance c = nearClearance(p, q);
     Evaluation& e = slot.e;
-    e.c = c;
+    e.c = nearClearance(p, q);
+    const ClearanceQuery& c = e.c;
     e.near = c.distance < w;
     e.v = valueFrom(p, c.distance);
     e.kStar = e.near && c.obstacle >= obstacles_ ? pairOfPart(c.obstacle) : -1;
@@ -200,14 +209,16 @@ const BladeHybridController::Evaluation& BladeHybridController::evaluate(const V
 void BladeHybridController::control(const Vec& y, int q, Vec& u) const {
   const Point2 p = point(y);
   const Evaluation& e = evaluate(y, q, false);
-  Clearance c = e.c;
   // Beyond the width B' = 0 and the formula below adds 0 * gradient: +-0, which changes nothing
   // unless a coordinate of y - x_t is itself zero, where the zero's sign comes from the
   // gradient; only there is the exact clearance needed.
-  if (!e.near && ((p - target_).array() == 0.0).any()) c = regionClearance(p, q);
+  ClearanceQuery exact;
+  const bool needExact = !e.near && ((p - target_).array() == 0.0).any();
+  if (needExact) exact = planarRegion(p, q);
+  const ClearanceQuery& c = needExact ? exact : e.c;
   u.resize(2);
   if (!(c.distance > 0)) {  // outside O_q: only reachable through noise; leave along the gradient
-    const Clearance o = obstacleClearance(p);  // in an obstacle: straight out of it
+    const ClearanceQuery o = planarObstacles(p);  // in an obstacle: straight out of it
     const Point2 out = (o.distance <= 0 ? o.gradient : c.gradient).normalized();
     u << out.x(), out.y();
     return;
@@ -229,22 +240,25 @@ bool includeObstacles(int index, const void* context) {
 
 }  // namespace
 
+ClearanceQuery BladeHybridController::planarObstacles(const Point2& y) const {
+  return field_.planarQuery(y, ObstacleFilter{includeObstacles, &parts_.group});
+}
+
 Clearance BladeHybridController::obstacleClearance(const Point2& y) const {
-  const ClearanceQuery c = field_.planarQuery(y, ObstacleFilter{includeObstacles, &parts_.group});
-  return Clearance{c.distance, c.nearest, c.gradient, c.obstacle};
+  return toClearance(planarObstacles(y));
 }
 
 double BladeHybridController::flowSetValue(const Vec& y, int q) const {
   const Evaluation& e = evaluate(y, q, true);
   // A measurement inside an obstacle (noise larger than the clearance) lies in no region O_q:
   // C_c holds it, and u drives straight out (control()), as the single barrier does.
-  if (e.v == kInf) return obstacleClearance(point(y)).distance <= 0 ? -1.0 : kInf;
+  if (e.v == kInf) return planarObstacles(point(y)).distance <= 0 ? -1.0 : kInf;
   return std::min(e.v - p_.mu * std::min(e.v, e.vFlip), e.v - p_.gamma);
 }
 
 double BladeHybridController::jumpSetValue(const Vec& y, int q) const {
   const Evaluation& e = evaluate(y, q, true);
-  if (e.v == kInf && obstacleClearance(point(y)).distance <= 0) return kInf;  // flow out
+  if (e.v == kInf && planarObstacles(point(y)).distance <= 0) return kInf;  // flow out
   if (e.kStar < 0) {
     if (e.v == kInf) return pairs_ > 0 ? -kInf : kInf;  // inside a wedge: leave the mode
     return std::max((p_.mu - p_.lambda - 1.0) * e.v, std::numeric_limits<double>::min());

@@ -79,21 +79,25 @@ class BladeHybridController final : public Controller {
   const HysteresisParameters& parameters() const { return p_; }
 
  private:
-  // What the four calls share at one (y, q).
+  // What the four calls share at one (y, q). The planar table's answers (Point2), as the
+  // queries below: no Vec copies per step.
   struct Evaluation {
-    Clearance c;    // d̄_q(y) when near; else only c.distance >= width is known
-    bool near;      // d̄_q(y) < width
-    double v;       // V_q(y)
-    int kStar;      // -1 when the nearest part is an obstacle or none is within the width
-    bool flipDone;  // vFlip is computed (always when kStar < 0)
-    double vFlip;   // V_q^k*(y), +inf when there is no k*
+    ClearanceQuery c;  // d̄_q(y) when near; else only c.distance >= width is known
+    bool near;         // d̄_q(y) < width
+    double v;          // V_q(y)
+    int kStar;         // -1 when the nearest part is an obstacle or none is within the width
+    bool flipDone;     // vFlip is computed (always when kStar < 0)
+    double vFlip;      // V_q^k*(y), +inf when there is no k*
   };
   // The evaluation at (y, q), from this thread's cache when it holds that point; with
   // withFlip, vFlip is computed too.
   const Evaluation& evaluate(const Vec& y, int q, bool withFlip) const;
   double valueFrom(const Point2& y, double clearance) const;
   // d̄_q(y), exact where it is below the barrier width (cut off there when widths are uniform).
-  Clearance nearClearance(const Point2& y, int q) const;
+  ClearanceQuery nearClearance(const Point2& y, int q) const;
+  // regionClearance and obstacleClearance as the planar table answers them.
+  ClearanceQuery planarRegion(const Point2& y, int q) const;
+  ClearanceQuery planarObstacles(const Point2& y) const;
 
   // The field's parts: the obstacles, then every blade cut into pieces no longer than the
   // barrier width; group[i] is -1 for an obstacle, 2 k + side for a piece of blade (k, side).

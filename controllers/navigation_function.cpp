@@ -209,16 +209,23 @@ void NavigationFunctionShape::gradient(const Vec& q, Vec& g) const {
 
 // psi = exp(ln gamma - ln beta / kappa), grad psi = psi (grad gamma / gamma - grad beta / (kappa
 // beta)) = exp(-ln beta / kappa) grad gamma - (psi / kappa) grad beta / beta.
-double NavigationFunctionShape::valueAndGradient(const Vec& p, Vec& g) const {
+template <int N>
+double NavigationFunctionShape::valueAndGradientN(const Vec& p, Vec& g) const {
+  using P = Eigen::Matrix<double, N, 1>;
   double lnBeta = 0.0;
-  Vec gradBetaOverBeta;
-  if (!phi_->logBeta(p, lnBeta, &gradBetaOverBeta)) return kInf;
-  const Vec e = p - phi_->target();
+  P gradBetaOverBeta;
+  if (!phi_->template logBetaN<N>(p, lnBeta, &gradBetaOverBeta)) return kInf;
+  const P e = p.head<N>() - phi_->target().head<N>();
   const double k = phi_->kappa();
   const double scale = std::exp(-lnBeta / k);
   const double psi = e.squaredNorm() * scale;
-  g = 2.0 * scale * e - (psi / k) * gradBetaOverBeta;
+  const P grad = 2.0 * scale * e - (psi / k) * gradBetaOverBeta;
+  g = grad;
   return psi;
+}
+
+double NavigationFunctionShape::valueAndGradient(const Vec& p, Vec& g) const {
+  return phi_->dimension() == 2 ? valueAndGradientN<2>(p, g) : valueAndGradientN<3>(p, g);
 }
 
 void NavigationFunctionParameters::validate() const {

@@ -85,6 +85,7 @@ class NavigationFunction final : public LyapunovFunction {
   SphereBall workspace_;
   std::vector<SphereBall> obstacles_;
   double kappa_;
+  friend class NavigationFunctionShape;  // its kernel reads logBetaN
 };
 
 // The shape of phi for critical-point searches: psi = gamma / beta^(1/kappa) = (gamma^kappa /
@@ -104,6 +105,9 @@ class NavigationFunctionShape final : public LyapunovFunction {
   double domainClearance(const Vec& q) const override { return phi_->domainClearance(q); }
 
  private:
+  template <int N>
+  double valueAndGradientN(const Vec& q, Vec& g) const;  // fixed-size, as phi's kernels
+
   std::shared_ptr<const NavigationFunction> phi_;
 };
 

@@ -85,11 +85,9 @@ void PotentialField::gradient(const Vec& x, Vec& g) const {
   valueAndGradient(x, g);
 }
 
+// evaluate() writes the gradient only where U is finite, straight into g (no temporary).
 double PotentialField::valueAndGradient(const Vec& x, Vec& g) const {
-  Vec grad;
-  const double u = evaluate(x, &grad);
-  if (u < kInf) g = grad;
-  return u;
+  return evaluate(x, &g);
 }
 
 double PotentialField::domainClearance(const Vec& x) const {

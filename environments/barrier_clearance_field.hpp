@@ -26,13 +26,15 @@
 
 namespace hb {
 
-// The query of obstacle k scaled to the reference width (see above); Query is a Clearance or the
-// planar ClearanceQuery.
+// The query of obstacle k scaled to the reference width (see above), in place; Query is a
+// Clearance or the planar table's ClearanceQuery.
 template <class Query>
-Clearance toReferenceWidth(const Query& q, const ObstacleWidths& widths, double referenceWidth) {
-  if (q.obstacle < 0) return Clearance{q.distance, q.nearest, q.gradient, q.obstacle};
+Query toReferenceWidth(Query q, const ObstacleWidths& widths, double referenceWidth) {
+  if (q.obstacle < 0) return q;
   const double scale = referenceWidth / widths[q.obstacle];
-  return Clearance{q.distance * scale, q.nearest, q.gradient * scale, q.obstacle};
+  q.distance *= scale;
+  q.gradient *= scale;
+  return q;
 }
 
 class BarrierClearanceField final : public DistanceField {
