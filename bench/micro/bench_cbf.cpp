@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "bench/micro/bench_points.hpp"
 #include "bench/micro/bench_trial_spec.hpp"
 #include "contenders/obstacle_pieces.hpp"
 #include "controllers/cbf_qp_controller.hpp"
@@ -44,8 +45,7 @@ const CbfBench& bench(const std::string& name) {
   b.cbfProblem = b.single;
   b.cbfProblem.controller = b.cbf;
   b.cbfProblem.system = std::make_shared<ClosedLoop>(b.cbfProblem.plant, b.cbf);
-  const auto& saddle = b.single.saddles.front();
-  b.y = saddle.saddle + 0.05 * saddle.boundary->normal(saddle.saddle);
+  b.y = bench::nearFirstSaddle(f);
   return cache.emplace(name, std::move(b)).first->second;
 }
 

@@ -6,6 +6,7 @@
 
 #include <map>
 
+#include "bench/micro/bench_points.hpp"
 #include "controllers/avoidance_hybrid_controller.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
@@ -31,8 +32,7 @@ const Pair& pair(const std::string& name) {
   Pair p;
   p.single = single.controller;
   p.hybrid2 = makeAvoidanceHybrid(env, {});
-  const auto& sad = single.saddles.front();
-  p.y = sad.saddle + 0.05 * sad.boundary->normal(sad.saddle);
+  p.y = bench::nearFirstSaddle(f);
   return cache.emplace(name, std::move(p)).first->second;
 }
 

@@ -2,8 +2,8 @@
 // step, one whole trial. Run: build/bench/hb_micro (add --benchmark_filter=... to select).
 #include <benchmark/benchmark.h>
 
-#include "experiment/trial.hpp"
 #include "core/integrator.hpp"
+#include "experiment/trial.hpp"
 
 namespace hb {
 namespace {

@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "bench/micro/bench_points.hpp"
 #include "bench/micro/bench_trial_spec.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 struct MapProblems {
   Problem single, hybrid;
+  Vec y;  // bench::nearFirstSaddle
 };
 
 const MapProblems& problems(const std::string& name) {
@@ -31,7 +33,9 @@ const MapProblems& problems(const std::string& name) {
   Problem hybrid = single;
   hybrid.controller = makeBladeHybrid(env, f, mapHysteresis(env, HysteresisParameters{}));
   hybrid.system = std::make_shared<ClosedLoop>(hybrid.plant, hybrid.controller);
-  return cache.emplace(name, MapProblems{std::move(single), std::move(hybrid)}).first->second;
+  return cache
+      .emplace(name, MapProblems{std::move(single), std::move(hybrid), bench::nearFirstSaddle(f)})
+      .first->second;
 }
 
 const Problem& pick(const std::string& map, bool hybrid) {
@@ -41,14 +45,13 @@ const Problem& pick(const std::string& map, bool hybrid) {
 
 // A measurement inside the barrier support of the first saddle's obstacle, in a mode where
 // the saddle's blade is active: the expensive case.
-Vec nearSaddle(const Problem& p) {
-  const auto& s = p.saddles.front();
-  return s.saddle + 0.05 * s.boundary->normal(s.saddle);
+const Vec& nearSaddle(const std::string& map) {
+  return problems(map).y;
 }
 
 void BM_Map_ControlEvaluation(benchmark::State& state, const char* map, bool hybrid) {
   const Problem& p = pick(map, hybrid);
-  Vec y = nearSaddle(p), u(2);
+  Vec y = nearSaddle(map), u(2);
   const int q = p.controller->initialMode(y);
   for (auto _ : state) {
     p.controller->control(y, q, u);
@@ -68,7 +71,7 @@ BENCHMARK_CAPTURE(BM_Map_ControlEvaluation, forest_hybrid, "forest20", true);
 // hybrid controller's region query without the flip; its cache never hits here).
 void BM_Map_Control(benchmark::State& state, const char* map, bool hybrid) {
   const Problem& p = pick(map, hybrid);
-  Vec y = nearSaddle(p), u(2);
+  Vec y = nearSaddle(map), u(2);
   const int q = p.controller->initialMode(y);
   for (auto _ : state) {
     p.controller->control(y, q, u);
@@ -83,7 +86,7 @@ BENCHMARK_CAPTURE(BM_Map_Control, forest_hybrid, "forest20", true);
 
 void BM_Map_Trial20s(benchmark::State& state, const char* map, bool hybrid) {
   const Problem& p = pick(map, hybrid);
-  TrialSpec t = bench::twentySecondTrial(nearSaddle(p));
+  TrialSpec t = bench::twentySecondTrial(nearSaddle(map));
   std::uint64_t seed = 0;
   for (auto _ : state) {
     t.seed = ++seed;

@@ -6,6 +6,7 @@
 
 #include <map>
 
+#include "bench/micro/bench_points.hpp"
 #include "bench/micro/bench_trial_spec.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
@@ -25,9 +26,14 @@ VehicleSpec plantVehicle(const std::string& plant, const std::string& realiser) 
 }
 
 // The problem of `kind` on paper_ex52 for the vehicle, the contender on the map it sees.
-const Problem& plantProblem(const std::string& plant, const std::string& realiser,
-                            const std::string& kind) {
-  static std::map<std::string, Problem> cache;
+struct PlantProblem {
+  Problem problem;
+  Vec y;  // bench::nearFirstSaddle of the map the contender sees
+};
+
+const PlantProblem& plantProblem(const std::string& plant, const std::string& realiser,
+                                 const std::string& kind) {
+  static std::map<std::string, PlantProblem> cache;
   const std::string key = plant + "/" + realiser + "/" + kind;
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
@@ -36,21 +42,22 @@ const Problem& plantProblem(const std::string& plant, const std::string& realise
   const VehicleSpec v = plantVehicle(plant, realiser);
   ControllerSpec s;
   s.kind = kind;
-  return cache.emplace(key, makeMapProblem(env, buildMapFields(contenderMap(env, v)), s, v))
+  const MapFields f = buildMapFields(contenderMap(env, v));
+  return cache.emplace(key, PlantProblem{makeMapProblem(env, f, s, v), bench::nearFirstSaddle(f)})
       .first->second;
 }
 
 // The plant state whose decision point is 5 cm off the first saddle along its unstable
 // direction (inside the barrier's support: the expensive case, as in bench_maps.cpp).
-Vec nearSaddleState(const Problem& p) {
-  const auto& s = p.saddles.front();
-  return p.startState(s.saddle + 0.05 * s.boundary->normal(s.saddle));
+Vec nearSaddleState(const PlantProblem& p) {
+  return p.problem.startState(p.y);
 }
 
 void BM_Plant_FlowMap(benchmark::State& state, const char* plant, const char* realiser,
                       const char* kind) {
-  const Problem& p = plantProblem(plant, realiser, kind);
-  Vec x = nearSaddleState(p), xdot(x.size());
+  const PlantProblem& pp = plantProblem(plant, realiser, kind);
+  const Problem& p = pp.problem;
+  Vec x = nearSaddleState(pp), xdot(x.size());
   const int q = p.controller->initialMode(x);
   for (auto _ : state) {
     p.system->flowMap(x, q, x, xdot);
@@ -72,8 +79,9 @@ BENCHMARK_CAPTURE(BM_Plant_FlowMap, unicycle_heading_hybrid, "unicycle", "headin
 BENCHMARK_CAPTURE(BM_Plant_FlowMap, double_integrator_hybrid, "double_integrator", "", "hybrid");
 
 void BM_Plant_Trial20s(benchmark::State& state, const char* kind) {
-  const Problem& p = plantProblem("unicycle", "look_ahead", kind);
-  TrialSpec t = bench::twentySecondTrial(nearSaddleState(p));
+  const PlantProblem& pp = plantProblem("unicycle", "look_ahead", kind);
+  const Problem& p = pp.problem;
+  TrialSpec t = bench::twentySecondTrial(nearSaddleState(pp));
   std::uint64_t seed = 0;
   for (auto _ : state) {
     t.seed = ++seed;
