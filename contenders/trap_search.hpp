@@ -20,7 +20,7 @@
 //      is held is a trap: chattering, no_solution, jump limit, or a timeout after which a second
 //      run from the final state also times out having moved less than 0.1 m (a timeout whose second
 //      run reaches the goal counts as reached: slow, not held). Collisions and exits are reported,
-//      not counted as traps (without a speed bound they can be numerical: see issue 9, section 2).
+//      not counted as traps (without a speed bound they can be numerical).
 // Metres, seconds; modes are the controller's 0-based mode numbers (bit k: blade of pair k).
 #pragma once
 

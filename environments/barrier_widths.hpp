@@ -1,5 +1,5 @@
 // Per-obstacle barrier widths: how maps whose obstacles are closer than twice the barrier width
-// keep a C^1 barrier Lyapunov function (issue 9, section 3; environments/README.md, "Close
+// keep a C^1 barrier Lyapunov function ( environments/README.md, "Close
 // obstacles").
 //
 // With one width w for every obstacle, V = 1/2 |x - x_t|^2 + B(min_i d_i) has a kink along the

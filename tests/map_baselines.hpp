@@ -14,31 +14,25 @@
 
 namespace hb::test {
 
-inline Vec vec2(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
-
 inline std::shared_ptr<const PotentialField> potentialFieldOn(
     const Point2& target, const std::vector<ObstacleSpec>& obstacles, double vehicleRadius,
     const PotentialFieldParameters& p) {
   EnvironmentSpec env;
   env.obstacles = obstacles;
   env.vehicleRadius = vehicleRadius;
-  return std::make_shared<const PotentialField>(vec2(target), fclObstaclePieces(env),
+  return std::make_shared<const PotentialField>(Vec(target), fclObstaclePieces(env),
                                                 fclObstacleField(env), p);
 }
 
 inline std::shared_ptr<const Controller> potentialFieldController(
     const EnvironmentSpec& env, const PotentialFieldParameters& p) {
-  return makePotentialField(vec2(env.target), fclObstaclePieces(env), fclObstacleField(env), p);
+  return makePotentialField(Vec(env.target), fclObstaclePieces(env), fclObstacleField(env), p);
 }
 
 inline std::shared_ptr<const CbfQpController> cbfQpOn(const EnvironmentSpec& env,
                                                       CbfQpParameters p) {
   if (p.escapeSpeed == 0 && env.vehicle.bounded()) p.escapeSpeed = env.vehicle.maxSpeed;
-  return std::make_shared<const CbfQpController>(vec2(env.target), fclObstaclePieces(env),
+  return std::make_shared<const CbfQpController>(Vec(env.target), fclObstaclePieces(env),
                                                  fclObstacleField(env), p);
 }
 

@@ -20,6 +20,7 @@
 #include "environments/distance_field.hpp"
 #include "environments/environment_spec.hpp"
 #include "tests/sphere_field3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb::test3d {
 
@@ -99,11 +100,7 @@ class BoxExit3d final : public TerminalSet {
   Eigen::Vector3d lo_, hi_;
 };
 
-inline Vec v3(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
+using hb::testing::v3;
 
 // A zero-noise run on x' = sat(u), |x'| <= maxSpeed, recording the arc.
 inline SimulationResult run(const EnvironmentSpec& e, const std::shared_ptr<const Controller>& c,

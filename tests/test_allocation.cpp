@@ -6,12 +6,13 @@
 #include <cstdlib>
 #include <new>
 
+#include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
-#include "environments/environment_loader.hpp"
 #include "test_systems.hpp"
 
 #include "allocation_counter.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 // One trial without a goal set (it runs to the horizon), from the noise model's construction
 // to the result.
 long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, double horizon,
-                        const Vec& x0 = testing::vec2(0.0005, 1.0)) {
+                        const Vec& x0 = testing::v2(0.0005, 1.0)) {
   NoiseSpec n;
   n.kind = noise;
   n.eps = eps;
@@ -52,8 +53,7 @@ TEST(Allocation, TrialAllocationsDoNotGrowWithItsLength) {
 // The hybrid controller on a map (FCL queries, its per-thread evaluation cache) from near a
 // saddle of the forest, where blades are nearest and the flip query runs.
 TEST(Allocation, MapHybridTrialAllocationsDoNotGrowWithItsLength) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_world.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("sphere_world");
   const MapFields f = buildMapFields(env);
   ControllerSpec spec;
   spec.kind = "hybrid";

@@ -28,15 +28,11 @@
 #include "contenders/obstacle_pieces.hpp"
 #include "tests/map_baselines.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using hb::testing::v2;
 
 struct MapCase {
   EnvironmentSpec env;
@@ -50,7 +46,7 @@ const MapCase& mapCase(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   MapCase m;
-  m.env = loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+  m.env = hb::testing::shippedMap(name);
   m.fields = buildMapFields(m.env);
   ControllerSpec s;
   s.kind = "single-barrier";
@@ -71,10 +67,10 @@ std::shared_ptr<const AvoidanceHybridController> onDisks(const std::vector<Obsta
   env.vehicleRadius = vehicleRadius;
   std::vector<SphereBall> disks;
   for (const ObstacleSpec& o : obstacles)
-    disks.push_back({test::vec2(o.center), o.radius + vehicleRadius});
+    disks.push_back({Vec(o.center), o.radius + vehicleRadius});
   return std::make_shared<const AvoidanceHybridController>(
-      fclObstacleField(env), std::move(disks), test::vec2(target), p,
-      std::make_shared<const PlanarAvoidance>(test::vec2(target), p.gain));
+      fclObstacleField(env), std::move(disks), Vec(target), p,
+      std::make_shared<const PlanarAvoidance>(Vec(target), p.gain));
 }
 
 const AvoidanceHybridController& controllerOf(const MapCase& m) {
@@ -201,12 +197,9 @@ TEST(AvoidanceHybridApplies, OnThePapersMapAndTheSphereWorldNotWhereItsAssumptio
   EXPECT_THROW(makeAvoidanceHybrid(edge, p), std::invalid_argument);
   // The shipped maps with boxes or polygons (clutter) or close disks (narrow_gap) are refused
   // with a reason; forest20's 20 disks are far enough apart.
-  EXPECT_EQ(avoidanceHybridApplies(
-                loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/forest20.yaml")),
-            std::nullopt);
+  EXPECT_EQ(avoidanceHybridApplies(hb::testing::shippedMap("forest20")), std::nullopt);
   for (const char* name : {"clutter", "narrow_gap"}) {
-    const EnvironmentSpec env =
-        loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+    const EnvironmentSpec env = hb::testing::shippedMap(name);
     EXPECT_TRUE(avoidanceHybridApplies(env).has_value()) << name;
   }
 }
@@ -237,10 +230,10 @@ TEST(AvoidanceHybridGeometry, FclClearanceNormalAndAngleMatchTheDiskClosedForm) 
       }
       ++checked;
       EXPECT_NEAR(g.clearance, best, 1e-9);
-      EXPECT_NEAR((g.normal - n).norm(), 0.0, 1e-7);
+      EXPECT_NEAR((g.normal.head<2>() - n).norm(), 0.0, 1e-7);
       const Point2 v = (env.target - y).normalized();
       EXPECT_NEAR(g.cosAngle, v.dot(n), 1e-7);
-      EXPECT_NEAR(planar.tangential(test::vec2(y), g), v.dot(Point2(-n.y(), n.x())), 1e-7);
+      EXPECT_NEAR(planar.tangential(Vec(y), g), v.dot(Point2(-n.y(), n.x())), 1e-7);
     }
     EXPECT_GT(checked, 50);
   }

@@ -11,18 +11,14 @@
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "tests/sanitizer_build.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 EnvironmentSpec map(const std::string& name) {
-  return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
-}
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
+  return hb::testing::shippedMap(name);
 }
 
 TEST(BladeHybrid, WithOnePairItIsThePapersControllerOnVOneAndVTwo) {

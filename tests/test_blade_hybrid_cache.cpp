@@ -12,10 +12,11 @@
 #include <memory>
 #include <thread>
 
-#include "experiment/env_problem.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
+#include "experiment/env_problem.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -123,7 +124,7 @@ struct MapController {
 
 std::unique_ptr<MapController> build(const std::string& name) {
   auto m = std::make_unique<MapController>();
-  m->env = loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+  m->env = hb::testing::shippedMap(name);
   m->fields = buildMapFields(m->env);
   std::vector<std::array<ObstacleSpec, 2>> pairs;
   for (std::size_t k = 0; k < m->fields.wedges[0].size(); ++k)

@@ -26,6 +26,7 @@
 #include "allocation_counter.hpp"
 #include "tests/map_baselines.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -33,7 +34,7 @@ namespace {
 using test::cbfQpOn;
 
 EnvironmentSpec map(const std::string& name) {
-  return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+  return hb::testing::shippedMap(name);
 }
 
 CbfQpParameters isotropic(double k, double alpha = 1.0) {

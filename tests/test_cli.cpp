@@ -10,21 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/cli_run.hpp"
+#include "tests/test_support.hpp"
 
 namespace fs = std::filesystem;
+using hb::testing::tempPath;
 
 namespace {
 
 using hb::testing::CliRun;
+using hb::testing::readFile;
 using hb::testing::run;
-using hb::testing::slurp;
-
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hb_cli_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
 
 TEST(Cli, HelpListsTheSubcommands) {
   const CliRun r = run("--help");
@@ -34,15 +29,15 @@ TEST(Cli, HelpListsTheSubcommands) {
 }
 
 TEST(Cli, SimulateWritesArcAndSummary) {
-  const fs::path d = tempDir("simulate");
+  const fs::path d = tempPath("cli", "simulate");
   const CliRun r =
       run("simulate --example 5.1 --controller switching --start 0.0005,1 --noise separatrix "
           "--eps 1e-3 --seed 7 --horizon 2 --out " +
           d.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::string arc = slurp(d / "arc.csv");
+  const std::string arc = readFile(d / "arc.csv");
   EXPECT_EQ(arc.substr(0, arc.find('\n')), "t,j,x1,x2,q,y1,y2,e1,e2");
-  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  const auto s = nlohmann::json::parse(readFile(d / "summary.json"));
   EXPECT_EQ(s["outcome"], "timeout");
   EXPECT_EQ(s["seed"], 7);
   EXPECT_EQ(s["jumps"], 0);
@@ -56,20 +51,20 @@ TEST(Cli, SimulateWritesArcAndSummary) {
 }
 
 TEST(Cli, SameSeedGivesByteIdenticalFiles) {
-  const fs::path a = tempDir("seed_a"), b = tempDir("seed_b");
+  const fs::path a = tempPath("cli", "seed_a"), b = tempPath("cli", "seed_b");
   const std::string args =
       "simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 "
       "--seed 11 --horizon 3 --goal-radius 0.1 --out ";
   ASSERT_EQ(run(args + a.string()).code, 0);
   ASSERT_EQ(run(args + b.string()).code, 0);
-  EXPECT_EQ(slurp(a / "arc.csv"), slurp(b / "arc.csv"));
-  const fs::path c = tempDir("seed_c");
+  EXPECT_EQ(readFile(a / "arc.csv"), readFile(b / "arc.csv"));
+  const fs::path c = tempPath("cli", "seed_c");
   ASSERT_EQ(run("simulate --controller hybrid --start -0.01,1 --noise uniform --eps 0.05 --seed 12 "
                 "--horizon 3 --goal-radius 0.1 --out " +
                 c.string())
                 .code,
             0);
-  EXPECT_NE(slurp(a / "arc.csv"), slurp(c / "arc.csv"));
+  EXPECT_NE(readFile(a / "arc.csv"), readFile(c / "arc.csv"));
 }
 
 TEST(Cli, MarginsJson) {
@@ -97,7 +92,7 @@ TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
   EXPECT_NE(trap.out.find("REFUSED"), std::string::npos);
   EXPECT_NE(trap.out.find("has a minimum at (2.03"), std::string::npos) << trap.out;
   // And the controller itself is refused there, with the reason, before anything is written.
-  const fs::path d = tempDir("trap");
+  const fs::path d = tempPath("cli", "trap");
   const CliRun sim = run("simulate --env " + mapFile("bad_trap") +
                          " --controller hybrid --start outside --out " + d.string());
   EXPECT_EQ(sim.code, 2) << sim.out;
@@ -106,25 +101,25 @@ TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
 }
 
 TEST(CliEnv, SimulateOnAMapWithANamedStart) {
-  const fs::path d = tempDir("env_sim");
+  const fs::path d = tempPath("cli", "env_sim");
   const CliRun r =
       run("simulate --env " + mapFile("paper_ex52") +
           " --controller single-barrier --start x0_0 --noise zero --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  const auto s = nlohmann::json::parse(readFile(d / "summary.json"));
   EXPECT_EQ(s["outcome"], "reached");
   EXPECT_GT(s["min_clearance"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(s["start"][1].get<double>(), -0.01);
 }
 
 TEST(CliEnv, SaddleStartsByNameAndTheAdversaryHoldsTheSingleBarrierThere) {
-  const fs::path d = tempDir("saddle_start");
+  const fs::path d = tempPath("cli", "saddle_start");
   const CliRun r = run("simulate --env " + mapFile("paper_ex52") +
                        " --controller single-barrier --start saddle0_s1 --noise separatrix "
                        "--eps 1e-3 --horizon 10 --out " +
                        d.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  const auto s = nlohmann::json::parse(readFile(d / "summary.json"));
   // saddle0_s1: 5 mm from the saddle (0.6008, 0) along its stable direction (the axis).
   EXPECT_NEAR(std::abs(s["start"][0].get<double>() - 0.6008449465), 0.005, 1e-9);
   EXPECT_NEAR(s["start"][1].get<double>(), 0.0, 1e-9);
@@ -187,7 +182,7 @@ TEST(CliEnv, SaddlesOfAContenderTakeAVehicleSpeed) {
 }
 
 TEST(CliEnv, BadEnvironmentFilesGetFileLineFieldAndExitTwo) {
-  const fs::path dir = tempDir("bad_env");
+  const fs::path dir = tempPath("cli", "bad_env");
   fs::create_directories(dir);
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
@@ -232,7 +227,7 @@ struct BadInput {
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadInput, OneLineErrorExitTwoNothingWritten) {
-  const fs::path d = tempDir("bad");
+  const fs::path d = tempPath("cli", "bad");
   const CliRun r = run(std::string(GetParam().args) + " --out " + d.string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
@@ -262,7 +257,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"tolerance --eps-max 0.3 --goal-radius 0.2", "--goal-radius"},
         BadInput{"tolerance --noise zero,loud", "--noise"}));
 
-// ---- Issue 13: limits on work, the promised error form for every option ------------------------
+// ---- limits on work, the promised error form for every option ------------------------
 
 // Runs the binary with stdout discarded; returns the exit code and what it wrote to stderr.
 CliRun runStderr(const std::string& args) {
@@ -300,7 +295,7 @@ struct LimitCase {
 class CliLimits : public ::testing::TestWithParam<LimitCase> {};
 
 TEST_P(CliLimits, OneLineNamingTheOptionExitTwoNothingWritten) {
-  const fs::path out = tempDir("limits");
+  const fs::path out = tempPath("cli", "limits");
   std::string args = GetParam().args;
   for (std::size_t at; (at = args.find("@OUT")) != std::string::npos;)
     args.replace(at, 4, out.string());
@@ -312,7 +307,7 @@ TEST_P(CliLimits, OneLineNamingTheOptionExitTwoNothingWritten) {
 
 const std::vector<LimitCase>& limitCases() {
   static const std::vector<LimitCase> cases = {
-      // Work that grows without bound (issue 13, item 5).
+      // Work that grows without bound.
       {"simulate --horizon 1e9 --out @OUT", "--horizon"},
       {"simulate --horizon 2147483647 --out @OUT", "--horizon"},
       {"simulate --noise uniform --eps 0.01 --tau 1e-9 --out @OUT", "--tau"},
@@ -425,20 +420,20 @@ INSTANTIATE_TEST_SUITE_P(Limits, CliLimits, ::testing::ValuesIn(limitCases()));
 
 TEST(CliErrors, PlanBenchNamesItsOwnTimeOption) {
   const CliRun r = runStderr("plan-bench --env " + paperMap() + " --time -1 --out " +
-                             tempDir("pb_time").string());
+                             tempPath("cli", "pb_time").string());
   expectOneLine(r, "--time:");
   EXPECT_EQ(r.out.find("--plan-time"), std::string::npos) << r.out;
 }
 
 TEST(CliErrors, LimitsSayTheLimit) {
-  const CliRun r = runStderr("simulate --horizon 1e9 --out " + tempDir("say").string());
+  const CliRun r = runStderr("simulate --horizon 1e9 --out " + tempPath("cli", "say").string());
   expectOneLine(r, "1e+07");
 }
 
 TEST(CliErrors, AWithinLimitsRunStillWorks) {
   // The bounds refuse absurd inputs, not long honest ones: up to 1e6 steps of 2e-5 s, the
   // recorded arc thinned by --record-every.
-  const fs::path d = tempDir("within");
+  const fs::path d = tempPath("cli", "within");
   const CliRun r = run("simulate --horizon 20 --step 2e-5 --record-every 100 --out " + d.string());
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(d / "arc.csv"));
@@ -453,7 +448,7 @@ TEST(CliErrors, UnknownCommandIsNamedWithTheValidOnes) {
 }
 
 TEST(CliErrors, SetsOutExistingDirectoryIsRefusedBeforeComputing) {
-  const fs::path d = tempDir("sets_dir");
+  const fs::path d = tempPath("cli", "sets_dir");
   fs::create_directories(d);
   expectOneLine(runStderr("sets --out " + d.string()), "--out");
   EXPECT_TRUE(fs::is_empty(d));  // no .sets.tmp.PID left behind
@@ -463,12 +458,12 @@ TEST(CliErrors, SetsOutExistingDirectoryIsRefusedBeforeComputing) {
   expectOneLine(runStderr("sets --out " + (file / "s.csv").string()), "--out");
   expectOneLine(runStderr("margins --out " + d.string()), "--out");
   expectOneLine(runStderr("tolerance --out " + file.string()), "--out");
-  EXPECT_EQ(slurp(file), "x");
+  EXPECT_EQ(readFile(file), "x");
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
 }
 
 TEST(CliErrors, ControlBytesAndNonUtf8ValuesAreRefusedAndLongMessagesCut) {
-  const fs::path d = tempDir("ctl");
+  const fs::path d = tempPath("cli", "ctl");
   // ESC [ 3 1 m, a newline and a bell inside an option value: refused before use, and the
   // message does not echo them.
   CliRun r =
@@ -476,7 +471,7 @@ TEST(CliErrors, ControlBytesAndNonUtf8ValuesAreRefusedAndLongMessagesCut) {
   expectOneLine(r, "--controller: holds a control character");
   EXPECT_EQ(r.out.find('\033'), std::string::npos) << r.out;
   // A 3000-byte value of binary garbage (every byte but NUL): not UTF-8, one short line.
-  const fs::path garbage = tempDir("ctl_value");
+  const fs::path garbage = tempPath("cli", "ctl_value");
   fs::create_directories(garbage);
   {
     std::ofstream f(garbage / "v", std::ios::binary);
@@ -493,7 +488,7 @@ TEST(CliErrors, ControlBytesAndNonUtf8ValuesAreRefusedAndLongMessagesCut) {
 }
 
 TEST(CliErrors, BinaryGarbageAsAMapFileIsOneLine) {
-  const fs::path d = tempDir("garbage");
+  const fs::path d = tempPath("cli", "garbage");
   fs::create_directories(d);
   {
     std::ofstream f(d / "g.yaml", std::ios::binary);
@@ -504,13 +499,13 @@ TEST(CliErrors, BinaryGarbageAsAMapFileIsOneLine) {
 }
 
 TEST(CliErrors, SeedsAreDecimalIntegersUpTo2To64Minus1) {
-  const fs::path d = tempDir("seed_max");
+  const fs::path d = tempPath("cli", "seed_max");
   const CliRun r =
       run("simulate --noise uniform --eps 0.01 --horizon 0.1 --seed "
           "18446744073709551615 --out " +
           d.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  const auto s = nlohmann::json::parse(readFile(d / "summary.json"));
   EXPECT_EQ(s["seed"].get<std::uint64_t>(), 18446744073709551615ull);
 }
 

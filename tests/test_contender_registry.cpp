@@ -13,17 +13,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
 #include "contenders/contender_registry.hpp"
 #include "environments/yaml_fields.hpp"
 #include "suite/suite_plan.hpp"
 #include "suite/suite_runner.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using hb::testing::readFile;
 
 // u = -gain (y - x_t): drives straight at the target, through any obstacle on the way.
 class StraightLine final : public Controller {
@@ -98,13 +99,6 @@ std::string planError(const std::string& text) {
   return "";
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(ContenderRegistry, AContenderAddedFromATestRunsInASuiteWithItsGrid) {
   const Registered reg;
   const SuiteSpec s = parseSuite(
@@ -120,7 +114,7 @@ TEST(ContenderRegistry, AContenderAddedFromATestRunsInASuiteWithItsGrid) {
   o.threads = 1;
   o.progress = false;
   runSuite(s, plan, o);
-  const std::string trials = slurp(dir / "trials.csv");
+  const std::string trials = readFile(dir / "trials.csv");
   std::set<std::string> contenders;
   int axisCollisions = 0, reached = 0;
   std::istringstream in(trials);

@@ -13,10 +13,11 @@
 #include <limits>
 #include <vector>
 
-#include "controllers/barrier_lyapunov.hpp"
 #include "analysis/critical_points.hpp"
+#include "controllers/barrier_lyapunov.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -137,8 +138,7 @@ TEST(Equilibria, CenterAndDegeneratePointsAreNotClassifiedAsStable) {
 // The negated gradient of paper_ex52's single-barrier V has findCriticalPoints' points.
 
 struct Ex52 {
-  EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   MapFields fields = buildMapFields(env);
   PlanarDomain free() const {
     return [this](const Vector2d& y) { return fields.obstacles->clearance(y).distance > 0; };

@@ -4,15 +4,15 @@
 
 #include <cmath>
 
+#include "core/rng.hpp"
 #include "experiment/tolerance_sweep.hpp"
 #include "experiment/trial.hpp"
-#include "core/rng.hpp"
 #include "test_systems.hpp"
 
 namespace hb {
 namespace {
 
-using testing::vec2;
+using testing::v2;
 
 Problem problem(const std::string& kind) {
   ControllerSpec spec;
@@ -50,7 +50,7 @@ double halfJumpMargin(double mu, double lambda) {
 TEST(Example51Switching, ConvergesWithoutNoiseToTheTargetOfItsSide) {
   const Problem p = problem("switching");
   for (double x1 : {0.0005, -0.0005, 0.7, -1.5}) {
-    const TrialResult r = runTrial(p, trial(vec2(x1, 1.0), "zero", 0.0));
+    const TrialResult r = runTrial(p, trial(v2(x1, 1.0), "zero", 0.0));
     EXPECT_EQ(r.sim.outcome, Outcome::kReached) << x1;
     EXPECT_EQ(nearestTarget(r.sim.x), x1 >= 0 ? 1 : 0) << x1;
   }
@@ -59,7 +59,7 @@ TEST(Example51Switching, ConvergesWithoutNoiseToTheTargetOfItsSide) {
 TEST(Example51Switching, Theorem26AdversaryHoldsItAtTheDecisionBoundary) {
   const Problem p = problem("switching");
   const double eps = 1e-3;
-  const TrialResult r = runTrial(p, trial(vec2(0.0005, 1.0), "separatrix", eps));
+  const TrialResult r = runTrial(p, trial(v2(0.0005, 1.0), "separatrix", eps));
   EXPECT_EQ(r.sim.outcome, Outcome::kTimeout);
   EXPECT_DOUBLE_EQ(r.sim.t, 20.0);
   double maxAbsX1 = 0.0;
@@ -74,7 +74,7 @@ TEST(Example51Switching, Theorem26AdversaryHoldsItAtTheDecisionBoundary) {
 
 TEST(Example51Hybrid, Theorem26AdversaryDoesNotStopIt) {
   const Problem p = problem("hybrid");
-  const TrialResult r = runTrial(p, trial(vec2(0.0005, 1.0), "separatrix", 1e-3));
+  const TrialResult r = runTrial(p, trial(v2(0.0005, 1.0), "separatrix", 1e-3));
   EXPECT_EQ(r.sim.outcome, Outcome::kReached);
   EXPECT_EQ(r.sim.j, 0);
   EXPECT_LT(r.sim.t, 5.0);
@@ -85,7 +85,7 @@ TEST(Example51Hybrid, ReachesATargetFromRandomStartsUnderNoiseBelowItsMargin) {
   Rng rng(2024);
   for (const std::string noise : {"uniform", "gaussian", "binary", "mode-aware"}) {
     for (int i = 0; i < 25; ++i) {
-      const Vec x0 = vec2(rng.uniform(-2, 2), rng.uniform(-2, 2));
+      const Vec x0 = v2(rng.uniform(-2, 2), rng.uniform(-2, 2));
       TrialSpec t = trial(x0, noise, 0.05);
       t.mode = rng.below(2);  // either initial mode, also the "wrong" one
       t.seed = 100 + static_cast<std::uint64_t>(i);
@@ -98,10 +98,10 @@ TEST(Example51Hybrid, ReachesATargetFromRandomStartsUnderNoiseBelowItsMargin) {
 TEST(Example51Hybrid, ModeAwareAdversaryAboveHalfTheJumpMarginMakesItChatter) {
   const Problem p = problem("hybrid");
   const double half = halfJumpMargin(2.0, 0.7);
-  TrialSpec below = trial(vec2(0, 0), "mode-aware", half - 2e-3);
+  TrialSpec below = trial(v2(0, 0), "mode-aware", half - 2e-3);
   below.mode = 0;
   EXPECT_EQ(runTrial(p, below).sim.outcome, Outcome::kReached);
-  TrialSpec above = trial(vec2(0, 0), "mode-aware", half + 2e-3);
+  TrialSpec above = trial(v2(0, 0), "mode-aware", half + 2e-3);
   above.mode = 0;
   const TrialResult r = runTrial(p, above);
   EXPECT_EQ(r.sim.outcome, Outcome::kChattering);
@@ -112,17 +112,17 @@ TEST(Example51Hybrid, SetsAtTheTargetsAndJumpMap) {
   const Problem p = problem("hybrid");
   const Controller& c = *p.controller;
   // At A_q in mode q: in C (C_c^b) but, by the documented choice, not in D.
-  EXPECT_LE(c.flowSetValue(vec2(-1, 0), 0), 0.0);
-  EXPECT_GT(c.jumpSetValue(vec2(-1, 0), 0), 0.0);
+  EXPECT_LE(c.flowSetValue(v2(-1, 0), 0), 0.0);
+  EXPECT_GT(c.jumpSetValue(v2(-1, 0), 0), 0.0);
   // Near A_2 in mode 1: in D; Q_c offers mode 2 only, scored by V_2.
-  EXPECT_LE(c.jumpSetValue(vec2(0.9, 0), 0), 0.0);
+  EXPECT_LE(c.jumpSetValue(v2(0.9, 0), 0), 0.0);
   ModeCandidates q;
-  c.jumpModes(vec2(0.9, 0), 0, q);
+  c.jumpModes(v2(0.9, 0), 0, q);
   ASSERT_EQ(q.size(), 1);
   EXPECT_EQ(q[0].q, 1);
   EXPECT_NEAR(q[0].score, 0.01, 1e-12);
   // The overlap band: D_c^1 starts where V_1 = 1.3 V_2, C_c^1 ends where V_1 = 2 V_2.
-  const Vec inBand = vec2(0.1, 0);  // V_1/V_2 = 1.21/0.81 = 1.49
+  const Vec inBand = v2(0.1, 0);  // V_1/V_2 = 1.21/0.81 = 1.49
   EXPECT_LE(c.jumpSetValue(inBand, 0), 0.0);
   EXPECT_LE(c.flowSetValue(inBand, 0), 0.0);
 }
@@ -132,18 +132,18 @@ TEST(Example51Hybrid, RestingAtItsTargetDoesNotJump) {
   ZeroNoise noise;
   SimulationOptions o;
   o.horizon = 5.0;
-  const SimulationResult r = Simulator(o).run(*p.system, noise, vec2(-1.0 + 1e-9, 0), 0, {}, 1);
+  const SimulationResult r = Simulator(o).run(*p.system, noise, v2(-1.0 + 1e-9, 0), 0, {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_EQ(r.j, 0);
 }
 
 TEST(Example51Hybrid, MeasuredModeAwareToleranceIsHalfTheJumpMargin) {
   const Problem p = problem("hybrid");
-  TrialSpec base = trial(vec2(0, 0), "mode-aware", 0.0, 10.0);
+  TrialSpec base = trial(v2(0, 0), "mode-aware", 0.0, 10.0);
   base.goalRadius = 0.2;
   std::vector<StartPoint> starts;
   for (double x1 : {-0.03, 0.0, 0.03})
-    for (int q = 0; q < 2; ++q) starts.push_back({vec2(x1, 0.0), q});
+    for (int q = 0; q < 2; ++q) starts.push_back({v2(x1, 0.0), q});
   ToleranceSweepOptions o;
   o.epsMax = 0.1;
   o.epsStep = 0.01;

@@ -4,23 +4,18 @@
 
 #include <cmath>
 
-#include "experiment/env_problem.hpp"
-#include "experiment/trial.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
+#include "experiment/env_problem.hpp"
+#include "experiment/trial.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using hb::testing::v2;
 
 struct Ex52 {
-  EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   MapFields fields = buildMapFields(env);
   Problem problem(const std::string& kind) const {
     ControllerSpec s;

@@ -1,5 +1,5 @@
-// The exit-code table of README.md ("Exit codes and bad input") held for every command the
-// executable lists: --help is 0, an unknown option and a missing required value are 2 with one
+// The exit-code table of docs/command_line.md ("Exit codes and bad input") held for every command
+// the executable lists: --help is 0, an unknown option and a missing required value are 2 with one
 // line, and check-env gives 0 on a map every contender can use and 3 on one the hybrid refuses.
 // The commands are read from `hybridbench --help`, so a new command is held to the table too.
 #include <sstream>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_run.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {

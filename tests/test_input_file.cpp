@@ -13,19 +13,13 @@
 #include <gtest/gtest.h>
 
 #include "core/input_file.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path tempDir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("hb_test_input_file_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using hb::testing::tempDir;
 
 std::string reason(const std::string& path, std::size_t maxBytes = 1000) {
   try {
@@ -38,7 +32,7 @@ std::string reason(const std::string& path, std::size_t maxBytes = 1000) {
 }
 
 TEST(InputFile, ReadsARegularFileExactlyAndUpToItsLimit) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("input_file");
   const std::string bytes("a\0b\r\n\xff", 6);
   std::ofstream(d / "f", std::ios::binary) << bytes;
   EXPECT_EQ(readInputFile((d / "f").string(), 6), bytes);
@@ -49,7 +43,7 @@ TEST(InputFile, ReadsARegularFileExactlyAndUpToItsLimit) {
 }
 
 TEST(InputFile, RefusesEverythingButRegularFilesWithoutBlocking) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("input_file");
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
   fs::create_symlink(d / "fifo", d / "link_to_fifo");
   EXPECT_EQ(reason((d / "fifo").string()), "not a regular file (a FIFO)");
@@ -71,11 +65,12 @@ TEST(InputFile, RefusesEverythingButRegularFilesWithoutBlocking) {
 
 TEST(InputFile, RefusesMissingPathsAndTheEmptyPath) {
   EXPECT_EQ(reason("/nonexistent/hb"), "cannot open: No such file or directory");
-  fs::create_directories(tempDir());
-  fs::create_symlink("/nonexistent/hb", tempDir() / "dangling");
-  EXPECT_EQ(reason((tempDir() / "dangling").string()), "cannot open: No such file or directory");
+  fs::create_directories(tempDir("input_file"));
+  fs::create_symlink("/nonexistent/hb", tempDir("input_file") / "dangling");
+  EXPECT_EQ(reason((tempDir("input_file") / "dangling").string()),
+            "cannot open: No such file or directory");
   EXPECT_EQ(reason(""), "empty path");
-  fs::remove_all(tempDir());
+  fs::remove_all(tempDir("input_file"));
 }
 
 TEST(InputFile, AFileThatClaimsNoSizeIsStillBoundedByWhatIsRead) {
@@ -85,7 +80,7 @@ TEST(InputFile, AFileThatClaimsNoSizeIsStillBoundedByWhatIsRead) {
 }
 
 TEST(InputFile, IsRegularFileFollowsSymlinks) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("input_file");
   std::ofstream(d / "f") << "x";
   fs::create_symlink(d / "f", d / "l");
   EXPECT_TRUE(isRegularFile((d / "l").string()));

@@ -16,9 +16,9 @@
 
 #include "core/errors.hpp"
 #include "experiment/result_writer.hpp"
-#include "cli_run.hpp"
 #include "suite/input_identity.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/test_support.hpp"
 
 extern char** environ;
 
@@ -26,8 +26,8 @@ namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::readFile;
 using testing::run;
-using testing::slurp;
 
 // A suite on a private copy of the paper's Example 5.2 map, small enough to run in about a second.
 const char* kSuite = R"(name: identity
@@ -72,7 +72,7 @@ class InputIdentityTest : public ::testing::Test {
   std::string suite() const { return (dir_ / "suite.yaml").string(); }
   // Moves the disk of the map: the same keys would now mean other trials.
   void editMap() const {
-    std::string m = slurp(dir_ / "map.yaml");
+    std::string m = readFile(dir_ / "map.yaml");
     const std::size_t at = m.find("center: [1, 0]");
     ASSERT_NE(at, std::string::npos) << m;
     write(dir_ / "map.yaml", m.replace(at, 14, "center: [1, 0.05]"));
@@ -97,20 +97,20 @@ TEST_F(InputIdentityTest, RecordsTheSuiteTheMapAndTheProgram) {
   const fs::path out = dir_ / "out";
   const auto r = runSuite(out);
   ASSERT_EQ(r.code, 0) << r.out;
-  const InputIdentity id = InputIdentity::fromJson(slurp(out / "inputs.json"), "inputs.json");
+  const InputIdentity id = InputIdentity::fromJson(readFile(out / "inputs.json"), "inputs.json");
   ASSERT_EQ(id.files.size(), 3u);
   EXPECT_EQ(id.files[0].role, "suite");
-  EXPECT_EQ(id.files[0].sha256, sha256Hex(slurp(dir_ / "suite.yaml")));
+  EXPECT_EQ(id.files[0].sha256, sha256Hex(readFile(dir_ / "suite.yaml")));
   EXPECT_EQ(id.files[1].role, "map ex52");
-  EXPECT_EQ(id.files[1].sha256, sha256Hex(slurp(dir_ / "map.yaml")));
+  EXPECT_EQ(id.files[1].sha256, sha256Hex(readFile(dir_ / "map.yaml")));
   EXPECT_EQ(id.files[2].role, "program");
-  EXPECT_EQ(id.files[2].sha256, sha256Hex(slurp(HB_BINARY)));
+  EXPECT_EQ(id.files[2].sha256, sha256Hex(readFile(HB_BINARY)));
   // Resuming a finished run on the same inputs runs nothing and changes nothing.
-  const std::string trials = slurp(out / "trials.csv");
+  const std::string trials = readFile(out / "trials.csv");
   const auto again = runSuite(out);
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find("(0 run now"), std::string::npos) << again.out;
-  EXPECT_EQ(slurp(out / "trials.csv"), trials);
+  EXPECT_EQ(readFile(out / "trials.csv"), trials);
 }
 
 // Starts the run and kills it (SIGKILL) once its journal holds some trials but not all.
@@ -123,7 +123,7 @@ void runAndKill(const std::string& suite, const fs::path& out) {
   pid_t pid = 0;
   ASSERT_EQ(::posix_spawn(&pid, HB_BINARY, nullptr, nullptr, argv.data(), environ), 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-  while (lines(slurp(out / "journal.csv")) < 20 && std::chrono::steady_clock::now() < deadline)
+  while (lines(readFile(out / "journal.csv")) < 20 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(pid, SIGKILL);
   int status = 0;
@@ -134,7 +134,7 @@ void runAndKill(const std::string& suite, const fs::path& out) {
 TEST_F(InputIdentityTest, AMapEditedBetweenAKillAndAResumeIsRefused) {
   const fs::path out = dir_ / "out";
   runAndKill(suite(), out);
-  const std::string journal = slurp(out / "journal.csv");
+  const std::string journal = readFile(out / "journal.csv");
   editMap();
   const auto r = runSuite(out);
   EXPECT_EQ(r.code, 2) << r.out;
@@ -142,7 +142,7 @@ TEST_F(InputIdentityTest, AMapEditedBetweenAKillAndAResumeIsRefused) {
   EXPECT_NE(r.out.find("map ex52"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("map.yaml) changed"), std::string::npos) << r.out;
   // Nothing written: the journal holds exactly the old map's trials, no results appeared.
-  EXPECT_EQ(slurp(out / "journal.csv"), journal);
+  EXPECT_EQ(readFile(out / "journal.csv"), journal);
   EXPECT_FALSE(fs::exists(out / "trials.csv"));
 }
 
@@ -157,7 +157,7 @@ TEST_F(InputIdentityTest, OnChangeRestartDiscardsTheOldTrials) {
   ASSERT_EQ(f.code, 0) << f.out;
   // The same files as a run that only ever saw the new map.
   for (const char* file : {"trials.csv", "summary.csv", "tolerance.csv", "inputs.json"})
-    EXPECT_EQ(slurp(out / file), slurp(fresh / file)) << file;
+    EXPECT_EQ(readFile(out / file), readFile(fresh / file)) << file;
 }
 
 TEST_F(InputIdentityTest, AnEditedSuiteFileIsRefused) {
@@ -203,7 +203,7 @@ TEST_F(InputIdentityTest, MergeRefusesShardsOfOtherInputsAndWritesNothing) {
   // Both shards on the edited map, but the map changed again before the merge.
   fs::remove_all(s0);
   ASSERT_EQ(runSuite(s0, "--shard 0/2").code, 0);
-  write(dir_ / "map.yaml", slurp(dir_ / "map.yaml") + "\n# edited\n");
+  write(dir_ / "map.yaml", readFile(dir_ / "map.yaml") + "\n# edited\n");
   r = run("merge " + s0.string() + " " + s1.string() + " --out " + merged.string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("since the shards ran"), std::string::npos) << r.out;
@@ -229,7 +229,7 @@ TEST_F(InputIdentityTest, OutThatCannotBeADirectoryNamesTheOption) {
     EXPECT_EQ(lines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("error: --out: "), std::string::npos) << r.out;
   }
-  EXPECT_EQ(slurp(dir_ / "a_file"), "x");
+  EXPECT_EQ(readFile(dir_ / "a_file"), "x");
 }
 
 TEST_F(InputIdentityTest, PlotPassesTheDirectoryAsDataNotAsShellText) {
@@ -255,7 +255,7 @@ TEST_F(InputIdentityTest, AtomicWritesLeaveNoTemporaryBehindOnFailure) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   writeFileAtomically(dir_ / "f.txt", "one");
   writeFileAtomically(dir_ / "f.txt", "two");
-  EXPECT_EQ(slurp(dir_ / "f.txt"), "two");
+  EXPECT_EQ(readFile(dir_ / "f.txt"), "two");
 }
 
 }  // namespace

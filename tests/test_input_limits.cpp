@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_run.hpp"
 #include "environments/yaml_fields.hpp"
 #include "sanitizer_build.hpp"
+#include "tests/test_support.hpp"
 #include "yaml_inputs.hpp"
 
 namespace hb {

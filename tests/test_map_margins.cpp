@@ -17,6 +17,7 @@
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/env_report.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -95,8 +96,7 @@ Vec vec(const Point2& p) {
 }
 
 TEST(MapMargins, PaperEx52AgreesWithAFineGrid) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   const MapFields fields = buildMapFields(env);
   MapMarginOptions options;
   options.whole = true;
@@ -139,8 +139,7 @@ TEST(MapMargins, PaperEx52AgreesWithAFineGrid) {
 
 // The rule: one site per saddle, centred on it, with the saddle's own pair first.
 TEST(MapMargins, OneSitePerSaddleOnSphereWorld) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_world.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("sphere_world");
   const MapFields fields = buildMapFields(env);
   MapMarginOptions o;
   o.cellsPerSide = 60;  // coarse: this test is about the sites, not the digits

@@ -1,4 +1,4 @@
-// Map validation (issue 13): the documented ranges of environments/map_limits.hpp. Every
+// Map validation: the documented ranges of environments/map_limits.hpp. Every
 // reproducer under tests/maps/ is refused with its one line `FILE:LINE: FIELD: reason` (and
 // through the executable with exit 2, one line, no crash); every limit is enforced at its edge;
 // and what the loader still accepts at the edges (the smallest radius, the most vertices,
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "cli_run.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/map_limits.hpp"
+#include "tests/test_support.hpp"
 
 namespace {
 
@@ -109,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
         Reproducer{"duplicate_vertex.yaml",
                    "9: obstacles[0].vertices: polygon is not simple: vertices 1 and 2 "
                    "coincide"},
-        // Issue 10: the workspace disk.
+        // the workspace disk.
         Reproducer{"workspace_outside_bounds.yaml",
                    "5: workspace: disk at [1, 0] of radius 4.5 does not lie inside bounds [-5, "
                    "-5] - [5, 5]"},
@@ -190,7 +190,7 @@ TEST(Limits, ObstaclesMustOverlapTheWorkspace) {
       "5]");
 }
 
-// The workspace disk (issue 10): radius finite and > 0, inside the (closed) bounds; obstacles,
+// The workspace disk: radius finite and > 0, inside the (closed) bounds; obstacles,
 // target, starts and start regions inside it, positions by the vehicle radius.
 TEST(Limits, WorkspaceDisk) {
   const std::string head = "name: t\nbounds: {lo: [-5, -5], hi: [5, 5]}\ntarget: [3, 0]\n";

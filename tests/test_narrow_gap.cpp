@@ -1,4 +1,4 @@
-// Close obstacles (issue 9, section 3): per-obstacle barrier widths w_i = min(w, gap_i / 2)
+// Close obstacles: per-obstacle barrier widths w_i = min(w, gap_i / 2)
 // (environments/barrier_widths.hpp) and the normalised clearance the barrier reads
 // (environments/barrier_clearance_field.hpp). On the shipped map narrow_gap.yaml (two disks
 // 0.5 apart, width 1): the map is accepted for the hybrid construction, the single barrier's V
@@ -21,18 +21,14 @@
 #include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 EnvironmentSpec map(const std::string& name) {
-  return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
-}
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
+  return hb::testing::shippedMap(name);
 }
 
 Point2 gradientOf(const LyapunovFunction& v, const Point2& x) {

@@ -30,20 +30,15 @@
 #include "environments/environment_loader.hpp"
 #include "environments/hazard_sets.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 const EnvironmentSpec& sphereDisk() {
-  static const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_disk.yaml");
+  static const EnvironmentSpec env = hb::testing::shippedMap("sphere_disk");
   return env;
-}
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
 }
 
 // phi and grad phi in long double (64-bit mantissa, exponents to 1e4932: gamma^kappa and beta

@@ -10,7 +10,7 @@ namespace hb {
 namespace {
 
 using testing::Rotation;
-using testing::vec2;
+using testing::v2;
 
 TEST(RandomNoise, StaysInTheBallIsHeldAndIsSeeded) {
   const Rotation sys(1.0);
@@ -20,9 +20,9 @@ TEST(RandomNoise, StaysInTheBallIsHeldAndIsSeeded) {
       return std::make_unique<ClippedGaussianNoise>(0.3, 0.1);
     };
     auto a = make(), b = make(), c = make();
-    a->reset(vec2(0, 0), 0, 42, sys);
-    b->reset(vec2(0, 0), 0, 42, sys);
-    c->reset(vec2(0, 0), 0, 43, sys);
+    a->reset(v2(0, 0), 0, 42, sys);
+    b->reset(v2(0, 0), 0, 42, sys);
+    c->reset(v2(0, 0), 0, 43, sys);
     double maxNorm = 0, sumNorm = 0;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     bool differs = false;
@@ -35,9 +35,9 @@ TEST(RandomNoise, StaysInTheBallIsHeldAndIsSeeded) {
       sumNorm += a->value().norm();
       mean += a->value().head<2>();
       const double t = a->nextChangeTime();
-      a->onTimeEvent(t, vec2(0, 0), 0);
-      b->onTimeEvent(t, vec2(0, 0), 0);
-      c->onTimeEvent(t, vec2(0, 0), 0);
+      a->onTimeEvent(t, v2(0, 0), 0);
+      b->onTimeEvent(t, v2(0, 0), 0);
+      c->onTimeEvent(t, v2(0, 0), 0);
     }
     EXPECT_TRUE(differs);
     EXPECT_LE(maxNorm, 0.3 + 1e-15);
@@ -52,32 +52,32 @@ TEST(RandomNoise, StaysInTheBallIsHeldAndIsSeeded) {
 
 TEST(BinaryNoise, AlternatesSignEveryTau) {
   const Rotation sys(1.0);
-  BinaryNoise noise(0.08, 0.5, vec2(0, 2));
-  noise.reset(vec2(0, 0), 0, 1, sys);
+  BinaryNoise noise(0.08, 0.5, v2(0, 2));
+  noise.reset(v2(0, 0), 0, 1, sys);
   for (int k = 0; k < 6; ++k) {
     const double sign = k % 2 == 0 ? 1.0 : -1.0;
     EXPECT_NEAR(noise.value()[0], 0.0, 1e-15);
     EXPECT_NEAR(noise.value()[1], sign * 0.08, 1e-15);
     EXPECT_DOUBLE_EQ(noise.nextChangeTime(), 0.5 * (k + 1));
-    noise.onTimeEvent(noise.nextChangeTime(), vec2(0, 0), 0);
+    noise.onTimeEvent(noise.nextChangeTime(), v2(0, 0), 0);
   }
 }
 
 TEST(SeparatrixAdversary, PushesAcrossTheBoundaryWithHysteresis) {
   const Rotation sys(1.0);
-  auto m = std::make_shared<HyperplaneBoundary>(vec2(0, 0), vec2(1, 0));
+  auto m = std::make_shared<HyperplaneBoundary>(v2(0, 0), v2(1, 0));
   SeparatrixAdversary noise(1e-3, m);
-  noise.reset(vec2(2e-4, 1), 0, 1, sys);
+  noise.reset(v2(2e-4, 1), 0, 1, sys);
   // s(x) > 0: e points to the other side, so the measurement y1 = x1 - eps < 0.
   EXPECT_DOUBLE_EQ(noise.value()[0], -1e-3);
   EXPECT_TRUE(noise.hasStateEvent());
   // No switch until s(x) <= -eps/2.
-  EXPECT_GT(noise.stateEventValue(vec2(-4.9e-4, 1)), 0.0);
-  EXPECT_LE(noise.stateEventValue(vec2(-5e-4, 1)), 0.0);
-  noise.onStateEvent(1.0, vec2(-5e-4, 1), 0);
+  EXPECT_GT(noise.stateEventValue(v2(-4.9e-4, 1)), 0.0);
+  EXPECT_LE(noise.stateEventValue(v2(-5e-4, 1)), 0.0);
+  noise.onStateEvent(1.0, v2(-5e-4, 1), 0);
   EXPECT_DOUBLE_EQ(noise.value()[0], 1e-3);
-  EXPECT_GT(noise.stateEventValue(vec2(4.9e-4, 1)), 0.0);
-  EXPECT_LE(noise.stateEventValue(vec2(5e-4, 1)), 0.0);
+  EXPECT_GT(noise.stateEventValue(v2(4.9e-4, 1)), 0.0);
+  EXPECT_LE(noise.stateEventValue(v2(5e-4, 1)), 0.0);
   EXPECT_EQ(noise.switches(), 1);
 }
 
@@ -94,10 +94,10 @@ class HalfPlanes final : public HybridSystem {
 TEST(ModeAwareAdversary, AimsAtTheCurrentModesJumpSetAndReaimsAtJumps) {
   const HalfPlanes sys;
   ModeAwareAdversary noise(0.2, 0.1);
-  noise.reset(vec2(0.3, 0.4), 0, 1, sys);
+  noise.reset(v2(0.3, 0.4), 0, 1, sys);
   EXPECT_NEAR(noise.value()[0], 0.2, 1e-8);
   EXPECT_NEAR(noise.value()[1], 0.0, 1e-8);
-  noise.onJump(0.05, vec2(0.3, 0.4), 1);
+  noise.onJump(0.05, v2(0.3, 0.4), 1);
   EXPECT_NEAR(noise.value()[0], -0.2, 1e-8);
   EXPECT_DOUBLE_EQ(noise.nextChangeTime(), 0.1);
 }

@@ -18,6 +18,7 @@
 #include "environments/environment_loader.hpp"
 #include "planners/ompl_control_planner.hpp"
 #include "planners/plan_supervisor.hpp"
+#include "tests/test_support.hpp"
 
 using namespace hb;
 
@@ -31,7 +32,7 @@ struct Map {
 
 Map loadMap(const std::string& name) {
   Map m;
-  m.env = loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
+  m.env = hb::testing::shippedMap(name);
   m.fields = buildMapFields(m.env);
   m.ctx = makePlanningContext(m.env, m.fields.obstacles);
   return m;

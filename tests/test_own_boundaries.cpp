@@ -17,6 +17,7 @@
 #include "experiment/own_saddles.hpp"
 #include "experiment/saddle_starts.hpp"
 #include "experiment/trial.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -33,8 +34,7 @@ std::string describe(const Case& c) {
 }
 
 Problem problemOf(const Case& c) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + c.map + ".yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap(c.map);
   VehicleSpec v = VehicleSpec::singleIntegrator(2.0);
   v.plant = c.plant;
   if (v.plant == "unicycle") v.maxTurnRate = 4;
@@ -192,8 +192,7 @@ namespace {
 void expectCoarseFindsTheFineSaddles(const Case& c) {
   SCOPED_TRACE(describe(c));
   const Problem p = problemOf(c);
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + c.map + ".yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap(c.map);
   const MapFields fields = buildMapFields(*p.contenderMap);
   const auto fine =
       ownSaddles(*p.workspaceController, *p.contenderMap, *fields.obstacles, {}, 60, 200);

@@ -21,8 +21,8 @@
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "planners/ompl_planner.hpp"
-#include "tests/cli_run.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 #include "tests/test_systems.hpp"
 
 namespace fs = std::filesystem;
@@ -323,8 +323,8 @@ TEST(PlannerBadInput, UnknownPlannerStartAndGoalInCollision) {
 namespace {
 
 using hb::testing::CliRun;
+using hb::testing::readFile;
 using hb::testing::run;
-using hb::testing::slurp;
 
 long lines(const std::string& s) {
   return std::count(s.begin(), s.end(), '\n');
@@ -363,7 +363,7 @@ TEST(PlannerCli, SimulateWritesPlanFields) {
                        "--noise uniform --eps 1e-3 --seed 9 --no-simplify --out " +
                        d.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  const auto s = nlohmann::json::parse(readFile(d / "summary.json"));
   EXPECT_EQ(s["outcome"], "reached");
   EXPECT_EQ(s["controller"], "ompl:RRTstar");
   const auto& p = s["plan"];
@@ -374,7 +374,7 @@ TEST(PlannerCli, SimulateWritesPlanFields) {
   EXPECT_EQ(p["simplification_time"], 0.0);
   EXPECT_GT(p["min_clearance"].get<double>(), 0.0);
   EXPECT_GT(s["path_length"].get<double>(), 2.0);
-  const std::string arc = slurp(d / "arc.csv");
+  const std::string arc = readFile(d / "arc.csv");
   EXPECT_EQ(arc.substr(0, arc.find('\n')), "t,j,x1,x2,q,y1,y2,e1,e2");
   // The plan starts from the measured y(0), which the uniform noise moved off x0.
   const auto& first = p["plans"][0]["start"];
@@ -407,7 +407,7 @@ TEST(PlannerCli, PlanBenchWritesOmplLogsWithNRunsPerPlanner) {
         "plannerConfigs.name order by plannerConfigs.name')))\" " +
         db.string() + " > " + csv.string();
     ASSERT_EQ(std::system(query.c_str()), 0) << query;
-    const std::string counts = slurp(csv);
+    const std::string counts = readFile(csv);
     EXPECT_EQ(lines(counts), 3) << counts;
     std::istringstream in(counts);
     std::string name;
@@ -466,7 +466,7 @@ TEST(PlannerNoPlan, InvalidStartAndGoalIn3dAreNamed) {
   const PlanningContext ctx = makePlanningContext(e, field(e));
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(0, 0, 1.0), 1).failure, "start_invalid");
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(5, 0, 0), 1).failure, "start_invalid");
-  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), hb::testing::vec2(-3, 0), 1).failure, "start_invalid");
+  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), hb::testing::v2(-3, 0), 1).failure, "start_invalid");
   PlanningContext bad = ctx;
   bad.goal = v3(0.5, 0, 0);
   EXPECT_EQ(plan(bad, spec3d("RRTConnect"), v3(-3, 0, 0), 1).failure, "goal_invalid");

@@ -18,13 +18,13 @@
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 const EnvironmentSpec& paperMap() {
-  static const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  static const EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   return env;
 }
 

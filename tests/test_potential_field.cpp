@@ -28,21 +28,17 @@
 #include "tests/map_baselines.hpp"
 #include "tests/sanitizer_build.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 using test::potentialFieldController;
 using test::potentialFieldOn;
 
 EnvironmentSpec map(const std::string& name) {
-  return loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml");
-}
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
+  return hb::testing::shippedMap(name);
 }
 
 // A zero-noise run of the contender on env from x0 at the vehicle bound of 2 m/s.

@@ -16,20 +16,21 @@
 #include "experiment/trial.hpp"
 #include "planners/homotopy.hpp"
 #include "tests/sanitizer_build.hpp"
+#include "tests/test_support.hpp"
 #include "tests/test_systems.hpp"
 
 using namespace hb;
 
 namespace {
 
-using hb::testing::vec2;
+using hb::testing::v2;
 
 // u = (1, 0) in mode 0, (0, 1) in mode 1.
 class TwoDirections final : public Controller {
  public:
   std::string name() const override { return "two"; }
   int numModes() const override { return 2; }
-  void control(const Vec&, int q, Vec& u) const override { u = q == 0 ? vec2(1, 0) : vec2(0, 1); }
+  void control(const Vec&, int q, Vec& u) const override { u = q == 0 ? v2(1, 0) : v2(0, 1); }
 };
 
 class ScriptedSupervisor final : public Supervisor {
@@ -58,11 +59,11 @@ class ScriptedSupervisor final : public Supervisor {
 
 TEST(Supervisor, EventsAtTheirTimesModeResetAndStop) {
   const ClosedLoop loop(std::make_shared<SingleIntegrator>(2), std::make_shared<TwoDirections>());
-  BinaryNoise noise(0.01, 10.0, vec2(0, 1));
+  BinaryNoise noise(0.01, 10.0, v2(0, 1));
   SimulationOptions o;
   o.horizon = 10.0;
   ScriptedSupervisor s;
-  const SimulationResult r = Simulator(o).run(loop, noise, vec2(0, 0), 0, {}, 1, &s);
+  const SimulationResult r = Simulator(o).run(loop, noise, v2(0, 0), 0, {}, 1, &s);
   ASSERT_EQ(s.times.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(s.times[static_cast<std::size_t>(k)], k, 1e-12);
   EXPECT_NEAR(s.ys[0][1], 0.01, 1e-15);  // the measured y(0) = x0 + e(0)
@@ -79,7 +80,7 @@ TEST(Supervisor, PathLengthWithoutSupervisorIsTheDistanceTravelled) {
   ZeroNoise noise;
   SimulationOptions o;
   o.horizon = 2.5;
-  const SimulationResult r = Simulator(o).run(loop, noise, vec2(0, 0), 0, {}, 1);
+  const SimulationResult r = Simulator(o).run(loop, noise, v2(0, 0), 0, {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_NEAR(r.stats.pathLength, 2.5, 1e-9);
   EXPECT_EQ(r.stats.supervisorEvents, 0);
@@ -147,8 +148,7 @@ TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
   const int startsPerSide = hb::testing::sweepSize(2, 1);
   const std::vector<std::uint64_t> seeds =
       hb::testing::sweepSize<std::vector<std::uint64_t>>({1, 2}, {1});
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   const MapFields fields = buildMapFields(env);
   for (const char* planner : {"RRTConnect", "RRTstar"}) {
     ControllerSpec cs;
@@ -205,8 +205,7 @@ TEST(Replanning, HomotopySwitchesFromTheSaddleStarts) {
 // concurrently (sharing one const Problem) gives the same arc, outcome and plans (for planners
 // that are reproducible: not BIT*, PRM, PRM*; see planners/README.md).
 TEST(Replanning, TrialsAreDeterministicAcrossThreads) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   const MapFields fields = buildMapFields(env);
   for (const char* planner : {"RRTConnect", "RRTstar"}) {
     ControllerSpec cs;
@@ -216,7 +215,7 @@ TEST(Replanning, TrialsAreDeterministicAcrossThreads) {
     cs.params.set("replan_period", 0.25);
     const Problem p = makeMapProblem(env, fields, cs);
     TrialSpec t;
-    t.start = vec2(0.6008449, 0.0);
+    t.start = v2(0.6008449, 0.0);
     t.noise.kind = "uniform";
     t.noise.eps = 1e-3;
     t.seed = 77;

@@ -18,15 +18,15 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_run.hpp"
 #include "suite/input_identity.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::readFile;
 using testing::run;
-using testing::slurp;
 
 // Three noise models on one map and contender: three trial groups, one per shard of three, each
 // keeping its arcs at every eps; the separatrix group bisects (its journal holds probe rows).
@@ -66,7 +66,7 @@ std::map<std::string, std::string> snapshot(const fs::path& root) {
     else if (e.is_directory())
       s[name] = "<dir>";
     else
-      s[name] = slurp(e.path());
+      s[name] = readFile(e.path());
   }
   return s;
 }
@@ -113,7 +113,7 @@ std::string signedRow(const std::vector<std::string>& f) {
 // The lines of a journal file (the header first), without their newlines.
 std::vector<std::string> journalLines(const fs::path& file) {
   std::vector<std::string> out;
-  std::istringstream in(slurp(file));
+  std::istringstream in(readFile(file));
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
 }
@@ -154,7 +154,7 @@ class ResultDirectory : public ::testing::Test {
   int busiest() const {
     int best = 0;
     for (int i = 1; i < 3; ++i)
-      if (lines(slurp(shard(i) / "journal.csv")) > lines(slurp(shard(best) / "journal.csv")))
+      if (lines(readFile(shard(i) / "journal.csv")) > lines(readFile(shard(best) / "journal.csv")))
         best = i;
     return best;
   }
@@ -187,7 +187,7 @@ TEST_F(ResultDirectory, TheShardsKeepArcsAndOneBisects) {
   std::string tolerance;
   for (int i = 0; i < 3; ++i) {
     EXPECT_TRUE(fs::is_directory(shard(i) / "arcs")) << i;  // else the merge tests miss arcs
-    tolerance += slurp(shard(i) / "tolerance.csv");
+    tolerance += readFile(shard(i) / "tolerance.csv");
   }
   // Probe rows in a journal: the resume and merge tests check that they stay accepted.
   EXPECT_NE(tolerance.find(",bisected,"), std::string::npos) << tolerance;
@@ -261,15 +261,15 @@ TEST_F(ResultDirectory, MergeRunsAgainIntoItsOwnDirectory) {
   EXPECT_TRUE(fs::is_regular_file(merged / "merged.txt"));
   EXPECT_FALSE(fs::exists(merged / "shard.txt"));  // not a shard: no run resumes it as one
   EXPECT_TRUE(fs::is_directory(merged / "arcs"));
-  const std::string trials = slurp(merged / "trials.csv");
+  const std::string trials = readFile(merged / "trials.csv");
   r = merge(merged);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(slurp(merged / "trials.csv"), trials);
+  EXPECT_EQ(readFile(merged / "trials.csv"), trials);
   // An empty directory made beforehand is a new one.
   fs::create_directories(empty);
   r = merge(empty);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(slurp(empty / "trials.csv"), trials);
+  EXPECT_EQ(readFile(empty / "trials.csv"), trials);
   EXPECT_EQ(changes(shards, snapshot(shard(0))), "");
   // A merge's directory is not a shard to merge.
   r = run("merge " + merged.string() + " --out " + (dir_ / "again").string());
@@ -298,7 +298,7 @@ long addRowOfAnotherKey(const fs::path& journal, std::size_t from, std::size_t f
   f.pop_back();
   f.at(field) = value;
   append(journal, signedRow(f));
-  return lines(slurp(journal));
+  return lines(readFile(journal));
 }
 
 TEST_F(ResultDirectory, JournalRowOutsideThePlanIsRefusedOnResume) {
@@ -334,7 +334,7 @@ TEST_F(ResultDirectory, JournalRowOfAnotherShardIsRefusedOnMerge) {
   // A valid row of the plan, but of shard 0's group, in shard 1's journal.
   const std::string row = journalLines(shard(0) / "journal.csv").at(1) + "\n";
   append(shard(1) / "journal.csv", row);
-  const long line = lines(slurp(shard(1) / "journal.csv"));
+  const long line = lines(readFile(shard(1) / "journal.csv"));
   const auto r = merge(dir_ / "merged");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("journal.csv:" + std::to_string(line) +
@@ -354,7 +354,7 @@ TEST_F(ResultDirectory, ARepeatedJournalRowIsRefusedOnResumeAndMerge) {
   const int i = busiest();
   const fs::path journal = shard(i) / "journal.csv";
   append(journal, journalLines(journal).at(1) + "\n");  // line 2 again, checksum and all
-  const long line = lines(slurp(journal));
+  const long line = lines(readFile(journal));
   const auto before = snapshot(dir_);
   for (const std::string& cmd : resumeAndMerge(i)) {
     const auto r = run(cmd);
@@ -399,7 +399,7 @@ TEST_F(ResultDirectory, AHandEditedJournalRowIsRefused) {
 TEST_F(ResultDirectory, ATornJournalTailIsStillCutAndRunAgain) {
   const int i = busiest();
   const fs::path journal = shard(i) / "journal.csv";
-  const std::string trials = slurp(shard(i) / "trials.csv");
+  const std::string trials = readFile(shard(i) / "trials.csv");
   const std::vector<std::string> rows = journalLines(journal);
   ASSERT_GT(rows.size(), 3u);
   // The last two rows lost, the first of them half written (a kill -9 mid-append), and once
@@ -412,7 +412,7 @@ TEST_F(ResultDirectory, ATornJournalTailIsStillCutAndRunAgain) {
     const auto r = run(resume(i));
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("(2 run now"), std::string::npos) << r.out;
-    EXPECT_EQ(slurp(shard(i) / "trials.csv"), trials);
+    EXPECT_EQ(readFile(shard(i) / "trials.csv"), trials);
     EXPECT_EQ(journalLines(journal).size(), rows.size());
   }
 }

@@ -13,18 +13,14 @@
 
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "controllers/lyapunov_function.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
 
 Box box(double lo, double hi) {
   return Box{v2(lo, lo), v2(hi, hi)};

@@ -13,7 +13,7 @@ using testing::BouncingBall;
 using testing::LambdaSystem;
 using testing::Rotation;
 using testing::Timer;
-using testing::vec2;
+using testing::v2;
 
 SimulationOptions quiet(double horizon) {
   SimulationOptions o;
@@ -27,7 +27,7 @@ TEST(BouncingBall, JumpTimesMatchClosedFormAndZenoIsChattering) {
   const double h0 = 1.0;
   SimulationOptions o = quiet(10.0);
   o.chattering = {50, 1e-3};
-  const SimulationResult r = Simulator(o).run(ball, noise, vec2(h0, 0.0), 0, {}, 1);
+  const SimulationResult r = Simulator(o).run(ball, noise, v2(h0, 0.0), 0, {}, 1);
 
   const double g = ball.g(), e = ball.e();
   const double t1 = std::sqrt(2 * h0 / g);
@@ -54,7 +54,7 @@ TEST(BouncingBall, WithoutChatteringLimitTheJumpLimitStopsIt) {
   SimulationOptions o = quiet(10.0);
   o.chattering = {1000000, 1e-12};
   o.maxJumps = 40;
-  const SimulationResult r = Simulator(o).run(ball, noise, vec2(1.0, 0.0), 0, {}, 1);
+  const SimulationResult r = Simulator(o).run(ball, noise, v2(1.0, 0.0), 0, {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kJumpLimit);
   EXPECT_EQ(r.j, 40);
 }
@@ -109,7 +109,7 @@ double rotationError(IntegratorKind kind, double step) {
   o.integrator.kind = kind;
   o.integrator.step = step;
   o.recordArc = false;
-  const Vec x0 = vec2(1.0, 0.5);
+  const Vec x0 = v2(1.0, 0.5);
   const SimulationResult r = Simulator(o).run(rot, noise, x0, 0, {}, 1);
   return (r.x - rot.exact(x0, 2.0)).norm();
 }
@@ -133,7 +133,7 @@ TEST(Integrators, DormandPrinceMeetsItsTolerance) {
     o.integrator.atol = rtol * 1e-2;
     o.integrator.maxStep = 1.0;
     o.recordArc = false;
-    const Vec x0 = vec2(1.0, 0.0);
+    const Vec x0 = v2(1.0, 0.0);
     const SimulationResult r = Simulator(o).run(rot, noise, x0, 0, {}, 1);
     const double err = (r.x - rot.exact(x0, 5.0)).norm();
     EXPECT_LT(err, 200 * rtol) << "rtol " << rtol;
@@ -243,9 +243,9 @@ TEST(Semantics, NonFiniteStateEndsTheSolution) {
 
 TEST(Semantics, TerminalSetEntryIsLocatedAndMinimumTracked) {
   const Rotation rot(1.0);
-  const GoalBalls goal({vec2(0.0, 1.0)}, 0.1);
+  const GoalBalls goal({v2(0.0, 1.0)}, 0.1);
   ZeroNoise noise;
-  const SimulationResult r = Simulator(quiet(10.0)).run(rot, noise, vec2(1.0, 0.0), 0, {&goal}, 1);
+  const SimulationResult r = Simulator(quiet(10.0)).run(rot, noise, v2(1.0, 0.0), 0, {&goal}, 1);
   EXPECT_EQ(r.outcome, Outcome::kReached);
   // The unit circle meets the ball of radius 0.1 around (0, 1) at angle pi/2 - 2 asin(0.05).
   EXPECT_NEAR(r.t, M_PI / 2 - 2 * std::asin(0.05), 1e-8);
@@ -256,7 +256,7 @@ TEST(Semantics, TerminalSetEntryIsLocatedAndMinimumTracked) {
 TEST(Semantics, TimeoutAtTheHorizon) {
   const Rotation rot(1.0);
   ZeroNoise noise;
-  const SimulationResult r = Simulator(quiet(3.3)).run(rot, noise, vec2(1.0, 0.0), 0, {}, 1);
+  const SimulationResult r = Simulator(quiet(3.3)).run(rot, noise, v2(1.0, 0.0), 0, {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_DOUBLE_EQ(r.t, 3.3);
 }

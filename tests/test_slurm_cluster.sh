@@ -5,7 +5,7 @@
 # slurmctld and slurmd on free ports. `hybridbench slurm bench/suites/smoke.yaml --shards 3
 # --submit` runs the suite as 3 array tasks plus the merge job (afterok), into a result
 # directory whose name needs quoting; the merged trials.csv, summary.csv and tolerance.csv must be
-# byte-identical to a local `hybridbench run` of the suite. Then the README's re-run of a dead
+# byte-identical to a local `hybridbench run` of the suite. Then the re-run of a dead
 # task: shard 1's journal cut to half (as a task killed part way leaves it), `sbatch --array=1
 # array.sbatch` and the merge after it; the run must resume and the files must still be identical.
 #

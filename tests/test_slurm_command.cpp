@@ -14,21 +14,17 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_support.hpp"
+
 extern char** environ;
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using hb::testing::readFile;
 
 const std::string kSmoke = std::string(HB_SOURCE_DIR) + "/bench/suites/smoke.yaml";
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path tempRoot() {
   const fs::path d = fs::temp_directory_path() / ("hb_slurm_cmd_" + std::to_string(::getpid()));

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "suite/slurm_script.hpp"
+#include "tests/test_support.hpp"
 
 extern char** environ;
 
@@ -23,13 +24,7 @@ namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hb::testing::readFile;
 
 void writeFile(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;

@@ -14,9 +14,11 @@
 #include "core/closed_loop.hpp"
 #include "core/simulator.hpp"
 #include "tests/sphere_field3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
+using hb::testing::v2;
 
 // V = (y^2 - x^2) / 2 + (x^4) / 4: saddle at the origin, unstable along x, minima at x = +-1.
 class PlanarSaddle final : public LyapunovFunction {
@@ -29,12 +31,6 @@ class PlanarSaddle final : public LyapunovFunction {
     g << -x[0] + std::pow(x[0], 3), x[1];
   }
 };
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
 
 SimulationResult simulate(const HybridSystem& sys, NoiseModel& noise, const Vec& x0,
                           const std::vector<Vec>& goal, double horizon) {

@@ -18,6 +18,7 @@
 
 #include "environments/yaml_fields.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/test_support.hpp"
 
 extern char** environ;
 
@@ -25,23 +26,11 @@ namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using hb::testing::readFile;
+using hb::testing::suiteRefusal;
+using hb::testing::tempPath;
 
 const std::string kSmoke = std::string(HB_SOURCE_DIR) + "/bench/suites/smoke.yaml";
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path tempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hb_test_suite_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
 
 struct RunResult {
   int code;
@@ -76,15 +65,6 @@ std::string replaced(const std::string& from, const std::string& to) {
   const std::size_t at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);
-}
-
-std::string errorOf(const std::string& text) {
-  try {
-    parseSuite(text, "bad.yaml");
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(SuiteFile, AGoodFileReads) {
@@ -145,14 +125,14 @@ TEST(SuiteFile, ErrorsNameTheFileLineFieldAndReason) {
        "contenders[0].controller: planner PRMstar is not reproducible"},
   };
   for (const Case& c : cases) {
-    const std::string e = errorOf(c.text);
+    const std::string e = suiteRefusal(c.text, "bad.yaml");
     EXPECT_NE(e.find(c.expected), std::string::npos) << "got: " << e << "\nwanted: " << c.expected;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
 }
 
 TEST(SuiteCommand, ABadSuiteExitsTwoWithOneLineAndWritesNothing) {
-  const fs::path dir = tempDir("bad");
+  const fs::path dir = tempPath("suite", "bad");
   const fs::path file = dir.parent_path() / "bad_suite.yaml";
   std::ofstream(file) << replaced("goal_radius: 0.05", "goal_radius: 0.01");
   const RunResult r = runBinary("run " + file.string() + " --out " + dir.string());
@@ -163,7 +143,7 @@ TEST(SuiteCommand, ABadSuiteExitsTwoWithOneLineAndWritesNothing) {
 }
 
 TEST(SuiteCommand, AStartInsideAnObstacleIsRefused) {
-  const fs::path dir = tempDir("inside");
+  const fs::path dir = tempPath("suite", "inside");
   const fs::path file = dir.parent_path() / "inside_suite.yaml";
   std::ofstream(file) << "name: t\nseed: 1\nenvironments:\n  - {name: m, file: " << HB_SOURCE_DIR
                       << "/environments/maps/paper_ex52.yaml}\ncontenders:\n"
@@ -182,7 +162,7 @@ TEST(SuiteCommand, AStartInsideAnObstacleIsRefused) {
 class SmokeSuite : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    reference_ = new fs::path(tempDir("reference"));
+    reference_ = new fs::path(tempPath("suite", "reference"));
     const RunResult r = runBinary("run " + kSmoke + " --out " + reference_->string() +
                                   " --threads 2 --no-progress");
     ASSERT_EQ(r.code, 0) << r.err;
@@ -214,7 +194,7 @@ TEST_F(SmokeSuite, EveryContenderFamilyAndNoiseModelRan) {
 }
 
 TEST_F(SmokeSuite, OneThreadGivesTheSameFiles) {
-  const fs::path dir = tempDir("one_thread");
+  const fs::path dir = tempPath("suite", "one_thread");
   const RunResult r =
       runBinary("run " + kSmoke + " --out " + dir.string() + " --threads 1 --no-progress");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -222,7 +202,8 @@ TEST_F(SmokeSuite, OneThreadGivesTheSameFiles) {
 }
 
 TEST_F(SmokeSuite, TwoShardsMergedGiveTheSameFiles) {
-  const fs::path a = tempDir("shard0"), b = tempDir("shard1"), m = tempDir("merged");
+  const fs::path a = tempPath("suite", "shard0"), b = tempPath("suite", "shard1"),
+                 m = tempPath("suite", "merged");
   ASSERT_EQ(runBinary("run " + kSmoke + " --out " + a.string() + " --shard 0/2 --no-progress").code,
             0);
   ASSERT_EQ(runBinary("run " + kSmoke + " --out " + b.string() + " --shard 1/2 --no-progress").code,
@@ -241,10 +222,10 @@ TEST_F(SmokeSuite, TwoShardsMergedGiveTheSameFiles) {
 // sanitizers (the smoke suite's version above is a sweep: tests/test_properties.cmake).
 TEST(SuiteShards, TwoShardsMergedGiveTheSameFilesAsOneRun) {
   const std::string suite = std::string(HB_SOURCE_DIR) + "/tests/suites/shards_ex51.yaml";
-  const fs::path one = tempDir("small_one"), a = tempDir("small_shard0"),
-                 b = tempDir("small_shard1"), m = tempDir("small_merged");
-  ASSERT_EQ(runBinary("run " + suite + " --out " + one.string() + " --threads 2 --no-progress").code,
-            0);
+  const fs::path one = tempPath("suite", "small_one"), a = tempPath("suite", "small_shard0"),
+                 b = tempPath("suite", "small_shard1"), m = tempPath("suite", "small_merged");
+  ASSERT_EQ(
+      runBinary("run " + suite + " --out " + one.string() + " --threads 2 --no-progress").code, 0);
   ASSERT_EQ(runBinary("run " + suite + " --out " + a.string() + " --shard 0/2 --no-progress").code,
             0);
   ASSERT_EQ(runBinary("run " + suite + " --out " + b.string() + " --shard 1/2 --no-progress").code,
@@ -282,7 +263,7 @@ pid_t startRunUntil(const fs::path& dir, long lines) {
 }
 
 TEST_F(SmokeSuite, ASecondRunOnTheSameDirectoryIsRefusedWhileTheFirstRuns) {
-  const fs::path dir = tempDir("two_runs");
+  const fs::path dir = tempPath("suite", "two_runs");
   const pid_t pid = startRunUntil(dir, 20);
   ASSERT_GT(pid, 0);
   const RunResult second = runBinary("run " + kSmoke + " --out " + dir.string() + " --no-progress");
@@ -290,13 +271,13 @@ TEST_F(SmokeSuite, ASecondRunOnTheSameDirectoryIsRefusedWhileTheFirstRuns) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the first run finished before the second started";
-  EXPECT_EQ(second.code, 2);  // bad input: a directory in use (README, "Exit codes")
+  EXPECT_EQ(second.code, 2);  // bad input: a directory in use (docs/command_line.md, "Exit codes")
   EXPECT_NE(second.err.find("another hybridbench run is writing this directory"), std::string::npos)
       << second.err;
 }
 
 TEST_F(SmokeSuite, AKilledRunResumesWithoutLosingOrDuplicatingTrials) {
-  const fs::path dir = tempDir("killed");
+  const fs::path dir = tempPath("suite", "killed");
   const std::string out = dir.string();
   const pid_t pid = startRunUntil(dir, 100);
   ASSERT_GT(pid, 0);
@@ -331,7 +312,7 @@ TEST_F(SmokeSuite, AKilledRunResumesWithoutLosingOrDuplicatingTrials) {
 
 TEST_F(SmokeSuite, TheOmplLogBecomesADatabaseWithOneRowPerTrial) {
   if (!fs::exists("/usr/bin/ompl_benchmark_statistics")) GTEST_SKIP() << "ompl-demos missing";
-  const fs::path db = tempDir("db").string() + ".db";
+  const fs::path db = tempPath("suite", "db").string() + ".db";
   const fs::path log = *reference_ / "ompl" / "paper_ex52.log";
   const std::string cmd = "/usr/bin/python3 /usr/bin/ompl_benchmark_statistics " + log.string() +
                           " -d " + db.string() + " > /dev/null 2>&1";

@@ -18,11 +18,14 @@
 #include "environments/yaml_fields.hpp"
 #include "suite/suite_plan.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using hb::testing::readFile;
+using hb::testing::tempDir;
 
 // The paper's Example 5.2 lifted to R^3: a ball of radius 0.5 at (1, 0, 0), target (3, 0, 0).
 const char* kBallMap = R"(name: ball
@@ -55,23 +58,8 @@ goal_radius: 0.1
 horizon: 8
 )";
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hb_suite3d_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 SuiteSpec suiteIn(const fs::path& dir, const std::string& text) {
@@ -87,7 +75,7 @@ const TrialGroup* groupOf(const SuitePlan& plan, const std::string& set, const s
 }
 
 TEST(Suite3d, StartSetsAreThreeDimensional) {
-  const fs::path dir = tempDir("starts");
+  const fs::path dir = tempDir("suite3d", "starts");
   const SuiteSpec spec = suiteIn(dir, kSuite);
   const SuitePlan plan = planSuite(spec);
   ASSERT_EQ(plan.envs.size(), 1u);
@@ -131,7 +119,7 @@ TEST(Suite3d, StartSetsAreThreeDimensional) {
 }
 
 TEST(Suite3d, AStartPointOfTheWrongDimensionIsRefused) {
-  const fs::path dir = tempDir("points");
+  const fs::path dir = tempDir("suite3d", "points");
   std::string text = kSuite;
   const std::string from = "  - {name: named, kind: named}";
   text.replace(text.find(from), from.size(), "  - {name: pts, kind: points, points: [[0, 1]]}");
@@ -147,7 +135,7 @@ TEST(Suite3d, AStartPointOfTheWrongDimensionIsRefused) {
 }
 
 TEST(Suite3d, AThreeDimensionalPointOnAPlanarMapIsRefused) {
-  const fs::path dir = tempDir("points2d");
+  const fs::path dir = tempDir("suite3d", "points2d");
   write(dir / "s.yaml", R"(name: s
 seed: 1
 environments:
@@ -179,7 +167,7 @@ int run(const std::string& args) {
 }
 
 TEST(Suite3d, OneAndTwoThreadsWriteTheSameTrials) {
-  const fs::path dir = tempDir("threads");
+  const fs::path dir = tempDir("suite3d", "threads");
   suiteIn(dir, kSuite);
   const std::string suite = (dir / "s3.yaml").string();
   ASSERT_EQ(run("run " + suite + " --out " + (dir / "t1").string() + " --threads 1 --no-progress"),

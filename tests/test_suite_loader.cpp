@@ -1,5 +1,5 @@
 // The suite loader and planner against inputs that would overflow, allocate without bound or put
-// files outside the result directory (issue 13): every one is a FileError
+// files outside the result directory: every one is a FileError
 // `FILE:LINE: FIELD: reason` naming the limit, and through `hybridbench run` one line on stderr,
 // exit code 2 and no result directory.
 #include <sys/wait.h>

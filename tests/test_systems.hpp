@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/hybrid_system.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb::testing {
 
@@ -98,11 +99,5 @@ class LambdaSystem final : public HybridSystem {
   SetFn c_, d_;
   JumpFn g_;
 };
-
-inline Vec vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
 
 }  // namespace hb::testing

@@ -17,12 +17,13 @@
 #include "environments/yaml_fields.hpp"
 #include "suite/shard_assignment.hpp"
 #include "suite/suite_plan.hpp"
-#include "tests/cli_run.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
+using hb::testing::suiteRefusal;
 
 const std::string kMaps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
 
@@ -34,27 +35,21 @@ std::string suiteWith(const std::string& eps, const std::string& tolerance) {
          eps + "\ngoal_radius: 0.3\n" + tolerance;
 }
 
-std::string errorOf(const std::string& text) {
-  try {
-    parseSuite(text, "t.yaml");
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ToleranceDefinition, ALogGridHasThreeDigitsAndEndsAtStop) {
   const SuiteSpec s = parseSuite(suiteWith("{start: 0.001, stop: 0.2, per_decade: 3}", ""), "t");
   EXPECT_EQ(s.eps, (std::vector<double>{0.001, 0.00215, 0.00464, 0.01, 0.0215, 0.0464, 0.1, 0.2}));
-  EXPECT_NE(errorOf(suiteWith("{start: 0.001, stop: 0.2, step: 0.1, per_decade: 3}", "")), "");
+  EXPECT_NE(
+      suiteRefusal(suiteWith("{start: 0.001, stop: 0.2, step: 0.1, per_decade: 3}", ""), "t.yaml"),
+      "");
 }
 
 TEST(ToleranceDefinition, MaxStepsDefaultsToWhatTheResolutionNeedsAndLessIsRefused) {
   const SuiteSpec s =
       parseSuite(suiteWith("[0.005, 0.02, 0.05, 0.2]", "tolerance: {resolution: 0.002}\n"), "t");
   EXPECT_EQ(s.toleranceMaxSteps, 7);  // 0.15 / 2^7 <= 0.002 < 0.15 / 2^6
-  const std::string e = errorOf(
-      suiteWith("[0.005, 0.02, 0.05, 0.2]", "tolerance: {resolution: 0.002, max_steps: 4}\n"));
+  const std::string e = suiteRefusal(
+      suiteWith("[0.005, 0.02, 0.05, 0.2]", "tolerance: {resolution: 0.002, max_steps: 4}\n"),
+      "t.yaml");
   EXPECT_NE(e.find("t.yaml:13: tolerance.max_steps: 4 steps cannot refine"), std::string::npos)
       << e;
   EXPECT_NE(e.find("needs 7"), std::string::npos) << e;

@@ -1,4 +1,4 @@
-// Issue 9's tolerance targets as a suite-level test: `hybridbench run` on paper_ex52 and
+// The tolerance targets as a suite-level test: `hybridbench run` on paper_ex52 and
 // sphere_world (the vehicle at 2 m/s, as in the paper suite), saddle starts, the Theorem 2.6
 // adversary and the mode-aware adversary, then tolerance.csv against the margins the same run
 // wrote into envs/<map>.json. What it asserts:
@@ -20,22 +20,18 @@
 #include <sstream>
 #include <string>
 
+#include "tests/test_support.hpp"
+
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hb::testing::readFile;
 
 // tolerance.csv as {env|contender|noise: eps*}.
 std::map<std::string, double> tolerances(const fs::path& csv) {
   std::map<std::string, double> t;
-  std::istringstream in(slurp(csv));
+  std::istringstream in(readFile(csv));
   std::string line;
   std::getline(in, line);  // header: env,contender,family,start_set,noise,threshold,eps_star,...
   while (std::getline(in, line)) {
@@ -50,7 +46,7 @@ std::map<std::string, double> tolerances(const fs::path& csv) {
 
 // The least jump margin over the map's saddles (outside the apex band), from envs/<map>.json.
 double leastJumpMargin(const fs::path& json) {
-  const auto env = nlohmann::json::parse(slurp(json));
+  const auto env = nlohmann::json::parse(readFile(json));
   double least = INFINITY;
   for (const auto& site : env.at("hybrid").at("margins")) {
     const auto& d = site.at("jump_away").at("distance");

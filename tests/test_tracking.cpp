@@ -20,11 +20,11 @@ using namespace hb;
 
 namespace {
 
-using hb::testing::vec2;
+using hb::testing::v2;
 
 TrackedPath straight(int n) {
   std::vector<Vec> p;
-  for (int i = 0; i <= n; ++i) p.push_back(vec2(0.1 * i, 0.0));
+  for (int i = 0; i <= n; ++i) p.push_back(v2(0.1 * i, 0.0));
   return TrackedPath(p);
 }
 
@@ -36,30 +36,30 @@ TEST(PathTracker, CarrotIsLookaheadAlongThePathAndSpeedIsLimited) {
   g.maxSpeed = 1.0;
   g.gain = 2.0;
   const PathTracker t(g, straight(10));
-  const Vec c = t.carrot(vec2(0.33, 0.1), 3);
+  const Vec c = t.carrot(v2(0.33, 0.1), 3);
   EXPECT_NEAR(c.x(), 0.58, 1e-12);
   EXPECT_NEAR(c.y(), 0.0, 1e-12);
   Vec u(2);
-  t.control(vec2(0.33, 0.1), 3, u);
+  t.control(v2(0.33, 0.1), 3, u);
   const double d = std::hypot(0.25, 0.1);
   EXPECT_NEAR(u.norm(), std::min(1.0, 2.0 * d), 1e-12);
   EXPECT_NEAR(u[0] / u.norm(), 0.25 / d, 1e-12);
   // Near the end the carrot is the goal, and the law is proportional.
-  EXPECT_EQ(t.carrot(vec2(0.95, 0.0), 9), vec2(1.0, 0.0));
-  t.control(vec2(0.98, 0.0), 9, u);
+  EXPECT_EQ(t.carrot(v2(0.95, 0.0), 9), v2(1.0, 0.0));
+  t.control(v2(0.98, 0.0), 9, u);
   EXPECT_NEAR(u[0], 2.0 * 0.02, 1e-12);
-  t.control(vec2(1.0, 0.0), 9, u);
+  t.control(v2(1.0, 0.0), 9, u);
   EXPECT_EQ(u.norm(), 0.0);
 }
 
 TEST(PathTracker, JumpSetIsPassingTheSegmentEndAndModesOnlyAdvance) {
   const PathTracker t(TrackerGains{}, straight(4));
-  EXPECT_GT(t.jumpSetValue(vec2(0.05, 0.3), 0), 0.0);
-  EXPECT_LE(t.jumpSetValue(vec2(0.1, 0.3), 0), 0.0);
-  EXPECT_LE(t.jumpSetValue(vec2(0.25, -0.3), 0), 0.0);
-  EXPECT_EQ(t.jumpSetValue(vec2(5.0, 0.0), 3), std::numeric_limits<double>::infinity());
+  EXPECT_GT(t.jumpSetValue(v2(0.05, 0.3), 0), 0.0);
+  EXPECT_LE(t.jumpSetValue(v2(0.1, 0.3), 0), 0.0);
+  EXPECT_LE(t.jumpSetValue(v2(0.25, -0.3), 0), 0.0);
+  EXPECT_EQ(t.jumpSetValue(v2(5.0, 0.0), 3), std::numeric_limits<double>::infinity());
   ModeCandidates m;
-  t.jumpModes(vec2(0.1, 0.0), 1, m);
+  t.jumpModes(v2(0.1, 0.0), 1, m);
   ASSERT_EQ(m.size(), 1);
   EXPECT_EQ(m[0].q, 2);
 }
@@ -72,7 +72,7 @@ TEST(PathTracker, CarrotSearchIsLogarithmic) {
     long worst = 0;
     for (int q = 0; q < n; q += std::max(1, n / 50)) {
       long probes = 0;
-      t.carrot(vec2(0.1 * q + 0.01, 0.02), q, &probes);
+      t.carrot(v2(0.1 * q + 0.01, 0.02), q, &probes);
       worst = std::max(worst, probes);
     }
     EXPECT_LE(worst, static_cast<long>(std::ceil(std::log2(n))) + 1) << n;
@@ -125,7 +125,7 @@ TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
     if (loadEnvironment(e.path().string()).dimension() != 2) continue;  // 3-D maps: their own tests
     const MapProblem m = plannerProblem(e.path().string(), "RRTConnect", budget(5000));
     for (const NamedStart& s : m.env.starts) {
-      const TrialSpec t = trialFrom(vec2(s.position.x(), s.position.y()), "zero", 0.0, 1);
+      const TrialSpec t = trialFrom(v2(s.position.x(), s.position.y()), "zero", 0.0, 1);
       if (!isValidPoint(*m.problem.planning, m.problem.plannerSpec, s.position)) continue;
       validate(m.problem, t);
       const TrialResult r = runTrial(m.problem, t);

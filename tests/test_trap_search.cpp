@@ -11,10 +11,10 @@
 #include <set>
 #include <string>
 
-#include "cli_run.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "tests/sanitizer_build.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -104,8 +104,7 @@ TEST(TrapSearch, EveryShippedMapPasses) {
 // The searched modes: both extremes, every single flip, and for pairs whose blades come near
 // each other the double flips.
 TEST(TrapSearch, ModesCoverExtremesAndFlips) {
-  const EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_world.yaml");
+  const EnvironmentSpec env = hb::testing::shippedMap("sphere_world");
   const MapFields f = buildMapFields(env);
   bool truncated = true;
   const std::vector<int> modes = trapSearchModes(env, f, &truncated);

@@ -8,26 +8,20 @@
 #include <random>
 
 #include "bench/cli/problem_loader.hpp"
+#include "core/errors.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
-#include "core/errors.hpp"
-#include "bench/cli/problem_loader.hpp"
 #include "experiment/trial.hpp"
 #include "geometry/segment.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
-
-Vec v2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using hb::testing::v2;
 
 struct Map {
   explicit Map(const std::string& name)
-      : env(loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml")),
-        fields(buildMapFields(env)) {}
+      : env(hb::testing::shippedMap(name)), fields(buildMapFields(env)) {}
   Problem problem(const std::string& kind, const VehicleSpec& vehicle) const {
     ControllerSpec s;
     s.kind = kind;
@@ -112,14 +106,14 @@ TEST(Vehicle, EveryContenderObeysTheSpeedBound) {
 
 // The map's vehicle is used unless the caller gives one; a contender cannot outrun it.
 TEST(Vehicle, TheMapsBoundAppliesAndAContenderCannotExceedIt) {
-  EnvironmentSpec env =
-      loadEnvironment(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml");
+  EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
   env.vehicle.maxSpeed = 0.25;
   const MapFields f = buildMapFields(env);
   ControllerSpec s;
   s.kind = "single-barrier";
   EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s).vehicle.maxSpeed, 0.25);
-  EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s, VehicleSpec::singleIntegrator(2.0)).vehicle.maxSpeed, 2.0);
+  EXPECT_DOUBLE_EQ(makeMapProblem(env, f, s, VehicleSpec::singleIntegrator(2.0)).vehicle.maxSpeed,
+                   2.0);
   s.params.set("max_speed", 0.5);
   EXPECT_THROW(makeMapProblem(env, f, s), UsageError);
   s.params.set("max_speed", 0.1);  // slower than the vehicle: its own choice
@@ -133,7 +127,8 @@ TEST(Vehicle, TheMapsBoundAppliesAndAContenderCannotExceedIt) {
 // bounded and the unbounded runs jump at the same places to the same modes.
 TEST(Vehicle, SaturationKeepsThePathsTheJumpPointsAndTheModes) {
   const Map m("paper_ex52");
-  const Problem fast = m.problem("hybrid", {}), slow = m.problem("hybrid", VehicleSpec::singleIntegrator(0.3));
+  const Problem fast = m.problem("hybrid", {}),
+                slow = m.problem("hybrid", VehicleSpec::singleIntegrator(0.3));
   int compared = 0;
   // Both initial modes: in the one whose blade lies on the start's side the flow runs into D_c
   // and jumps on the way.

@@ -11,19 +11,13 @@
 #include <gtest/gtest.h>
 
 #include "environments/yaml_fields.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path tempDir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("hb_test_yaml_fields_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using hb::testing::tempDir;
 
 std::string refusal(const std::string& path, std::size_t maxBytes = kMaxFileBytes) {
   try {
@@ -39,7 +33,7 @@ std::string refusal(const std::string& path, std::size_t maxBytes = kMaxFileByte
 }
 
 TEST(ReadTextFile, ReadsBytesExactly) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("yaml_fields");
   const std::string bytes("a: 1\n\0b\r\n\xff", 10);
   std::ofstream(d / "f.yaml", std::ios::binary) << bytes;
   EXPECT_EQ(readTextFile((d / "f.yaml").string()), bytes);
@@ -51,7 +45,7 @@ TEST(ReadTextFile, RefusesMissingFile) {
 }
 
 TEST(ReadTextFile, RefusesDirectoriesDevicesAndFifosWithoutBlocking) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("yaml_fields");
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
   // a blocking open() would wait here for a writer
   EXPECT_EQ(refusal((d / "fifo").string()), "not a regular file (a FIFO)");
@@ -63,7 +57,7 @@ TEST(ReadTextFile, RefusesDirectoriesDevicesAndFifosWithoutBlocking) {
 }
 
 TEST(ReadTextFile, RefusesFilesOverTheLimit) {
-  const fs::path d = tempDir();
+  const fs::path d = tempDir("yaml_fields");
   std::ofstream(d / "limit.yaml", std::ios::binary) << std::string(1000, '#');
   EXPECT_EQ(readTextFile((d / "limit.yaml").string(), 1000).size(), 1000u);
   EXPECT_NE(refusal((d / "limit.yaml").string(), 999).find("larger than 999 bytes"),

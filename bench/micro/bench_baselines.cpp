@@ -1,5 +1,5 @@
 // The reactive baselines' control evaluation u(y): the Rimon-Koditschek navigation function on
-// the sphere world sphere_disk (issue 10's target: under 1 us) at kappa 10 and 1000, and Khatib's
+// the sphere world sphere_disk (target: under 1 us) at kappa 10 and 1000, and Khatib's
 // potential field on paper_ex52 and forest20. Measurements cycle through 1024 fixed pseudo-random
 // points of the free space (so no cache or branch pattern is favoured). Run:
 //   build/bench/hb_micro --benchmark_filter=Baseline

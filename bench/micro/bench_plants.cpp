@@ -1,4 +1,4 @@
-// The plants (issue 11): one closed-loop evaluation F(x, q, y) = f(x, realise(kappa(Z(y), q)))
+// The plants: one closed-loop evaluation F(x, q, y) = f(x, realise(kappa(Z(y), q)))
 // per plant and realiser on the paper's map, for the single barrier and the hybrid contender, to
 // compare with the single integrator's (the realiser's cost on top of the contender's); and a
 // whole 20 s unicycle trial (look-ahead realiser) with noise held 0.01 s.

@@ -1,4 +1,4 @@
-# Issue 13, item 6: a name ".." (or with '/') would put result files outside their directory.
+# A name ".." (or with '/') would put result files outside their directory.
 name: m
 bounds: {lo: [-1, -1.5], hi: [4, 1.5]}
 target: [3, 0]

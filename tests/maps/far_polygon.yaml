@@ -1,4 +1,4 @@
-# Issue 13, item 1: a polygon with vertices near 1e200 failed with "zero area" and no FILE:LINE.
+# A polygon with vertices near 1e200 failed with "zero area" and no FILE:LINE.
 name: m
 bounds: {lo: [-1, -1.5], hi: [4, 1.5]}
 target: [3, 0]

@@ -1,4 +1,4 @@
-# Issue 13, item 5: barrier_width 4294967296 grew memory and time without bound. Now it must lie
+# Barrier_width 4294967296 grew memory and time without bound. Now it must lie
 # within 1e-3 - 10 workspace diagonals.
 name: m
 bounds: {lo: [-1, -1.5], hi: [4, 1.5]}

@@ -1,4 +1,4 @@
-# Issue 13, item 1: a disk wholly outside the workspace gave a false critical point and "target
+# A disk wholly outside the workspace gave a false critical point and "target
 # clearance 0". Now refused, naming the obstacle.
 name: m
 bounds: {lo: [-1, -1], hi: [1, 1]}

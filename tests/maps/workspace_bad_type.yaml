@@ -1,4 +1,4 @@
-# Issue 10: the workspace is a disk or nothing (the box is `bounds`).
+# The workspace is a disk or nothing (the box is `bounds`).
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}
 target: [0, 0]

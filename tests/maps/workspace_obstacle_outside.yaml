@@ -1,4 +1,4 @@
-# Issue 10: an obstacle crossing the workspace circle (inside the bounds, so only the disk
+# An obstacle crossing the workspace circle (inside the bounds, so only the disk
 # check refuses it).
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}

@@ -1,4 +1,4 @@
-# Issue 10: a workspace disk must lie inside the bounds (this one crosses x = 5).
+# A workspace disk must lie inside the bounds (this one crosses x = 5).
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}
 target: [0, 0]

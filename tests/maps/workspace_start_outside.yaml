@@ -1,4 +1,4 @@
-# Issue 10: a start in a corner of the bounds but outside the workspace disk.
+# A start in a corner of the bounds but outside the workspace disk.
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}
 target: [0, 0]

@@ -1,4 +1,4 @@
-# Issue 10: a target the vehicle (radius 0.5) cannot reach inside the workspace disk.
+# A target the vehicle (radius 0.5) cannot reach inside the workspace disk.
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}
 target: [0, 3.8]

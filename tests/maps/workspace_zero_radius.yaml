@@ -1,4 +1,4 @@
-# Issue 10: a workspace disk of radius 0.
+# A workspace disk of radius 0.
 name: m
 bounds: {lo: [-5, -5], hi: [5, 5]}
 target: [0, 0]

@@ -1,4 +1,4 @@
-# Issue 13, item 5: a 100000 x 100000 start grid.
+# A 100000 x 100000 start grid.
 name: grid
 seed: 1
 environments:

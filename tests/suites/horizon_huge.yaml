@@ -1,4 +1,4 @@
-# Issue 13, item 5: a horizon of 2^31 - 1 s (2e11 integration steps per trial).
+# A horizon of 2^31 - 1 s (2e11 integration steps per trial).
 name: horizon
 seed: 1
 environments:

@@ -1,4 +1,4 @@
-# Issue 13, item 6: a start set named '..' put its arc files outside arcs/.
+# A start set named '..' put its arc files outside arcs/.
 name: dotdot
 seed: 1
 environments:

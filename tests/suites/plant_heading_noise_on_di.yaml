@@ -1,4 +1,4 @@
-# Issue 11: heading noise on a double integrator (no cell has a heading)
+# Heading noise on a double integrator (no cell has a heading)
 name: plants_bad
 seed: 1
 environments:

@@ -1,4 +1,4 @@
-# Issue 11: a look-ahead distance <= 0
+# A look-ahead distance <= 0
 name: plants_bad
 seed: 1
 environments:

@@ -1,4 +1,4 @@
-# Issue 11: a negative bound
+# A negative bound
 name: plants_bad
 seed: 1
 environments:

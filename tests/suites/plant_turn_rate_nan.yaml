@@ -1,4 +1,4 @@
-# Issue 11: a non-finite bound
+# A non-finite bound
 name: plants_bad
 seed: 1
 environments:

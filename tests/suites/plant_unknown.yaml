@@ -1,4 +1,4 @@
-# Issue 11: an unknown plant lists the known ones
+# An unknown plant lists the known ones
 name: plants_bad
 seed: 1
 environments:

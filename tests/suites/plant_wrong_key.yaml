@@ -1,4 +1,4 @@
-# Issue 11: a key the unicycle does not read
+# A key the unicycle does not read
 name: plants_bad
 seed: 1
 environments:

@@ -1,4 +1,4 @@
-# Issue 13, item 4: 1000 * count overflowed a signed int in suite_plan.cpp and gave one start.
+# 1000 * count overflowed a signed int in suite_plan.cpp and gave one start.
 name: overflow
 seed: 1
 environments:

@@ -1,4 +1,4 @@
-# Issue 13, item 5: two billion repeats per start.
+# Two billion repeats per start.
 name: trials
 seed: 1
 environments:
