@@ -69,7 +69,39 @@ struct GeometrySlot {
   std::uint64_t serial = 0;  // 0: empty
   std::array<std::uint64_t, 3> y{};
   AvoidanceHybridController::Geometry g{};
+
+  // Whether the slot holds controller `serial`'s geometry at y (of dimension 2 or 3).
+  bool holds(std::uint64_t s, const Vec& y) const {
+    return serial == s && this->y[0] == std::bit_cast<std::uint64_t>(y[0]) &&
+           this->y[1] == std::bit_cast<std::uint64_t>(y[1]) &&
+           (y.size() < 3 || this->y[2] == std::bit_cast<std::uint64_t>(y[2]));
+  }
 };
+
+GeometrySlot& geometrySlot() {
+  static thread_local GeometrySlot slot;
+  return slot;
+}
+
+// The geometry from the field's answer c at y, on fixed-size vectors of the dimension N.
+template <int N>
+AvoidanceGeometry geometryFrom(const Clearance& c, const Vec& y, const Eigen::Vector3d& target,
+                               double cutoff, int obstacles) {
+  using VecN = Eigen::Matrix<double, N, 1>;
+  AvoidanceGeometry g{cutoff, Eigen::Vector3d::Zero(), 1.0, -1};
+  const VecN gradient = c.gradient.template head<N>();
+  const bool near = c.obstacle >= 0 && c.obstacle < obstacles && c.distance < cutoff &&
+                    gradient.allFinite() && gradient.squaredNorm() > 0.0;
+  if (!near) return g;
+  g.clearance = c.distance;
+  const VecN normal = gradient.normalized();
+  g.normal.template head<N>() = normal;
+  g.obstacle = c.obstacle;
+  const VecN toTarget = target.template head<N>() - y.template head<N>();
+  const double r = toTarget.norm();
+  if (r > 0.0) g.cosAngle = std::clamp(toTarget.dot(normal) / r, -1.0, 1.0);
+  return g;
+}
 
 // A map's avoided balls as avoidanceHybridApplies checks them, and the words of its reasons.
 struct AvoidedBall {
@@ -153,49 +185,38 @@ AvoidanceHybridController::AvoidanceHybridController(std::shared_ptr<const Dista
   validate(p_);
   if (!field_) throw std::invalid_argument("AvoidanceHybridController: no obstacle field");
   if (!law_) throw std::invalid_argument("AvoidanceHybridController: no avoidance law");
-  if (field_->dimension() != dimension() || dimension() > 3)
+  if (dimension() != 2 && dimension() != 3)
+    throw std::invalid_argument("AvoidanceHybridController: the target is not in R^2 or R^3");
+  if (field_->dimension() != dimension())
     throw std::invalid_argument(
-        "AvoidanceHybridController: the field's dimension is not the "
-        "target's");
+        "AvoidanceHybridController: the field's dimension is not the target's");
+  target3_.head(dimension()) = target_;
 }
 
 const AvoidanceHybridController::Geometry& AvoidanceHybridController::cachedGeometry(
     const Vec& y) const {
-  static thread_local GeometrySlot slot;
-  const int n = dimension();
-  bool same = slot.serial == serial_;
-  for (int i = 0; i < n && same; ++i)
-    same = slot.y[static_cast<std::size_t>(i)] == std::bit_cast<std::uint64_t>(y[i]);
-  if (!same) {
-    slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
-    slot.g = geometry(y);
-    for (int i = 0; i < n; ++i)
-      slot.y[static_cast<std::size_t>(i)] = std::bit_cast<std::uint64_t>(y[i]);
-    slot.serial = serial_;
-  }
+  GeometrySlot& slot = geometrySlot();
+  if (slot.holds(serial_, y)) return slot.g;
+  slot.serial = 0;  // a throwing query leaves the slot empty, not half-written
+  slot.g = geometry(y);
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    slot.y[static_cast<std::size_t>(i)] = std::bit_cast<std::uint64_t>(y[i]);
+  slot.serial = serial_;
   return slot.g;
 }
 
 AvoidanceHybridController::Geometry AvoidanceHybridController::geometry(const Vec& y) const {
   const double cutoff = 2.0 * p_.releaseDistance;
   const Clearance c = field_->clearanceBelow(y, cutoff);
-  Geometry g{cutoff, Vec::Zero(y.size()), 1.0, -1};
-  const bool near = c.obstacle >= 0 && c.obstacle < static_cast<int>(obstacles_.size()) &&
-                    c.distance < cutoff && c.gradient.allFinite() && c.gradient.squaredNorm() > 0.0;
-  if (!near) return g;
-  g.clearance = c.distance;
-  g.normal = c.gradient.normalized();
-  g.obstacle = c.obstacle;
-  const Vec toTarget = target_ - y;
-  const double r = toTarget.norm();
-  if (r > 0.0) g.cosAngle = std::clamp(toTarget.dot(g.normal) / r, -1.0, 1.0);
-  return g;
+  const int balls = static_cast<int>(obstacles_.size());
+  return dimension() == 2 ? geometryFrom<2>(c, y, target3_, cutoff, balls)
+                          : geometryFrom<3>(c, y, target3_, cutoff, balls);
 }
 
 void AvoidanceHybridController::control(const Vec& y, int q, Vec& u) const {
   const Geometry& g = cachedGeometry(y);
   if (g.clearance < 0.0) {  // inside an obstacle: straight out along the outward normal
-    u = p_.escapeSpeed * g.normal;
+    u = p_.escapeSpeed * g.normal.head(dimension());
     return;
   }
   if (q == kStabilize || g.obstacle < 0) {

@@ -109,13 +109,15 @@ class AvoidanceHybridController final : public Controller {
 
  private:
   // geometry(y) through this thread's one-entry cache (thread_local, keyed by serial_ and the
-  // bits of y: no lock, no allocation, bitwise the uncached value).
+  // bits of y: no lock, no allocation, bitwise the uncached value). The geometry itself is
+  // computed on fixed-size vectors of the dimension (geometryFrom<N> in the source).
   const Geometry& cachedGeometry(const Vec& y) const;
 
   std::uint64_t serial_;  // unique per controller constructed: the cache's key
   std::shared_ptr<const DistanceField> field_;
   std::vector<SphereBall> obstacles_;
   Vec target_;
+  Eigen::Vector3d target3_ = Eigen::Vector3d::Zero();  // target_, zero-padded to R^3
   AvoidanceHybridParameters p_;
   std::shared_ptr<const AvoidanceLaw> law_;
 };

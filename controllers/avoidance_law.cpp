@@ -8,12 +8,6 @@
 namespace hb {
 namespace {
 
-Vec rotate90(const Vec& v) {
-  Vec r(2);
-  r << -v[1], v[0];
-  return r;
-}
-
 // A unit vector orthogonal to w: w x e_k for the coordinate axis least aligned with w.
 Eigen::Vector3d orthogonal(const Eigen::Vector3d& w) {
   Eigen::Index k = 0;
@@ -39,15 +33,20 @@ Vec zeroState(const Vec& y) {
 
 }  // namespace
 
+// J n, J the rotation by +90 degrees.
+Eigen::Vector2d rotate90(const Eigen::Vector3d& n) {
+  return Eigen::Vector2d(-n[1], n[0]);
+}
+
 void PlanarAvoidance::velocity(const Vec& y, const AvoidanceGeometry& g, int a, Vec& u) const {
-  const Vec e = y - target_;
+  const Eigen::Vector2d e = Eigen::Vector2d(y[0], y[1]) - target_;
   const double s = a == kFirst ? 1.0 : -1.0;
   u = s * gain_ * e.norm() * rotate90(g.normal);
 }
 
 double PlanarAvoidance::tangential(const Vec& y, const AvoidanceGeometry& g) const {
   if (g.obstacle < 0) return 0.0;
-  const Vec toTarget = target_ - y;
+  const Eigen::Vector2d toTarget = target_ - Eigen::Vector2d(y[0], y[1]);
   const double r = toTarget.norm();
   return r > 0.0 ? toTarget.dot(rotate90(g.normal)) / r : 0.0;
 }
@@ -62,23 +61,19 @@ void PlanarAvoidance::entryModes(const Vec& y, const AvoidanceGeometry& g,
 
 SpatialAvoidance::SpatialAvoidance(const Vec& target, const std::vector<SphereBall>& obstacles,
                                    double gain, double auxiliaryAngle)
-    : target_(target), gain_(gain) {
+    : target_(target.head<3>()), gain_(gain) {
   const double t = std::tan(radians(auxiliaryAngle));
   for (const SphereBall& o : obstacles) {
-    const Eigen::Vector3d axis = (target_ - o.center).head<3>();
+    const Eigen::Vector3d axis = target_ - o.center.head<3>();
     const double L = axis.norm();
-    side_.push_back(L > 0 ? Vec(orthogonal(axis / L)) : Vec(Eigen::Vector3d::UnitY()));
-    offset_.push_back(L * t);
+    const Eigen::Vector3d side = L > 0 ? orthogonal(axis / L) : Eigen::Vector3d::UnitY();
+    const double offset = L * t;
+    for (const double s : {1.0, -1.0}) auxiliary_.push_back(target_ + s * offset * side);
   }
 }
 
-Vec SpatialAvoidance::auxiliaryPoint(int i, int a) const {
-  const auto k = static_cast<std::size_t>(i);
-  return target_ + (a == kFirst ? 1.0 : -1.0) * offset_[k] * side_[k];
-}
-
 void SpatialAvoidance::velocity(const Vec& y, const AvoidanceGeometry& g, int a, Vec& u) const {
-  const Vec d = auxiliaryPoint(g.obstacle, a) - y;
+  const Eigen::Vector3d d = auxiliary(g.obstacle, a) - y.head<3>();
   u = gain_ * (d - g.normal.dot(d) * g.normal);  // k pi(n) (p_a - y)
 }
 
@@ -92,7 +87,7 @@ void SpatialAvoidance::entryModes(const Vec& y, const AvoidanceGeometry& g,
   Vec u;
   for (const int a : {kFirst, kSecond}) {
     velocity(y, g, a, u);
-    const double decrease = u.dot(target_ - y);
+    const double decrease = u.head<3>().dot(target_ - y.head<3>());
     if (decrease >= 0) out.add(x, a, -decrease);
   }
   if (out.size() == 0) out.add(x, kFirst, 0.0);  // rounding only: the sum is >= 0

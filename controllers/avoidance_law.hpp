@@ -45,10 +45,13 @@
 namespace hb {
 
 // What the sets and u read at y: the clearance d (clamped to 2 d_h beyond the cutoff), the unit
-// normal n (zero where unknown), cos b, and the nearest obstacle (-1 when none is near).
+// normal n (zero where unknown), cos b, and the nearest obstacle (-1 when none is near). The
+// normal is stored at the largest dimension the design has, 3, its components past the
+// dimension of y zero: the per-step kernels then work on fixed-size vectors and the geometry is
+// copied into the controller's per-measurement cache without a dynamic vector.
 struct AvoidanceGeometry {
   double clearance = 0.0;
-  Vec normal;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   double cosAngle = 1.0;
   int obstacle = -1;
 };
@@ -65,7 +68,7 @@ class AvoidanceLaw {
 
 class PlanarAvoidance final : public AvoidanceLaw {
  public:
-  PlanarAvoidance(const Vec& target, double gain) : target_(target), gain_(gain) {}
+  PlanarAvoidance(const Vec& target, double gain) : target_(target[0], target[1]), gain_(gain) {}
   void velocity(const Vec& y, const AvoidanceGeometry& g, int a, Vec& u) const override;
   void entryModes(const Vec& y, const AvoidanceGeometry& g, ModeCandidates& out) const override;
   // <-e, J n> / |e|: the tangential part of the direction to the target (0 where no obstacle is
@@ -73,7 +76,7 @@ class PlanarAvoidance final : public AvoidanceLaw {
   double tangential(const Vec& y, const AvoidanceGeometry& g) const;
 
  private:
-  Vec target_;
+  Eigen::Vector2d target_;
   double gain_;
 };
 
@@ -86,7 +89,7 @@ class SpatialAvoidance final : public AvoidanceLaw {
   void velocity(const Vec& y, const AvoidanceGeometry& g, int a, Vec& u) const override;
   void entryModes(const Vec& y, const AvoidanceGeometry& g, ModeCandidates& out) const override;
   // The auxiliary point p_a of obstacle i (a = kFirst, kSecond).
-  Vec auxiliaryPoint(int i, int a) const;
+  Vec auxiliaryPoint(int i, int a) const { return Vec(auxiliary(i, a)); }
   // Why the avoidance flow about a ball of radius rho (grown) whose centre is L from the target
   // would not end in D_a (cos b(y*_a) <= eps_x at some radius in [rho, rho + d_s]), or nullopt.
   static std::optional<std::string> refusal(const std::string& name, double L, double rho,
@@ -94,9 +97,12 @@ class SpatialAvoidance final : public AvoidanceLaw {
                                             double auxiliaryAngle);
 
  private:
-  Vec target_;
-  std::vector<Vec> side_;       // v_i
-  std::vector<double> offset_;  // L_i tan(theta)
+  const Eigen::Vector3d& auxiliary(int i, int a) const {
+    return auxiliary_[static_cast<std::size_t>(2 * i + (a == kFirst ? 0 : 1))];
+  }
+
+  Eigen::Vector3d target_;
+  std::vector<Eigen::Vector3d> auxiliary_;  // p_1, p_2 of obstacle 0, then of obstacle 1, ...
   double gain_;
 };
 
