@@ -43,6 +43,13 @@ if(HB_SANITIZE)
   target_compile_options(hb_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
   target_link_options(hb_warnings INTERFACE -fsanitize=address,undefined)
+  # UBSan's checks are left out of third-party headers (tests/ubsan_ignorelist.txt): in Eigen's
+  # one-line evaluators they stopped clang from inlining, which made the sanitizer tests 10 to 30
+  # times slower than Release. ASan still instruments that code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(hb_warnings INTERFACE
+      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/ubsan_ignorelist.txt)
+  endif()
 endif()
 # clang source-based coverage (tests/coverage: the per-library table of tests/README.md).
 option(HB_COVERAGE "Instrument for clang source-based coverage (-fprofile-instr-generate)" OFF)
