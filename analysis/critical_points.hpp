@@ -21,8 +21,8 @@
 #include <functional>
 #include <vector>
 
-#include "controllers/lyapunov_function.hpp"
 #include "analysis/planar_newton.hpp"
+#include "controllers/lyapunov_function.hpp"
 
 namespace hb {
 

@@ -24,9 +24,7 @@ class GradientController final : public Controller {
                      double maxSpeed = 0.0, Escape escape = {}, bool normalise = false);
   std::string name() const override { return name_; }
   void control(const Vec& y, int q, Vec& u) const override;
-  double domainClearance(const Vec& y, int /*q*/) const override {
-    return v_->domainClearance(y);
-  }
+  double domainClearance(const Vec& y, int /*q*/) const override { return v_->domainClearance(y); }
   const LyapunovFunction& lyapunov() const { return *v_; }
 
  private:

@@ -14,6 +14,7 @@ PACKAGES=(
   python3-matplotlib python3-numpy sqlite3
   slurm-wlm munge
   clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14 lld-14   # CI's sanitizer + fuzzing build
+  clang-format-14   # CI's format check (scripts/format_check.sh)
 )
 
 missing=()

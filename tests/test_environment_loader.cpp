@@ -83,23 +83,20 @@ TEST_P(ShippedMap, LoadsWithExpectedCounts) {
   for (const hb::NamedStart& s : spec.starts) EXPECT_GT(s.line, 0) << s.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
-                         ::testing::Values(MapCounts{"paper_ex52.yaml", 1, 5, 0},
-                                           MapCounts{"hysteresis_rl.yaml", 1, 5, 0},
-                                           MapCounts{"sphere_world.yaml", 4, 8, 0},
-                                           MapCounts{"forest20.yaml", 22, 5, 1},
-                                           MapCounts{"clutter.yaml", 4, 3, 1},
-                                           MapCounts{"reis_disk.yaml", 1, 5, 0},
-                                           MapCounts{"narrow_gap.yaml", 2, 3, 0},
-                                           MapCounts{"sphere_disk.yaml", 4, 6, 0},
-                                           MapCounts{"u_trap.yaml", 1, 3, 1},
-                                           MapCounts{"close_pair.yaml", 2, 1, 0},
-                                           MapCounts{"touching_pair.yaml", 2, 1, 0},
-                                           MapCounts{"bad_trap.yaml", 1, 2, 0}),
-                         [](const auto& info) {
-                           const std::string& f = info.param.file;
-                           return f.substr(0, f.find('.'));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Maps, ShippedMap,
+    ::testing::Values(MapCounts{"paper_ex52.yaml", 1, 5, 0},
+                      MapCounts{"hysteresis_rl.yaml", 1, 5, 0},
+                      MapCounts{"sphere_world.yaml", 4, 8, 0}, MapCounts{"forest20.yaml", 22, 5, 1},
+                      MapCounts{"clutter.yaml", 4, 3, 1}, MapCounts{"reis_disk.yaml", 1, 5, 0},
+                      MapCounts{"narrow_gap.yaml", 2, 3, 0}, MapCounts{"sphere_disk.yaml", 4, 6, 0},
+                      MapCounts{"u_trap.yaml", 1, 3, 1}, MapCounts{"close_pair.yaml", 2, 1, 0},
+                      MapCounts{"touching_pair.yaml", 2, 1, 0},
+                      MapCounts{"bad_trap.yaml", 1, 2, 0}),
+    [](const auto& info) {
+      const std::string& f = info.param.file;
+      return f.substr(0, f.find('.'));
+    });
 
 TEST(ShippedMaps, PaperExample52MatchesThePaper) {
   const EnvironmentSpec spec = hb::loadEnvironment(mapPath("paper_ex52.yaml"));
@@ -238,9 +235,10 @@ TEST(Refusals, TheBriefsExampleMessage) {
 }
 
 TEST(Refusals, UnknownKeysListTheAllowedOnes) {
-  expectRefusal("name: t\ncolour: red\n",
-                "maps/x.yaml:2: colour: unknown key (allowed: name, description, bounds, target, "
-                "vehicle_radius, obstacles, starts, start_regions, controller, vehicle, workspace)");
+  expectRefusal(
+      "name: t\ncolour: red\n",
+      "maps/x.yaml:2: colour: unknown key (allowed: name, description, bounds, target, "
+      "vehicle_radius, obstacles, starts, start_regions, controller, vehicle, workspace)");
   expectRefusal(kHead + "  - {name: a, type: circle, center: [1, 0], radius: 1, angle_deg: 3}\n",
                 "maps/x.yaml:5: obstacles[0].angle_deg: unknown key (allowed for a circle: name, "
                 "type, center, radius)");
@@ -282,11 +280,13 @@ TEST(Refusals, WrongTypes) {
                 "maps/x.yaml:6: start_regions[0].count: must be an integer (got 2.5)");
   expectRefusal("- 1\n- 2\n",
                 "maps/x.yaml:1: (root): must be a map with keys name, description, bounds, "
-                "target, vehicle_radius, obstacles, starts, start_regions, controller, vehicle, workspace (got a "
+                "target, vehicle_radius, obstacles, starts, start_regions, controller, vehicle, "
+                "workspace (got a "
                 "list of 2 items)");
   expectRefusal("",
                 "maps/x.yaml:1: (root): must be a map with keys name, description, bounds, "
-                "target, vehicle_radius, obstacles, starts, start_regions, controller, vehicle, workspace (got "
+                "target, vehicle_radius, obstacles, starts, start_regions, controller, vehicle, "
+                "workspace (got "
                 "null)");
 }
 

@@ -15,8 +15,8 @@
 
 #include "bench/cli/commands.hpp"
 #include "core/errors.hpp"
-#include "experiment/result_writer.hpp"
 #include "environments/yaml_fields.hpp"
+#include "experiment/result_writer.hpp"
 #include "suite/shard_assignment.hpp"
 #include "suite/slurm_script.hpp"
 #include "suite/suite_plan.hpp"

@@ -25,8 +25,8 @@
 #include <system_error>
 #include <vector>
 
-#include "experiment/env_problem.hpp"
 #include "bench/cli/suite_commands.hpp"
+#include "experiment/env_problem.hpp"
 #include "tests/fuzz/fuzz_seeds.hpp"
 
 #ifndef HB_SOURCE_DIR

@@ -12,9 +12,9 @@
 #include <cstdint>
 #include <string>
 
-#include "experiment/env_problem.hpp"
 #include "core/errors.hpp"
 #include "environments/yaml_fields.hpp"
+#include "experiment/env_problem.hpp"
 #include "suite/suite_plan.hpp"
 #include "tests/fuzz/fuzz_seeds.hpp"
 
