@@ -52,6 +52,11 @@ add_test(NAME dimension_twins
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_dimension_twins.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(dimension_twins PROPERTIES TIMEOUT 60 LABELS unit)
 
+# Every repository path a Markdown document names in backquotes exists.
+add_test(NAME doc_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_doc_paths.py
+                                ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_paths PROPERTIES TIMEOUT 60 LABELS unit)
+
 add_test(NAME plot_suite_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_suite.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_suite_script PROPERTIES TIMEOUT 300 LABELS e2e)
