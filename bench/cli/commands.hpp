@@ -1,6 +1,7 @@
-// The `hybridbench` subcommands. Each registers its options on a CLI11 app and returns the
-// function to run after parsing; validation errors are thrown as UsageError before any file is
-// written.
+// The `hybridbench` subcommands. Each, in its own file bench/cli/<name>_command.cpp, registers
+// its options on a CLI11 app and returns the function to run after parsing; validation errors
+// are thrown as UsageError before any file is written. runCli (run_cli.cpp) lists the built-in
+// ones and dispatches.
 #pragma once
 
 #include <functional>

@@ -55,4 +55,15 @@ void printMapSummary(const EnvironmentSpec& env, const MapFields& f) {
                 coordinates(s.position).c_str(), f.obstacles->clearance(s.position).distance);
 }
 
+void printCritical(const char* label, const std::vector<CriticalPoint>& points) {
+  std::printf("%s: %zu critical point(s)\n", label, points.size());
+  for (const CriticalPoint& c : points)
+    std::printf(
+        "  %-10s (%.8f, %.8f)  V=%.6g  eig=(%.5g, %.5g)  stable=(%.4f, %.4f)  "
+        "unstable=(%.4f, %.4f)\n",
+        toString(c.kind), c.position.x(), c.position.y(), c.value, c.eigenvalues.x(),
+        c.eigenvalues.y(), c.stableDirection.x(), c.stableDirection.y(), c.unstableDirection.x(),
+        c.unstableDirection.y());
+}
+
 }  // namespace hb

@@ -11,4 +11,8 @@ namespace hb {
 
 void printMapSummary(const EnvironmentSpec& env, const MapFields& fields);
 
+// One line "LABEL: N critical point(s)", then one per point: kind, position, value, Hessian
+// eigenvalues and the stable and unstable directions (planar maps).
+void printCritical(const char* label, const std::vector<CriticalPoint>& points);
+
 }  // namespace hb

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "core/utf8.hpp"
+#include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "plants/plant_registry.hpp"
 
@@ -401,6 +402,26 @@ void finishTrialOptions(CommonOptions& o, const Problem& problem) {
   validate(problem, o.trial);
   if (o.noise.direction.size() > 0 && o.noise.direction.size() != o.trial.start.size())
     throw UsageError("--direction: needs " + std::to_string(o.trial.start.size()) + " numbers");
+}
+
+std::vector<std::string> splitList(const std::string& option, const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = s.find(',', from);
+    out.push_back(s.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+    if (out.back().empty()) throw UsageError(option + ": an empty item in '" + s + "'");
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
+  }
+}
+
+EnvironmentSpec loadEnvOrThrow(const std::string& path) {
+  try {
+    return loadEnvironment(path);
+  } catch (const EnvironmentError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 }  // namespace hb

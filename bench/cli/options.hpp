@@ -7,10 +7,12 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "contenders/contender_errors.hpp"
+#include "environments/environment_spec.hpp"
 #include "experiment/problem.hpp"
 #include "experiment/trial.hpp"
 
@@ -93,5 +95,12 @@ std::string optionFor(const std::string& parameter);
 
 // Completes o.trial from the string options and checks every value against the problem.
 void finishTrialOptions(CommonOptions& o, const Problem& problem);
+
+// The items of a comma-separated option value; an empty item ("a,,b", "a,") is refused with a
+// UsageError naming `option`, not skipped.
+std::vector<std::string> splitList(const std::string& option, const std::string& s);
+
+// The map file at `path`; a map the loader refuses is a UsageError with the loader's line.
+EnvironmentSpec loadEnvOrThrow(const std::string& path);
 
 }  // namespace hb
