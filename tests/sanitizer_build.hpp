@@ -1,9 +1,10 @@
 // Whether this test executable is built with AddressSanitizer and UndefinedBehaviorSanitizer
 // (HB_SANITIZE, CI's clang tree build-asan: tests/CMakeLists.txt defines HB_SANITIZE_BUILD=1).
 // There the heaviest sweeps, which repeat the same code on more maps, starts or seeds, run on a
-// representative subset: the sanitizers find nothing new in the repetitions, and they cost
-// 20-30x there. The plain build (the README's test command) always runs the full sweeps, so every
-// assertion still runs on every input there. tests/README.md lists the reduced tests and why.
+// representative subset: the sanitizers find nothing new in the repetitions, which cost 2 to 4
+// times their Release time there. The plain build (the README's test command) always runs the
+// full sweeps, so every assertion still runs on every input there. tests/README.md lists the
+// reduced tests and why.
 #pragma once
 
 #include <algorithm>

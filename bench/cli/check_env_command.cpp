@@ -2,19 +2,17 @@
 #include "bench/cli/commands.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "bench/cli/contender_applicability.hpp"
 #include "bench/cli/map3d_commands.hpp"
 #include "bench/cli/map_summary_text.hpp"
 #include "bench/cli/options.hpp"
+#include "contenders/contender_applicability.hpp"
 #include "experiment/env_report.hpp"
 
 namespace hb {
-namespace fs = std::filesystem;
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "bench/cli/commands.hpp"
-#include "bench/cli/contender_applicability.hpp"
 #include "bench/cli/map_summary_text.hpp"
+#include "contenders/contender_applicability.hpp"
 #include "contenders/hybrid_construction3d.hpp"
 #include "experiment/env_report3d.hpp"
 

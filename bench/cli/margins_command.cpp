@@ -2,7 +2,6 @@
 #include "bench/cli/commands.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -16,7 +15,6 @@
 #include "experiment/result_writer.hpp"
 
 namespace hb {
-namespace fs = std::filesystem;
 
 namespace {
 

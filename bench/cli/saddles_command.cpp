@@ -3,7 +3,6 @@
 #include "bench/cli/commands.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -20,7 +19,6 @@
 #include "experiment/env_report.hpp"
 
 namespace hb {
-namespace fs = std::filesystem;
 
 Command addSaddles(CLI::App& app) {
   auto* cmd = app.add_subcommand(

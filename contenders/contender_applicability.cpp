@@ -1,4 +1,4 @@
-#include "bench/cli/contender_applicability.hpp"
+#include "contenders/contender_applicability.hpp"
 
 #include "contenders/contender_registry.hpp"
 
