@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "environments/environment_spec.hpp"
 
 namespace hb {

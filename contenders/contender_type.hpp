@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "construction/map_fields.hpp"
 #include "contenders/contender_errors.hpp"
-#include "contenders/map_fields.hpp"
 #include "contenders/parameters.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"

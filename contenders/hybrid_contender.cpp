@@ -2,12 +2,13 @@
 // Section III (modes = targets, V_q = |x - A_q|^2); on maps the two-region barrier construction
 // of Section IV / Example 5.2 with blocking blades at every saddle (contenders/
 // hybrid_construction.hpp); on 3-D maps the two-mode construction with blocking walls
-// (contenders/hybrid_construction3d.hpp). Hysteresis parameters mu, lambda, gamma as in the paper.
+// (construction/hybrid_construction3d.hpp). Hysteresis parameters mu, lambda, gamma as in the
+// paper.
 #include <stdexcept>
 
+#include "construction/hybrid_construction.hpp"
+#include "construction/hybrid_construction3d.hpp"
 #include "contenders/builtin_contenders.hpp"
-#include "contenders/hybrid_construction.hpp"
-#include "contenders/hybrid_construction3d.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 
 namespace hb {
@@ -65,7 +66,11 @@ class HybridContender final : public ContenderType {
       return b;
     }
     if (c.map) {
-      b.controller = makeBladeHybrid(*c.map, *c.fields, h);
+      try {
+        b.controller = makeBladeHybrid(*c.map, *c.fields, h);
+      } catch (const std::invalid_argument& e) {
+        throw fieldError(e);
+      }
       return b;
     }
     std::vector<std::shared_ptr<const LyapunovFunction>> v;

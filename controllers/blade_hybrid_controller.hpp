@@ -1,6 +1,6 @@
 // BladeHybridController: the hybrid controller H_c of Section IV on an obstacle map, for any
 // number K of blocking-blade pairs (one pair per saddle of the single-barrier V, see
-// environments/blocking_blade.hpp), on a single integrator.
+// construction/blocking_blade.hpp), on a single integrator.
 //
 // Mode q in {0, ..., 2^K - 1}: bit k says which blade of pair k is excluded from O_q (0: W_k1,
 // 1: W_k2). V_q(x) = 1/2 |x - x_t|^2 + B(d̄_q(x)), d̄_q the clearance from the obstacles and the

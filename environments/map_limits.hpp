@@ -33,7 +33,7 @@ inline constexpr double kMaxAngleDeg = 360;
 // 1.2 diagonals, so this bounds the pieces per blade (and the barrier's sampling) to ~1e3.
 inline constexpr double kMinBarrierFraction = 1e-3;
 inline constexpr double kMaxBarrierFraction = 10;
-// The barrier width a map without `controller.barrier_width` gets (contenders/map_fields.cpp
+// The barrier width a map without `controller.barrier_width` gets (construction/map_fields.cpp
 // uses the same value); it too must lie in the range above.
 inline constexpr double kDefaultBarrierWidth = 1.0;
 // mu in (1, kMaxMu]; lambda in (0, kMaxMu) and mu - lambda > 1 when the map gives both (the

@@ -4,7 +4,7 @@
 #include <tuple>
 
 #include "analysis/equilibria.hpp"
-#include "contenders/map_fields.hpp"  // criticalSearchSeeds
+#include "construction/map_fields.hpp"  // criticalSearchSeeds
 
 namespace hb {
 

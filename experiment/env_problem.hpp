@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "contenders/hybrid_construction.hpp"
-#include "contenders/map_fields.hpp"
+#include "construction/hybrid_construction.hpp"
+#include "construction/map_fields.hpp"
 #include "environments/environment_spec.hpp"
 #include "experiment/problem.hpp"
 

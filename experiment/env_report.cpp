@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "contenders/trap_search.hpp"
+#include "construction/trap_search.hpp"
 #include "experiment/map_json.hpp"
 
 namespace hb {

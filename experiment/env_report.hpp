@@ -1,7 +1,7 @@
 // The JSON report of a planar map (`hybridbench check-env --json`, and envs/<map>.json in suite
 // results): the map's own part (experiment/map_json.hpp), the blocking blades W_q,
 // the critical points of the single-barrier V and of V_q, and whether the hybrid construction is
-// valid, the trap search of the hybrid construction (contenders/trap_search.hpp) and its
+// valid, the trap search of the hybrid construction (construction/trap_search.hpp) and its
 // robustness margins per saddle (analysis/map_margins.hpp). Coordinates in metres, in the
 // map's frame.
 #pragma once

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "contenders/hybrid_construction3d.hpp"  // mapHysteresis
-#include "contenders/map_fields.hpp"
+#include "construction/hybrid_construction3d.hpp"  // mapHysteresis
+#include "construction/map_fields.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "environments/environment_spec.hpp"
 #include "experiment/map_json.hpp"

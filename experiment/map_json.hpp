@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "core/vec.hpp"
 #include "environments/environment_spec.hpp"
 #include "experiment/vec_json.hpp"

@@ -4,7 +4,7 @@
 
 #include "analysis/equilibria.hpp"
 #include "analysis/stable_manifold_curve.hpp"
-#include "contenders/map_fields.hpp"  // criticalSearchSeeds
+#include "construction/map_fields.hpp"  // criticalSearchSeeds
 #include "core/polyline_boundary.hpp"
 
 namespace hb {

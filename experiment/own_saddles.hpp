@@ -34,7 +34,7 @@ inline constexpr double kStartClearance = 0.05;
 // which the other feedbacks' saddles lie (behind the same obstacles). A contender's field costs
 // up to 100 times the barrier's to evaluate (a CBF-QP on polygons); this search finds the same
 // saddles as the fine one on every shipped planar map (tests/test_own_boundaries.cpp).
-// setCriticalSearchSeeds (contenders/map_fields.hpp) overrides both counts.
+// setCriticalSearchSeeds (construction/map_fields.hpp) overrides both counts.
 inline constexpr int kOwnSaddleGrid = 32;
 inline constexpr int kOwnSaddleRandomSeeds = 100;
 

@@ -1,6 +1,6 @@
 #include "experiment/trial.hpp"
 
-#include "core/stable_manifold_adversary.hpp"
+#include "experiment/noise_registry.hpp"
 #include "planners/plan_supervisor.hpp"
 
 #include <algorithm>
@@ -24,16 +24,12 @@ double stepBound(const SimulationOptions& s) {
 }
 
 bool holdsNoise(const NoiseSpec& n) {
-  return n.kind == "uniform" || n.kind == "gaussian" || n.kind == "binary" ||
-         n.kind == "mode-aware";
+  return NoiseRegistry::global().get(n.kind).held();
 }
 
 double noiseSwitchBound(const SimulationOptions& s, const NoiseSpec& n) {
   const double channels = n.hasChannels() ? s.horizon / n.tau : 0.0;
-  if (holdsNoise(n)) return s.horizon / n.tau + channels;
-  // Measured on Example 5.1: sliding along M it switches every eps / 2 s (4000 in 2 s at 1e-3).
-  if (n.kind == "separatrix" && n.eps > 0) return 2 * s.horizon / n.eps + channels;
-  return channels;
+  return NoiseRegistry::global().get(n.kind).switchBound(n, s.horizon) + channels;
 }
 
 double chatterEventBound(const SimulationOptions& s) {
@@ -176,16 +172,17 @@ void validate(const Problem& problem, const TrialSpec& spec) {
 }
 
 std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec) {
-  // 3-D maps: the saddle's unstable subspace is a plane, and the adversary attacks it across
-  // the stable curve (core/stable_manifold_adversary.hpp); a hyperplane would leave the second
-  // unstable direction free.
-  const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
-  if (spec.noise.kind == "separatrix" && spec.noise.eps > 0 && saddle &&
-      saddle->unstable.cols() > 0)
-    return std::make_unique<StableManifoldAdversary>(spec.noise.eps, saddle->saddle,
-                                                     saddle->unstable);
-  const Vec z0 = problem.decisionPoint(spec.start);
-  auto workspace = makeNoise(spec.noise, problem.boundaryFor(spec.start), z0);
+  NoiseContext ctx;
+  ctx.boundary = problem.boundaryFor(spec.start);
+  ctx.at = problem.decisionPoint(spec.start);
+  // 3-D maps: the saddle's unstable subspace is a plane, and the separatrix adversary attacks
+  // it across the stable curve; a hyperplane would leave the second unstable direction free.
+  if (const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
+      saddle && saddle->unstable.cols() > 0) {
+    ctx.saddle = saddle->saddle;
+    ctx.unstable = saddle->unstable;
+  }
+  auto workspace = makeNoise(spec.noise, ctx);
   if (!problem.realiser || problem.realiser->isIdentity()) return workspace;
   std::vector<PlantNoise::Channel> channels;
   for (const NoiseChannel& c : plantType(problem.vehicle).noiseChannels())

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include <optional>
-#include "experiment/noise_factory.hpp"
+#include "experiment/noise_registry.hpp"
 
 #include "core/simulator.hpp"
 #include "experiment/problem.hpp"
@@ -41,12 +41,13 @@ void validate(const Problem& problem, const TrialSpec& spec);
 // Work estimates of one trial, checked against core/limits.hpp before it runs.
 // Integration steps at least taken: horizon / step (RK4) or horizon / max-step (Dormand-Prince).
 double stepBound(const SimulationOptions& s);
-// Whether the noise model holds each value for tau seconds (uniform, gaussian, binary,
-// mode-aware); its switches are then at most horizon / tau.
+// Whether the noise type holds each value for tau seconds (NoiseType::held: uniform, gaussian,
+// binary, mode-aware); its switches are then at most horizon / tau.
 bool holdsNoise(const NoiseSpec& n);
-// Noise switches of one trial: horizon / tau for a held noise; the separatrix adversary
-// switches at state events, about every eps / (2 speed) seconds, counted as 2 horizon / eps (at
-// unit speed: an estimate, not a bound); 0 for zero noise.
+// Noise switches of one trial, NoiseType::switchBound plus horizon / tau for the plant's
+// channels: horizon / tau for a held noise; the separatrix adversary switches at state events,
+// about every eps / (2 speed) seconds, counted as 2 horizon / eps (at unit speed: an estimate,
+// not a bound); 0 for zero noise.
 double noiseSwitchBound(const SimulationOptions& s, const NoiseSpec& n);
 // Jumps and restarts at flow discontinuities that the chattering limit allows: more than K in
 // any window of W seconds end the trial, so at most (horizon / W + 1) K.

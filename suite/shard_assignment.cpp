@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "experiment/noise_registry.hpp"
 #include "experiment/problem.hpp"
 
 namespace hb {
@@ -37,7 +38,7 @@ constexpr double kPerPlanSecond = 1000.0;    // ... or its wall-clock cap, witho
 
 // Kinds of noise that draw a new value every hold time tau.
 bool heldNoise(const std::string& kind) {
-  return kind == "uniform" || kind == "gaussian" || kind == "binary" || kind == "mode-aware";
+  return NoiseRegistry::global().get(kind).held();
 }
 
 // Planners that return their first solution; the others (RRT*, BIT*, FMT*, PRM*, ...) keep
@@ -78,7 +79,8 @@ double flowCost(const TrialGroup& g) {
 // The separatrix adversary attacking starts next to a saddle (or on Example 5.1's M): the
 // trials that it holds there run to the horizon.
 bool attacksBoundary(const TrialGroup& g) {
-  return g.noise->spec.kind == "separatrix" && g.startSet->kind == StartSetKind::kSaddle;
+  return NoiseRegistry::global().get(g.noise->spec.kind).holdsAtSaddle() &&
+         g.startSet->kind == StartSetKind::kSaddle;
 }
 
 // The estimated cost of one trial of the group.

@@ -13,6 +13,7 @@
 #include "environments/map_limits.hpp"
 #include "environments/vehicle_reader.hpp"
 #include "environments/yaml_fields.hpp"
+#include "experiment/noise_registry.hpp"
 #include "experiment/trial.hpp"
 #include "planners/planner_spec.hpp"
 #include "plants/plant_registry.hpp"
@@ -21,7 +22,7 @@
 namespace hb {
 
 bool SuiteNoise::random() const {
-  return spec.kind == "uniform" || spec.kind == "gaussian";
+  return NoiseRegistry::global().get(spec.kind).random();
 }
 
 namespace {
@@ -340,12 +341,9 @@ SuiteNoise SuiteReader::noise(const Field& f, double adversaryThreshold,
   n.line = f.line;
   const Field kindField = required(view, "kind");
   n.spec.kind = text(kindField);
-  const auto& kinds = noiseKinds();
-  if (std::find(kinds.begin(), kinds.end(), n.spec.kind) == kinds.end()) {
-    std::string known;
-    for (const std::string& k : kinds) known += (known.empty() ? "" : ", ") + k;
-    fail(kindField, "unknown noise model '" + n.spec.kind + "' (known: " + known + ")");
-  }
+  if (!NoiseRegistry::global().find(n.spec.kind))
+    fail(kindField, "unknown noise model '" + n.spec.kind +
+                        "' (known: " + NoiseRegistry::global().nameList() + ")");
   if (const Field* t = view.find("tau")) n.spec.tau = positive(*t);
   if (const Field* s = view.find("sigma")) n.spec.sigma = positiveAtMost(*s, kMaxSigma);
   for (std::size_t k = kNoiseKeys.size(); k < keys.size(); ++k)

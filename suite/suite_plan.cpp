@@ -1,6 +1,7 @@
 // Expansion of a suite into trial groups (see suite_plan.hpp).
 #include "suite/suite_plan.hpp"
 
+#include "experiment/noise_registry.hpp"
 #include "plants/plant_registry.hpp"
 
 #include <algorithm>
@@ -281,11 +282,10 @@ std::shared_ptr<const Problem> buildProblem(const SuiteSpec& suite, const SuiteC
 }
 
 std::string noiseReason(const TrialGroup& g) {
-  const std::string& kind = g.noise->spec.kind;
-  if (kind == "mode-aware" && g.problem->system->numModes() < 2)
-    return "the mode-aware adversary attacks a jump set; this contender has none";
-  if ((kind == "separatrix" || (kind == "binary" && g.noise->spec.direction.size() == 0)) &&
-      !g.problem->boundary)
+  const NoiseType& type = NoiseRegistry::global().get(g.noise->spec.kind);
+  if (type.needsJumpSet() && g.problem->system->numModes() < 2)
+    return "the " + type.name() + " adversary attacks a jump set; this contender has none";
+  if (type.needsBoundary(g.noise->spec) && !g.problem->boundary)
     return g.problem->plansPaths()
                ? "a planner has no decision boundary to attack (it meets random noise)"
                : "no decision boundary to attack (its closed loop has no saddle on this map)";

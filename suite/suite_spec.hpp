@@ -91,7 +91,7 @@
 #include <vector>
 
 #include "core/simulator.hpp"
-#include "experiment/noise_factory.hpp"
+#include "experiment/noise_registry.hpp"
 #include "experiment/problem.hpp"
 
 namespace hb {

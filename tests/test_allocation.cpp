@@ -8,6 +8,7 @@
 
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
+#include "experiment/noise_registry.hpp"
 #include "experiment/trial.hpp"
 #include "test_systems.hpp"
 
@@ -28,8 +29,9 @@ long allocationsOfTrial(const Problem& p, const std::string& noise, double eps, 
   SimulationOptions o;
   o.horizon = horizon;
   o.recordArc = false;
+  NoiseRegistry::global();  // built on first use, once per process: not a trial's allocation
   const long before = hb::testing::allocationCount();
-  auto model = makeNoise(n, p.boundary, x0);
+  auto model = makeNoise(n, NoiseContext{p.boundary, x0, {}, {}});
   const SimulationResult r = Simulator(o).run(*p.system, *model, x0, 0, {}, 3);
   const long used = hb::testing::allocationCount() - before;
   EXPECT_GE(r.stats.steps, 100 * horizon);

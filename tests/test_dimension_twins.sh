@@ -9,8 +9,10 @@ set -euo pipefail
 cd "$1"
 list=tests/dimension_files.txt
 allowed=$(grep -v '^#' "$list" | awk 'NF {print $1}' | sort)
-found=$(find core geometry environments controllers planners plants contenders experiment suite \
-  analysis bench -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) |
+# Every source folder of the project: the top-level folders holding a CMakeLists.txt, tests/ aside.
+folders=$(for d in */; do if [ -f "$d/CMakeLists.txt" ] && [ "$d" != tests/ ]; then echo "${d%/}"; fi; done)
+# shellcheck disable=SC2086  # one argument per folder
+found=$(find $folders -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) |
   grep -E '3d[._]' | sort || true)
 status=0
 for f in $(comm -23 <(echo "$found") <(echo "$allowed")); do

@@ -5,13 +5,13 @@
 // saddle starts (saddle + offsets along the stable curve and in the unstable plane) the hybrid
 // controller reaches the target under the Theorem 2.6 adversary (StableManifoldAdversary) at the
 // eps where the single barrier is held; same seed, same arc.
-#include "contenders/hybrid_construction3d.hpp"
+#include "construction/hybrid_construction3d.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "contenders/blocking_walls3d.hpp"
+#include "construction/blocking_walls3d.hpp"
 #include "controllers/barrier_lyapunov.hpp"
 #include "controllers/gradient_controller.hpp"
 #include "core/simulator.hpp"

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
+#include "construction/hybrid_construction3d.hpp"
 #include "contenders/builtin_contenders.hpp"
-#include "contenders/hybrid_construction3d.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "tests/sphere_field3d.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "contenders/trap_search.hpp"
+#include "construction/trap_search.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/env_report.hpp"

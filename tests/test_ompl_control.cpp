@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "construction/map_fields.hpp"
 #include "contenders/contender_registry.hpp"
-#include "contenders/map_fields.hpp"
 #include "core/unicycle.hpp"
 #include "environments/environment_loader.hpp"
 #include "planners/ompl_control_planner.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "core/polyline_boundary.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"

@@ -1,8 +1,8 @@
-// The trap search of the hybrid construction (contenders/trap_search.hpp): a planted kink-valley
+// The trap search of the hybrid construction (construction/trap_search.hpp): a planted kink-valley
 // trap (tests/maps/notch_trap.yaml: a notch facing away from the target, where grad V never
 // vanishes) is found by simulation and refused with its position, through the library and the
 // executable; every shipped map passes.
-#include "contenders/trap_search.hpp"
+#include "construction/trap_search.hpp"
 
 #include <gtest/gtest.h>
 

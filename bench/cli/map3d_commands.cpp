@@ -7,8 +7,8 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/cli/map_summary_text.hpp"
+#include "construction/hybrid_construction3d.hpp"
 #include "contenders/contender_applicability.hpp"
-#include "contenders/hybrid_construction3d.hpp"
 #include "experiment/env_report3d.hpp"
 
 namespace hb {

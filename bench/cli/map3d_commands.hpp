@@ -4,7 +4,7 @@
 // apply) as text or as the JSON of experiment/env_report3d.hpp.
 #pragma once
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "environments/environment_spec.hpp"
 
 namespace hb {

@@ -4,7 +4,7 @@
 // and at each named start. Coordinates in metres, as %g.
 #pragma once
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "environments/environment_spec.hpp"
 
 namespace hb {

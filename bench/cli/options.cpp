@@ -9,6 +9,7 @@
 #include "core/utf8.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
+#include "experiment/noise_registry.hpp"
 #include "plants/plant_registry.hpp"
 
 namespace hb {
@@ -126,7 +127,7 @@ void addTrialOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--controller", o.controller.kind,
                  "A registered contender (`hybridbench contenders`): hybrid, single-barrier, ...")
       ->capture_default_str();
-  app.add_option("--noise", o.noise.kind, "zero|uniform|gaussian|binary|separatrix|mode-aware")
+  app.add_option("--noise", o.noise.kind, "A noise model: " + NoiseRegistry::global().nameList())
       ->capture_default_str();
   app.add_option("--eps", o.noise.eps, "Noise bound |e| <= eps")->capture_default_str();
   app.add_option("--tau", o.noise.tau, "Noise hold time (s); horizon / tau <= 1e7")

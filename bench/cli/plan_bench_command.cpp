@@ -9,7 +9,7 @@
 
 #include "bench/cli/options.hpp"
 #include "bench/cli/problem_loader.hpp"
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 #include "environments/environment_loader.hpp"

@@ -15,6 +15,7 @@
 #include "contenders/contender_registry.hpp"
 #include "core/errors.hpp"
 #include "core/limits.hpp"
+#include "experiment/noise_registry.hpp"
 #include "experiment/output_path.hpp"
 #include "experiment/result_writer.hpp"
 #include "experiment/tolerance_sweep.hpp"
@@ -106,7 +107,7 @@ Command addTolerance(CLI::App& app) {
           example51ToleranceStarts(p.controller->numModes(), *randomStarts, o->trial.seed);
       const ToleranceSweep s(p, finished.trial, starts, *sweep);
       for (const std::string& n : noiseList) {
-        if (n == "mode-aware" && p.controller->numModes() < 2) {
+        if (NoiseRegistry::global().get(n).needsJumpSet() && p.controller->numModes() < 2) {
           // Without a jump set the mode-aware adversary is zero noise: a sweep would say nothing.
           std::printf("%-10s %-11s skipped: the controller has no jump set\n",
                       p.controller->name().c_str(), n.c_str());

@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/micro/bench_trial_spec.hpp"
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "core/rng.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/obstacle_field.hpp"

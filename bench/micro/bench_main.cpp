@@ -83,7 +83,7 @@ void BM_Example51_Trial20s(benchmark::State& state, const char* kind, const char
   long steps = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
-    auto model = makeNoise(n, p.boundary, x0);
+    auto model = makeNoise(n, NoiseContext{p.boundary, x0, {}, {}});
     const SimulationResult r = sim.run(*p.system, *model, x0, 0, {}, ++seed);
     steps += r.stats.steps;
     benchmark::DoNotOptimize(r.x);

@@ -8,7 +8,7 @@
 
 #include <stdexcept>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 
 namespace hb::bench {
 

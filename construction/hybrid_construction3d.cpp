@@ -1,15 +1,15 @@
-#include "contenders/hybrid_construction3d.hpp"
+#include "construction/hybrid_construction3d.hpp"
 
 #include <algorithm>
 
-#include "contenders/map_fields.hpp"  // criticalSearchSeeds
+#include "construction/map_fields.hpp"  // criticalSearchSeeds
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "analysis/critical_points_nd.hpp"
-#include "contenders/blocking_walls3d.hpp"
+#include "construction/blocking_walls3d.hpp"
 #include "controllers/barrier_lyapunov.hpp"
 #include "environments/map_limits.hpp"
 
@@ -114,7 +114,7 @@ std::vector<CriticalPointNd> criticalPoints3d(const EnvironmentSpec& env, const 
   CriticalPointOptionsNd o;
   o.lo = vec3(env.boundsLo);
   o.hi = vec3(env.boundsHi);
-  // The fuzz harnesses' coarse search (contenders/map_fields.hpp, setCriticalSearchSeeds): the
+  // The fuzz harnesses' coarse search (construction/map_fields.hpp, setCriticalSearchSeeds): the
   // same code in milliseconds; results then differ from the real search's.
   if (const auto coarse = criticalSearchSeeds()) {
     o.gridPerAxis = std::max(2, coarse->first / 2);

@@ -1,6 +1,6 @@
 // Blocking walls: the sets W_1, W_2 that the 3-D hybrid controller's regions exclude,
 // O_q = free space minus W_q - the 3-D counterpart of the blades of
-// environments/blocking_blade.hpp (contenders/README.md, "3-D").
+// construction/blocking_blade.hpp (contenders/README.md, "3-D").
 //
 // A pair is anchored at a saddle s of the single-barrier V in R^3: a = the obstacle point nearest
 // to s, b = (s - a)/|s - a| (away from the obstacle, behind it as seen from the target), n a unit

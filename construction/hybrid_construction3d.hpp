@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "core/closed_loop.hpp"
 
@@ -22,9 +22,9 @@ using DistanceFieldFactory = std::function<std::shared_ptr<const DistanceField>(
     std::vector<SolidSpec> obstacles, double vehicleRadius)>;
 
 // The MapFields of a 3-D map over `makeField` (what buildMapFields gives a 3-D map with FCL's
-// ObstacleField, contenders/map_fields.hpp): a single barrier width (the map's
+// ObstacleField, construction/map_fields.hpp): a single barrier width (the map's
 // barrier_width, else 1 m; no per-obstacle widths in 3-D), the critical points of the single
-// barrier (criticalPoints3d), and per saddle the walls of contenders/blocking_walls3d.hpp: edge
+// barrier (criticalPoints3d), and per saddle the walls of construction/blocking_walls3d.hpp: edge
 // at depth min(max(|s - a|, 1.5 m_in), half the obstacle's depth along -b) inside the anchor
 // obstacle, half-width the edge's inside half-width (insideHalfWidth at depth m_in = thickness +
 // r / sin(theta), r the vehicle radius: the inflated walls overlap within r / sin(theta) of their

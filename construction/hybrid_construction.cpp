@@ -1,10 +1,9 @@
-#include "contenders/hybrid_construction.hpp"
+#include "construction/hybrid_construction.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "contenders/contender_errors.hpp"
-#include "contenders/trap_search.hpp"
+#include "construction/trap_search.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "core/errors.hpp"
 #include "environments/barrier_widths.hpp"
@@ -128,13 +127,9 @@ std::shared_ptr<const Controller> makeBladeHybrid(const EnvironmentSpec& env,
   std::vector<std::array<ObstacleSpec, 2>> pairs;
   for (std::size_t k = 0; k < fields.wedges[0].size(); ++k)
     pairs.push_back({fields.wedges[0][k], fields.wedges[1][k]});
-  try {
-    return std::make_shared<BladeHybridController>(env.obstacles, pairs, env.vehicleRadius,
-                                                   env.target, fields.barrier, hysteresis,
-                                                   fields.widths);
-  } catch (const std::invalid_argument& e) {
-    throw fieldError(e);
-  }
+  return std::make_shared<BladeHybridController>(env.obstacles, pairs, env.vehicleRadius,
+                                                 env.target, fields.barrier, hysteresis,
+                                                 fields.widths);
 }
 
 }  // namespace hb

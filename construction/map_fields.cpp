@@ -1,15 +1,15 @@
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 
 #include <cmath>
 #include <optional>
 #include <tuple>
 #include <utility>
 
-#include "contenders/hybrid_construction3d.hpp"
+#include "construction/blocking_blade.hpp"
+#include "construction/hybrid_construction3d.hpp"
 #include "core/errors.hpp"
 #include "environments/barrier_clearance_field.hpp"
 #include "environments/barrier_widths.hpp"
-#include "environments/blocking_blade.hpp"
 #include "environments/map_limits.hpp"
 #include "environments/obstacle_field.hpp"
 

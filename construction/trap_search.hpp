@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "controllers/blade_hybrid_controller.hpp"
 #include "core/outcome.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "contenders/map_fields.hpp"
+#include "construction/map_fields.hpp"
 #include "core/closed_loop.hpp"
 
 namespace hb {
@@ -16,7 +16,7 @@ namespace hb {
 // free space other than the minimum at the target (a trap the hysteresis cannot leave), searched
 // in the two extreme modes (every pair excluding its first blade, every pair its second; kept in
 // `critical`) and, where those and the support check pass, by the trap search of
-// contenders/trap_search.hpp in every mode that matters (critical points, kink valleys, and
+// construction/trap_search.hpp in every mode that matters (critical points, kink valleys, and
 // zero-noise simulations from a grid of starts). Coverage needs no check: the two blades of a pair
 // share only their apex, so every free point lies in some O_q.
 struct TrapSearchReport;
@@ -40,7 +40,8 @@ std::vector<std::string> meetingSupports(const EnvironmentSpec& env, double widt
 
 // The hybrid controller of the map's construction, without checkHybridConstruction: for
 // benchmarks and tests of the controller itself (forest20's is refused for its traps but its
-// evaluation cost is still measured). Throws UsageError for impossible parameters.
+// evaluation cost is still measured). Throws std::invalid_argument for impossible parameters (the
+// hybrid contender turns it into a ParameterError).
 std::shared_ptr<const Controller> makeBladeHybrid(const EnvironmentSpec& env,
                                                   const MapFields& fields,
                                                   const HysteresisParameters& hysteresis);

@@ -1,5 +1,5 @@
 // Trap search for the hybrid controller on a map (see trap_search.hpp).
-#include "contenders/trap_search.hpp"
+#include "construction/trap_search.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,20 +1,20 @@
 // NoiseSpec: a noise model by name with its parameters, as given on the command line or in a
-// suite file, and the factory that builds a fresh NoiseModel for one trial.
+// suite file. The names are those of the noise registry (experiment/noise_registry.hpp), which
+// builds a fresh NoiseModel for one trial from a spec.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "core/noise_model.hpp"
+#include "core/vec.hpp"
 
 namespace hb {
 
 struct NoiseSpec {
-  std::string kind = "zero";  // zero|uniform|gaussian|binary|separatrix|mode-aware
+  std::string kind = "zero";  // a registered noise type: zero|uniform|gaussian|binary|...
   double eps = 0.0;           // bound on |e| (state units)
-  double tau = 0.01;          // hold time (s) of uniform, gaussian, binary, mode-aware
+  double tau = 0.01;          // hold time (s) of the models that hold a value (NoiseType::held)
   Vec direction;              // binary: unit direction; empty = the decision boundary's normal
   double sigma = -1.0;        // gaussian: standard deviation before clipping; <= 0 = eps / 2
   // Bounds on the plant's further noise channels by name ("heading" in rad, "velocity" in m/s;
@@ -28,18 +28,10 @@ struct NoiseSpec {
   }
 };
 
-const std::vector<std::string>& noiseKinds();
-
 inline constexpr double kMaxSigma = 1e100;
 
-// Throws UsageError naming the option on an unknown kind, eps < 0, tau <= 0, sigma > kMaxSigma,
-// non-finite values.
+// Throws UsageError naming the option on a kind the registry does not know, eps < 0, tau <= 0,
+// sigma > kMaxSigma, non-finite values.
 void validate(const NoiseSpec& spec);
-
-// `boundary` is the decision boundary M of the separatrix adversary (and binary's default
-// direction); `at` is the point where its normal is read for binary noise.
-std::unique_ptr<NoiseModel> makeNoise(const NoiseSpec& spec,
-                                      const std::shared_ptr<const DecisionBoundary>& boundary,
-                                      const Vec& at);
 
 }  // namespace hb

@@ -1,4 +1,4 @@
-#include "environments/blocking_blade.hpp"
+#include "construction/blocking_blade.hpp"
 
 #include <algorithm>
 #include <cmath>

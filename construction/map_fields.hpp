@@ -1,7 +1,7 @@
 // MapFields: a map as the contenders see it, in its dimension - the FCL distance fields of its
 // obstacles and of the two regions' complements, the barrier, the single-barrier V's critical
 // points and the hybrid construction's blocking sets at its saddles (blades in the plane, walls
-// in R^3: contenders/hybrid_construction3d.hpp) - built once per map and shared by every
+// in R^3: construction/hybrid_construction3d.hpp) - built once per map and shared by every
 // contender on it. Lengths in metres, in the map's frame.
 #pragma once
 
@@ -54,7 +54,7 @@ struct MapFields {
 
 // Builds the obstacle field, finds the saddles of the single-barrier V, and anchors a pair of
 // blocking blades at each (3-D maps: walls, buildMapFields3dWith): apex at the saddle's nearest
-// obstacle point, back direction towards the saddle (see environments/blocking_blade.hpp).
+// obstacle point, back direction towards the saddle (see construction/blocking_blade.hpp).
 // Anchoring at the saddle, rather than at the obstacle's centre, removes the saddle from both V_q
 // even behind rotated boxes and polygons.
 MapFields buildMapFields(const EnvironmentSpec& env);

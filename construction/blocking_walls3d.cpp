@@ -1,4 +1,4 @@
-#include "contenders/blocking_walls3d.hpp"
+#include "construction/blocking_walls3d.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
