@@ -84,10 +84,6 @@ ClearanceQuery ObstacleField::planarQueryBruteForce(const Point2& x) const {
   return planar().queryBruteForce(x);
 }
 
-double ObstacleField::closedForm(const Point2& x) const {
-  return planar().closedForm(x);
-}
-
 double ObstacleField::vehicleRadius() const {
   return planar_ ? planar_->vehicleRadius() : spatial_->vehicleRadius();
 }

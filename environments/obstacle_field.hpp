@@ -102,11 +102,6 @@ class ObstacleField final : public DistanceField {
   ClearanceQuery planarQueryNormalised(const Point2& x, const ObstacleWidths& widths,
                                        const ObstacleFilter& filter = {}) const;
   ClearanceQuery planarQueryBruteForce(const Point2& x) const;
-  // The planar clearance from independent closed forms (circle, rotated box, polygon edges with
-  // a winding-number inside test), without FCL. For tests only: the reference FCL is checked
-  // against.
-  double closedForm(const Point2& x) const;
-
   double vehicleRadius() const;
   int size() const;
   // The shape table of the field's dimension; the other one is empty.

@@ -25,7 +25,6 @@
 
 #include "environments/fcl_broadphase_query.hpp"
 #include "geometry/point_in_polygon.hpp"
-#include "geometry/segment.hpp"
 
 namespace hb {
 namespace {
@@ -333,35 +332,6 @@ struct PlanarTraits {
 };
 using PlanarQuery = fcl_query::BroadphaseQuery<PlanarTraits>;
 
-// Independent closed forms for closedForm(): signed distance of one obstacle.
-double closedCircle(const ObstacleSpec& s, const Point2& x) {
-  return (x - s.center).norm() - s.radius;
-}
-
-double closedBox(const ObstacleSpec& s, const Point2& x) {
-  const Point2 local = Eigen::Rotation2Dd(-s.angle) * (x - s.center);
-  const Point2 q = local.cwiseAbs() - s.halfExtents;
-  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-}
-
-double closedPolygon(const ObstacleSpec& s, const Point2& x) {
-  const std::vector<Point2>& v = s.vertices;
-  double d = kInf;
-  int winding = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Point2& a = v[i];
-    const Point2& b = v[(i + 1) % v.size()];
-    if (a != b) d = std::min(d, pointSegmentDistance(x, a, b));
-    const double side = (b.x() - a.x()) * (x.y() - a.y()) - (x.x() - a.x()) * (b.y() - a.y());
-    if (a.y() <= x.y()) {
-      if (b.y() > x.y() && side > 0) ++winding;
-    } else if (b.y() <= x.y() && side < 0) {
-      --winding;
-    }
-  }
-  return winding != 0 ? -d : d;
-}
-
 }  // namespace
 
 struct PlanarShapeTable::Impl {
@@ -433,24 +403,6 @@ ClearanceQuery PlanarShapeTable::queryBruteForce(const Point2& x) const {
     if (c.signedDistance < best.signedDistance) best = c;
   }
   return impl_->finish(best, x);
-}
-
-double PlanarShapeTable::closedForm(const Point2& x) const {
-  double best = kInf;
-  for (const ObstacleSpec& s : impl_->specs) {
-    switch (s.kind) {
-      case ObstacleKind::kCircle:
-        best = std::min(best, closedCircle(s, x));
-        break;
-      case ObstacleKind::kBox:
-        best = std::min(best, closedBox(s, x));
-        break;
-      case ObstacleKind::kPolygon:
-        best = std::min(best, closedPolygon(s, x));
-        break;
-    }
-  }
-  return best - impl_->vehicleRadius;
 }
 
 double PlanarShapeTable::vehicleRadius() const {

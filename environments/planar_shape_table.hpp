@@ -63,7 +63,6 @@ class PlanarShapeTable {
   ClearanceQuery queryNormalised(const Point2& x, const ObstacleWidths& widths,
                                  const ObstacleFilter& filter) const;
   ClearanceQuery queryBruteForce(const Point2& x) const;
-  double closedForm(const Point2& x) const;
 
   double vehicleRadius() const;
   int size() const;

@@ -21,6 +21,7 @@
 #include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
+#include "tests/planar_closed_forms.hpp"
 #include "tests/test_support.hpp"
 
 namespace hb {
@@ -97,7 +98,7 @@ Reference bruteForce(const std::vector<ObstacleField>& alone, const std::vector<
                      const Point2& x) {
   Reference r{std::numeric_limits<double>::infinity(), -1};
   for (std::size_t i = 0; i < alone.size(); ++i) {
-    const double ratio = alone[i].closedForm(x) / w[i];
+    const double ratio = hb::testing::closedForm(alone[i], x) / w[i];
     if (ratio < r.ratio) r = {ratio, static_cast<int>(i)};
   }
   return r;
@@ -151,7 +152,8 @@ TEST(NarrowGap, NormalisedQueryAgreesWithABruteForceLoopOverAllObstacles) {
         const double got = q.distance / w[static_cast<std::size_t>(q.obstacle)];
         EXPECT_NEAR(got, ref.ratio, 1e-9 * (1 + std::abs(ref.ratio))) << x.transpose();
         // Its own clearance, unscaled, for the obstacle named.
-        EXPECT_NEAR(q.distance, alone[static_cast<std::size_t>(q.obstacle)].closedForm(x), 1e-9);
+        EXPECT_NEAR(q.distance,
+                    hb::testing::closedForm(alone[static_cast<std::size_t>(q.obstacle)], x), 1e-9);
       }
     }
   }
@@ -184,7 +186,7 @@ TEST(NarrowGap, OnADenseMapTheSupportsAreDisjointAndVIsTheSumOfTheObstaclesBarri
     int holders = 0;
     bool skip = false;
     for (std::size_t i = 0; i < alone.size(); ++i) {
-      const double d = alone[i].closedForm(x);
+      const double d = hb::testing::closedForm(alone[i], x);
       if (d <= 0 || (touching[i] && d < width)) skip = true;
       if (d < plan.widths[i]) ++holders;
       sum += Barrier(plan.widths[i]).value(d);

@@ -32,6 +32,7 @@
 // Counts heap allocations of the whole binary (FCL's shared library included) for the
 // allocation test.
 #include "allocation_counter.hpp"
+#include "tests/planar_closed_forms.hpp"
 
 namespace hb {
 namespace {
@@ -128,7 +129,7 @@ BoundarySample sampleBoundary(const ObstacleSpec& s, std::mt19937_64& rng) {
 double checkPoint(const ObstacleField& f, const Point2& x) {
   const ClearanceQuery q = f.planarQuery(x);
   const ClearanceQuery b = f.planarQueryBruteForce(x);
-  const double closed = f.closedForm(x);
+  const double closed = hb::testing::closedForm(f, x);
   const double err = std::abs(q.distance - closed);
   EXPECT_NEAR(q.distance, closed, kTol) << x.transpose();
   EXPECT_NEAR(b.distance, closed, kTol) << x.transpose();
@@ -317,7 +318,6 @@ TEST(ObstacleDistance, VecQueriesAreThePlanarTablesAnswers) {
   EXPECT_TRUE(space.obstacles().empty());
   EXPECT_EQ(space.solids().size(), 1u);
   EXPECT_THROW(space.planarQuery(Point2(2, 0)), std::logic_error);
-  EXPECT_THROW(space.closedForm(Point2(2, 0)), std::logic_error);
   EXPECT_DOUBLE_EQ(space.clearance(Vec(Eigen::Vector3d(2, 0, 0))).distance, 1.0);
 }
 
@@ -332,7 +332,7 @@ TEST(ObstacleDistance, BroadphaseMatchesBruteForceAndClosedForm) {
       const ClearanceQuery q = f.planarQuery(x), b = f.planarQueryBruteForce(x);
       EXPECT_EQ(q.distance, b.distance) << x.transpose();
       EXPECT_EQ(q.obstacle, b.obstacle) << x.transpose();
-      maxErr = std::max(maxErr, std::abs(q.distance - f.closedForm(x)));
+      maxErr = std::max(maxErr, std::abs(q.distance - hb::testing::closedForm(f, x)));
     }
     // Near-boundary and inside points of every obstacle, overlapping ones included.
     for (const ObstacleSpec& s : f.obstacles()) {
@@ -370,7 +370,7 @@ TEST(ObstacleDistance, BroadphaseOnAManyObstacleMap) {
     const Point2 x(u(rng), u(rng));
     const ClearanceQuery q = f.planarQuery(x), b = f.planarQueryBruteForce(x);
     EXPECT_EQ(q.distance, b.distance) << x.transpose();
-    maxErr = std::max(maxErr, std::abs(q.distance - f.closedForm(x)));
+    maxErr = std::max(maxErr, std::abs(q.distance - hb::testing::closedForm(f, x)));
   }
   EXPECT_LT(maxErr, kTol);
 }

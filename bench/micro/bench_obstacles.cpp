@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "environments/obstacle_field.hpp"
+#include "tests/planar_closed_forms.hpp"
 
 namespace hb {
 namespace {
@@ -78,7 +79,7 @@ void runQueries(benchmark::State& state, MakeField make, Point2 lo, Point2 hi, P
         benchmark::DoNotOptimize(field.queryBruteForce(x));
         break;
       case Path::kClosedForm:
-        benchmark::DoNotOptimize(field.closedForm(x));
+        benchmark::DoNotOptimize(hb::testing::closedForm(field, x));
         break;
     }
   }
