@@ -12,19 +12,9 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/parameter_error.hpp"
 
 namespace hb {
-
-class ParameterError : public UsageError {
- public:
-  ParameterError(std::string field, std::string reason)
-      : UsageError(field + ": " + reason), field_(std::move(field)), reason_(std::move(reason)) {}
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string field_, reason_;
-};
 
 class NotApplicable : public UsageError {
  public:
@@ -36,24 +26,5 @@ class NotApplicable : public UsageError {
  private:
   std::string reason_;
 };
-
-}  // namespace hb
-
-namespace hb {
-
-// A std::invalid_argument whose message reads "FIELD: reason" (the convention of the
-// controllers' validate() functions) as a ParameterError; without a "FIELD: " prefix the whole
-// message is the reason and the field is "controller".
-inline ParameterError fieldError(const std::exception& e) {
-  const std::string m = e.what();
-  const std::size_t colon = m.find(": ");
-  const bool named = colon != std::string::npos && colon > 0 &&
-                     m.find_first_of(" ,.'(") > colon;  // a field name has no spaces
-  std::string field = named ? m.substr(0, colon) : "controller";
-  if (field.rfind("--", 0) == 0) field.erase(0, 2);
-  for (char& ch : field)
-    if (ch == '-') ch = '_';
-  return ParameterError(field, named ? m.substr(colon + 2) : m);
-}
 
 }  // namespace hb

@@ -12,9 +12,9 @@
 
 #include "construction/map_fields.hpp"
 #include "contenders/contender_errors.hpp"
-#include "contenders/parameters.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
+#include "core/parameters.hpp"
 #include "environments/environment_spec.hpp"
 #include "planners/ompl_planner.hpp"
 #include "planners/planner_spec.hpp"

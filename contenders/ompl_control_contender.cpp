@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "contenders/builtin_contenders.hpp"
+#include "plants/plant_registry.hpp"
 
 namespace hb {
 namespace {
@@ -70,8 +71,9 @@ class OmplControlContender final : public ContenderType {
     // plan_turn_rate: the planner needs finite control bounds.
     UnicycleBounds& u = b.plannerSpec.unicycle;
     u.maxSpeed = b.plannerSpec.tracker.maxSpeed;
-    u.minSpeed = c.vehicle.reverse ? -u.maxSpeed : 0.0;
-    const double w = c.vehicle.maxTurnRate;
+    const PlantType& unicycle = plantType(c.vehicle);  // applies() admits the unicycle only
+    u.minSpeed = vehicleNumber(unicycle, c.vehicle, "reverse") != 0 ? -u.maxSpeed : 0.0;
+    const double w = vehicleNumber(unicycle, c.vehicle, "max_turn_rate");
     u.maxTurnRate = w > 0 && std::isfinite(w) ? w : p.number("plan_turn_rate");
     return b;
   }

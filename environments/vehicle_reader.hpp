@@ -1,8 +1,9 @@
 // readVehicle: a `vehicle:` block of a map or a suite file as a VehicleSpec, checked against the
 // plant registry (plants/plant_registry.hpp): an unknown plant lists the known ones, a key the
 // plant does not read names the keys it does, and every bound is refused with its range. The
-// keys are those of plants/vehicle_spec.hpp; `initial_heading` is radians or `target`. Throws
-// FileError `FILE:LINE: FIELD: reason`.
+// keys are `plant`, `max_speed`, `realiser` and the settings the plants declare
+// (PlantType::parameters); `initial_heading` is radians or `target`. Throws FileError
+// `FILE:LINE: FIELD: reason`.
 #pragma once
 
 #include "environments/yaml_fields.hpp"

@@ -63,8 +63,10 @@ Vec Problem::decisionPoint(const Vec& x) const {
 
 Vec Problem::startState(const Vec& z0) const {
   double heading = 0.0;
-  if (vehicle.initialHeading) {
-    heading = *vehicle.initialHeading;
+  // A plant with a heading may declare `initial_heading`; unset, the start faces its target.
+  const auto given = vehicle.settings.numbers().find("initial_heading");
+  if (given != vehicle.settings.numbers().end()) {
+    heading = given->second;
   } else if (!environment.targets.empty()) {
     const Vec* best = &environment.targets.front();
     for (const Vec& t : environment.targets)

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "contenders/parameter_values.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
 #include "core/closed_loop.hpp"
 #include "core/noise_model.hpp"
+#include "core/parameter_values.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/environment_spec.hpp"
 #include "environments/multi_target_environment.hpp"

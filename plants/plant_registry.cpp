@@ -26,6 +26,10 @@ void PlantRegistry::add(std::shared_ptr<const PlantType> type) {
   types_.push_back(std::move(type));
 }
 
+void PlantRegistry::remove(const std::string& name) {
+  std::erase_if(types_, [&](const auto& t) { return t->name() == name; });
+}
+
 const PlantType* PlantRegistry::find(const std::string& name) const {
   for (const auto& t : types_)
     if (t->name() == name) return t.get();
@@ -68,6 +72,11 @@ VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>
     return std::make_pair(
         k, "the " + v.plant + " plant has no such setting (it reads: " + known + ")");
   }
+  // The readers set only the settings they were given a key for (checked above), but a spec
+  // built in code may hold any name.
+  for (const auto& [name, value] : v.settings.numbers())
+    if (std::find(keys.begin(), keys.end(), name) == keys.end())
+      return std::make_pair(name, "the " + v.plant + " plant has no such setting");
   if (!(v.maxSpeed >= 0) || !std::isfinite(v.maxSpeed))
     return std::make_pair(std::string("max_speed"), std::string("must be a finite number >= 0"));
   return t->check(v);
@@ -103,6 +112,37 @@ VehicleProblem PlantType::check(const VehicleSpec& v) const {
 }  // namespace hb
 
 namespace hb {
+
+const std::vector<ParameterSpec>& PlantType::parameters() const {
+  static const std::vector<ParameterSpec> none;
+  return none;
+}
+
+std::vector<std::string> PlantType::keys() const {
+  std::vector<std::string> k;
+  if (readsRealiser()) k.push_back("realiser");
+  for (const ParameterSpec& p : parameters()) k.push_back(p.name);
+  return k;
+}
+
+double vehicleNumber(const PlantType& type, const VehicleSpec& v, const std::string& name) {
+  const auto it = v.settings.numbers().find(name);
+  if (it != v.settings.numbers().end()) return it->second;
+  for (const ParameterSpec& p : type.parameters())
+    if (p.name == name) return p.defaultValue;
+  throw std::logic_error("the " + type.name() + " plant declares no setting '" + name + "'");
+}
+
+std::string describe(const VehicleSpec& v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "max_speed %.6g m/s", v.maxSpeed);
+  const std::string speed = v.bounded() ? std::string(buf) : "unbounded";
+  if (v.plant == VehicleSpec{}.plant) return speed;  // the paper's x' = u: the bound says it all
+  std::string s = v.plant + ", " + speed;
+  if (const PlantType* t = PlantRegistry::global().find(v.plant)) s += t->describe(v);
+  if (!v.realiser.empty()) s += ", realiser " + v.realiser;
+  return s;
+}
 
 VehicleProblem checkVehicleNumber(const std::string& key, double value, bool zeroMeansUnbounded) {
   if (zeroMeansUnbounded && value == 0.0) return std::nullopt;

@@ -17,6 +17,8 @@ class PlantRegistry {
   static PlantRegistry& global();
   // Throws std::invalid_argument for a duplicate name.
   void add(std::shared_ptr<const PlantType> type);
+  // Removes a plant added by add() (tests that register their own clean up with it).
+  void remove(const std::string& name);
   const PlantType* find(const std::string& name) const;  // nullptr if unknown
   std::vector<std::string> names() const;                // registration order
   // "single_integrator, unicycle, double_integrator"
@@ -38,6 +40,11 @@ VehicleProblem checkVehicle(const VehicleSpec& v, const std::vector<std::string>
 std::shared_ptr<const Plant> buildPlant(const VehicleSpec& v, int dimension = 2);
 std::shared_ptr<const Realiser> buildRealiser(const VehicleSpec& v);
 const PlantType& plantType(const VehicleSpec& v);
+
+// How result files name the vehicle: "unbounded", "max_speed 2 m/s", or for other plants
+// "unicycle, max_speed 2 m/s, max_turn_rate 4 rad/s" (the plant's own describe()), with the
+// realiser when one was chosen.
+std::string describe(const VehicleSpec& v);
 
 // The bounds every plant's `vehicle:` block may give (m/s, rad/s, m/s^2, m, 1/s).
 namespace vehicle_limits {

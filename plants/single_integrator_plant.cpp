@@ -15,6 +15,7 @@ class SingleIntegratorPlant final : public PlantType {
     return "x' = u in the plane or in space, |u| <= max_speed (radial saturation)";
   }
   std::vector<int> dimensions() const override { return {2, 3}; }
+  bool readsRealiser() const override { return false; }
   std::vector<std::string> realisers() const override { return {"direct"}; }
   std::vector<std::string> stateNames() const override { return {"x1", "x2"}; }
   std::shared_ptr<const Plant> plant(const VehicleSpec& v, int dimension) const override {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/result_writer.hpp"
+#include "plants/plant_registry.hpp"
 #include "suite/platform_probe.hpp"
 #include "suite/result_aggregation.hpp"
 
@@ -67,7 +68,8 @@ void writeManifest(const SuitePlan& plan, long trials, long capped, const fs::pa
   nlohmann::json v = nlohmann::json::object();
   for (const auto& [env, vehicle] : vehicles(plan))
     v[env] = {{"max_speed", vehicle.bounded() ? nlohmann::json(vehicle.maxSpeed) : nullptr},
-              {"plant", "single_integrator"}};
+              {"plant", vehicle.plant},
+              {"vehicle", describe(vehicle)}};
   m["vehicles"] = v;
   writeFileAtomically(dir / "manifest.json", m.dump(2) + "\n");
 }

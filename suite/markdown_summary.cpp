@@ -4,6 +4,7 @@
 
 #include "analysis/success_rate.hpp"
 #include "experiment/result_writer.hpp"
+#include "plants/plant_registry.hpp"
 #include "suite/result_format.hpp"
 
 namespace hb::results {

@@ -276,7 +276,7 @@ TEST(OmplControl, ContenderPlansWithTheUnicyclesBounds) {
   c.fields = &m.fields;
   c.vehicle.plant = "unicycle";
   c.vehicle.maxSpeed = 2.0;
-  c.vehicle.reverse = false;
+  c.vehicle.settings.set("reverse", 0);
   ParameterValues v;
   v.set("plan_turn_rate", 3.0);
   const ContenderBuild a = buildContender("ompl-control:SST", v, c);
@@ -285,8 +285,8 @@ TEST(OmplControl, ContenderPlansWithTheUnicyclesBounds) {
   EXPECT_EQ(a.plannerSpec.unicycle.minSpeed, 0.0);
   EXPECT_EQ(a.plannerSpec.unicycle.maxSpeed, 2.0);
   EXPECT_EQ(a.plannerSpec.unicycle.maxTurnRate, 3.0);
-  c.vehicle.reverse = true;
-  c.vehicle.maxTurnRate = 5.0;
+  c.vehicle.settings.set("reverse", 1);
+  c.vehicle.settings.set("max_turn_rate", 5.0);
   v.set("max_speed", 1.5);
   const ContenderBuild b = buildContender("ompl-control:RRT", v, c);
   EXPECT_EQ(b.plannerSpec.unicycle.minSpeed, -1.5);

@@ -37,8 +37,8 @@ Problem problemOf(const Case& c) {
   const EnvironmentSpec env = hb::testing::shippedMap(c.map);
   VehicleSpec v = VehicleSpec::singleIntegrator(2.0);
   v.plant = c.plant;
-  if (v.plant == "unicycle") v.maxTurnRate = 4;
-  if (v.plant == "double_integrator") v.maxAccel = 4;
+  if (v.plant == "unicycle") v.settings.set("max_turn_rate", 4);
+  if (v.plant == "double_integrator") v.settings.set("max_accel", 4);
   const MapFields fields = buildMapFields(contenderMap(env, v));
   ControllerSpec cs;
   cs.kind = c.contender;

@@ -34,10 +34,10 @@ VehicleSpec vehicle(const std::string& plant, const std::string& realiser = "") 
   v.maxSpeed = 2.0;
   v.realiser = realiser;
   if (plant == "unicycle") {
-    v.maxTurnRate = 4.0;
-    v.lookAhead = 0.05;
+    v.settings.set("max_turn_rate", 4.0);
+    v.settings.set("look_ahead", 0.05);
   }
-  if (plant == "double_integrator") v.maxAccel = 4.0;
+  if (plant == "double_integrator") v.settings.set("max_accel", 4.0);
   return v;
 }
 
@@ -158,11 +158,13 @@ void expectBoundsHold(const VehicleSpec& v, const HybridArc& arc, const std::str
     const double speed = (s[k].x.head(2) - s[k - 1].x.head(2)).norm() / dt;
     ASSERT_LE(speed, v.maxSpeed * tol) << what << " t " << s[k].t;
     if (v.plant == "unicycle") {
-      ASSERT_LE(std::abs(s[k].x[2] - s[k - 1].x[2]) / dt, v.maxTurnRate * tol)
+      ASSERT_LE(std::abs(s[k].x[2] - s[k - 1].x[2]) / dt,
+                v.settings.numbers().at("max_turn_rate") * tol)
           << what << " t " << s[k].t;
     }
     if (v.plant == "double_integrator") {
-      ASSERT_LE((s[k].x.tail(2) - s[k - 1].x.tail(2)).norm() / dt, v.maxAccel * tol)
+      ASSERT_LE((s[k].x.tail(2) - s[k - 1].x.tail(2)).norm() / dt,
+                v.settings.numbers().at("max_accel") * tol)
           << what << " t " << s[k].t;
       ASSERT_LE(s[k].x.tail(2).norm(), v.maxSpeed * tol) << what << " t " << s[k].t;
     }

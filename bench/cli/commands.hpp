@@ -22,6 +22,8 @@ Command addTolerance(CLI::App& app);
 Command addSaddles(CLI::App& app);
 Command addCheckEnv(CLI::App& app);
 Command addPlanBench(CLI::App& app);
+Command addPlants(CLI::App& app);
+Command addNoise(CLI::App& app);
 
 // Subcommands the executable adds beside the built-in ones: the suite commands (run, merge,
 // plot, slurm; bench/cli/suite_commands.hpp).

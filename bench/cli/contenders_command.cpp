@@ -11,25 +11,11 @@
 namespace hb {
 namespace {
 
-const char* typeName(ParameterType t) {
-  switch (t) {
-    case ParameterType::kReal:
-      return "real";
-    case ParameterType::kInteger:
-      return "integer";
-    case ParameterType::kBool:
-      return "bool";
-    case ParameterType::kChoice:
-      return "choice";
-  }
-  return "real";
-}
-
 nlohmann::json contenderJson(const ContenderType& t) {
   nlohmann::json params = nlohmann::json::array();
   for (const ParameterSpec& p : t.parameters())
     params.push_back({{"name", p.name},
-                      {"type", typeName(p.type)},
+                      {"type", toString(p.type)},
                       {"default", p.defaultText()},
                       {"range", p.rangeText()},
                       {"unit", p.unit},
@@ -48,7 +34,7 @@ void printContender(const ContenderType& t) {
   std::printf("%s  [%s]\n  %s\n  source: %s\n", t.name().c_str(), t.family().c_str(),
               t.summary().c_str(), t.source().c_str());
   for (const ParameterSpec& p : t.parameters())
-    std::printf("    %-17s %-7s default %-12s %s%s%s; %s\n", p.name.c_str(), typeName(p.type),
+    std::printf("    %-17s %-7s default %-12s %s%s%s; %s\n", p.name.c_str(), toString(p.type),
                 p.defaultText().c_str(), p.rangeText().c_str(), p.unit.empty() ? "" : " ",
                 p.unit.c_str(), p.doc.c_str());
 }

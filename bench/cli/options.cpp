@@ -37,21 +37,21 @@ void addVehicleOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--max-speed", v.maxSpeed,
                  "Vehicle speed bound |x'| <= V (m/s) for every contender; 0 = unbounded "
                  "(default: the map's vehicle, else unbounded)");
-  app.add_option("--max-turn-rate", v.maxTurnRate,
-                 "unicycle: |omega| bound (rad/s); 0 = unbounded");
-  app.add_flag("--forward-only", o.forwardOnly, "unicycle: v >= 0 (no reversing)");
-  app.add_option("--max-accel", v.maxAccel, "double_integrator: |a| bound (m/s^2); 0 = unbounded");
   app.add_option("--realiser", v.realiser,
                  "How a contender drives the plant: unicycle look_ahead | heading; "
                  "double_integrator velocity_tracking");
-  app.add_option("--look-ahead", v.lookAhead,
-                 "unicycle look_ahead realiser: distance l of the steered point (m)");
-  app.add_option("--heading-gain", v.headingGain, "unicycle heading realiser: k_omega (1/s)");
-  app.add_option("--velocity-gain", v.velocityGain,
-                 "double_integrator velocity tracking: k_v (1/s)");
-  app.add_option("--initial-heading", o.initialHeading,
-                 "unicycle: heading at t = 0 for named and saddle starts (rad; default: facing "
-                 "the target)");
+  // One flag per plant setting, as the plants declare them (the first declaration of a name).
+  for (const std::string& plant : PlantRegistry::global().names())
+    for (const ParameterSpec& p : PlantRegistry::global().find(plant)->parameters()) {
+      const std::string flag = vehicleFlag(p.name);
+      if (app.get_option_no_throw(flag)) continue;
+      const std::string help = plant + ": " + p.doc + (p.unit.empty() ? "" : " (" + p.unit + ")");
+      if (p.type == ParameterType::kBool)
+        app.add_option(flag, o.vehicleFlags[p.name], help);
+      else
+        app.add_option(flag, o.vehicleSettings[p.name], help);
+    }
+  app.add_flag("--forward-only", o.forwardOnly, "unicycle: v >= 0 (no reversing): --reverse false");
 }
 
 std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptions& o,
@@ -69,26 +69,24 @@ std::optional<VehicleSpec> resolveVehicle(const CLI::App& cmd, const CommonOptio
     v.plant = o.vehicle.plant;
   }
   if (given("--max-speed")) v.maxSpeed = o.vehicle.maxSpeed;
-  if (given("--max-turn-rate")) v.maxTurnRate = o.vehicle.maxTurnRate;
-  if (given("--forward-only")) v.reverse = false;
-  if (given("--max-accel")) v.maxAccel = o.vehicle.maxAccel;
-  if (given("--realiser")) v.realiser = o.vehicle.realiser;
-  if (given("--look-ahead")) v.lookAhead = o.vehicle.lookAhead;
-  if (given("--heading-gain")) v.headingGain = o.vehicle.headingGain;
-  if (given("--velocity-gain")) v.velocityGain = o.vehicle.velocityGain;
-  if (given("--initial-heading")) v.initialHeading = o.initialHeading;
-  if (!any) return std::nullopt;
-  // A flag the plant does not read (--max-accel on a unicycle) is refused, not ignored.
+  // A flag the plant does not read (--max-accel on a unicycle) is refused, not ignored. A
+  // command may register only some of the flags (saddles has --max-speed alone).
   std::vector<std::string> keys;
-  // A command may register only some of the flags (saddles has --max-speed alone).
-  for (const char* k : {"max_turn_rate", "max_accel", "realiser", "look_ahead", "heading_gain",
-                        "velocity_gain", "initial_heading"})
-    if (given(vehicleFlag(k).c_str())) keys.push_back(k);
-  if (given("--forward-only")) keys.push_back("reverse");
+  if (given("--realiser")) {
+    v.realiser = o.vehicle.realiser;
+    keys.push_back("realiser");
+  }
+  for (const auto& [name, value] : o.vehicleSettings)
+    if (given(vehicleFlag(name).c_str())) v.settings.set(name, value), keys.push_back(name);
+  for (const auto& [name, value] : o.vehicleFlags)
+    if (given(vehicleFlag(name).c_str())) v.settings.set(name, value), keys.push_back(name);
+  const bool forwardOnly = given("--forward-only");
+  if (forwardOnly) v.settings.set("reverse", 0.0), keys.push_back("reverse");
+  if (!any) return std::nullopt;
   if (const auto why = checkVehicle(v, keys))
-    throw UsageError(
-        (why->first == "reverse" ? std::string("--forward-only") : vehicleFlag(why->first)) + ": " +
-        why->second);
+    throw UsageError((why->first == "reverse" && forwardOnly ? std::string("--forward-only")
+                                                             : vehicleFlag(why->first)) +
+                     ": " + why->second);
   return v;
 }
 

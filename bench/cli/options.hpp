@@ -28,8 +28,11 @@ struct CommonOptions {
   // --plant, --max-speed, --max-turn-rate, ... (addVehicleOptions); the flags given override the
   // map's vehicle (resolveVehicle).
   VehicleSpec vehicle;
-  std::optional<double> initialHeading;  // --initial-heading (rad)
-  bool forwardOnly = false;              // --forward-only: unicycle v >= 0
+  // --NAME for every setting a registered plant declares (--max-turn-rate, --look-ahead, ...):
+  // reals and bools (as 0/1) by name, read when given.
+  std::map<std::string, double> vehicleSettings;
+  std::map<std::string, bool> vehicleFlags;
+  bool forwardOnly = false;  // --forward-only: --reverse false
   // --NAME-eps for every noise channel of a registered plant (heading, velocity), when given.
   std::map<std::string, std::optional<double>> channelEps;
   std::string start = "0.0005,1";

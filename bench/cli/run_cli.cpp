@@ -33,9 +33,10 @@ namespace {
 // file is bench/cli/<name>_command.cpp).
 const ExtraCommands& builtInCommands() {
   static const ExtraCommands commands = {
-      {"simulate", addSimulate},    {"margins", addMargins},      {"sets", addSets},
-      {"tolerance", addTolerance},  {"saddles", addSaddles},      {"check-env", addCheckEnv},
-      {"plan-bench", addPlanBench}, {"contenders", addContenders}};
+      {"simulate", addSimulate},    {"margins", addMargins},       {"sets", addSets},
+      {"tolerance", addTolerance},  {"saddles", addSaddles},       {"check-env", addCheckEnv},
+      {"plan-bench", addPlanBench}, {"contenders", addContenders}, {"plants", addPlants},
+      {"noise", addNoise}};
   return commands;
 }
 

@@ -20,8 +20,8 @@ VehicleSpec plantVehicle(const std::string& plant, const std::string& realiser) 
   v.plant = plant;
   v.realiser = realiser;
   v.maxSpeed = 2.0;
-  if (plant == "unicycle") v.maxTurnRate = 4.0, v.lookAhead = 0.05;
-  if (plant == "double_integrator") v.maxAccel = 4.0;
+  if (plant == "unicycle") v.settings.set("max_turn_rate", 4.0), v.settings.set("look_ahead", 0.05);
+  if (plant == "double_integrator") v.settings.set("max_accel", 4.0);
   return v;
 }
 

@@ -1,4 +1,4 @@
-#include "contenders/parameter_spec.hpp"
+#include "core/parameter_spec.hpp"
 
 #include <cmath>
 #include <utility>
@@ -6,6 +6,20 @@
 #include "core/errors.hpp"
 
 namespace hb {
+
+const char* toString(ParameterType t) {
+  switch (t) {
+    case ParameterType::kReal:
+      return "real";
+    case ParameterType::kInteger:
+      return "integer";
+    case ParameterType::kBool:
+      return "bool";
+    case ParameterType::kChoice:
+      return "choice";
+  }
+  return "real";
+}
 
 std::string ParameterSpec::rangeText() const {
   if (type == ParameterType::kBool) return "true or false";

@@ -40,6 +40,9 @@ struct ParameterSpec {
   std::optional<std::string> checkChoice(const std::string& v) const;
 };
 
+// "real", "integer", "bool", "choice".
+const char* toString(ParameterType t);
+
 // Builders for the declarations (chainable, so a contender's table reads as one block).
 ParameterSpec realParameter(std::string name, std::string unit, double defaultValue,
                             std::string doc);

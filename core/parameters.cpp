@@ -1,9 +1,9 @@
-#include "contenders/parameters.hpp"
+#include "core/parameters.hpp"
 
 #include <stdexcept>
 #include <utility>
 
-#include "contenders/contender_errors.hpp"
+#include "core/parameter_error.hpp"
 
 namespace hb {
 

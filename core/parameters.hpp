@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "contenders/parameter_spec.hpp"
-#include "contenders/parameter_values.hpp"
+#include "core/parameter_spec.hpp"
+#include "core/parameter_values.hpp"
 
 namespace hb {
 
