@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_support.hpp"
 #include "yaml_inputs.hpp"
 
 // GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
@@ -555,10 +556,7 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
   const BadInput& in = GetParam();
-  const fs::path dir =
-      fs::temp_directory_path() / ("hb_catalogue_" + std::to_string(::getpid())) / in.name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = hb::testing::tempDir("bad_input_catalogue", in.name);
   for (const auto& [name, text] : in.files) {
     fs::create_directories((dir / name).parent_path());
     std::ofstream(dir / name, std::ios::binary) << text;
@@ -576,9 +574,7 @@ TEST_P(BadInputCatalogue, IsRefusedInOneLineWithExitCode2AndNothingWritten) {
       << "does not name " << in.mentions << ": " << r.out;
   EXPECT_EQ(listing(dir), before) << "something was written";
   for (const auto& [name, text] : in.files) {
-    std::ifstream f(dir / name, std::ios::binary);
-    const std::string now((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(now, text) << name << " was changed";
+    EXPECT_EQ(hb::testing::readFile(dir / name), text) << name << " was changed";
   }
   fs::remove_all(dir);
 }

@@ -131,7 +131,7 @@ TEST(BladeHybrid, RunsOnEveryShippedMap) {
   testing::noteReducedSweep("maps paper_ex52, hysteresis_rl, u_trap");
   int maps = 0;
   for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+       std::filesystem::directory_iterator(hb::testing::sourcePath("environments/maps"))) {
     if (entry.path().extension() != ".yaml") continue;
     if (loadEnvironment(entry.path().string()).dimension() != 2)
       continue;  // 3-D maps: their own tests

@@ -78,8 +78,7 @@ TEST(Cli, MarginsJson) {
 std::string mapFile(const std::string& name) {
   const bool fixture =  // test fixtures
       name == "close_pair" || name == "touching_pair" || name == "bad_trap";
-  return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name +
-         ".yaml";
+  return hb::testing::sourcePath((fixture ? "tests/maps/" : "environments/maps/") + name + ".yaml");
 }
 
 TEST(CliEnv, CheckEnvAcceptsThePaperMapAndRefusesTheTrapForTheHybrid) {
@@ -284,7 +283,7 @@ void expectOneLine(const CliRun& r, const std::string& mentions) {
 }
 
 std::string paperMap() {
-  return std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
+  return hb::testing::sourcePath("environments/maps/paper_ex52.yaml");
 }
 
 struct LimitCase {

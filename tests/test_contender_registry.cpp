@@ -69,8 +69,8 @@ struct Registered {
   ~Registered() { ContenderRegistry::global().remove("test-straight-line"); }
 };
 
-const std::string kMap = std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
-const std::string kSphereDisk = std::string(HB_SOURCE_DIR) + "/environments/maps/sphere_disk.yaml";
+const std::string kMap = hb::testing::sourcePath("environments/maps/paper_ex52.yaml");
+const std::string kSphereDisk = hb::testing::sourcePath("environments/maps/sphere_disk.yaml");
 
 std::string suiteText(const std::string& contenders, const std::string& map = kMap,
                       const std::string& extra = "") {

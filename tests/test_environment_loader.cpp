@@ -12,6 +12,7 @@
 #include "environments/environment_loader.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/segment.hpp"
+#include "tests/test_support.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ using Polygon = std::vector<Point2>;
 std::string mapPath(const std::string& name) {
   const bool fixture =
       name == "close_pair.yaml" || name == "touching_pair.yaml" || name == "bad_trap.yaml";
-  return std::string(HB_SOURCE_DIR) + (fixture ? "/tests/maps/" : "/environments/maps/") + name;
+  return hb::testing::sourcePath((fixture ? "tests/maps/" : "environments/maps/") + name);
 }
 
 // ---- Geometry used only by the checks ----------------------------------------------------------

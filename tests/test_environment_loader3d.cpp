@@ -9,13 +9,13 @@
 
 #include "environments/environment_loader.hpp"
 #include "environments/obstacle_field.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
-const std::string kSource = HB_SOURCE_DIR;
-const std::string kMaps = kSource + "/environments/maps/";
-const std::string kBad = kSource + "/tests/maps3d/";
+const std::string kMaps = hb::testing::sourcePath("environments/maps/");
+const std::string kBad = hb::testing::sourcePath("tests/maps3d/");
 
 TEST(EnvironmentLoader3d, ShippedMapsLoadWithFreeTargetAndStarts) {
   for (const char* name : {"ball_ex52_3d", "sphere_forest_3d", "room_3d", "mesh_3d"}) {

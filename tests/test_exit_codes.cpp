@@ -60,11 +60,10 @@ TEST(ExitCodes, CommandsWithRequiredValuesRefuseTheirAbsenceWith2) {
 }
 
 TEST(ExitCodes, CheckEnvIs0OnAUsableMapAnd3WhenTheHybridIsRefused) {
-  const std::string dir = std::string(HB_SOURCE_DIR);
-  EXPECT_EQ(testing::runMeasured({"check-env", dir + "/environments/maps/paper_ex52.yaml"}).code,
-            0);
+  const std::string dir = testing::sourcePath("");
+  EXPECT_EQ(testing::runMeasured({"check-env", dir + "environments/maps/paper_ex52.yaml"}).code, 0);
   // Two disks whose barrier supports meet: valid, but the hybrid construction is refused.
-  EXPECT_EQ(testing::runMeasured({"check-env", dir + "/tests/maps/touching_pair.yaml"}).code, 3);
+  EXPECT_EQ(testing::runMeasured({"check-env", dir + "tests/maps/touching_pair.yaml"}).code, 3);
 }
 
 }  // namespace

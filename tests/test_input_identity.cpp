@@ -62,8 +62,7 @@ class InputIdentityTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    fs::copy_file(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml",
-                  dir_ / "map.yaml");
+    fs::copy_file(hb::testing::sourcePath("environments/maps/paper_ex52.yaml"), dir_ / "map.yaml");
     write(dir_ / "suite.yaml", kSuite);
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace lim = hb::map_limits;
 
 std::string fixture(const std::string& name) {
-  return std::string(HB_SOURCE_DIR) + "/tests/maps/" + name;
+  return hb::testing::sourcePath("tests/maps/") + name;
 }
 
 // The message of loading `path`, or "" if it loads.

@@ -1,4 +1,5 @@
 #include "suite/ompl_log.hpp"
+#include "tests/test_support.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -230,9 +231,7 @@ class OmplLogParsed : public ::testing::Test {
   void SetUp() override {
     if (!fs::exists(kParser) || !fs::exists(kSqlite))
       GTEST_SKIP() << kParser << " (package ompl-demos) or " << kSqlite << " missing";
-    std::string tmpl = (fs::temp_directory_path() / "hb_ompl_log_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
+    dir_ = hb::testing::tempDir("ompl_log");
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
@@ -252,9 +251,7 @@ class OmplLogParsed : public ::testing::Test {
     const std::string cmd = command({kSqlite, "-batch", path("suite.db"), "<", path("query.sql"),
                                      ">", path("query.out"), "2>&1"});
     EXPECT_EQ(std::system(cmd.c_str()), 0) << sql;
-    std::stringstream out;
-    out << std::ifstream(dir_ / "query.out").rdbuf();
-    return out.str();
+    return hb::testing::readFile(dir_ / "query.out");
   }
 
   std::string path(const char* file) const { return (dir_ / file).string(); }

@@ -45,12 +45,12 @@ Map loadMap(const std::string& file) {
 }
 
 std::string mapPath(const std::string& name) {
-  return std::string(HB_SOURCE_DIR) + "/environments/maps/" + name + ".yaml";
+  return hb::testing::sourcePath("environments/maps/") + name + ".yaml";
 }
 
 std::vector<std::string> shippedMaps() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps"))
+  for (const auto& e : fs::directory_iterator(hb::testing::sourcePath("environments/maps")))
     if (e.path().extension() == ".yaml" && loadEnvironment(e.path().string()).dimension() == 2)
       out.push_back(e.path().string());  // 3-D maps: their own tests
   std::sort(out.begin(), out.end());

@@ -129,7 +129,7 @@ class ResultDirectory : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(baseDir());
     fs::create_directories(baseDir() / "shards");
-    fs::copy_file(std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml",
+    fs::copy_file(hb::testing::sourcePath("environments/maps/paper_ex52.yaml"),
                   baseDir() / "map.yaml");
     std::ofstream(baseDir() / "suite.yaml") << kSuite;
     for (int i = 0; i < 3; ++i) {
@@ -215,7 +215,7 @@ TEST_F(ResultDirectory, MergeOutInsideAShardIsRefused) {
 
 TEST_F(ResultDirectory, MergeOutIsNoRunDirectoryOfAnotherSuite) {
   const fs::path other = dir_ / "other";
-  const auto r = run("run " + std::string(HB_SOURCE_DIR) + "/tests/suites/tiny_ex51.yaml " +
+  const auto r = run("run " + hb::testing::sourcePath("tests/suites/tiny_ex51.yaml ") +
                      "--no-progress --out " + other.string());
   ASSERT_EQ(r.code, 0) << r.out;
   expectRefused(other, "holds shard 0/1 of a suite run");

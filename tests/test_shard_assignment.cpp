@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "suite/shard_assignment.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -144,8 +145,8 @@ TEST(ShardAssignment, PlannersCostMoreThanControllersAndOptimizingOnesFarMore) {
   const std::string suite = R"(name: p
 seed: 1
 environments:
-  - {name: m, file: )" + std::string(HB_SOURCE_DIR) +
-                            R"(/environments/maps/paper_ex52.yaml}
+  - {name: m, file: )" + hb::testing::sourcePath("environments/maps/paper_ex52.yaml") +
+                            R"(}
 contenders:
   - {name: hybrid, controller: hybrid}
   - {name: barrier, controller: single-barrier}

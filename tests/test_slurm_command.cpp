@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using hb::testing::readFile;
 
-const std::string kSmoke = std::string(HB_SOURCE_DIR) + "/bench/suites/smoke.yaml";
+const std::string kSmoke = hb::testing::sourcePath("bench/suites/smoke.yaml");
 
 fs::path tempRoot() {
   const fs::path d = fs::temp_directory_path() / ("hb_slurm_cmd_" + std::to_string(::getpid()));

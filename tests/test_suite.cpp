@@ -30,7 +30,7 @@ using hb::testing::readFile;
 using hb::testing::suiteRefusal;
 using hb::testing::tempPath;
 
-const std::string kSmoke = std::string(HB_SOURCE_DIR) + "/bench/suites/smoke.yaml";
+const std::string kSmoke = hb::testing::sourcePath("bench/suites/smoke.yaml");
 
 struct RunResult {
   int code;
@@ -145,8 +145,9 @@ TEST(SuiteCommand, ABadSuiteExitsTwoWithOneLineAndWritesNothing) {
 TEST(SuiteCommand, AStartInsideAnObstacleIsRefused) {
   const fs::path dir = tempPath("suite", "inside");
   const fs::path file = dir.parent_path() / "inside_suite.yaml";
-  std::ofstream(file) << "name: t\nseed: 1\nenvironments:\n  - {name: m, file: " << HB_SOURCE_DIR
-                      << "/environments/maps/paper_ex52.yaml}\ncontenders:\n"
+  std::ofstream(file) << "name: t\nseed: 1\nenvironments:\n  - {name: m, file: "
+                      << hb::testing::sourcePath("environments/maps/paper_ex52.yaml")
+                      << "}\ncontenders:\n"
                          "  - {name: sb, controller: single-barrier}\nstart_sets:\n"
                          "  - {name: pts, kind: points, points: [[1, 0]]}\nnoise:\n"
                          "  - {kind: zero}\neps: [0.01]\ngoal_radius: 0.05\n";
@@ -221,7 +222,7 @@ TEST_F(SmokeSuite, TwoShardsMergedGiveTheSameFiles) {
 // The shard and merge path on a small suite of several groups, so that it also runs under the
 // sanitizers (the smoke suite's version above is a sweep: tests/test_properties.cmake).
 TEST(SuiteShards, TwoShardsMergedGiveTheSameFilesAsOneRun) {
-  const std::string suite = std::string(HB_SOURCE_DIR) + "/tests/suites/shards_ex51.yaml";
+  const std::string suite = hb::testing::sourcePath("tests/suites/shards_ex51.yaml");
   const fs::path one = tempPath("suite", "small_one"), a = tempPath("suite", "small_shard0"),
                  b = tempPath("suite", "small_shard1"), m = tempPath("suite", "small_merged");
   ASSERT_EQ(

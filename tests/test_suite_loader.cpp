@@ -16,13 +16,14 @@
 #include "suite/suite_plan.hpp"
 #include "suite/suite_spec.hpp"
 #include "tests/sanitizer_build.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kFixtures = std::string(HB_SOURCE_DIR) + "/tests/suites/";
+const std::string kFixtures = hb::testing::sourcePath("tests/suites/");
 
 // A minimal valid suite; the cases below replace one of its lines.
 const char* kBase = R"(name: t
@@ -194,7 +195,7 @@ TEST(SuitePlanLimits, TheTrialsOfTheWholeSuiteAreBounded) {
 }
 
 TEST(SuitePlanLimits, APathSpacingTooFineForTheMapIsTheSuitesError) {
-  const std::string map = std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
+  const std::string map = hb::testing::sourcePath("environments/maps/paper_ex52.yaml");
   std::string text = with("  - {name: ex51, example: \"5.1\"}", "  - {name: m, file: " + map + "}");
   const std::string hybrid = "  - {name: hybrid, controller: hybrid}";
   text.replace(text.find(hybrid), hybrid.size(),
@@ -219,7 +220,7 @@ TEST(SuitePlanLimits, TheShippedSuitesAreWithinTheLimits) {
   for (const char* name :
        {"smoke.yaml", "paper.yaml", "baselines.yaml", "plants.yaml", "3d.yaml"}) {
     if (!testing::sweptHere(name, {"smoke.yaml"})) continue;
-    const SuiteSpec spec = loadSuite(std::string(HB_SOURCE_DIR) + "/bench/suites/" + name);
+    const SuiteSpec spec = loadSuite(hb::testing::sourcePath("bench/suites/") + name);
     const SuitePlan plan = planSuite(spec);
     EXPECT_FALSE(plan.groups.empty()) << name;
   }
@@ -233,14 +234,9 @@ struct RunOutput {
 };
 
 RunOutput runSuite(const std::string& suite, const fs::path& out) {
-  const fs::path err = fs::temp_directory_path() / ("hb_loader_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(HB_BINARY) + " run " + suite + " --no-progress --out " +
-                          out.string() + " > /dev/null 2> " + err.string();
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(err, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
+  const hb::testing::CliRun r =
+      hb::testing::run("run " + suite + " --no-progress --out " + out.string(), true);
+  return {r.code, r.out};
 }
 
 class SuiteFixture : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
@@ -254,9 +250,7 @@ std::string fixtureName(const ::testing::TestParamInfo<SuiteFixture::ParamType>&
 
 TEST_P(SuiteFixture, OneLineExitTwoNoResultDirectory) {
   const std::string file = kFixtures + GetParam().first;
-  const fs::path out = fs::temp_directory_path() /
-                       ("hb_loader_out_" + std::to_string(::getpid()) + "_" + GetParam().first);
-  fs::remove_all(out);
+  const fs::path out = hb::testing::tempPath("suite_loader", GetParam().first);
   const RunOutput r = runSuite(file, out);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -279,9 +273,7 @@ INSTANTIATE_TEST_SUITE_P(
 // A result directory whose journal an older hybridbench wrote (other columns): refused as a
 // change of inputs, and with --on-change restart discarded before it is read, not an error.
 TEST(SuiteResultDirectory, AnOlderJournalIsRefusedThenRestarted) {
-  const fs::path out = fs::temp_directory_path() / ("hb_old_journal_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  fs::create_directories(out);
+  const fs::path out = hb::testing::tempDir("suite_loader", "old_journal");
   {
     std::ofstream j(out / "journal.csv");
     j << "env,contender,family,start_set,start,noise,eps,index,seed,x0_1,x0_2,outcome\n"
@@ -291,11 +283,11 @@ TEST(SuiteResultDirectory, AnOlderJournalIsRefusedThenRestarted) {
   const RunOutput refused = runSuite(suite, out);
   EXPECT_EQ(refused.code, 2) << refused.err;
   EXPECT_NE(refused.err.find("without an inputs.json"), std::string::npos) << refused.err;
-  const std::string cmd = std::string(HB_BINARY) + " run " + suite +
-                          " --no-progress --on-change restart --out " + out.string() +
-                          " > /dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  std::ifstream t(out / "trials.csv");
+  EXPECT_EQ(
+      hb::testing::run("run " + suite + " --no-progress --on-change restart --out " + out.string())
+          .code,
+      0);
+  std::istringstream t(hb::testing::readFile(out / "trials.csv"));
   std::string header, row;
   std::getline(t, header);
   std::getline(t, row);

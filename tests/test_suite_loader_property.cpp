@@ -21,13 +21,14 @@
 #include "suite/suite_plan.hpp"
 #include "suite/suite_runner.hpp"
 #include "suite/suite_spec.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kMaps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
+const std::string kMaps = hb::testing::sourcePath("environments/maps/");
 
 class SuiteDraw {
  public:
@@ -98,9 +99,7 @@ class SuiteDraw {
 TEST(SuiteLoaderProperty, WhatTheLoaderAndPlannerAcceptRunsOneTrialPerCell) {
   const int draws = testing::sweepSize(40, 10);
   testing::noteReducedSweep("random suites");
-  const fs::path dir =
-      fs::temp_directory_path() / ("hb_suite_property_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = hb::testing::tempDir("suite_loader_property");
   int refused = 0, ran = 0;
   for (int d = 0; d < draws; ++d) {
     const std::string text = SuiteDraw(static_cast<std::uint32_t>(d)).text();

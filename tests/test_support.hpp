@@ -24,14 +24,16 @@
 
 namespace hb::testing {
 
-// The executable run through the shell with `args`, stdout and stderr together.
+// The executable run through the shell with `args`, stdout and stderr together, or with
+// `stderrOnly` its error output alone (stdout discarded: a command's one-line refusal).
 struct CliRun {
   int code;
-  std::string out;  // stdout and stderr
+  std::string out;  // stdout and stderr (stderr alone with stderrOnly)
 };
 
-inline CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1";
+inline CliRun run(const std::string& args, bool stderrOnly = false) {
+  const std::string cmd =
+      std::string(HB_BINARY) + " " + args + (stderrOnly ? " 2>&1 >/dev/null" : " 2>&1");
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};

@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using hb::testing::suiteRefusal;
 
-const std::string kMaps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
+const std::string kMaps = hb::testing::sourcePath("environments/maps/");
 
 std::string suiteWith(const std::string& eps, const std::string& tolerance) {
   return "name: t\nseed: 3\nenvironments:\n  - {name: ex51, example: \"5.1\"}\n"

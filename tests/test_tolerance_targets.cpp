@@ -59,7 +59,7 @@ TEST(ToleranceTargets, HybridSurvivesTheAdversariesUpToItsMargins) {
   const fs::path dir = fs::temp_directory_path() / ("hb_targets_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string maps = std::string(HB_SOURCE_DIR) + "/environments/maps/";
+  const std::string maps = hb::testing::sourcePath("environments/maps/");
   std::ofstream(dir / "targets.yaml")
       << "name: targets\nseed: 9\nenvironments:\n"
       << "  - {name: paper_ex52, file: " << maps << "paper_ex52.yaml, vehicle: {max_speed: 2}}\n"

@@ -13,6 +13,7 @@
 #include "experiment/trial.hpp"
 #include "planners/path_tracker.hpp"
 #include "tests/sphere_world3d.hpp"
+#include "tests/test_support.hpp"
 #include "tests/test_systems.hpp"
 
 namespace fs = std::filesystem;
@@ -120,7 +121,7 @@ TrialSpec trialFrom(const Vec& start, const std::string& noise, double eps, std:
 }  // namespace
 
 TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
-  for (const auto& e : fs::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+  for (const auto& e : fs::directory_iterator(hb::testing::sourcePath("environments/maps"))) {
     if (e.path().extension() != ".yaml") continue;
     if (loadEnvironment(e.path().string()).dimension() != 2) continue;  // 3-D maps: their own tests
     const MapProblem m = plannerProblem(e.path().string(), "RRTConnect", budget(5000));
@@ -146,7 +147,7 @@ TEST(PlanAndTrack, ZeroNoiseReachesTheTargetOnEveryShippedMap) {
 // and binary noise across the saddle's stable manifold. A planner has no decision boundary of
 // its own: the separatrix adversary does not apply to it.
 TEST(PlanAndTrack, SaddleStartsReachUnderNoise) {
-  const std::string file = std::string(HB_SOURCE_DIR) + "/environments/maps/paper_ex52.yaml";
+  const std::string file = hb::testing::sourcePath("environments/maps/paper_ex52.yaml");
   for (const char* planner : {"RRTConnect", "RRTstar", "BITstar"}) {
     const MapProblem m = plannerProblem(file, planner, budget(1000));
     const auto starts = saddleStarts(m.problem);

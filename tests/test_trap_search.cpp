@@ -19,7 +19,7 @@
 namespace hb {
 namespace {
 
-const std::string kNotch = std::string(HB_SOURCE_DIR) + "/tests/maps/notch_trap.yaml";
+const std::string kNotch = hb::testing::sourcePath("tests/maps/notch_trap.yaml");
 
 TEST(TrapSearch, FindsTheNotchTrapWithoutACriticalPoint) {
   const EnvironmentSpec env = loadEnvironment(kNotch);
@@ -77,7 +77,7 @@ TEST(TrapSearch, EveryShippedMapPasses) {
   testing::noteReducedSweep("maps paper_ex52, sphere_world, forest20, u_trap");
   int maps = 0;
   for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(HB_SOURCE_DIR) + "/environments/maps")) {
+       std::filesystem::directory_iterator(hb::testing::sourcePath("environments/maps"))) {
     if (entry.path().extension() != ".yaml") continue;
     if (loadEnvironment(entry.path().string()).dimension() != 2)
       continue;  // 3-D maps: their own tests

@@ -20,12 +20,13 @@
 
 #include "environments/obstacle_field.hpp"
 #include "environments/triangle_mesh3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-const std::string kDir = std::string(HB_SOURCE_DIR) + "/tests/maps3d/";
+const std::string kDir = hb::testing::sourcePath("tests/maps3d/");
 
 TEST(TriangleMesh3d, ReadsObjAndStlCubesAsClosedConvexMeshes) {
   for (const char* name : {"cube.obj", "cube.stl"}) {
@@ -76,17 +77,14 @@ TEST(TriangleMesh3d, RefusesBadFiles) {
 // its materials, the same triangles as without the line.
 TEST(TriangleMesh3d, FilesTheMeshNamesAreNeverOpened) {
   namespace fs = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / ("hb_mesh_mtllib_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = hb::testing::tempDir("triangle_mesh3d", "mtllib");
   ASSERT_EQ(::mkfifo((d / "fifo.mtl").c_str(), 0600), 0);
   {
     std::ofstream big(d / "huge.mtl", std::ios::binary);
     big.seekp((std::streamoff{1} << 30) - 1);
     big.put('\n');  // sparse: 1 GiB long, no blocks
   }
-  std::ifstream cube(kDir + "cube.obj");
-  const std::string body((std::istreambuf_iterator<char>(cube)), std::istreambuf_iterator<char>());
+  const std::string body = hb::testing::readFile(kDir + "cube.obj");
   const TriangleMesh plain = readTriangleMesh3d(kDir + "cube.obj");
   for (const char* mtl : {"fifo.mtl", "huge.mtl", "missing.mtl", "/dev/zero"}) {
     const fs::path obj = d / "named.obj";
