@@ -107,8 +107,7 @@ TEST(ContenderRegistry, AContenderAddedFromATestRunsInASuiteWithItsGrid) {
   EXPECT_EQ(s.contenders[0].name, "line_gain1");
   EXPECT_EQ(s.contenders[1].name, "line_gain2");
   const SuitePlan plan = planSuite(s);
-  const fs::path dir = fs::temp_directory_path() / "hb_registry_suite";
-  fs::remove_all(dir);
+  const fs::path dir = hb::testing::tempPath("contender_registry", "suite");
   RunOptions o;
   o.out = dir;
   o.threads = 1;
@@ -236,8 +235,8 @@ TEST(ContenderRegistry, CheckEnvSaysWhichContendersApplyAndWhyNot) {
 }
 
 TEST(ContenderRegistry, TheCommandLineNamesTheOptionOfABadParameter) {
-  const std::string map =
-      "--env " + kMap + " --out " + (fs::temp_directory_path() / "hb_registry_cli").string();
+  const fs::path out = hb::testing::tempPath("contender_registry", "cli");
+  const std::string map = "--env " + kMap + " --out " + out.string();
   testing::CliRun r = testing::run("simulate " + map + " --controller cbf-qp --param alpha=-1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--param alpha: must be in (0, 1000] (got -1)"), std::string::npos) << r.out;
@@ -249,7 +248,7 @@ TEST(ContenderRegistry, TheCommandLineNamesTheOptionOfABadParameter) {
   r = testing::run("simulate " + map + " --controller hybrid --param gain");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--param: expected NAME=VALUE"), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "hb_registry_cli"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

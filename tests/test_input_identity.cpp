@@ -57,11 +57,9 @@ std::string shellWord(const std::string& s) {
 class InputIdentityTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hb_test_identity_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    // A short scope: the refusals checked below quote this path twice within their 200 characters.
+    dir_ =
+        hb::testing::tempDir("id", ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::copy_file(hb::testing::sourcePath("environments/maps/paper_ex52.yaml"), dir_ / "map.yaml");
     write(dir_ / "suite.yaml", kSuite);
   }

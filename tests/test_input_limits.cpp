@@ -79,10 +79,7 @@ const std::vector<WorstInput>& worstInputs() {
 class InputLimits : public ::testing::TestWithParam<std::size_t> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hb_input_limits_" + std::to_string(::getpid()) + "_" + std::to_string(GetParam()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = hb::testing::tempDir("input_limits", std::to_string(GetParam()));
     file_ = dir_ / "input.yaml";
     const std::string text = worstInputs()[GetParam()].text();
     ASSERT_LE(text.size(), kMaxFileBytes);

@@ -75,8 +75,7 @@ TEST_P(MapReproducer, CheckEnvAndRunExitTwoWithOneLine) {
     return hb::printableLine(head + want.substr(0, want.size() - 1)) + "\n";
   };
   EXPECT_EQ(check.out, printed("hybridbench check-env: error: "));
-  const fs::path out = fs::temp_directory_path() / ("hb_map_validation_" + r.file);
-  fs::remove_all(out);
+  const fs::path out = hb::testing::tempPath("map_validation", r.file);
   const auto run =
       hb::testing::run("simulate --env " + fixture(r.file) + " --start 0,0 --out " + out.string());
   EXPECT_EQ(run.code, 2) << run.out;
@@ -326,7 +325,7 @@ TEST(Limits, MessagesAreOnePrintableLine) {
 }
 
 TEST(Limits, FileSize) {
-  const fs::path p = fs::temp_directory_path() / "hb_map_validation_big.yaml";
+  const fs::path p = hb::testing::tempPath("map_validation", "big.yaml");
   {
     std::ofstream out(p, std::ios::binary);
     const std::string comment = "#" + std::string(1023, 'x') + "\n";
@@ -340,7 +339,7 @@ TEST(Limits, FileSize) {
 // ---- Accepted edge cases go through check-env ---------------------------------------------------
 
 std::string writeMap(const std::string& name, const std::string& yaml) {
-  const fs::path p = fs::temp_directory_path() / ("hb_map_validation_" + name + ".yaml");
+  const fs::path p = hb::testing::tempPath("map_validation", name + ".yaml");
   std::ofstream(p) << yaml;
   return p.string();
 }

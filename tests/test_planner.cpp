@@ -240,7 +240,7 @@ TEST(PlannerNoPlan, InvalidStartOrGoalGiveNoPlanNotACrash) {
 }
 
 TEST(PlannerNoPlan, EnclosedGoalGivesNoPlan) {
-  const fs::path file = fs::temp_directory_path() / "hb_planner_enclosed.yaml";
+  const fs::path file = hb::testing::tempPath("planner", "enclosed.yaml");
   std::ofstream(file) << "name: enclosed\n"
                          "bounds: {lo: [-1, -1.5], hi: [4, 1.5]}\n"
                          "target: [3, 0]\n"
@@ -333,8 +333,7 @@ long lines(const std::string& s) {
 }  // namespace
 
 TEST(PlannerCli, BadInputIsOneLineAndExitCode2) {
-  const fs::path d = fs::temp_directory_path() / "hb_planner_cli_bad";
-  fs::remove_all(d);
+  const fs::path d = hb::testing::tempPath("planner", "cli_bad");
   const std::string base = "simulate --env " + mapPath("paper_ex52") + " --out " + d.string();
   const std::vector<std::pair<std::string, std::string>> cases = {
       {" --controller ompl:Nope --start x0_0", "RRTConnect"},
@@ -356,8 +355,7 @@ TEST(PlannerCli, BadInputIsOneLineAndExitCode2) {
 }
 
 TEST(PlannerCli, SimulateWritesPlanFields) {
-  const fs::path d = fs::temp_directory_path() / "hb_planner_cli_sim";
-  fs::remove_all(d);
+  const fs::path d = hb::testing::tempPath("planner", "cli_sim");
   const CliRun r = run("simulate --env " + mapPath("paper_ex52") +
                        " --controller ompl:RRTstar --plan-iterations 500 --start saddle0 "
                        "--noise uniform --eps 1e-3 --seed 9 --no-simplify --out " +
@@ -386,8 +384,7 @@ TEST(PlannerCli, SimulateWritesPlanFields) {
 }
 
 TEST(PlannerCli, PlanBenchWritesOmplLogsWithNRunsPerPlanner) {
-  const fs::path d = fs::temp_directory_path() / "hb_planner_plan_bench";
-  fs::remove_all(d);
+  const fs::path d = hb::testing::tempPath("planner", "plan_bench");
   const CliRun r =
       run("plan-bench --env " + mapPath("paper_ex52") + "," + mapPath("forest20") +
           " --planners RRTConnect,ompl:RRTstar,BITstar --runs 3 --time 0.05 --out " + d.string());

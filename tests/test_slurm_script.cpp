@@ -32,10 +32,7 @@ void writeFile(const fs::path& p, const std::string& text) {
 
 // A fresh directory whose name needs quoting.
 fs::path awkwardDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hb_slurm_script_" + std::to_string(::getpid())) /
-                     (name + " it's $HOME");
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = hb::testing::tempDir("slurm_script", name + " it's $HOME");
   return d;
 }
 

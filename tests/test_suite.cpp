@@ -38,10 +38,8 @@ struct RunResult {
 };
 
 RunResult runBinary(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("hb_suite_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(HB_BINARY) + " " + args + " > /dev/null 2> " + err.string();
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, readFile(err)};
+  const hb::testing::CliRun r = hb::testing::run(args, /*stderrOnly=*/true);
+  return {r.code, r.out};
 }
 
 // ---- the parser ------------------------------------------------------------------------------

@@ -73,11 +73,8 @@ TEST(ToleranceDefinition, ASuiteWithoutZeroNoiseGetsItsNominalTrials) {
 class ToleranceRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hb_tol_def_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = hb::testing::tempDir("tolerance_definition",
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -56,9 +56,7 @@ double leastJumpMargin(const fs::path& json) {
 }
 
 TEST(ToleranceTargets, HybridSurvivesTheAdversariesUpToItsMargins) {
-  const fs::path dir = fs::temp_directory_path() / ("hb_targets_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = hb::testing::tempDir("tolerance_targets");
   const std::string maps = hb::testing::sourcePath("environments/maps/");
   std::ofstream(dir / "targets.yaml")
       << "name: targets\nseed: 9\nenvironments:\n"

@@ -46,8 +46,7 @@ TEST(TrapSearch, TheExecutableRefusesTheTrapInOneLine) {
   const auto check = testing::run("check-env " + kNotch);
   EXPECT_EQ(check.code, 3) << check.out;
   EXPECT_NE(check.out.find("TRAP: from"), std::string::npos) << check.out;
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / "hb_trap_search_refused";
-  std::filesystem::remove_all(d);
+  const std::filesystem::path d = hb::testing::tempPath("trap_search", "refused");
   const auto sim = testing::run("simulate --env " + kNotch +
                                 " --controller hybrid --start outside --out " + d.string());
   EXPECT_EQ(sim.code, 2) << sim.out;
