@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
 #include "experiment/env_problem.hpp"
@@ -181,6 +182,19 @@ TEST(NoiseRegistry, TheBuiltInTypesDeclareWhatThePlannerAndTheLimitsRead) {
   sep.kind = "separatrix";
   sep.eps = 1e-3;
   EXPECT_DOUBLE_EQ(r.get("separatrix").switchBound(sep, 2.0), 4000.0);
+}
+
+TEST(NoiseRegistry, TheNoiseCommandListsEveryModelWithWhatThePlannerReads) {
+  const hb::testing::CliRun r = hb::testing::run("noise --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 6u) << r.out;
+  std::set<std::string> random;
+  for (const auto& n : j)
+    if (n.at("random").get<bool>()) random.insert(n.at("name").get<std::string>());
+  EXPECT_EQ(random, (std::set<std::string>{"uniform", "gaussian"}));
+  EXPECT_EQ(j[5].at("name"), "mode-aware");
+  EXPECT_TRUE(j[5].at("needs_jump_set").get<bool>());
 }
 
 }  // namespace

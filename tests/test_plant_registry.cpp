@@ -3,11 +3,13 @@
 // with the field named when the setting is out of range or given to a plant that does not
 // declare it, drives a whole trial with the setting in its dynamics, gets a command-line flag
 // from its declaration, and is named in result files by its own describe().
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/cli/commands.hpp"
 #include "core/errors.hpp"
@@ -148,6 +150,22 @@ TEST(PlantRegistry, TheCommandLineHasAFlagPerDeclaredSetting) {
   EXPECT_EQ(cli({"--slowdown", "0.5"}), 0);
   EXPECT_EQ(cli({"--slowdown", "1.5"}), 2);                                  // out of its range
   EXPECT_EQ(cli({"--plant", "single_integrator", "--slowdown", "0.5"}), 2);  // not its setting
+}
+
+TEST(PlantRegistry, ThePlantsCommandListsEveryPlantWithItsSettings) {
+  const hb::testing::CliRun r = hb::testing::run("plants --json", /*stderrOnly=*/false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::map<std::string, std::vector<std::string>> settings;
+  for (const auto& plant : j) {
+    auto& names = settings[plant.at("name").get<std::string>()];
+    for (const auto& s : plant.at("settings")) names.push_back(s.at("name").get<std::string>());
+  }
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(settings.at("single_integrator"), Names{});
+  EXPECT_EQ(settings.at("unicycle"),
+            (Names{"max_turn_rate", "reverse", "look_ahead", "heading_gain", "initial_heading"}));
+  EXPECT_EQ(settings.at("double_integrator"), (Names{"max_accel", "velocity_gain"}));
 }
 
 TEST(PlantRegistry, ASuiteOnTheAddedPlantNamesItInTheResultFiles) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/cli/parameter_listing.hpp"
 #include "contenders/contender_registry.hpp"
 
 namespace hb {
@@ -13,14 +14,7 @@ namespace {
 
 nlohmann::json contenderJson(const ContenderType& t) {
   nlohmann::json params = nlohmann::json::array();
-  for (const ParameterSpec& p : t.parameters())
-    params.push_back({{"name", p.name},
-                      {"type", toString(p.type)},
-                      {"default", p.defaultText()},
-                      {"range", p.rangeText()},
-                      {"unit", p.unit},
-                      {"grid", p.grid},
-                      {"doc", p.doc}});
+  for (const ParameterSpec& p : t.parameters()) params.push_back(parameterJson(p));
   nlohmann::json j = {{"name", t.name()},
                       {"family", t.family()},
                       {"summary", t.summary()},
@@ -33,10 +27,7 @@ nlohmann::json contenderJson(const ContenderType& t) {
 void printContender(const ContenderType& t) {
   std::printf("%s  [%s]\n  %s\n  source: %s\n", t.name().c_str(), t.family().c_str(),
               t.summary().c_str(), t.source().c_str());
-  for (const ParameterSpec& p : t.parameters())
-    std::printf("    %-17s %-7s default %-12s %s%s%s; %s\n", p.name.c_str(), toString(p.type),
-                p.defaultText().c_str(), p.rangeText().c_str(), p.unit.empty() ? "" : " ",
-                p.unit.c_str(), p.doc.c_str());
+  for (const ParameterSpec& p : t.parameters()) printParameter(p);
 }
 
 }  // namespace

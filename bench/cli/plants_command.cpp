@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/cli/commands.hpp"
+#include "bench/cli/parameter_listing.hpp"
 #include "plants/plant_registry.hpp"
 
 namespace hb {
@@ -15,13 +16,7 @@ namespace {
 
 nlohmann::json plantJson(const PlantType& t) {
   nlohmann::json settings = nlohmann::json::array();
-  for (const ParameterSpec& p : t.parameters())
-    settings.push_back({{"name", p.name},
-                        {"type", toString(p.type)},
-                        {"default", p.defaultText()},
-                        {"range", p.rangeText()},
-                        {"unit", p.unit},
-                        {"doc", p.doc}});
+  for (const ParameterSpec& p : t.parameters()) settings.push_back(parameterJson(p));
   nlohmann::json channels = nlohmann::json::array();
   for (const NoiseChannel& c : t.noiseChannels())
     channels.push_back({{"name", c.name}, {"unit", c.unit}, {"components", c.count}});
@@ -35,10 +30,7 @@ void printPlant(const PlantType& t) {
   for (const std::string& r : t.realisers()) realisers += (realisers.empty() ? "" : ", ") + r;
   std::printf("%s\n  %s\n  realisers: %s\n", t.name().c_str(), t.summary().c_str(),
               realisers.c_str());
-  for (const ParameterSpec& p : t.parameters())
-    std::printf("    %-17s %-7s default %-12s %s%s%s; %s\n", p.name.c_str(), toString(p.type),
-                p.defaultText().c_str(), p.rangeText().c_str(), p.unit.empty() ? "" : " ",
-                p.unit.c_str(), p.doc.c_str());
+  for (const ParameterSpec& p : t.parameters()) printParameter(p);
 }
 
 }  // namespace
