@@ -10,12 +10,16 @@
 #include "construction/hybrid_construction3d.hpp"
 #include "contenders/builtin_contenders.hpp"
 #include "controllers/hybrid_lyapunov_controller.hpp"
+#include "environments/map_limits.hpp"
 
 namespace hb {
 namespace {
 
-ParameterSpec hysteresisParameter(const char* name, double def, double lo, const char* doc) {
-  ParameterSpec p = above(realParameter(name, "", def, doc), lo);
+// The same ranges as a map's `controller:` block (environments/map_limits.hpp): a value a map
+// may not give is not accepted from a suite or the command line either.
+ParameterSpec hysteresisParameter(const char* name, double def, double lo, double hi,
+                                  const char* doc) {
+  ParameterSpec p = atMost(above(realParameter(name, "", def, doc), lo), hi);
   p.grid = true;
   p.defaultNote = std::string("the map's controller.") + name + ", else " + formatNumber(def);
   return p;
@@ -32,9 +36,12 @@ class HybridContender final : public ContenderType {
   }
   const std::vector<ParameterSpec>& parameters() const override {
     static const std::vector<ParameterSpec> p = {
-        hysteresisParameter("mu", 2.0, 1.0, "jump when mu V_q(y) >= min V_p(y) + ... (mu > 1)"),
-        hysteresisParameter("lambda", 0.7, 0.0, "hysteresis margin; mu - lambda > 1"),
-        hysteresisParameter("gamma", 0.5, 0.0, "flow-set level (Assumption 4.2)")};
+        hysteresisParameter("mu", 2.0, 1.0, map_limits::kMaxMu,
+                            "jump when mu V_q(y) >= min V_p(y) + ... (mu > 1)"),
+        hysteresisParameter("lambda", 0.7, 0.0, map_limits::kMaxMu,
+                            "hysteresis margin; mu - lambda > 1"),
+        hysteresisParameter("gamma", 0.5, 0.0, map_limits::kMaxGamma,
+                            "flow-set level (Assumption 4.2)")};
     return p;
   }
   std::optional<std::string> applies(const ContenderContext& c) const override {

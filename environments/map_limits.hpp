@@ -37,7 +37,8 @@ inline constexpr double kMaxBarrierFraction = 10;
 // uses the same value); it too must lie in the range above.
 inline constexpr double kDefaultBarrierWidth = 1.0;
 // mu in (1, kMaxMu]; lambda in (0, kMaxMu) and mu - lambda > 1 when the map gives both (the
-// hybrid controller's constraint); gamma in (0, kMaxGamma].
+// hybrid controller's constraint); gamma in (0, kMaxGamma]. The hybrid contender's mu, lambda
+// and gamma parameters take the same upper ends (contenders/hybrid_contender.cpp).
 inline constexpr double kMaxMu = 1e3;
 inline constexpr double kMaxGamma = 1e12;
 // Counts.

@@ -171,6 +171,9 @@ TEST(ContenderRegistry, BaselineRangesAreEnforcedByTheLoader) {
       {"{name: c, controller: avoidance-hybrid, activation_distance: 0.5, release_distance: 0.3}",
        "release_distance"},
       {"{name: c, controller: hybrid, kappa: 3}", "contenders[0].kappa: not a parameter"},
+      // The hybrid's hysteresis takes the ranges a map's controller: block has.
+      {"{name: c, controller: hybrid, mu: 2000}", "contenders[0].mu: must be in (1, 1000]"},
+      {"{name: c, controller: hybrid, gamma: 1e13}", "contenders[0].gamma: must be in (0, 1e+12]"},
       {"{name: c, controller: cbf-qp, alpha: [1, 2], escape_speed: [1, 2]}",
        "contenders[0].escape_speed: takes one value, not a list"},
   };
