@@ -27,9 +27,7 @@ class UnicyclePlant final : public PlantType {
       return std::vector<ParameterSpec>{
           atLeast(realParameter("max_turn_rate", "rad/s", 0.0, "|omega| bound; 0 = unbounded"), 0),
           boolParameter("reverse", true, "v in [-max_speed, max_speed]; false: v >= 0"),
-          above(realParameter("look_ahead", "m", 0.1,
-                              "look_ahead realiser: distance l of the "
-                              "steered point"),
+          above(realParameter("look_ahead", "m", 0.1, "look_ahead realiser: the steered point's l"),
                 0),
           above(realParameter("heading_gain", "1/s", 4.0, "heading realiser: k_omega"), 0),
           heading};
