@@ -74,6 +74,7 @@ class SeparatrixNoiseType final : public NoiseType {
   }
   bool needsBoundary(const NoiseSpec&) const override { return true; }
   bool holdsAtSaddle() const override { return true; }
+  bool readsManifoldSide() const override { return true; }
   // Measured on Example 5.1: sliding along M it switches every eps / 2 s (4000 in 2 s at 1e-3).
   double switchBound(const NoiseSpec& s, double horizon) const override {
     return s.eps > 0 ? 2 * horizon / s.eps : 0.0;

@@ -16,7 +16,7 @@ void addSaddles(Problem& p, const MapFields& fields) {
     if (c.kind != CriticalKind::kSaddle) continue;
     const Vec s = c.position;
     p.saddles.push_back(
-        {s, std::make_shared<HyperplaneBoundary>(s, Vec(c.unstableDirection)), {}, {}, {}});
+        {s, std::make_shared<HyperplaneBoundary>(s, Vec(c.unstableDirection)), {}, {}, {}, 0.0});
   }
   for (const CriticalPointNd& c : fields.singleBarrierCriticalNd) {
     if (c.kind != CriticalKind::kSaddle) continue;
@@ -31,15 +31,17 @@ void addSaddles(Problem& p, const MapFields& fields) {
   }
 }
 
-// What the adversaries attack (Problem::attackSaddles): a pure feedback's own saddles on a
-// planar map, a hybrid's (and on 3-D maps every feedback's) the map's, a planner's none.
-void addAttackSaddles(Problem& p, const ContenderBuild& b, const MapFields& fields, int n) {
+// What the adversaries attack (Problem::attackSaddles): a pure feedback's own saddles, a
+// hybrid's the map's, a planner's none.
+void addAttackSaddles(Problem& p, const ContenderBuild& b, const MapFields& fields) {
   if (p.plansPaths()) {
     p.attackSaddles.clear();
-  } else if (n == 2 && p.workspaceController->numModes() == 1) {
+  } else if (p.workspaceController->numModes() == 1) {
     const Controller& field = b.boundaryField ? *b.boundaryField : *p.workspaceController;
     std::vector<Vec> hints;
     for (const CriticalPoint& c : fields.singleBarrierCritical) hints.push_back(Vec(c.position));
+    for (const CriticalPointNd& c : fields.singleBarrierCriticalNd)
+      if (c.kind == CriticalKind::kSaddle) hints.push_back(c.position);
     p.attackSaddles = ownSaddles(field, *p.contenderMap, *fields.obstacles, hints);
   } else {
     p.attackSaddles = p.saddles;
@@ -71,7 +73,7 @@ Problem makeMapProblem(const EnvironmentSpec& env, const MapFields& fields,
   p.parameters = b.resolved;
   attachPlant(p, v, n);
   addSaddles(p, fields);
-  addAttackSaddles(p, b, fields, n);
+  addAttackSaddles(p, b, fields);
   // The body's clearance: the contender's field when it sees the map as it is, else the map's own
   // obstacles for the vehicle's radius (the contender's are inflated by the look-ahead).
   std::shared_ptr<const DistanceField> body = fields.obstacles;

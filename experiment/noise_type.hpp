@@ -42,6 +42,10 @@ class NoiseType {
   virtual bool needsJumpSet() const { return false; }
   // Holds a trial started next to a saddle until the horizon (the shard planner's cost model).
   virtual bool holdsAtSaddle() const { return false; }
+  // Reads, as the state moves, which side of the attacked saddle's stable manifold it lies on
+  // (the Theorem 2.6 adversary): on a plant whose realiser lags the contender it is given the
+  // realiser's side point (plants/realiser.hpp) in place of the decision point.
+  virtual bool readsManifoldSide() const { return false; }
   // An upper bound on the changes of e in `horizon` seconds (a trial's arc budget): horizon / tau
   // for a held model, 0 otherwise.
   virtual double switchBound(const NoiseSpec& spec, double horizon) const {

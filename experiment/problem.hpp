@@ -63,15 +63,18 @@ struct Problem {
     // to) an obstacle's boundary, where no vehicle can start, the first point of its stable
     // manifold that is clear of it (experiment/own_saddles.hpp).
     Vec startAt;
+    // The unstable eigenvalue (1/s) of the contender's own flow z' = w(z) at the saddle, for a
+    // plant whose realiser lags w (plants/realiser.hpp: sidePoint); 0 where it is not computed
+    // (the map's V saddles).
+    double unstableRate = 0.0;
   };
   std::vector<SaddleBoundary> saddles;
   // The decision boundaries the Theorem 2.6 adversary and binary noise attack, each at a saddle
   // of the contender's own closed loop (experiment/own_saddles.hpp): a pure feedback's own
-  // saddles on a planar map (the equilibria of its field), a hybrid's the map's V saddles above
-  // (its blades and walls pass through them; the mode-aware adversary attacks its jump sets),
-  // none for a planner (it has no decision boundary: it meets random noise only). 3-D maps:
-  // the V saddles for every feedback. `saddles` stays the map's, the points saddle start sets
-  // are named after.
+  // saddles (the equilibria of its field, on maps of either dimension), a hybrid's the map's V
+  // saddles above (its blades and walls pass through them; the mode-aware adversary attacks its
+  // jump sets), none for a planner (it has no decision boundary: it meets random noise only).
+  // `saddles` stays the map's, the points saddle start sets are named after.
   std::vector<SaddleBoundary> attackSaddles;
   // Plan-and-track contenders (kind "ompl:<Planner>"): the map as the planner sees it, in the
   // map's dimension (planners/planning_context.hpp), and the planner spec. `controller` and

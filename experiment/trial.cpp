@@ -188,9 +188,15 @@ std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSp
   for (const NoiseChannel& c : plantType(problem.vehicle).noiseChannels())
     for (const auto& [name, eps] : spec.noise.channels)
       if (name == c.name) channels.push_back({c.first, c.count, eps});
+  // The Theorem 2.6 adversary classifies the full state against the loop's own stable manifold
+  // (through the realiser's side point); the other models see the decision point.
+  const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
+  const double rate = saddle && NoiseRegistry::global().get(spec.noise.kind).readsManifoldSide()
+                          ? saddle->unstableRate
+                          : 0.0;
   return std::make_unique<PlantNoise>(std::move(workspace), problem.realiser,
                                       problem.workspaceSystem, problem.plant->stateDim(),
-                                      std::move(channels), spec.noise.tau);
+                                      std::move(channels), spec.noise.tau, rate);
 }
 
 namespace {

@@ -11,6 +11,11 @@
 // adds through the look-ahead lever) - the adversary's attack on the decision boundary through
 // the saddle of the contender's V, or on its jump set, is the planar one, made at the point the
 // contender decides from.
+//
+// Where the realiser lags the contender (the double integrator's velocity loop), the Theorem 2.6
+// adversary's boundary is the loop's own stable manifold in the full state, not the planar one:
+// given the attacked saddle's unstable rate, the workspace model sees the realiser's side point
+// (plants/realiser.hpp: sidePoint, z led by the velocity) in place of z.
 #pragma once
 
 #include <memory>
@@ -29,23 +34,27 @@ class PlantNoise final : public NoiseModel {
     double eps = 0.0;  // in the channel's unit
   };
   // `workspaceSystem` is the contender as a planar system (its jump set), for the mode-aware
-  // adversary; `stateDim` the plant's; channels with eps = 0 are ignored; tau > 0 (s).
+  // adversary; `stateDim` the plant's; channels with eps = 0 are ignored; tau > 0 (s);
+  // `unstableRate` (1/s) the attacked saddle's, for the side point (0: the model sees z).
   PlantNoise(std::unique_ptr<NoiseModel> workspace, std::shared_ptr<const Realiser> realiser,
              std::shared_ptr<const HybridSystem> workspaceSystem, int stateDim,
-             std::vector<Channel> channels, double tau);
+             std::vector<Channel> channels, double tau, double unstableRate = 0.0);
   std::string name() const override { return workspace_->name(); }
   void reset(const Vec& x0, int q0, std::uint64_t seed, const HybridSystem& system) override;
   double nextChangeTime() const override;
   void onTimeEvent(double t, const Vec& x, int q) override;
   bool hasStateEvent() const override { return workspace_->hasStateEvent(); }
-  double stateEventValue(const Vec& x) const override { return workspace_->stateEventValue(z(x)); }
+  double stateEventValue(const Vec& x) const override {
+    return workspace_->stateEventValue(seen(x));
+  }
   void onStateEvent(double t, const Vec& x, int q) override;
   void onJump(double t, const Vec& x, int q) override;
 
  private:
-  Vec z(const Vec& x) const {
+  // The point the workspace model reads: z = Z(x), or the side point for a lagging realiser.
+  Vec seen(const Vec& x) const {
     Vec out(2);
-    realiser_->decisionPoint(x, out);
+    realiser_->sidePoint(x, unstableRate_, out);
     return out;
   }
   void drawChannels();
@@ -56,6 +65,7 @@ class PlantNoise final : public NoiseModel {
   int n_;
   std::vector<Channel> channels_;
   double tau_;
+  double unstableRate_;
   Vec ec_;  // the channels' part of e (zero on the position)
   double next_ = 0.0;
   long holds_ = 0, channelSwitches_ = 0;

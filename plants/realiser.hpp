@@ -24,6 +24,16 @@ class Realiser {
   virtual void decisionPoint(const Vec& y, Vec& z) const = 0;
   // u: the plant input that realises the reference velocity w (m/s) at the measured state y.
   virtual void realise(const Vec& y, const Vec& w, Vec& u) const = 0;
+  // The workspace point whose side of the contender's planar stable manifold through a saddle is
+  // the side of the realised loop's own stable manifold there, in the plant's full state x: the
+  // Theorem 2.6 adversary classifies it. `unstableRate` (1/s) is the unstable eigenvalue of the
+  // contender's flow z' = w(z) at the saddle. A realiser under which z follows w without lag
+  // (z' = w(z) while the bounds allow: the identity, the look-ahead point) returns z = Z(x); one
+  // whose z lags w (the double integrator's velocity loop) leads z by its velocity, exactly to
+  // first order at the saddle at rest.
+  virtual void sidePoint(const Vec& x, double /*unstableRate*/, Vec& z) const {
+    decisionPoint(x, z);
+  }
   // Obstacles grow by this much (m) for the contender: 0, or the look-ahead distance l.
   virtual double inflation() const { return 0.0; }
   virtual double decisionLipschitz() const { return 1.0; }

@@ -7,6 +7,10 @@ the project's contract) and writes DIR/figures/*.png and DIR/report.md:
   success_<env>.png     success rate against eps, one panel per noise model,
                         one colour per contender, one line style per start
                         set, the 95 % Wilson band (summary.csv) shaded
+  held_<env>.png        the failed fraction against eps over each
+                        contender's nominal starts (those whose zero-noise
+                        trials all reached; trials.csv), as the success
+                        figure, with 95 % Wilson bands
   tolerance.png         the measured noise tolerance eps* (tolerance.csv,
                         scored over each contender's nominal starts): one
                         panel per env and start set, bars grouped by noise
@@ -380,6 +384,30 @@ def thresholds(tolerance, env, noise):
                    if t["env"] == env and t["noise"] == noise})
 
 
+def noise_panels(noises):
+    """One panel per noise model, at most three a row; the unused ones hidden."""
+    ncols = min(len(noises), 3)
+    nrows = math.ceil(len(noises) / ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(4.6 * ncols, 3.5 * nrows + 0.5),
+                             squeeze=False)
+    for ax in axes.flat[len(noises):]:
+        ax.set_visible(False)
+    return fig, axes, ncols
+
+
+def finish_noise_panels(fig, axes, ncols, count, ylabel, title, handles, name, out_dir, dpi):
+    """Labels the first column, titles the figure, puts the legend below it, saves it."""
+    for k, ax in enumerate(axes.flat[:count]):
+        if k % ncols == 0:
+            ax.set_ylabel(ylabel)
+    fig.suptitle(title, fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0),
+               ncol=min(len(handles), 4), fontsize=8, frameon=False)
+    plot_common.save(fig, out_dir, name, dpi, PNG_METADATA)
+    return name
+
+
 def plot_success(env, d, out_dir, dpi):
     rows = [r for r in d["summary"] if r["env"] == env]
     noises = [n for n in d["noises"] if any(r["noise"] == n for r in rows)]
@@ -387,10 +415,7 @@ def plot_success(env, d, out_dir, dpi):
         note(f"success_{env}.png skipped: no summary.csv rows for env {env}")
         return None
     styles = start_set_styles(d["start_sets"])
-    ncols = min(len(noises), 3)
-    nrows = math.ceil(len(noises) / ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.6 * ncols, 3.5 * nrows + 0.5),
-                             squeeze=False)
+    fig, axes, ncols = noise_panels(noises)
     for ax, noise in zip(axes.flat, noises):
         groups = series(r for r in rows if r["noise"] == noise)
         if len({r["eps"] for rs in groups.values() for r in rs}) == 1:
@@ -402,11 +427,6 @@ def plot_success(env, d, out_dir, dpi):
         ax.set_ylim(-0.04, 1.06)
         ax.set_title(f"noise: {noise}", fontsize=10)
         ax.grid(True, alpha=0.3)
-    for k, ax in enumerate(axes.flat[:len(noises)]):
-        if k % ncols == 0:
-            ax.set_ylabel("success rate")
-    for ax in axes.flat[len(noises):]:
-        ax.set_visible(False)
     handles = [Line2D([], [], color=d["colours"][c], lw=2.4, label=c)
                for c in d["contenders"] if any(r["contender"] == c for r in rows)]
     handles += [Line2D([], [], color="k", ls=styles[s], lw=1.5, label=f"start set {s}")
@@ -414,13 +434,89 @@ def plot_success(env, d, out_dir, dpi):
     handles += [Patch(fc="0.5", alpha=0.25, label="95 % Wilson interval"),
                 Line2D([], [], color="0.35", ls=":", lw=0.8,
                        label="tolerance threshold")]
-    fig.suptitle(f"{env}: success rate against the noise bound", fontsize=12)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
-    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0),
-               ncol=min(len(handles), 4), fontsize=8, frameon=False)
-    name = f"success_{safe_name(env)}.png"
-    plot_common.save(fig, out_dir, name, dpi, PNG_METADATA)
-    return name
+    return finish_noise_panels(fig, axes, ncols, len(noises), "success rate",
+                               f"{env}: success rate against the noise bound", handles,
+                               f"success_{safe_name(env)}.png", out_dir, dpi)
+
+
+# --------------------------------------------------------------------------
+# Figure 1b: held fraction over the nominal starts
+# --------------------------------------------------------------------------
+
+def wilson(failures, n, z=1.959963984540054):
+    """The 95 % Wilson score interval of a binomial fraction (0, 1 for n = 0)."""
+    if n == 0:
+        return 0.0, 1.0
+    p = failures / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def nominal_starts(trials):
+    """(env, contender, start_set) -> the starts whose every zero-noise trial
+    reached the target: what eps* is scored over."""
+    reached = {}
+    for t in trials:
+        if t["noise"] != "zero":
+            continue
+        cell = reached.setdefault((t["env"], t["contender"], t["start_set"]), {})
+        cell[t["start"]] = cell.get(t["start"], True) and t["success"] == 1
+    return {k: {s for s, ok in v.items() if ok} for k, v in reached.items()}
+
+
+def held_series(trials, nominal):
+    """(contender, start_set, noise) -> [(eps, failures, trials)] over the
+    nominal starts, eps > 0, sorted by eps."""
+    counts = {}
+    for t in trials:
+        starts = nominal.get((t["env"], t["contender"], t["start_set"]), set())
+        if t["noise"] == "zero" or t["eps"] <= 0 or t["start"] not in starts:
+            continue
+        c = counts.setdefault((t["contender"], t["start_set"], t["noise"]), {})
+        f, n = c.get(t["eps"], (0, 0))
+        c[t["eps"]] = (f + (t["success"] == 0), n + 1)
+    return {k: sorted((e, f, n) for e, (f, n) in v.items()) for k, v in counts.items()}
+
+
+def plot_held(env, d, out_dir, dpi):
+    trials = [t for t in d["trials"] if t["env"] == env]
+    series_by = held_series(trials, nominal_starts(trials))
+    noises = [n for n in d["noises"] if any(k[2] == n for k in series_by)]
+    if not noises:
+        note(f"held_{env}.png skipped: no noisy trials from nominal starts on {env}")
+        return None
+    styles = start_set_styles(d["start_sets"])
+    fig, axes, ncols = noise_panels(noises)
+    for ax, noise in zip(axes.flat, noises):
+        keys = [(c, s) for c in d["contenders"] for s in d["start_sets"]
+                if (c, s, noise) in series_by]
+        for i, (c, s) in enumerate(keys):
+            pts = series_by[(c, s, noise)]
+            eps = [e for e, _, _ in pts]
+            band = [wilson(f, n) for _, f, n in pts]
+            colour = d["colours"][c]
+            ax.fill_between(eps, [b[0] for b in band], [b[1] for b in band], color=colour,
+                            alpha=0.12, lw=0)
+            ax.plot(eps, [f / n for _, f, n in pts], styles[s], color=colour,
+                    lw=max(2.6 - 0.35 * i, 1.0), marker="o", ms=3)
+        if use_log_eps([e for k in keys for e, _, _ in series_by[(k[0], k[1], noise)]]):
+            ax.set_xscale("log")
+        ax.set_xlabel("noise bound $\\varepsilon$")
+        ax.set_ylim(-0.04, 1.06)
+        ax.set_title(f"noise: {noise}", fontsize=10)
+        ax.grid(True, alpha=0.3)
+    shown_c = {k[0] for k in series_by}
+    shown_s = {k[1] for k in series_by}
+    handles = [Line2D([], [], color=d["colours"][c], lw=2.4, label=c)
+               for c in d["contenders"] if c in shown_c]
+    handles += [Line2D([], [], color="k", ls=styles[s], lw=1.5, label=f"start set {s}")
+                for s in d["start_sets"] if s in shown_s]
+    handles += [Patch(fc="0.5", alpha=0.25, label="95 % Wilson interval")]
+    return finish_noise_panels(
+        fig, axes, ncols, len(noises), "failed fraction (nominal starts)",
+        f"{env}: failed fraction over the starts each contender reaches without noise", handles,
+        f"held_{safe_name(env)}.png", out_dir, dpi)
 
 
 # --------------------------------------------------------------------------
@@ -898,6 +994,11 @@ CAPTIONS = {
                 "Success rate on {env} against the noise bound ε, one panel per noise "
                 "model, one colour per contender and one line style per start set, with "
                 "the 95 % Wilson interval shaded."),
+    "held": ("{env}: failed fraction over the nominal starts against eps",
+             "The fraction of trials on {env} that fail from the starts each contender reaches "
+             "without noise (the starts its ε\\* is scored over), against the noise bound ε, "
+             "one panel per noise model, one colour per contender and one line style per start "
+             "set, with the 95 % Wilson interval shaded."),
     "trajectories": ("{env}: trajectories",
                      "The selected arcs on {env} of every contender from the same starts, "
                      "one panel per noise model and ε, endpoints marked by the trial's "
@@ -929,7 +1030,8 @@ def run(args):
     out_dir = figures_dir(args.result_dir)
     figures = []
     for env in d["env_names"]:
-        for kind, plot in (("success", plot_success), ("trajectories", plot_trajectories),
+        for kind, plot in (("success", plot_success), ("held", plot_held),
+                           ("trajectories", plot_trajectories),
                            ("successmap", plot_success_map), ("section", plot_section)):
             name = plot(env, d, out_dir, args.dpi)
             if name:

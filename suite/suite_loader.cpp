@@ -30,9 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {
-    "name",       "seed",      "description", "environments", "contenders",  "start_sets",
-    "noise",      "eps",       "trials",      "horizon",      "goal_radius", "max_jumps",
-    "chattering", "tolerance", "arcs",        "vehicle",      "inapplicable"};
+    "name",       "seed",      "description", "environments", "contenders",   "start_sets",
+    "noise",      "eps",       "trials",      "horizon",      "goal_radius",  "max_jumps",
+    "chattering", "tolerance", "arcs",        "vehicle",      "inapplicable", "step"};
 const std::vector<std::string> kEnvKeys = {"name", "example", "file", "vehicle"};
 const std::vector<std::string> kStartKeys = {"name",  "kind",    "names", "points", "radius",
                                              "count", "saddles", "size",  "margin", "environments"};
@@ -421,6 +421,9 @@ void SuiteReader::limits(const MapView& view, SuiteSpec& s) const {
   SimulationOptions& o = s.simulation;
   o.recordArc = false;
   if (const Field* h = view.find("horizon")) o.horizon = positive(*h);
+  // The RK4 step: a suite run at half of it (and half of each tau) tells whether its eps* is
+  // the contender's or the integrator's.
+  if (const Field* h = view.find("step")) o.integrator.step = positive(*h);
   if (const Field* m = view.find("max_jumps")) o.maxJumps = countAtMost(*m, limits::kMaxJumps);
   if (const Field* c = view.find("chattering")) {
     const MapView cv = map(*c);
@@ -549,7 +552,10 @@ void SuiteReader::crossChecks(const MapView& view, const SuiteSpec& s) const {
 void SuiteReader::workChecks(const MapView& view, const SuiteSpec& s) const {
   const SimulationOptions& o = s.simulation;
   const Field* horizon = view.find("horizon");
-  const Field at = horizon ? *horizon : Field{view.self.node, "horizon", view.self.line};
+  const Field* step = view.find("step");
+  const Field at = horizon ? *horizon
+                   : step  ? *step
+                           : Field{view.self.node, "horizon", view.self.line};
   auto over = [](double v, double limit) {
     return limits::text(v) + ", more than the limit " + limits::text(limit);
   };

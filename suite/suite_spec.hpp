@@ -56,6 +56,7 @@
 //                               # b always the top)
 //   trials: 4                   # repeats per start for random noise and planners (default 1)
 //   horizon: 20                 # default 20
+//   step: 0.01                  # the RK4 integration step (s), default 0.01
 //   goal_radius: 0.1            # required, > the largest eps
 //   max_jumps: 100000
 //   chattering: {jumps: 50, window: 0.001}
@@ -76,7 +77,7 @@
 //   a contender's mu x lambda x gamma <= 1000 combinations, and at most 10000 contenders in all;
 //   plan_time <= 3600 s, plan_iterations <= 1e6, resolution >= 1e-6,
 //   path_spacing 0 or >= the map's extent / 1e6;
-//   per trial: horizon / 0.01 s (the RK4 step) <= 1e7 integration steps (horizon <= 1e5 s),
+//   per trial: horizon / step <= 1e7 integration steps (horizon <= 1e5 s at the default step),
 //   horizon / tau <= 1e7 noise switches, horizon / replan_period <= 1e5 plans, and a kept arc
 //   at most 1e6 samples (horizon / 0.01 / every + 2 jumps + 2 noise switches);
 //   the whole suite at most 1e6 planned trials: every group counts starts x repeats x (number

@@ -180,6 +180,27 @@ TEST(CliEnv, SaddlesOfAContenderTakeAVehicleSpeed) {
   EXPECT_EQ(saddles, 1);
 }
 
+// On a 3-D map a contender's equilibria are those of its field in R^3: the potential field's
+// saddle behind the ball with one stable and two unstable eigenvalues; --modes stays planar.
+TEST(CliEnv, SaddlesOfAContenderOnA3dMap) {
+  const CliRun r =
+      run("saddles --env " + mapFile("ball_ex52_3d") + " --contender potential-field --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  int saddles = 0;
+  for (const auto& e : nlohmann::json::parse(r.out)) {
+    ASSERT_EQ(e["position"].size(), 3u);
+    if (e["kind"] != "saddle") continue;
+    ++saddles;
+    int unstable = 0;
+    for (const auto& l : e["eigenvalues_real"]) unstable += l.get<double>() > 0;
+    EXPECT_EQ(unstable, 2);
+  }
+  EXPECT_EQ(saddles, 1);
+  const CliRun m = run("saddles --env " + mapFile("ball_ex52_3d") + " --modes", true);
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.out.find("--modes: 2-D maps only"), std::string::npos) << m.out;
+}
+
 TEST(CliEnv, BadEnvironmentFilesGetFileLineFieldAndExitTwo) {
   const fs::path dir = tempPath("cli", "bad_env");
   fs::create_directories(dir);

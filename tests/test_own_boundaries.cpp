@@ -2,9 +2,9 @@
 // Theorem 2.6 in the suite's terms. From its own saddle, the separatrix adversary at eps = 1e-3
 // makes the contender fail for the whole 10 s horizon - held at the saddle, or for a CBF-QP filter,
 // whose saddle lies on the obstacle, pushed into it - while a start just across its stable
-// manifold reaches the target without noise. The side classifier (the traced stable manifold)
-// agrees with forward shooting of the nominal closed loop, and the single barrier's own saddle
-// is the critical point of its V.
+// manifold reaches the target without noise. The side classifier (the traced stable manifold;
+// on the double integrator, at the realiser's side point) agrees with forward shooting of the
+// nominal closed loop, and the single barrier's own saddle is the critical point of its V.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -34,16 +34,11 @@ std::string describe(const Case& c) {
 }
 
 Problem problemOf(const Case& c) {
-  const EnvironmentSpec env = hb::testing::shippedMap(c.map);
   VehicleSpec v = VehicleSpec::singleIntegrator(2.0);
   v.plant = c.plant;
   if (v.plant == "unicycle") v.settings.set("max_turn_rate", 4);
   if (v.plant == "double_integrator") v.settings.set("max_accel", 4);
-  const MapFields fields = buildMapFields(contenderMap(env, v));
-  ControllerSpec cs;
-  cs.kind = c.contender;
-  for (const auto& [name, value] : c.params) cs.params.set(name, value);
-  return makeMapProblem(env, fields, cs, v);
+  return hb::testing::shippedMapProblem(c.map, c.contender, c.params, v);
 }
 
 // The attacked trials' horizon: held that long is held (a start that is not held reaches the
@@ -52,19 +47,12 @@ constexpr double kHorizon = 10.0;
 
 TrialResult attack(const Problem& p, const Vec& z0, const char* noise, double eps,
                    double horizon = kHorizon) {
-  TrialSpec t;
-  t.start = p.startState(z0);
-  t.noise.kind = noise;
-  t.noise.eps = eps;
-  t.goalRadius = 0.25;
-  t.simulation.horizon = horizon;
-  t.simulation.recordArc = false;
-  validate(p, t);
-  return runTrial(p, t);
+  return hb::testing::trialFrom(p, z0, noise, eps, horizon);
 }
 
 // The pure feedbacks on the maps where each has a saddle, on the single integrator and the
-// unicycle with its look-ahead realiser (the decision point is the position l ahead).
+// unicycle with its look-ahead realiser (the decision point is the position l ahead) and the
+// double integrator with its velocity loop.
 const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
       {"paper_ex52", "single-barrier", {}},
@@ -76,6 +64,11 @@ const std::vector<Case>& cases() {
       {"sphere_world", "potential-field", {}},
       {"paper_ex52", "single-barrier", {}, "unicycle"},
       {"paper_ex52", "potential-field", {}, "unicycle"},
+      // The double integrator: the boundary is the (p, v) loop's own stable manifold.
+      {"paper_ex52", "single-barrier", {}, "double_integrator"},
+      {"paper_ex52", "cbf-qp", {{"alpha", 1}, {"k", 1}}, "double_integrator"},
+      {"paper_ex52", "potential-field", {}, "double_integrator"},
+      {"sphere_world", "single-barrier", {}, "double_integrator"},
   };
   return all;
 }
@@ -158,6 +151,41 @@ TEST(OwnBoundaries, TheSideClassifierAgreesWithForwardShooting) {
       }
     }
     EXPECT_GE(checked, 8);
+  }
+}
+
+// On the double integrator the boundary is the (p, v) loop's own stable manifold, a hypersurface
+// of R^4: a velocity across the planar manifold carries the state to its side. From points 2 mm
+// off the planar manifold near the saddle, moving at 5 cm/s towards it or away from it, the
+// realiser's side point (p led by its velocity) names the side forward shooting finds; the
+// position alone, the planar classifier, names the wrong one whenever the velocity crosses.
+TEST(OwnBoundaries, OnTheDoubleIntegratorTheSideOfAStateIsThatOfItsSidePoint) {
+  for (const Case& c : {cases()[9], cases()[11], cases()[12]}) {
+    SCOPED_TRACE(describe(c));
+    const Problem p = problemOf(c);
+    ASSERT_FALSE(p.attackSaddles.empty());
+    const auto& s = p.attackSaddles.front();
+    ASSERT_GT(s.unstableRate, 0);
+    const auto* curve = dynamic_cast<const PolylineBoundary*>(s.boundary.get());
+    ASSERT_NE(curve, nullptr);
+    int checked = 0, planarWrong = 0;
+    for (const Vec& m : curve->points()) {
+      if ((m - s.saddle).norm() > 0.03) continue;
+      const Vec n = s.boundary->normal(m);
+      for (double offset : {-0.002, 0.002})
+        for (double speed : {-0.05, 0.05}) {
+          Vec x(4);
+          x << m + offset * n, speed * n;
+          Vec side;
+          p.realiser->sidePoint(x, s.unstableRate, side);
+          const int expected = s.boundary->signedValue(side) > 0 ? 1 : -1;
+          ASSERT_EQ(departureSide(p, s, x), expected) << x.transpose();
+          if ((offset > 0 ? 1 : -1) != expected) ++planarWrong;
+          ++checked;
+        }
+    }
+    EXPECT_GE(checked, 16);
+    EXPECT_EQ(planarWrong, checked / 2);
   }
 }
 

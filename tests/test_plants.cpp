@@ -1,8 +1,9 @@
 // The plants and their realisers (core/unicycle.hpp, core/double_integrator.hpp, plants/): the
 // dynamics against closed forms (a unicycle's circle, a double integrator's parabola), the
 // input clipping, the look-ahead point's velocity map and its inverse, the heading realiser's
-// turn, RealisedController's forwarding of C_c, D_c, Q_c to the decision point, and PlantNoise
-// (its position part aimed at z, its heading channel bounded and seeded).
+// turn, the velocity-tracking realiser's side point, RealisedController's forwarding of C_c, D_c,
+// Q_c to the decision point, and PlantNoise (its position part aimed at z, its heading channel
+// bounded and seeded).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "plants/plant_noise.hpp"
 #include "plants/plant_registry.hpp"
 #include "plants/realised_controller.hpp"
+#include "plants/velocity_tracking_realiser.hpp"
 
 namespace hb {
 namespace {
@@ -321,6 +323,41 @@ TEST(HeadingRealiser, ClosedLoopAlignsWithAConstantReference) {
   // Aligned, it drives along w at |w| = 1 m/s.
   const Vec& last = res.arc.samples().back().x;
   EXPECT_GT(last[0] * std::cos(phi) + last[1] * std::sin(phi), 1.0);
+}
+
+// A linear saddle field w(p) = J (p - c), J = [[mu, 1], [0, -nu]]: unstable rate mu, left
+// eigenvector omega = (1, 1 / (mu + nu)).
+TEST(VelocityTrackingRealiser, ItsSidePointsCoordinateObeysThePlanarAdversarysEquation) {
+  const double mu = 3.0, nu = 2.0, k = 5.0;
+  const Vec c = vec({0.6, -0.1});
+  const Vec omega = vec({1.0, 1.0 / (mu + nu)});
+  const VelocityTrackingRealiser r(k, INFINITY);
+  const double lambda = 0.5 * (-k + std::sqrt(k * k + 4 * k * mu));
+  EXPECT_NEAR(r.leadTime(mu), 1.0 / (lambda + k), 1e-15);
+  EXPECT_EQ(r.leadTime(0.0), 0.0);
+  const DoubleIntegrator plant(0.0, 0.0);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> d(-0.05, 0.05);
+  for (int i = 0; i < 50; ++i) {
+    const Vec x = vec({c[0] + d(rng), c[1] + d(rng), d(rng), d(rng)});
+    const Vec e = vec({d(rng), d(rng)}) * 0.1;
+    // The loop under position noise e: the contender sees p + e, the realiser y = x + e.
+    Vec y = x;
+    y.head(2) += e;
+    const Vec w = vec({mu * (y[0] - c[0]) + (y[1] - c[1]), -nu * (y[1] - c[1])});
+    Vec u, xd, z;
+    r.realise(y, w, u);
+    plant.dynamics(x, u, xd);
+    r.sidePoint(x, mu, z);
+    const double s = omega.dot(z - c);
+    // ds/dt = omega . (p' + lead v'), exact for the linear loop: s' = lambda (s + omega . e).
+    const double sd = omega.dot(xd.head(2) + r.leadTime(mu) * xd.tail(2));
+    EXPECT_NEAR(sd, lambda * (s + omega.dot(e)), 1e-12) << "state " << x.transpose();
+  }
+  // Without an unstable rate the side point is the position.
+  Vec z;
+  r.sidePoint(vec({1, 2, 3, 4}), 0.0, z);
+  EXPECT_EQ(z, vec({1, 2}));
 }
 
 TEST(RealisedController, ForwardsSetsModesAndClearanceAtTheDecisionPoint) {

@@ -87,7 +87,7 @@ EOF
 done
 
 /usr/bin/python3 "$PLOT" "$D" --dpi 40 >/dev/null 2>"$OUT/notes"
-for f in success_tiny trajectories_tiny successmap_tiny tolerance; do
+for f in success_tiny held_tiny trajectories_tiny successmap_tiny tolerance; do
   test -s "$D/figures/$f.png" || { echo "missing $f.png"; exit 1; }
 done
 test -s "$D/report.md" || { echo "missing report.md"; exit 1; }

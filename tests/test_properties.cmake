@@ -26,6 +26,7 @@ set(hb_sweeps
   "^CbfQpMaps\\.NeverCollidesOnClutterAndForest$"
   "^ReisEquilibrium\\.EveryNoiseModelOnTheStartGrid$"
   "^OwnBoundaries\\.TheCoarseSearchFindsTheFineSearchsSaddles$"
+  "^OwnBoundaries3d\\.TheSeededSearchFindsTheFineSearchsSaddles$"
   # whole suites through the executable; the smoke and result-directory suites run the same
   # nominal scoring under the sanitizers
   "^ToleranceRun\\..*$"

@@ -110,6 +110,9 @@ TEST(SuiteLoaderLimits, WorkPerTrialIsBoundedAsAProduct) {
   const std::vector<LoaderCase> cases = {
       {std::string(kBase) + "horizon: 2147483647\n", 13, "horizon", "integration steps"},
       {std::string(kBase) + "horizon: 1e6\n", 13, "horizon", "more than the limit 1e+07"},
+      // The step bound counts the suite's own RK4 step: 20 s at 1e-6 s is 2e7 steps.
+      {std::string(kBase) + "step: 1e-6\n", 13, "step", "integration steps"},
+      {std::string(kBase) + "step: 0\n", 13, "step", "must be > 0"},
       {with("  - {kind: zero}", "  - {kind: uniform, tau: 1e-9}"), 10, "noise[0].tau",
        "noise switches"},
       {with("  - {kind: zero}", "  - {kind: mode-aware, tau: 5e-324}"), 10, "noise[0].tau",
@@ -125,6 +128,8 @@ TEST(SuiteLoaderLimits, WorkPerTrialIsBoundedAsAProduct) {
        "jumps and restarts"},
   };
   for (const LoaderCase& c : cases) expectRefused(c);
+  EXPECT_EQ(parseSuite(std::string(kBase) + "step: 0.005\n", "ok.yaml").simulation.integrator.step,
+            0.005);
   // The same arc thinned to every 10th step fits.
   EXPECT_NO_THROW(parseSuite(std::string(kBase) + "horizon: 10000\nchattering: {window: 1}\n"
                                                   "arcs: {start_sets: [pts], every: 10}\n",

@@ -1,6 +1,7 @@
 // The helpers the test files share, each written once: temporary paths, reading and writing
 // files, running the `hybridbench` executable (HB_BINARY) with its output captured, the source
-// tree's files (HB_SOURCE_DIR: shipped maps, suites), a suite text's refusal, and small vectors.
+// tree's files (HB_SOURCE_DIR: shipped maps, suites), a contender's problem on a shipped map and
+// one trial of it, a suite text's refusal, and small vectors.
 // Every test target defines HB_SOURCE_DIR and HB_BINARY (tests/CMakeLists.txt).
 #pragma once
 
@@ -21,6 +22,12 @@
 #include "environments/environment_loader.hpp"
 #include "environments/yaml_fields.hpp"
 #include "suite/suite_spec.hpp"
+
+namespace hb {
+struct Problem;
+struct TrialResult;
+struct VehicleSpec;
+}  // namespace hb
 
 namespace hb::testing {
 
@@ -117,6 +124,18 @@ inline std::string sourcePath(const std::string& relative) {
 inline EnvironmentSpec shippedMap(const std::string& name) {
   return loadEnvironment(sourcePath("environments/maps/" + name + ".yaml"));
 }
+
+// A contender with `params` on the shipped map `map` driving `vehicle` (the fields built on the
+// map as the contender sees it, inflated by the realiser). Defined in test_support.cpp, so that
+// the files that do not need it do not compile the experiment layer's headers.
+Problem shippedMapProblem(const std::string& map, const std::string& contender,
+                          const std::vector<std::pair<const char*, double>>& params,
+                          const VehicleSpec& vehicle);
+
+// One trial of `p` from the plant state at rest at decision point z0, under the noise model
+// `noise` of bound eps, goal ball 0.25 m, no arc kept.
+TrialResult trialFrom(const Problem& p, const Vec& z0, const std::string& noise, double eps,
+                      double horizon);
 
 // The one-line refusal of a suite text read as the file `file` ("" when it is accepted).
 inline std::string suiteRefusal(const std::string& text, const std::string& file) {

@@ -19,6 +19,27 @@
 #include "experiment/env_report.hpp"
 
 namespace hb {
+namespace {
+
+// One equilibrium of contenderEquilibria as a line: mode, kind, position, eigenvalues.
+void printEquilibrium(const nlohmann::json& p) {
+  std::string at, lambda;
+  char buf[64];
+  for (const auto& x : p["position"]) {
+    std::snprintf(buf, sizeof buf, "%s%.6f", at.empty() ? "" : ", ", x.get<double>());
+    at += buf;
+  }
+  for (std::size_t i = 0; i < p["eigenvalues_real"].size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.4g%+.4gi", i ? ", " : "",
+                  p["eigenvalues_real"][i].get<double>(), p["eigenvalues_imag"][i].get<double>());
+    lambda += buf;
+  }
+  std::printf("  mode %d  %-14s (%s)  eigenvalues %s%s\n", p["mode"].get<int>(),
+              p["kind"].get<std::string>().c_str(), at.c_str(), lambda.c_str(),
+              p["in_jump_set"].get<bool>() ? "  (in the jump set: not a trap)" : "");
+}
+
+}  // namespace
 
 Command addSaddles(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -39,10 +60,8 @@ Command addSaddles(CLI::App& app) {
   cmd->footer(contendersHelp());
   return [cmd, o, json, modes, contender] {
     const EnvironmentSpec spec = loadEnvOrThrow(o->env);
-    if (spec.dimension() == 3) {
-      if (!contender->empty() || *modes)
-        throw UsageError(std::string(contender->empty() ? "--modes" : "--contender") +
-                         ": 2-D maps only (this map is 3-D)");
+    if (spec.dimension() == 3 && contender->empty()) {
+      if (*modes) throw UsageError("--modes: 2-D maps only (this map is 3-D)");
       const MapFields fields = buildMapFields(spec);
       inputsValidated();
       return saddles3d(fields, *json);
@@ -57,13 +76,7 @@ Command addSaddles(CLI::App& app) {
         return 0;
       }
       std::printf("equilibria of %s (%zu):\n", contender->c_str(), e.size());
-      for (const auto& p : e)
-        std::printf("  mode %d  %-14s (%.6f, %.6f)  eigenvalues %.4g%+.4gi, %.4g%+.4gi%s\n",
-                    p["mode"].get<int>(), p["kind"].get<std::string>().c_str(),
-                    p["position"][0].get<double>(), p["position"][1].get<double>(),
-                    p["eigenvalues_real"][0].get<double>(), p["eigenvalues_imag"][0].get<double>(),
-                    p["eigenvalues_real"][1].get<double>(), p["eigenvalues_imag"][1].get<double>(),
-                    p["in_jump_set"].get<bool>() ? "  (in the jump set: not a trap)" : "");
+      for (const auto& p : e) printEquilibrium(p);
       return 0;
     }
     const MapFields fields = buildMapFields(spec);

@@ -1,12 +1,13 @@
 # The 3-D suite: the shipped 3-D maps (the paper's Example 5.2 lifted to a ball, a sphere
 # forest, a room with box furniture, a mesh obstacle beside a capsule), every contender with a
-# 3-D construction, saddle starts (the single-barrier V's saddle in R^3 with offsets along its
-# stable curve and across its unstable plane) and a 3-D start grid, every noise model. Every
+# 3-D construction, saddle starts (the single-barrier V's saddles in R^3, then each pure
+# feedback's own, with offsets along the stable curve and across the unstable plane) and a 3-D
+# start grid, every noise model. Every
 # cell drives the single integrator x' = sat(u) in R^3 at 2 m/s and is judged by the same goal
 # ball, collision set and workspace box. The separatrix entry is the Theorem 2.6 adversary in
-# R^3 (core/stable_manifold_adversary.hpp): it pushes the measurement across the saddle's
-# stable curve, within the unstable plane. The main job runs it after the plants suite
-# (results/3d/).
+# R^3 (core/stable_manifold_adversary.hpp): it pushes the measurement across the stable curve
+# of the contender's own saddle (a hybrid's: the V saddle), within the plane across it. The
+# main job runs it after the plants suite (results/3d/).
 name: 3d
 seed: 20261219
 inapplicable: skip
@@ -30,8 +31,8 @@ contenders:
   - {name: rrtconnect, controller: "ompl:RRTConnect", plan_time: 2, plan_iterations: 20000,
      lookahead: 0.1}
 start_sets:
-  # The map's single-barrier V saddles (on 3-D maps every feedback is attacked there), 0.5 mm
-  # offsets: below the first eps swept.
+  # The map's single-barrier V saddles, then each pure feedback's own (named ...@<contender>),
+  # 0.5 mm offsets: below the first eps swept.
   - {name: saddle, kind: saddle, radius: 0.0005, count: 1, saddles: 2}
   - {name: grid, kind: grid, size: [3, 3, 2], margin: 0.2}
 noise:
