@@ -54,8 +54,7 @@ std::vector<Vec> multistartSeedsNd(const Vec& lo, const Vec& hi, int gridPerAxis
 
 // Throws std::invalid_argument naming `who` for a box that is not finite with lo <= hi, of
 // dimension 0 or above kMaxStateDim, or more than 10^7 seeds (gridPerAxis^n, or randomSeeds).
-void checkSearchNd(const char* who, const Vec& lo, const Vec& hi, int gridPerAxis,
-                   int randomSeeds);
+void checkSearchNd(const char* who, const Vec& lo, const Vec& hi, int gridPerAxis, int randomSeeds);
 
 // Lexicographic order of positions: the searches' output order within a kind.
 bool lexLessNd(const Vec& a, const Vec& b);
