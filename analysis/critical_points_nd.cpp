@@ -43,10 +43,6 @@ void validate(const CriticalPointOptionsNd& o) {
     throw std::invalid_argument("findCriticalPointsNd: steps and tolerances must be positive");
 }
 
-bool inBox(const CriticalPointOptionsNd& o, const Vec& x) {
-  return (x.array() >= o.lo.array()).all() && (x.array() <= o.hi.array()).all();
-}
-
 }  // namespace
 
 bool centralHessian(const LyapunovFunction& v, const Vec& x, double h, MatrixXd& out) {
@@ -99,22 +95,10 @@ std::vector<CriticalPointNd> findCriticalPointsNd(const LyapunovFunction& v,
   const Vec cell = (o.hi - o.lo) / std::max(o.gridPerAxis, 1);
   NewtonNdLimits limits{o.lo, o.hi, o.maxIterations, o.gradientTolerance, 0.0};
   limits.radius = o.localRadius > 0 ? o.localRadius : 2.0 * std::max(cell.norm(), 1e-12);
-  std::vector<NewtonNdRun> merged;
-  for (const Vec& s :
-       multistartSeedsNd(o.lo, o.hi, o.gridPerAxis, o.seed, o.randomSeeds, o.extraSeeds)) {
-    if (!inBox(o, s) || !field.admissible(s)) continue;
-    const auto r = newtonRunNd(field, limits, s);
-    if (!r) continue;
-    bool known = false;
-    for (NewtonNdRun& m : merged) {
-      if ((m.x - r->x).norm() <= o.mergeDistance) {
-        if (r->f.norm() < m.f.norm()) m = *r;  // ties keep the earlier seed's
-        known = true;
-        break;
-      }
-    }
-    if (!known) merged.push_back(*r);
-  }
+  const std::vector<NewtonNdRun> merged = multistartNd(
+      field, limits,
+      multistartSeedsNd(o.lo, o.hi, o.gridPerAxis, o.seed, o.randomSeeds, o.extraSeeds),
+      o.mergeDistance);
   std::vector<CriticalPointNd> out;
   out.reserve(merged.size());
   for (const NewtonNdRun& r : merged)

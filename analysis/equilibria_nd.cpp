@@ -157,22 +157,10 @@ std::vector<EquilibriumNd> findEquilibriaNd(const FieldNd& u, const DomainNd& in
   const Vec cell = (o.hi - o.lo) / std::max(o.gridPerAxis, 1);
   NewtonNdLimits limits{o.lo, o.hi, o.maxIterations, o.residualTolerance, 0.0};
   limits.radius = o.localRadius > 0 ? o.localRadius : 2.0 * std::max(cell.norm(), 1e-12);
-  std::vector<NewtonNdRun> merged;
-  for (const Vec& s :
-       multistartSeedsNd(o.lo, o.hi, o.gridPerAxis, o.seed, o.randomSeeds, o.extraSeeds)) {
-    if ((s.array() < o.lo.array()).any() || (s.array() > o.hi.array()).any()) continue;
-    if (!field.admissible(s)) continue;
-    const auto r = newtonRunNd(field, limits, s);
-    if (!r) continue;
-    bool known = false;
-    for (NewtonNdRun& m : merged)
-      if ((m.x - r->x).norm() <= o.mergeDistance) {
-        if (r->f.norm() < m.f.norm()) m = *r;  // ties keep the earlier seed's
-        known = true;
-        break;
-      }
-    if (!known) merged.push_back(*r);
-  }
+  const std::vector<NewtonNdRun> merged = multistartNd(
+      field, limits,
+      multistartSeedsNd(o.lo, o.hi, o.gridPerAxis, o.seed, o.randomSeeds, o.extraSeeds),
+      o.mergeDistance);
   std::vector<EquilibriumNd> out;
   for (const NewtonNdRun& r : merged) {
     const double jNorm = spectralNorm(r.j);

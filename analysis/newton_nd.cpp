@@ -170,6 +170,25 @@ std::optional<NewtonNdRun> newtonRunNd(const NewtonNdField& field, const NewtonN
   return r;
 }
 
+std::vector<NewtonNdRun> multistartNd(const NewtonNdField& f, const NewtonNdLimits& limits,
+                                      const std::vector<Vec>& seeds, double mergeDistance) {
+  std::vector<NewtonNdRun> merged;
+  for (const Vec& s : seeds) {
+    if (!inBoxNd(limits.lo, limits.hi, s) || (f.admissible && !f.admissible(s))) continue;
+    const auto r = newtonRunNd(f, limits, s);
+    if (!r) continue;
+    bool known = false;
+    for (NewtonNdRun& m : merged)
+      if ((m.x - r->x).norm() <= mergeDistance) {
+        if (r->f.norm() < m.f.norm()) m = *r;  // ties keep the earlier seed's
+        known = true;
+        break;
+      }
+    if (!known) merged.push_back(*r);
+  }
+  return merged;
+}
+
 std::vector<Vec> multistartSeedsNd(const Vec& lo, const Vec& hi, int gridPerAxis,
                                    std::uint64_t seed, int randomSeeds,
                                    const std::vector<Vec>& extra) {

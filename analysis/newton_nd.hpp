@@ -46,6 +46,12 @@ struct NewtonNdLimits {
 std::optional<NewtonNdRun> newtonRunNd(const NewtonNdField& f, const NewtonNdLimits& limits,
                                        const Vec& seed);
 
+// The multistart search: a run from every seed inside the box where `f.admissible` holds, the
+// accepted ends merged (two closer than mergeDistance are one: the one with the smaller |F|, on
+// a tie the earlier seed's), in the order of their first seed.
+std::vector<NewtonNdRun> multistartNd(const NewtonNdField& f, const NewtonNdLimits& limits,
+                                      const std::vector<Vec>& seeds, double mergeDistance);
+
 // Grid cell centres (gridPerAxis per axis, odometer order, first coordinate fastest), then
 // `randomSeeds` uniform points from hb::Rng(seed), then `extra` (those of the box's dimension).
 std::vector<Vec> multistartSeedsNd(const Vec& lo, const Vec& hi, int gridPerAxis,
