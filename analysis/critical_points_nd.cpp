@@ -92,9 +92,8 @@ std::vector<CriticalPointNd> findCriticalPointsNd(const LyapunovFunction& v,
                                                   const CriticalPointOptionsNd& o) {
   validate(o);
   const NewtonNdField field = gradientField(v, inDomain, o);
-  const Vec cell = (o.hi - o.lo) / std::max(o.gridPerAxis, 1);
-  NewtonNdLimits limits{o.lo, o.hi, o.maxIterations, o.gradientTolerance, 0.0};
-  limits.radius = o.localRadius > 0 ? o.localRadius : 2.0 * std::max(cell.norm(), 1e-12);
+  const NewtonNdLimits limits{o.lo, o.hi, o.maxIterations, o.gradientTolerance,
+                              localRadiusNd(o.lo, o.hi, o.gridPerAxis, o.localRadius)};
   const std::vector<NewtonNdRun> merged = multistartNd(
       field, limits,
       multistartSeedsNd(o.lo, o.hi, o.gridPerAxis, o.seed, o.randomSeeds, o.extraSeeds),

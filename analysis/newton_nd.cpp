@@ -170,6 +170,11 @@ std::optional<NewtonNdRun> newtonRunNd(const NewtonNdField& field, const NewtonN
   return r;
 }
 
+double localRadiusNd(const Vec& lo, const Vec& hi, int gridPerAxis, double localRadius) {
+  const Vec cell = (hi - lo) / std::max(gridPerAxis, 1);
+  return localRadius > 0 ? localRadius : 2.0 * std::max(cell.norm(), 1e-12);
+}
+
 std::vector<NewtonNdRun> multistartNd(const NewtonNdField& f, const NewtonNdLimits& limits,
                                       const std::vector<Vec>& seeds, double mergeDistance) {
   std::vector<NewtonNdRun> merged;

@@ -46,6 +46,9 @@ struct NewtonNdLimits {
 std::optional<NewtonNdRun> newtonRunNd(const NewtonNdField& f, const NewtonNdLimits& limits,
                                        const Vec& seed);
 
+// A run's locality bound: `localRadius` where > 0, else twice the diagonal of a grid cell.
+double localRadiusNd(const Vec& lo, const Vec& hi, int gridPerAxis, double localRadius);
+
 // The multistart search: a run from every seed inside the box where `f.admissible` holds, the
 // accepted ends merged (two closer than mergeDistance are one: the one with the smaller |F|, on
 // a tie the earlier seed's), in the order of their first seed.
