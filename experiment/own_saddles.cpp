@@ -36,6 +36,7 @@ Problem::SaddleBoundary boundaryOf(const Equilibrium& e, const PlanarField& u,
   Problem::SaddleBoundary b;
   b.saddle = vec(e.position);
   b.unstableRate = e.eigenvaluesReal[1];
+  b.stableRate = e.eigenvaluesReal[0];
   const std::vector<Eigen::Vector2d> curve = stableManifoldCurve(u, free, e.position, v);
   std::vector<Vec> points;
   for (const Eigen::Vector2d& p : curve) points.push_back(vec(p));
@@ -113,14 +114,17 @@ std::vector<Problem::SaddleBoundary> ownSaddlesNd(const Controller& field,
   o.hi = map.boundsHi;
   o.gridPerAxis = grid > 0 ? grid : kOwnSaddleGridNd;
   o.randomSeeds = randomSeeds > 0 ? randomSeeds : kOwnSaddleRandomSeedsNd;
-  if (const auto coarse = criticalSearchSeeds())
+  const auto coarse = criticalSearchSeeds();
+  if (coarse)
     std::tie(o.gridPerAxis, o.randomSeeds) =
         std::make_pair(std::max(2, coarse->first / 2), coarse->second);
-  // Each hint and a cloud of 3^n points within kOwnSaddleHintCloud of it.
+  // Each hint and a cloud of 3^n points within kOwnSaddleHintCloud of it (the coarse search of
+  // the fuzz harnesses keeps the hints alone: it checks the code path, not the saddle count).
   const int n = static_cast<int>(o.lo.size());
+  const int cloud = coarse ? 0 : static_cast<int>(std::pow(3, n));
   for (const Vec& h : hints) {
     o.extraSeeds.push_back(h);
-    for (int i = 0; i < static_cast<int>(std::pow(3, n)); ++i) {
+    for (int i = 0; i < cloud; ++i) {
       Vec x = h;
       for (int j = 0, k = i; j < n; ++j, k /= 3) x[j] += kOwnSaddleHintCloud * (k % 3 - 1);
       o.extraSeeds.push_back(x);
@@ -142,6 +146,7 @@ std::vector<Problem::SaddleBoundary> ownSaddlesNd(const Controller& field,
     b.unstable = e.acrossBasis;
     b.stable = e.stableBasis.col(0);
     b.unstableRate = e.eigenvalues[e.eigenvalues.size() - 1].real();
+    b.stableRate = e.eigenvalues[0].real();
     b.boundary = std::make_shared<HyperplaneBoundary>(b.saddle, Vec(b.unstable.col(0)));
     // A saddle next to an obstacle (a CBF-QP's lies on it): its start set goes to the nearest
     // point of its stable curve that is clear, on either branch.

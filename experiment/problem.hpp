@@ -63,10 +63,10 @@ struct Problem {
     // to) an obstacle's boundary, where no vehicle can start, the first point of its stable
     // manifold that is clear of it (experiment/own_saddles.hpp).
     Vec startAt;
-    // The unstable eigenvalue (1/s) of the contender's own flow z' = w(z) at the saddle, for a
-    // plant whose realiser lags w (plants/realiser.hpp: sidePoint); 0 where it is not computed
-    // (the map's V saddles).
-    double unstableRate = 0.0;
+    // The unstable and the (least) stable eigenvalue (1/s) of the contender's own flow z' = w(z)
+    // at the saddle, for a plant whose realiser lags w (plants/realiser.hpp: sidePoint); 0 where
+    // they are not computed (the map's V saddles).
+    double unstableRate = 0.0, stableRate = 0.0;
   };
   std::vector<SaddleBoundary> saddles;
   // The decision boundaries the Theorem 2.6 adversary and binary noise attack, each at a saddle

@@ -191,12 +191,13 @@ std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSp
   // The Theorem 2.6 adversary classifies the full state against the loop's own stable manifold
   // (through the realiser's side point); the other models see the decision point.
   const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
-  const double rate = saddle && NoiseRegistry::global().get(spec.noise.kind).readsManifoldSide()
-                          ? saddle->unstableRate
-                          : 0.0;
+  const SaddleRates rates =
+      saddle && NoiseRegistry::global().get(spec.noise.kind).readsManifoldSide()
+          ? SaddleRates{saddle->unstableRate, saddle->stableRate}
+          : SaddleRates{};
   return std::make_unique<PlantNoise>(std::move(workspace), problem.realiser,
                                       problem.workspaceSystem, problem.plant->stateDim(),
-                                      std::move(channels), spec.noise.tau, rate);
+                                      std::move(channels), spec.noise.tau, rates);
 }
 
 namespace {

@@ -9,14 +9,14 @@ namespace hb {
 PlantNoise::PlantNoise(std::unique_ptr<NoiseModel> workspace,
                        std::shared_ptr<const Realiser> realiser,
                        std::shared_ptr<const HybridSystem> workspaceSystem, int stateDim,
-                       std::vector<Channel> channels, double tau, double unstableRate)
+                       std::vector<Channel> channels, double tau, SaddleRates rates)
     : NoiseModel(workspace ? workspace->eps() : 0.0),
       workspace_(std::move(workspace)),
       realiser_(std::move(realiser)),
       workspaceSystem_(std::move(workspaceSystem)),
       n_(stateDim),
       tau_(tau),
-      unstableRate_(unstableRate) {
+      rates_(rates) {
   if (!workspace_ || !realiser_ || !workspaceSystem_)
     throw std::invalid_argument("PlantNoise: null part");
   if (!(tau_ > 0)) throw std::invalid_argument("PlantNoise: tau must be > 0");
@@ -28,6 +28,7 @@ PlantNoise::PlantNoise(std::unique_ptr<NoiseModel> workspace,
 }
 
 void PlantNoise::reset(const Vec& x0, int q0, std::uint64_t seed, const HybridSystem&) {
+  q_ = q0;
   workspace_->reset(seen(x0), q0, seed, *workspaceSystem_);
   // Stream 7 of the trial's noise seed: independent of the workspace model's draws, so adding
   // heading noise leaves the position noise sequence as it was.
@@ -45,6 +46,7 @@ double PlantNoise::nextChangeTime() const {
 }
 
 void PlantNoise::onTimeEvent(double t, const Vec& x, int q) {
+  q_ = q;
   if (workspace_->nextChangeTime() <= t) workspace_->onTimeEvent(t, seen(x), q);
   if (next_ <= t) {
     drawChannels();
@@ -55,11 +57,13 @@ void PlantNoise::onTimeEvent(double t, const Vec& x, int q) {
 }
 
 void PlantNoise::onStateEvent(double t, const Vec& x, int q) {
+  q_ = q;
   workspace_->onStateEvent(t, seen(x), q);
   compose();
 }
 
 void PlantNoise::onJump(double t, const Vec& x, int q) {
+  q_ = q;
   workspace_->onJump(t, seen(x), q);
   compose();
 }

@@ -15,7 +15,8 @@
 // Where the realiser lags the contender (the double integrator's velocity loop), the Theorem 2.6
 // adversary's boundary is the loop's own stable manifold in the full state, not the planar one:
 // given the attacked saddle's unstable rate, the workspace model sees the realiser's side point
-// (plants/realiser.hpp: sidePoint, z led by the velocity) in place of z.
+// (plants/realiser.hpp: sidePoint, z led by the velocity) in place of z. The unicycle's heading
+// loop lags the same way across the flow (plants/heading_realiser.hpp).
 #pragma once
 
 #include <memory>
@@ -35,10 +36,10 @@ class PlantNoise final : public NoiseModel {
   };
   // `workspaceSystem` is the contender as a planar system (its jump set), for the mode-aware
   // adversary; `stateDim` the plant's; channels with eps = 0 are ignored; tau > 0 (s);
-  // `unstableRate` (1/s) the attacked saddle's, for the side point (0: the model sees z).
+  // `rates` the attacked saddle's, for the side point (none: the model sees z).
   PlantNoise(std::unique_ptr<NoiseModel> workspace, std::shared_ptr<const Realiser> realiser,
              std::shared_ptr<const HybridSystem> workspaceSystem, int stateDim,
-             std::vector<Channel> channels, double tau, double unstableRate = 0.0);
+             std::vector<Channel> channels, double tau, SaddleRates rates = {});
   std::string name() const override { return workspace_->name(); }
   void reset(const Vec& x0, int q0, std::uint64_t seed, const HybridSystem& system) override;
   double nextChangeTime() const override;
@@ -51,11 +52,16 @@ class PlantNoise final : public NoiseModel {
   void onJump(double t, const Vec& x, int q) override;
 
  private:
-  // The point the workspace model reads: z = Z(x), or the side point for a lagging realiser.
-  Vec seen(const Vec& x) const {
-    Vec out(2);
-    realiser_->sidePoint(x, unstableRate_, out);
-    return out;
+  // The point the workspace model reads: z = Z(x), or the side point for a lagging realiser
+  // (given the contender's exact reference where the realiser reads it). Scratch members: the
+  // event function runs every step, and must not allocate.
+  const Vec& seen(const Vec& x) const {
+    if (rates_.unstable > 0 && realiser_->sideReadsReference()) {
+      realiser_->decisionPoint(x, z_);
+      workspaceSystem_->flowMap(z_, q_, z_, w_);
+    }
+    realiser_->sidePoint(x, rates_, w_, seen_);
+    return seen_;
   }
   void drawChannels();
   void compose();
@@ -65,7 +71,9 @@ class PlantNoise final : public NoiseModel {
   int n_;
   std::vector<Channel> channels_;
   double tau_;
-  double unstableRate_;
+  SaddleRates rates_;
+  int q_ = 0;  // the contender's mode, for its reference in seen()
+  mutable Vec z_, w_, seen_;
   Vec ec_;  // the channels' part of e (zero on the position)
   double next_ = 0.0;
   long holds_ = 0, channelSwitches_ = 0;

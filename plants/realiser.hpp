@@ -16,6 +16,13 @@
 
 namespace hb {
 
+// The eigenvalues (1/s) of the contender's flow z' = w(z) at an attacked saddle: `unstable` > 0
+// and `stable` < 0; 0 where they are not computed (the map's V saddles: no side point lead).
+struct SaddleRates {
+  double unstable = 0.0;
+  double stable = 0.0;
+};
+
 class Realiser {
  public:
   virtual ~Realiser() = default;
@@ -26,14 +33,19 @@ class Realiser {
   virtual void realise(const Vec& y, const Vec& w, Vec& u) const = 0;
   // The workspace point whose side of the contender's planar stable manifold through a saddle is
   // the side of the realised loop's own stable manifold there, in the plant's full state x: the
-  // Theorem 2.6 adversary classifies it. `unstableRate` (1/s) is the unstable eigenvalue of the
-  // contender's flow z' = w(z) at the saddle. A realiser under which z follows w without lag
-  // (z' = w(z) while the bounds allow: the identity, the look-ahead point) returns z = Z(x); one
-  // whose z lags w (the double integrator's velocity loop) leads z by its velocity, exactly to
-  // first order at the saddle at rest.
-  virtual void sidePoint(const Vec& x, double /*unstableRate*/, Vec& z) const {
+  // Theorem 2.6 adversary classifies it. `rates` are the saddle's eigenvalues; `w` (m/s) the
+  // contender's reference at Z(x) for the exact state, computed only where sideReadsReference()
+  // (empty otherwise). A realiser under
+  // which z follows w without lag (z' = w(z) while the bounds allow: the identity, the look-ahead
+  // point) returns z = Z(x); one whose velocity lags w by a first-order loop (the double
+  // integrator's velocity loop; the heading loop, across the flow) leads z by its velocity times
+  // a lead time, exact to first order at the saddle.
+  virtual void sidePoint(const Vec& x, const SaddleRates& /*rates*/, const Vec& /*w*/,
+                         Vec& z) const {
     decisionPoint(x, z);
   }
+  // True where sidePoint reads the contender's reference w.
+  virtual bool sideReadsReference() const { return false; }
   // Obstacles grow by this much (m) for the contender: 0, or the look-ahead distance l.
   virtual double inflation() const { return 0.0; }
   virtual double decisionLipschitz() const { return 1.0; }

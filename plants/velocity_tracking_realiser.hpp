@@ -36,8 +36,8 @@ class VelocityTrackingRealiser final : public Realiser {
     u.resize(2);
     u << k_ * (w0 - y[2]), k_ * (w1 - y[3]);
   }
-  void sidePoint(const Vec& x, double unstableRate, Vec& z) const override {
-    const double lead = leadTime(unstableRate);
+  void sidePoint(const Vec& x, const SaddleRates& rates, const Vec& /*w*/, Vec& z) const override {
+    const double lead = leadTime(rates.unstable);
     z.resize(2);
     z << x[0] + lead * x[2], x[1] + lead * x[3];
   }

@@ -1,6 +1,8 @@
 #include "suite/csv_results.hpp"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 
 #include "analysis/success_rate.hpp"
 #include "experiment/result_writer.hpp"
@@ -45,6 +47,53 @@ void writeSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
            "\n";
     }
   writeFileAtomically(dir / "summary.csv", s);
+}
+
+namespace {
+
+// The tag of a saddle start: whose saddle it is (`saddle0_u1@cbf-qp` -> cbf-qp); the map's
+// single-barrier V saddles carry none and are tagged "V".
+std::string startTag(const std::string& start) {
+  const std::size_t at = start.rfind('@');
+  return at == std::string::npos ? "V" : start.substr(at + 1);
+}
+
+bool hasTaggedStarts(const GroupRows& g) {
+  for (const auto& [eps, rows] : g.byEps)
+    for (const TrialRecord* r : rows)
+      if (r->start.find('@') != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+void writeTagSummary(const std::vector<GroupRows>& all, const fs::path& dir) {
+  std::string s =
+      "env,contender,family,start_set,noise,eps,tag,trials,successes,rate,wilson_lo,wilson_hi\n";
+  for (const GroupRows& g : all) {
+    if (!hasTaggedStarts(g)) continue;
+    for (const auto& [eps, rows] : g.byEps) {
+      // Tags in order of first appearance (the start set's order: V saddles, then contenders').
+      std::vector<std::pair<std::string, std::pair<int, int>>> byTag;
+      for (const TrialRecord* r : rows) {
+        const std::string tag = startTag(r->start);
+        auto it = std::find_if(byTag.begin(), byTag.end(),
+                               [&tag](const auto& t) { return t.first == tag; });
+        if (it == byTag.end()) it = byTag.insert(byTag.end(), {tag, {0, 0}});
+        ++it->second.first;
+        it->second.second += r->success ? 1 : 0;
+      }
+      for (const auto& [tag, counts] : byTag) {
+        const auto [trials, successes] = counts;
+        const Interval w = wilsonInterval(successes, trials);
+        s += cellPrefix(*g.group) + "," + num(eps, "%.10g") + "," + tag + "," +
+             std::to_string(trials) + "," + std::to_string(successes) + "," +
+             num(double(successes) / trials, "%.6f") + "," + num(w.lo, "%.6f") + "," +
+             num(w.hi, "%.6f") + "\n";
+      }
+    }
+  }
+  writeFileAtomically(dir / "summary_by_tag.csv", s);
 }
 
 namespace {

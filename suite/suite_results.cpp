@@ -20,6 +20,7 @@ long writeSuiteResults(const SuitePlan& plan, const std::vector<const TrialGroup
   const std::vector<GroupRows> all = collect(spec, groups, records);
   const long n = writeTrials(all, dir);
   writeSummary(all, dir);
+  writeTagSummary(all, dir);
   const std::vector<ToleranceRow> tol = tolerances(spec, all, records);
   writeTolerance(tol, dir);
   writeMarkdown(plan, all, tol, dir);

@@ -348,7 +348,7 @@ TEST(VelocityTrackingRealiser, ItsSidePointsCoordinateObeysThePlanarAdversarysEq
     Vec u, xd, z;
     r.realise(y, w, u);
     plant.dynamics(x, u, xd);
-    r.sidePoint(x, mu, z);
+    r.sidePoint(x, {mu, -1.0}, Vec(), z);
     const double s = omega.dot(z - c);
     // ds/dt = omega . (p' + lead v'), exact for the linear loop: s' = lambda (s + omega . e).
     const double sd = omega.dot(xd.head(2) + r.leadTime(mu) * xd.tail(2));
@@ -356,7 +356,47 @@ TEST(VelocityTrackingRealiser, ItsSidePointsCoordinateObeysThePlanarAdversarysEq
   }
   // Without an unstable rate the side point is the position.
   Vec z;
-  r.sidePoint(vec({1, 2, 3, 4}), 0.0, z);
+  r.sidePoint(vec({1, 2, 3, 4}), {}, Vec(), z);
+  EXPECT_EQ(z, vec({1, 2}));
+}
+
+// Near a saddle w = (-a x, mu y) approached along the stable axis (x > 0, heading ~ pi), the
+// heading loop's side coordinate - the side point's slope sigma = (y + lead v sin theta) / x -
+// obeys sigma' = lambda sigma + (lambda - a) e_y / x to first order in (y, theta - pi, e), with
+// lambda = 1 / lead - k_omega: the planar adversary's equation, so it holds the unicycle the
+// same way. sigma' is differentiated along the loop's own vector field.
+TEST(HeadingRealiser, ItsSidePointsCoordinateObeysThePlanarAdversarysEquation) {
+  const double a = 2.0, mu = 1.5, k = 4.0;
+  const HeadingRealiser r(k, 2.0, 0.0, 4.0);
+  const double lead = r.leadTime({mu, -a});
+  const double lambda = 1.0 / lead - k;
+  EXPECT_NEAR(lambda * lambda - (a - k) * lambda - k * (a + mu), 0.0, 1e-12);
+  // At a = 0, the velocity loop's lead (VelocityTrackingRealiser with k_v = k).
+  EXPECT_NEAR(r.leadTime({mu, 0.0}), VelocityTrackingRealiser(k, INFINITY).leadTime(mu), 1e-15);
+  const Unicycle plant(2.0, 4.0, false);
+  const auto field = [&](const Vec& p) { return vec({-a * p[0], mu * p[1]}); };
+  const auto sigma = [&](const Vec& x) {
+    Vec z;
+    r.sidePoint(x, {mu, -a}, field(x), z);
+    return z[1] / x[0];
+  };
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  const double scale = 1e-4;  // first order: the remainder is O(scale^2)
+  for (int i = 0; i < 50; ++i) {
+    const Vec x = vec({0.35 + 0.15 * d(rng), scale * d(rng), M_PI + scale * d(rng)});
+    const double ey = scale * d(rng);
+    Vec u, xd;
+    r.realise(x, field(vec({x[0], x[1] + ey})), u);
+    plant.dynamics(x, u, xd);
+    const double h = 1e-6;
+    const double sigmaDot = (sigma(x + h * xd) - sigma(x - h * xd)) / (2 * h);
+    EXPECT_NEAR(sigmaDot, lambda * sigma(x) + (lambda - a) * ey / x[0], 20 * scale * scale)
+        << x.transpose();
+  }
+  // Without an unstable rate the side point is the position.
+  Vec z;
+  r.sidePoint(vec({1, 2, 0.3}), {}, vec({1, 1}), z);
   EXPECT_EQ(z, vec({1, 2}));
 }
 

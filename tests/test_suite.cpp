@@ -10,9 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -169,7 +172,8 @@ class SmokeSuite : public ::testing::Test {
   static void TearDownTestSuite() { delete reference_; }
 
   static void expectSameResults(const fs::path& dir) {
-    for (const char* f : {"trials.csv", "summary.csv", "tolerance.csv", "summary.md"})
+    for (const char* f :
+         {"trials.csv", "summary.csv", "summary_by_tag.csv", "tolerance.csv", "summary.md"})
       EXPECT_EQ(readFile(dir / f), readFile(*reference_ / f)) << f << " differs in " << dir;
   }
 
@@ -232,12 +236,52 @@ TEST(SuiteShards, TwoShardsMergedGiveTheSameFilesAsOneRun) {
   EXPECT_LT(readFile(a / "trials.csv").size(), readFile(one / "trials.csv").size());
   const RunResult r = runBinary("merge " + a.string() + " " + b.string() + " --out " + m.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"trials.csv", "summary.csv", "tolerance.csv", "summary.md"})
+  for (const char* f :
+       {"trials.csv", "summary.csv", "summary_by_tag.csv", "tolerance.csv", "summary.md"})
     EXPECT_EQ(readFile(m / f), readFile(one / f)) << f;
   const RunResult other =
       runBinary("run " + suite + " --out " + a.string() + " --shard 1/2 --no-progress");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("holds shard 0/2"), std::string::npos) << other.err;
+}
+
+// CSV rows without the header, split at commas.
+std::vector<std::vector<std::string>> csvRows(const fs::path& f) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readFile(f));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    rows.emplace_back();
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) rows.back().push_back(x);
+  }
+  return rows;
+}
+
+// Success per start tag: every cell of the saddle set splits into the map's V saddles and the
+// CBF-QP's own, whose counts add up to the cell's in summary.csv; the grid set has no tags.
+TEST(SuiteTags, EachSaddleCellIsSplitByWhoseSaddleItsStartsAre) {
+  const fs::path dir = tempPath("suite", "start_tags");
+  const std::string suite = hb::testing::sourcePath("tests/suites/start_tags.yaml");
+  const RunResult r = runBinary("run " + suite + " --out " + dir.string() + " --no-progress");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, std::pair<int, int>> cells;  // env..eps -> (trials, successes)
+  for (const auto& f : csvRows(dir / "summary.csv"))
+    if (f[3] == "saddle") cells[f[0] + f[1] + f[4] + f[5]] = {std::stoi(f[6]), std::stoi(f[7])};
+  ASSERT_EQ(cells.size(), 4u);  // 2 contenders x (zero, separatrix)
+  std::map<std::string, std::pair<int, int>> sums;
+  std::set<std::string> tags;
+  for (const auto& f : csvRows(dir / "summary_by_tag.csv")) {
+    ASSERT_EQ(f.size(), 12u);
+    EXPECT_EQ(f[3], "saddle");
+    tags.insert(f[6]);
+    auto& s = sums[f[0] + f[1] + f[4] + f[5]];
+    s.first += std::stoi(f[7]);
+    s.second += std::stoi(f[8]);
+  }
+  EXPECT_EQ(tags, (std::set<std::string>{"V", "cbf-qp"}));
+  EXPECT_EQ(sums, cells);
 }
 
 long journalLines(const fs::path& f) {

@@ -20,8 +20,13 @@ Problem shippedMapProblem(const std::string& map, const std::string& contender,
 
 TrialResult trialFrom(const Problem& p, const Vec& z0, const std::string& noise, double eps,
                       double horizon) {
+  return trialFromState(p, p.startState(z0), noise, eps, horizon);
+}
+
+TrialResult trialFromState(const Problem& p, const Vec& x0, const std::string& noise, double eps,
+                           double horizon) {
   TrialSpec t;
-  t.start = p.startState(z0);
+  t.start = x0;
   t.noise.kind = noise;
   t.noise.eps = eps;
   t.goalRadius = 0.25;

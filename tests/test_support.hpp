@@ -136,6 +136,9 @@ Problem shippedMapProblem(const std::string& map, const std::string& contender,
 // `noise` of bound eps, goal ball 0.25 m, no arc kept.
 TrialResult trialFrom(const Problem& p, const Vec& z0, const std::string& noise, double eps,
                       double horizon);
+// The same from the full plant state x0.
+TrialResult trialFromState(const Problem& p, const Vec& x0, const std::string& noise, double eps,
+                           double horizon);
 
 // The one-line refusal of a suite text read as the file `file` ("" when it is accepted).
 inline std::string suiteRefusal(const std::string& text, const std::string& file) {
