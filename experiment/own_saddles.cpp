@@ -44,12 +44,13 @@ Problem::SaddleBoundary boundaryOf(const Equilibrium& e, const PlanarField& u,
     b.boundary = std::make_shared<PolylineBoundary>(points, orientation);
   else
     b.boundary = std::make_shared<HyperplaneBoundary>(b.saddle, vec(orientation * across));
+  // A saddle next to an obstacle: its start set goes to the clear point of its stable manifold
+  // nearest to it, on either branch (as on 3-D maps).
   if (obstacles.clearance(b.saddle).distance < kStartClearance)
     for (const Vec& p : points)
-      if (obstacles.clearance(p).distance >= kStartClearance) {
+      if (obstacles.clearance(p).distance >= kStartClearance &&
+          (b.startAt.size() == 0 || (p - b.saddle).norm() < (b.startAt - b.saddle).norm()))
         b.startAt = p;
-        break;
-      }
   return b;
 }
 

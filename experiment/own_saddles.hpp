@@ -12,7 +12,8 @@
 // along the unstable eigenvector: the side of a state, and the direction across which the
 // separatrix adversary flips the measurement. Where the trace is too short to be a curve, the
 // tangent line at the saddle stands in. A saddle closer than kStartClearance to an obstacle (a
-// CBF-QP's lies on it) has its start set placed at the first manifold point that clear of it.
+// CBF-QP's lies on it) has its start set placed at the manifold point nearest to it that is that
+// clear, on either branch.
 // Equilibria where u has a kink (kNonsmooth) are not classified and not attacked. Metres, the
 // map's world frame.
 #pragma once

@@ -60,8 +60,8 @@ struct Problem {
     Eigen::MatrixXd unstable;
     Vec stable;  // 3-D maps: the stable curve's unit tangent at the saddle; empty on 2-D maps
     // Where a saddle start set is placed: empty for the saddle itself; for a saddle on (or next
-    // to) an obstacle's boundary, where no vehicle can start, the first point of its stable
-    // manifold that is clear of it (experiment/own_saddles.hpp).
+    // to) an obstacle's boundary, where no vehicle can start, the point of its stable manifold
+    // nearest to it that is clear of it (experiment/own_saddles.hpp).
     Vec startAt;
     // The unstable and the (least) stable eigenvalue (1/s) of the contender's own flow z' = w(z)
     // at the saddle, for a plant whose realiser lags w (plants/realiser.hpp: sidePoint); 0 where

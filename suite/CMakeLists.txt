@@ -4,14 +4,17 @@
 find_package(fcl REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the inputs (input_identity)
 find_package(Git QUIET)
-set(HB_GIT_COMMIT "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-                  OUTPUT_VARIABLE HB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
+# The commit the manifest names, re-read at every build (suite/git_commit.cmake).
+set(HB_GIT_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/hb_git_commit.hpp)
+add_custom_target(hb_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DGIT=${GIT_EXECUTABLE} -DSRC=${PROJECT_SOURCE_DIR}
+                          -DOUT=${HB_GIT_COMMIT_HEADER} -P ${CMAKE_CURRENT_SOURCE_DIR}/git_commit.cmake
+                  BYPRODUCTS ${HB_GIT_COMMIT_HEADER}
+                  COMMENT "" VERBATIM)
 file(GLOB HB_SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hb_suite ${HB_SUITE_SOURCES})
 target_link_libraries(hb_suite PUBLIC hb_experiment PRIVATE fcl OpenSSL::Crypto hb_warnings)
 hb_precompile(hb_suite <nlohmann/json.hpp>)
-target_compile_definitions(hb_suite PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            HB_GIT_COMMIT="${HB_GIT_COMMIT}")
+add_dependencies(hb_suite hb_git_commit)
+target_include_directories(hb_suite PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(hb_suite PRIVATE HB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

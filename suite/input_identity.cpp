@@ -15,10 +15,7 @@
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
 #include "environments/yaml_fields.hpp"  // kMaxFileBytes
-
-#ifndef HB_GIT_COMMIT
-#define HB_GIT_COMMIT "unknown"
-#endif
+#include "hb_git_commit.hpp"             // HB_GIT_COMMIT, generated at build time
 
 namespace hb {
 

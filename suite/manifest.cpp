@@ -9,13 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/result_writer.hpp"
+#include "hb_git_commit.hpp"  // HB_GIT_COMMIT, generated at build time
 #include "plants/plant_registry.hpp"
 #include "suite/platform_probe.hpp"
 #include "suite/result_aggregation.hpp"
-
-#ifndef HB_GIT_COMMIT
-#define HB_GIT_COMMIT "unknown"
-#endif
 
 namespace hb::results {
 

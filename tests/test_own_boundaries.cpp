@@ -130,6 +130,8 @@ TEST(OwnBoundaries, ACbfQpSaddleLiesOnTheObstacleAndItsStartsOnItsManifold) {
   EXPECT_LT(p.hazards.front()->value(s.saddle), 1e-6);
   EXPECT_GE(p.hazards.front()->value(h), kStartClearance - 1e-12);
   EXPECT_LT(std::abs(s.boundary->signedValue(s.startAt)), 1e-12);  // a point of the manifold
+  // ... the one nearest to the saddle: the trace's 5 mm steps from the clearance.
+  EXPECT_LT((s.startAt - s.saddle).norm(), kStartClearance + 0.006);
   // The filter collides from there under its own adversary.
   EXPECT_EQ(attack(p, s.startAt, "separatrix", 1e-3).sim.outcome, Outcome::kCollision);
 }
