@@ -44,13 +44,17 @@ void validate(const ToleranceSweepOptions& o, double goalRadius) {
                      "), or the sweep measures the goal radius instead of the controller");
 }
 
-ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps) const {
+ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps,
+                                      const std::vector<int>* indices,
+                                      std::vector<Outcome>* outcomesOut) const {
   const int perStart = std::max(opt_.seedsPerStart, 1);
-  const int n = static_cast<int>(starts_.size()) * perStart;
+  const int all = static_cast<int>(starts_.size()) * perStart;
+  const int n = indices ? static_cast<int>(indices->size()) : all;
   std::vector<Outcome> outcomes(static_cast<std::size_t>(n));
   std::atomic<int> next{0};
   auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
+    for (int k = next++; k < n; k = next++) {
+      const int i = indices ? (*indices)[static_cast<std::size_t>(k)] : k;
       TrialSpec spec = base_;
       const StartPoint& s = starts_[static_cast<std::size_t>(i / perStart)];
       // A planar start (a saddle start, a decision point) becomes the plant's state at rest.
@@ -59,7 +63,7 @@ ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps) 
       spec.noise.kind = noiseKind;
       spec.noise.eps = eps;
       spec.seed = deriveSeed(base_.seed, static_cast<std::uint64_t>(i));
-      outcomes[static_cast<std::size_t>(i)] = runTrial(problem_, spec).sim.outcome;
+      outcomes[static_cast<std::size_t>(k)] = runTrial(problem_, spec).sim.outcome;
     }
   };
   std::vector<std::thread> pool;
@@ -73,6 +77,7 @@ ToleranceRow ToleranceSweep::evaluate(const std::string& noiseKind, double eps) 
     ++row.counts[static_cast<std::size_t>(o)];
     if (o == Outcome::kReached) ++row.successes;
   }
+  if (outcomesOut) *outcomesOut = std::move(outcomes);
   return row;
 }
 
@@ -82,18 +87,27 @@ ToleranceResult ToleranceSweep::run(const std::string& noiseKind) const {
   r.noise = noiseKind;
   r.tau = base_.noise.tau;
   r.gridStep = opt_.epsStep;
+  // The nominal run: every trial without noise (the grid's eps = 0 row).
+  std::vector<Outcome> nominal;
+  r.rows.push_back(evaluate(noiseKind, 0.0, nullptr, &nominal));
+  r.trials = r.rows.back().trials;
+  std::vector<int> scored;
+  for (int i = 0; i < r.trials; ++i)
+    if (nominal[static_cast<std::size_t>(i)] == Outcome::kReached) scored.push_back(i);
+  r.nominalTrials = static_cast<int>(scored.size());
+  if (scored.empty()) return r;
   const int steps = static_cast<int>(toleranceGridPoints(opt_)) - 1;
   std::vector<double> grid;
   for (int k = 0; k <= steps; ++k) grid.push_back(k * opt_.epsStep);
   // Exact midpoints (0 digits) and no step cap: the sweep's committed results bisect so.
   ToleranceSearch search(std::move(grid), opt_.refine, std::numeric_limits<int>::max(), 0);
   for (const double eps : search.grid()) {
-    r.rows.push_back(evaluate(noiseKind, eps));
-    search.record(eps, r.rows.back().successes == r.rows.back().trials);
+    if (eps > 0) r.rows.push_back(evaluate(noiseKind, eps, &scored));
+    search.record(eps, eps == 0 || r.rows.back().successes == r.rows.back().trials);
   }
   // Bisection probes are not rows: tolerance.csv holds the grid only.
   while (const std::optional<double> eps = search.nextProbe()) {
-    const ToleranceRow row = evaluate(noiseKind, *eps);
+    const ToleranceRow row = evaluate(noiseKind, *eps, &scored);
     search.record(*eps, row.successes == row.trials);
   }
   const ToleranceEstimate e = search.result();
@@ -135,11 +149,13 @@ nlohmann::json toleranceJson(const ToleranceResult& r) {
   return {{"controller", r.controller},
           {"noise", r.noise},
           {"tau", r.tau},
-          {"tolerance", r.tolerance},
+          {"tolerance", r.nominalTrials > 0 ? nlohmann::json(r.tolerance) : nlohmann::json()},
           {"grid_tolerance", r.gridTolerance},
           {"first_failure", r.firstFailure},
           {"grid_step", r.gridStep},
-          {"trials_per_eps", r.rows.empty() ? 0 : r.rows[0].trials}};
+          {"trials_per_eps", r.nominalTrials},
+          {"trials", r.trials},
+          {"nominal_trials", r.nominalTrials}};
 }
 
 std::vector<StartPoint> example51ToleranceStarts(int modes, int randomStarts, std::uint64_t seed) {

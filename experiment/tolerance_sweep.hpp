@@ -1,11 +1,14 @@
 // ToleranceSweep: the noise tolerance of a contender, measured by simulation.
 //
-// For a list of trials (starts, initial modes, seeds) and one noise model, every trial is run at
-// each eps of a grid 0, step, 2 step, ... up to epsMax. The tolerance is the largest grid eps at
-// which every trial, and every trial at every smaller grid eps, reaches the goal; it is then
-// refined by bisection (ToleranceSearch, exact midpoints) between that eps and the first failing
-// one, to `refine` (this assumes a single pass/fail change inside that grid interval, which the
-// grid is meant to make likely).
+// For a list of trials (starts, initial modes, seeds) and one noise model, every trial is run
+// without noise first; the trials that reach the goal so (the nominal ones) are then run at each
+// eps of the grid step, 2 step, ... up to epsMax. The tolerance is scored over the nominal trials,
+// as a suite's eps* (a trial the contender fails without noise is not a noise-induced failure):
+// the largest grid eps at which every nominal trial, and every one at every smaller grid eps,
+// reaches the goal; it is then refined by bisection (ToleranceSearch, exact midpoints) between
+// that eps and the first failing one, to `refine` (this assumes a single pass/fail change inside
+// that grid interval, which the grid is meant to make likely). Without a nominal trial there is
+// nothing to score (`nominalTrials` = 0, no tolerance).
 // Trials run on `threads` threads; results do not depend on the thread count.
 #pragma once
 
@@ -40,6 +43,8 @@ struct ToleranceResult {
   double gridTolerance = 0.0;  // largest passing grid point
   double firstFailure = -1.0;  // first failing grid point, -1 if none failed
   double gridStep = 0.0;
+  int trials = 0;         // per eps, every start and seed
+  int nominalTrials = 0;  // of those, the ones that reach the goal without noise: those scored
 };
 
 struct ToleranceSweepOptions {
@@ -63,8 +68,12 @@ class ToleranceSweep {
                  ToleranceSweepOptions options);
 
   ToleranceResult run(const std::string& noiseKind) const;
-  // The outcome counts at one eps (used by the grid and by the bisection).
-  ToleranceRow evaluate(const std::string& noiseKind, double eps) const;
+  // The outcome counts at one eps (used by the grid and by the bisection), over the trials
+  // `indices` (every trial when null; trial i keeps its seed whatever the subset), and each
+  // trial's outcome in `outcomes` when given.
+  ToleranceRow evaluate(const std::string& noiseKind, double eps,
+                        const std::vector<int>* indices = nullptr,
+                        std::vector<Outcome>* outcomes = nullptr) const;
 
  private:
   const Problem& problem_;

@@ -153,6 +153,39 @@ TEST(Example51Hybrid, MeasuredModeAwareToleranceIsHalfTheJumpMargin) {
   EXPECT_DOUBLE_EQ(r.gridTolerance, 0.06);
   EXPECT_DOUBLE_EQ(r.firstFailure, 0.07);
   EXPECT_NEAR(r.tolerance, halfJumpMargin(2.0, 0.7), 2e-4);
+  EXPECT_EQ(r.trials, 6);
+  EXPECT_EQ(r.nominalTrials, 6);
+}
+
+// A start the contender fails without noise is counted out, not scored as a noise-induced
+// failure: one 1e6 m away cannot reach the target in a 7 s horizon (it takes 7.7 s), and the
+// tolerance of the others stays half the jump margin.
+TEST(Example51Hybrid, TheToleranceIsScoredOverTheTrialsThatSucceedWithoutNoise) {
+  const Problem p = problem("hybrid");
+  TrialSpec base = trial(v2(0, 0), "mode-aware", 0.0, 7.0);
+  base.goalRadius = 0.2;
+  std::vector<StartPoint> starts;
+  for (double x1 : {-0.03, 0.0, 0.03})
+    for (int q = 0; q < 2; ++q) starts.push_back({v2(x1, 0.0), q});
+  starts.push_back({v2(0.0, 1e6), -1});
+  ToleranceSweepOptions o;
+  o.epsMax = 0.1;
+  o.epsStep = 0.01;
+  o.refine = 1e-3;
+  o.threads = 2;
+  const ToleranceResult r = ToleranceSweep(p, base, starts, o).run("mode-aware");
+  EXPECT_EQ(r.trials, 7);
+  EXPECT_EQ(r.nominalTrials, 6);
+  ASSERT_FALSE(r.rows.empty());
+  EXPECT_EQ(r.rows.front().eps, 0.0);
+  EXPECT_EQ(r.rows.front().successes, 6);  // the nominal row holds every trial
+  EXPECT_EQ(r.rows.back().trials, 6);      // the noisy rows the nominal ones
+  EXPECT_NEAR(r.tolerance, halfJumpMargin(2.0, 0.7), 1e-3);
+  // With no nominal trial there is nothing to score.
+  const ToleranceResult none = ToleranceSweep(p, base, {starts.back()}, o).run("mode-aware");
+  EXPECT_EQ(none.nominalTrials, 0);
+  EXPECT_EQ(none.rows.size(), 1u);
+  EXPECT_TRUE(toleranceJson(none).at("tolerance").is_null());
 }
 
 }  // namespace

@@ -124,9 +124,15 @@ Command addTolerance(CLI::App& app) {
         j["goal_radius"] = o->trial.goalRadius;
         j["priority"] = o->priority;
         list.push_back(j);
-        std::printf("%-10s %-11s tau=%-6g tolerance=%.5f (grid %.4f, first failure %.4f)  %.1fs\n",
-                    r.controller.c_str(), n.c_str(), r.tau, r.tolerance, r.gridTolerance,
-                    r.firstFailure, wall);
+        if (r.nominalTrials == 0)
+          std::printf("%-10s %-11s no trial reaches the goal without noise: nothing to score\n",
+                      r.controller.c_str(), n.c_str());
+        else
+          std::printf(
+              "%-10s %-11s tau=%-6g tolerance=%.5f (grid %.4f, first failure %.4f; %d of %d "
+              "trials nominal)  %.1fs\n",
+              r.controller.c_str(), n.c_str(), r.tau, r.tolerance, r.gridTolerance, r.firstFailure,
+              r.nominalTrials, r.trials, wall);
         std::fflush(stdout);
       }
     }
