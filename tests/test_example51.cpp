@@ -137,19 +137,31 @@ TEST(Example51Hybrid, RestingAtItsTargetDoesNotJump) {
   EXPECT_EQ(r.j, 0);
 }
 
-TEST(Example51Hybrid, MeasuredModeAwareToleranceIsHalfTheJumpMargin) {
-  const Problem p = problem("hybrid");
-  TrialSpec base = trial(v2(0, 0), "mode-aware", 0.0, 10.0);
-  base.goalRadius = 0.2;
+// The mode-aware sweep of the hybrid from both modes at x1 in {-0.03, 0, 0.03} on the x1 axis
+// (and `extra` starts), over a 0.01 grid to 0.1 refined to `refine`, in a `horizon` s trial.
+struct ModeAwareSweep {
+  Problem p = problem("hybrid");
+  TrialSpec base;
   std::vector<StartPoint> starts;
-  for (double x1 : {-0.03, 0.0, 0.03})
-    for (int q = 0; q < 2; ++q) starts.push_back({v2(x1, 0.0), q});
   ToleranceSweepOptions o;
-  o.epsMax = 0.1;
-  o.epsStep = 0.01;
-  o.refine = 1e-4;
-  o.threads = 2;
-  const ToleranceResult r = ToleranceSweep(p, base, starts, o).run("mode-aware");
+  ModeAwareSweep(double horizon, double refine) {
+    base = trial(v2(0, 0), "mode-aware", 0.0, horizon);
+    base.goalRadius = 0.2;
+    for (double x1 : {-0.03, 0.0, 0.03})
+      for (int q = 0; q < 2; ++q) starts.push_back({v2(x1, 0.0), q});
+    o.epsMax = 0.1;
+    o.epsStep = 0.01;
+    o.refine = refine;
+    o.threads = 2;
+  }
+  ToleranceResult run(const std::vector<StartPoint>& from) const {
+    return ToleranceSweep(p, base, from, o).run("mode-aware");
+  }
+};
+
+TEST(Example51Hybrid, MeasuredModeAwareToleranceIsHalfTheJumpMargin) {
+  const ModeAwareSweep sweep(10.0, 1e-4);
+  const ToleranceResult r = sweep.run(sweep.starts);
   EXPECT_DOUBLE_EQ(r.gridTolerance, 0.06);
   EXPECT_DOUBLE_EQ(r.firstFailure, 0.07);
   EXPECT_NEAR(r.tolerance, halfJumpMargin(2.0, 0.7), 2e-4);
@@ -161,19 +173,10 @@ TEST(Example51Hybrid, MeasuredModeAwareToleranceIsHalfTheJumpMargin) {
 // failure: one 1e6 m away cannot reach the target in a 7 s horizon (it takes 7.7 s), and the
 // tolerance of the others stays half the jump margin.
 TEST(Example51Hybrid, TheToleranceIsScoredOverTheTrialsThatSucceedWithoutNoise) {
-  const Problem p = problem("hybrid");
-  TrialSpec base = trial(v2(0, 0), "mode-aware", 0.0, 7.0);
-  base.goalRadius = 0.2;
-  std::vector<StartPoint> starts;
-  for (double x1 : {-0.03, 0.0, 0.03})
-    for (int q = 0; q < 2; ++q) starts.push_back({v2(x1, 0.0), q});
-  starts.push_back({v2(0.0, 1e6), -1});
-  ToleranceSweepOptions o;
-  o.epsMax = 0.1;
-  o.epsStep = 0.01;
-  o.refine = 1e-3;
-  o.threads = 2;
-  const ToleranceResult r = ToleranceSweep(p, base, starts, o).run("mode-aware");
+  ModeAwareSweep sweep(7.0, 1e-3);
+  const StartPoint far{v2(0.0, 1e6), -1};
+  sweep.starts.push_back(far);
+  const ToleranceResult r = sweep.run(sweep.starts);
   EXPECT_EQ(r.trials, 7);
   EXPECT_EQ(r.nominalTrials, 6);
   ASSERT_FALSE(r.rows.empty());
@@ -182,7 +185,7 @@ TEST(Example51Hybrid, TheToleranceIsScoredOverTheTrialsThatSucceedWithoutNoise) 
   EXPECT_EQ(r.rows.back().trials, 6);      // the noisy rows the nominal ones
   EXPECT_NEAR(r.tolerance, halfJumpMargin(2.0, 0.7), 1e-3);
   // With no nominal trial there is nothing to score.
-  const ToleranceResult none = ToleranceSweep(p, base, {starts.back()}, o).run("mode-aware");
+  const ToleranceResult none = sweep.run({far});
   EXPECT_EQ(none.nominalTrials, 0);
   EXPECT_EQ(none.rows.size(), 1u);
   EXPECT_TRUE(toleranceJson(none).at("tolerance").is_null());
