@@ -27,10 +27,18 @@ fs::path selfExecutable() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("/proc/self/exe: cannot resolve the program: " + ec.message());
-  return p;
+  return runningProgramPath(p.string());
 }
 
 }  // namespace
+
+std::string runningProgramPath(const std::string& procLink) {
+  static const std::string kDeleted = " (deleted)";
+  if (procLink.size() > kDeleted.size() &&
+      procLink.compare(procLink.size() - kDeleted.size(), kDeleted.size(), kDeleted) == 0)
+    return procLink.substr(0, procLink.size() - kDeleted.size());
+  return procLink;
+}
 
 std::string sha256Hex(const std::string& bytes) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
@@ -61,9 +69,13 @@ InputIdentity identifyInputs(const SuiteSpec& spec, const fs::path& program) {
         id.files.push_back({"mesh " + e.name + "/" + o.name, o.mesh->file,
                             sha256Hex(readInputFileOrRefuse(o.mesh->file, kMaxFileBytes))});
   }
+  // This process's own bytes are read through /proc/self/exe, which opens the running file even
+  // when it was rebuilt (replaced) since the process started: the identity is the program that
+  // runs the trials, and a rebuild meanwhile cannot fail the run.
   const fs::path exe = program.empty() ? selfExecutable() : program;
+  const fs::path bytes = program.empty() ? fs::path("/proc/self/exe") : program;
   id.files.push_back(
-      {"program", exe.string(), sha256Hex(readInputFileOrRefuse(exe, std::size_t{1} << 31))});
+      {"program", exe.string(), sha256Hex(readInputFileOrRefuse(bytes, std::size_t{1} << 31))});
   return id;
 }
 

@@ -43,6 +43,10 @@ struct InputIdentity {
 // SHA-256 of bytes, lower-case hex.
 std::string sha256Hex(const std::string& bytes);
 
+// The program's path as /proc/self/exe names it (`procLink`), without the " (deleted)" Linux
+// appends once the file was replaced or removed while the process runs.
+std::string runningProgramPath(const std::string& procLink);
+
 // The identity of `spec` as run by the executable at `program` (default: this process's own,
 // /proc/self/exe). Throws std::runtime_error naming a file that cannot be read.
 InputIdentity identifyInputs(const SuiteSpec& spec, const std::filesystem::path& program = {});

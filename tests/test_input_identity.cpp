@@ -10,7 +10,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -126,6 +128,39 @@ void runAndKill(const std::string& suite, const fs::path& out) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+}
+
+// A program rebuilt (replaced) while it runs: /proc/self/exe then names "PATH (deleted)".
+TEST(RunningProgram, ThePathDropsTheDeletedMark) {
+  EXPECT_EQ(runningProgramPath("/x/build/bench/hybridbench (deleted)"),
+            "/x/build/bench/hybridbench");
+  EXPECT_EQ(runningProgramPath("/x/hybridbench"), "/x/hybridbench");
+  EXPECT_EQ(runningProgramPath(" (deleted)"), " (deleted)");
+}
+
+// The run identifies the bytes it is running (read through /proc/self/exe) under PATH, and does
+// not fail. The copy is removed as soon as it is running, before the run reads its inputs (if
+// the removal came later the test would pass without exercising the case, never fail falsely).
+TEST_F(InputIdentityTest, AProgramRemovedWhileItRunsIdentifiesItsOwnBytes) {
+  const fs::path copy = dir_ / "hb_copy", out = dir_ / "out";
+  fs::copy_file(HB_BINARY, copy);
+  const std::string bytes = readFile(copy);
+  std::vector<std::string> args = {copy.string(), "run",        suite(),
+                                   "--out",       out.string(), "--no-progress"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, copy.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  fs::remove(copy);  // glibc's posix_spawn returns once the child has exec'ed
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const InputIdentity id = InputIdentity::fromJson(readFile(out / "inputs.json"), "inputs.json");
+  ASSERT_EQ(id.files.size(), 3u);
+  EXPECT_EQ(id.files[2].path, copy.string());
+  EXPECT_EQ(id.files[2].sha256, sha256Hex(bytes));
 }
 
 TEST_F(InputIdentityTest, AMapEditedBetweenAKillAndAResumeIsRefused) {
