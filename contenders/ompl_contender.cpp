@@ -67,6 +67,11 @@ std::vector<ParameterSpec> planAndTrackParameters(bool geometric) {
       atLeast(realParameter("clearance_margin", "m", d.clearanceMargin,
                             "added to the vehicle radius for the validity check"),
               0),
+      below(atLeast(realParameter("start_repair", "", d.startRepair,
+                                  "largest move of an invalid measured start to a valid point, "
+                                  "fraction of the space's extent; 0 = refuse it"),
+                    0),
+            1),
       below(atLeast(realParameter("resolution", "", d.resolution,
                                   "motion-check resolution, fraction of the space's extent"),
                     limits::kMinPlanResolution),
@@ -98,6 +103,7 @@ PlannerSpec planAndTrackSpec(const Parameters& p, bool geometric) {
     s.simplify = p.flag("simplify");
   }
   s.clearanceMargin = p.number("clearance_margin");
+  s.startRepair = p.number("start_repair");
   s.resolution = p.number("resolution");
   s.pathSpacing = p.number("path_spacing");
   s.replanPeriod = p.number("replan_period");

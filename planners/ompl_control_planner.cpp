@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -22,6 +23,7 @@
 
 #include "core/rng.hpp"
 #include "planners/plan_budget.hpp"
+#include "planners/start_repair.hpp"
 
 namespace hb {
 namespace ob = ompl::base;
@@ -265,9 +267,12 @@ void readSolution(oc::PathControl path, ControlPlanResult& r) {
 
 // The tracked path: the trajectory's positions, then the goal itself where the straight segment
 // to it is clear (the goal ball is the planner's; the tracker's rest point is the goal, as in
-// the geometric family; else the path ends in the ball), interpolated to the path spacing.
-void trackedPath(const PlanningContext& ctx, const PlannerSpec& spec, ControlPlanResult& r) {
+// the geometric family; else the path ends in the ball), interpolated to the path spacing. A
+// repaired start's measured position comes first.
+void trackedPath(const PlanningContext& ctx, const PlannerSpec& spec, const Vec* measured,
+                 ControlPlanResult& r) {
   std::vector<Vec> points;
+  if (measured) points.push_back(*measured);
   for (const UnicycleState& s : r.states) points.emplace_back(s.head<2>());
   const double step = 0.1 * spec.resolution * ctx.extent();
   if (pathClearance(*ctx.obstacles, {points.back(), ctx.goal}, step) > spec.clearanceMargin)
@@ -314,7 +319,9 @@ ControlPlanResult planControl(const PlanningContext& ctx, const PlannerSpec& spe
   quietOmpl();
   ControlPlanResult r;
   r.result.seed = seed;
-  if (!isValidPoint(ctx, spec, Vec(start.head<2>()))) {
+  const Vec measured = start.head<2>();
+  const std::optional<Vec> from = repairedStart(ctx, spec, measured);
+  if (!from) {
     r.result.failure = "start_invalid";
     return r;
   }
@@ -325,8 +332,9 @@ ControlPlanResult planControl(const PlanningContext& ctx, const PlannerSpec& spe
   const oc::SpaceInformationPtr si = makeControlSpaceInformation(ctx, spec, seed);
   r.step = si->getPropagationStepSize();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  r.result.startRepair = (*from - measured).norm();
   ob::ScopedState<> s(si->getStateSpace());
-  setState(s.get(), start);
+  setState(s.get(), UnicycleState((*from)[0], (*from)[1], start[2]));
   pdef->addStartState(s);
   pdef->setGoal(std::make_shared<GoalBall>(si, ctx.goal, goalTolerance(ctx, spec),
                                            deriveSeed(seed, kGoalStream)));
@@ -348,7 +356,7 @@ ControlPlanResult planControl(const PlanningContext& ctx, const PlannerSpec& spe
     return r;
   }
   readSolution(*pdef->getSolutionPath()->as<oc::PathControl>(), r);
-  trackedPath(ctx, spec, r);
+  trackedPath(ctx, spec, r.result.startRepair > 0 ? &measured : nullptr, r);
   return r;
 }
 

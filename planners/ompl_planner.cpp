@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,7 @@
 
 #include "core/rng.hpp"
 #include "planners/plan_budget.hpp"
+#include "planners/start_repair.hpp"
 
 namespace hb {
 namespace ob = ompl::base;
@@ -423,7 +425,8 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& 
                                 "' is of the control family (planControl plans it)");
   PlanResult r;
   r.seed = seed;
-  if (!isValidPoint(ctx, spec, start)) {
+  const std::optional<Vec> from = repairedStart(ctx, spec, start);
+  if (!from) {
     r.failure = "start_invalid";
     return r;
   }
@@ -431,7 +434,8 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& 
     r.failure = "goal_invalid";
     return r;
   }
-  const OmplSetup o = makeOmplSetup(ctx, spec, start, seed);
+  r.startRepair = (*from - start).norm();
+  const OmplSetup o = makeOmplSetup(ctx, spec, *from, seed);
   const auto t0 = Clock::now();
   PlanBudget budget(spec.iterationBudget, spec.timeBudget);
   const ob::PlannerStatus status =
@@ -457,6 +461,7 @@ PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& 
   }
   r.numStates = static_cast<int>(path.getStateCount());
   std::vector<Vec> points;
+  if (r.startRepair > 0) points.push_back(start);  // the vehicle is where it was measured
   const unsigned n = o.si->getStateDimension();
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     points.push_back(pointOf(path.getState(i), n));

@@ -44,6 +44,7 @@ struct PlanResult {
   double pathLength = 0.0;          // m, of `path`
   double minClearance = 0.0;        // m, clearance along `path` at resolution / 10
   bool timeCapHit = false;          // the wall-clock cap, not the iteration budget, ended it
+  double startRepair = 0.0;         // m, how far an invalid start was moved (start_repair.hpp)
   std::uint64_t seed = 0;           // the seed every OMPL RNG of this plan derives from
 };
 
@@ -51,10 +52,12 @@ struct PlanResult {
 // with clearance > margin.
 bool isValidPoint(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& p);
 
-// Plans from `start` (size ctx.dimension()) to ctx.goal. Never throws for a planning failure: a
-// start or goal that is invalid, or no exact solution within the budget, gives status kNone /
-// kApproximate with a reason. Throws std::invalid_argument for an invalid spec (see
-// validate(PlannerSpec)) or one of the control family (planControl plans those).
+// Plans from `start` (size ctx.dimension()) to ctx.goal. A start that is not valid is repaired
+// (repairedStart): the plan starts from the repaired point and the tracked path from `start`.
+// Never throws for a planning failure: a start that cannot be repaired, an invalid goal, or no
+// exact solution within the budget gives status kNone / kApproximate with a reason. Throws
+// std::invalid_argument for an invalid spec (see validate(PlannerSpec)) or one of the control
+// family (planControl plans those).
 PlanResult plan(const PlanningContext& ctx, const PlannerSpec& spec, const Vec& start,
                 std::uint64_t seed);
 

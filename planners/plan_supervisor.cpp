@@ -50,6 +50,7 @@ Supervisor::Action PlanSupervisor::onEvent(double t, const Vec& /*x*/, const Vec
     record_.failure = r.failure;
     record_.pathLength = r.pathLength;
     record_.minClearance = r.minClearance;
+    record_.startRepair = r.startRepair;
     record_.numStates = r.numStates;
     record_.seed = r.seed;
   } else {

@@ -38,6 +38,7 @@ struct PlanRecord {
   double simplificationTime = 0.0;  // s, sum over all plans
   double pathLength = 0.0;          // m, first plan
   double minClearance = 0.0;        // m, first plan (FCL, resolution / 10)
+  double startRepair = 0.0;         // m, first plan: how far its measured start was moved
   int numStates = 0;                // first plan, after simplification
   int replans = 0;                  // plans after the first
   int failedReplans = 0;            // of those, without an exact solution

@@ -70,6 +70,8 @@ void validate(const PlannerSpec& spec) {
           "unknown '" + spec.objective + "' (known: length, clearance)");
   require(std::isfinite(spec.clearanceMargin) && spec.clearanceMargin >= 0, "--clearance-margin",
           "must be >= 0 (got " + number(spec.clearanceMargin) + ")");
+  require(std::isfinite(spec.startRepair) && spec.startRepair >= 0 && spec.startRepair < 1,
+          "--start-repair", "must be in [0, 1) (got " + number(spec.startRepair) + ")");
   require(std::isfinite(spec.resolution) && spec.resolution > 0 && spec.resolution < 1,
           "--plan-resolution", "must be in (0, 1) (got " + number(spec.resolution) + ")");
   require(std::isfinite(spec.pathSpacing) && spec.pathSpacing >= 0, "--path-spacing",

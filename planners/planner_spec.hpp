@@ -40,9 +40,12 @@ struct PlannerSpec {
   std::string objective = "length";  // length | clearance
   bool simplify = true;
   double clearanceMargin = 0.05;  // m, added to the vehicle radius for validity
-  double resolution = 0.002;      // motion-check resolution, fraction of the space's extent
-  double pathSpacing = 0.0;       // m, largest gap between tracked states; 0 = 1 % of the extent
-  double replanPeriod = 0.0;      // s; 0 = plan once
+  // Largest move of an invalid measured start to the nearest valid point, fraction of the
+  // space's extent (planners/start_repair.hpp; MoveIt's jiggle_fraction); 0 = refuse it.
+  double startRepair = 0.02;
+  double resolution = 0.002;  // motion-check resolution, fraction of the space's extent
+  double pathSpacing = 0.0;   // m, largest gap between tracked states; 0 = 1 % of the extent
+  double replanPeriod = 0.0;  // s; 0 = plan once
   TrackerGains tracker;
   // Control family only (objective and simplify do not apply to it):
   UnicycleBounds unicycle;
@@ -57,10 +60,10 @@ const std::vector<std::string>& plannerNames(PlannerFamily family = PlannerFamil
 std::string plannerNameList(PlannerFamily family = PlannerFamily::kGeometric);
 
 // Throws std::invalid_argument with "--option: reason" on an unknown planner or objective, a
-// non-positive or non-finite budget, margin < 0, resolution outside (0, 1), replan period < 0,
-// or non-positive tracker gains; for the control family also on unicycle bounds that are not
-// finite with maxSpeed > 0, maxTurnRate > 0 and minSpeed in {0, -maxSpeed}, or a goal tolerance
-// < 0.
+// non-positive or non-finite budget, margin < 0, start repair outside [0, 1), resolution outside
+// (0, 1), replan period < 0, or non-positive tracker gains; for the control family also on unicycle
+// bounds that are not finite with maxSpeed > 0, maxTurnRate > 0 and minSpeed in {0, -maxSpeed}, or
+// a goal tolerance < 0.
 void validate(const PlannerSpec& spec);
 
 }  // namespace hb

@@ -410,6 +410,8 @@ const std::vector<LimitCase>& limitCases() {
       {"simulate --plan-time -1 --out @OUT", "--plan-time"},
       {"simulate --plan-iterations -1 --out @OUT", "--plan-iterations"},
       {"simulate --clearance-margin -1 --out @OUT", "--clearance-margin"},
+      {"simulate --start-repair 1 --out @OUT", "--start-repair"},
+      {"simulate --start-repair nan --out @OUT", "--start-repair"},
       {"simulate --path-spacing nan --out @OUT", "--path-spacing"},
       {"simulate --replan-period nan --out @OUT", "--replan-period"},
       {"simulate --lookahead -1 --out @OUT", "--lookahead"},

@@ -201,9 +201,11 @@ TEST(OmplControl, SameSeedSamePathForEveryPlanner) {
 TEST(OmplControl, InvalidStartsAndSpecs) {
   const Map m = loadMap("paper_ex52");
   PlannerSpec spec = controlSpec("RRT", 100);
-  const ControlPlanResult inside = planControl(m.ctx, spec, UnicycleState(1, 0, 0), 1);
-  EXPECT_EQ(inside.result.status, PlanStatus::kNone);
+  spec.startRepair = 0.0;  // refuse every invalid start
+  const ControlPlanResult inside = planControl(m.ctx, spec, UnicycleState(1, 0.07, 0), 1);
+  EXPECT_EQ(inside.result.status, PlanStatus::kNone);  // 0.035 m from the disk
   EXPECT_EQ(inside.result.failure, "start_invalid");
+  spec.startRepair = PlannerSpec().startRepair;
   const ControlPlanResult outside = planControl(m.ctx, spec, UnicycleState(9, 0, 0), 1);
   EXPECT_EQ(outside.result.failure, "start_invalid");
   spec.name = "RRTConnect";  // geometric only
@@ -223,6 +225,21 @@ TEST(OmplControl, InvalidStartsAndSpecs) {
   EXPECT_THROW(planControl(spatial, spec, startState(m, 0), 1), std::invalid_argument);
   spec.family = PlannerFamily::kGeometric;
   EXPECT_THROW(planControl(m.ctx, spec, startState(m, 0), 1), std::invalid_argument);
+}
+
+TEST(OmplControl, AStartInsideTheMarginIsRepairedKeepingItsHeading) {
+  // 0.035 m from the disk (margin 0.05): the plan starts 0.015 m further out, with the measured
+  // heading, and the tracked path at the measured position.
+  const Map m = loadMap("paper_ex52");
+  const PlannerSpec spec = controlSpec("RRT", budgetFor("RRT"));
+  const UnicycleState measured(1, 0.035355339059327376 + 0.035, 2.0);
+  const ControlPlanResult r = planControl(m.ctx, spec, measured, 3);
+  ASSERT_EQ(r.result.status, PlanStatus::kExact) << r.result.failure;
+  EXPECT_NEAR(r.result.startRepair, 0.015 + 1e-6 * m.ctx.extent(), 1e-9);
+  ASSERT_FALSE(r.states.empty());
+  EXPECT_NEAR(r.states.front()[1], measured[1] + r.result.startRepair, 1e-9);
+  EXPECT_EQ(r.states.front()[2], measured[2]);
+  EXPECT_EQ(r.result.path.front(), Vec(measured.head<2>()));
 }
 
 TEST(OmplControl, SupervisorPlansFromTheMeasuredHeading) {

@@ -21,6 +21,7 @@
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
 #include "planners/ompl_planner.hpp"
+#include "planners/start_repair.hpp"
 #include "tests/sphere_world3d.hpp"
 #include "tests/test_support.hpp"
 #include "tests/test_systems.hpp"
@@ -231,12 +232,91 @@ TEST(PlannerDeterminism, TimeCapIsRecorded) {
 
 TEST(PlannerNoPlan, InvalidStartOrGoalGiveNoPlanNotACrash) {
   const Map m = loadMap(mapPath("paper_ex52"));
-  const PlannerSpec spec = specFor("RRTConnect");
-  const PlanResult r = plan(m.ctx, spec, Point2(1.0, 0.0), 1);  // the disk's centre
+  PlannerSpec spec = specFor("RRTConnect");
+  const PlanResult out = plan(m.ctx, spec, Point2(10.0, 0.0), 1);  // 6 m outside the bounds
+  EXPECT_EQ(out.status, PlanStatus::kNone);
+  EXPECT_EQ(out.failure, "start_invalid");
+  spec.startRepair = 0.0;                                        // refuse every invalid start
+  const PlanResult r = plan(m.ctx, spec, Point2(1.0, 0.07), 1);  // 0.035 m from the disk
   EXPECT_EQ(r.status, PlanStatus::kNone);
   EXPECT_EQ(r.failure, "start_invalid");
-  const PlanResult out = plan(m.ctx, spec, Point2(10.0, 0.0), 1);  // outside the bounds
-  EXPECT_EQ(out.failure, "start_invalid");
+}
+
+// Paper map: the disk of radius 1/(20 sqrt 2) at (1, 0), margin 0.05, extent 5 m (reach 0.1 m).
+TEST(PlannerStartRepair, AnInvalidStartMovesAlongTheClearanceGradientToTheMargin) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  const PlannerSpec spec = specFor("RRTConnect");
+  const double r = 0.035355339059327376, level = spec.clearanceMargin + 1e-6 * m.ctx.extent();
+  // Inside the margin, inside the disk, and on the far side of it: each to the margin's level
+  // on its own ray from the centre.
+  for (const Point2& p : {Point2(1 - r - 0.02, 0), Point2(1.01, 0.01), Point2(1, r + 0.001)}) {
+    const std::optional<Vec> q = repairedStart(m.ctx, spec, p);
+    ASSERT_TRUE(q) << p.transpose();
+    const Point2 dir = (p - Point2(1, 0)).normalized();
+    EXPECT_LT((*q - (Point2(1, 0) + (r + level) * dir)).norm(), 1e-9) << p.transpose();
+    EXPECT_TRUE(isValidPoint(m.ctx, spec, *q));
+  }
+  const Point2 valid(0, 0.2), outside(-1.03, 0.5);
+  EXPECT_EQ(*repairedStart(m.ctx, spec, valid), Vec(valid));
+  EXPECT_EQ(*repairedStart(m.ctx, spec, outside), Vec(Point2(-1, 0.5)));  // onto the bound
+  PlannerSpec near = spec;
+  near.startRepair = 0.01;  // 0.05 m: not enough from 0.02 m inside the disk (0.105 m to go)
+  EXPECT_FALSE(repairedStart(m.ctx, near, Point2(1 - r + 0.02, 0)));
+  EXPECT_TRUE(repairedStart(m.ctx, near, Point2(1 - r - 0.02, 0)));  // 0.03 m to go
+  EXPECT_FALSE(repairedStart(m.ctx, spec, Point2(1 - r + 0.02, NAN)));
+}
+
+TEST(PlannerStartRepair, ThePlanStartsAtTheRepairedPointAndThePathAtTheMeasuredOne) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  const PlannerSpec spec = specFor("RRTConnect");
+  const Point2 measured(1 - 0.035355339059327376 - 0.02, 0.0);  // 0.03 m inside the margin
+  const PlanResult r = plan(m.ctx, spec, measured, 1);
+  ASSERT_EQ(r.status, PlanStatus::kExact) << r.failure;
+  EXPECT_NEAR(r.startRepair, 0.03 + 1e-6 * m.ctx.extent(), 1e-9);
+  EXPECT_EQ(r.path.front(), Vec(measured));
+  const Vec repaired = *repairedStart(m.ctx, spec, measured);
+  EXPECT_TRUE(std::any_of(r.path.begin(), r.path.end(),
+                          [&](const Vec& p) { return (p - repaired).norm() < 1e-12; }));
+  EXPECT_NEAR(r.minClearance, 0.02, 1e-9);  // the measured start: the path's least clearance
+  EXPECT_LT((r.path.back() - m.env.target).norm(), 1e-6);
+}
+
+// Closed loop: a start 0.1 mm outside the margin, under uniform noise of 2 cm. The measured y(0)
+// lies inside the margin for some seeds: refused, those trials end at t = 0 as no_plan; repaired,
+// every trial reaches the target.
+TEST(PlannerStartRepair, NoiseThatMovesTheMeasuredStartIntoTheMarginNoLongerEndsTheTrial) {
+  const Map m = loadMap(mapPath("paper_ex52"));
+  auto outcomes = [&](double repair, std::vector<double>* moved) {
+    ControllerSpec cs;
+    cs.kind = "ompl:RRTConnect";
+    cs.params.set("plan_iterations", 3000);
+    cs.params.set("start_repair", repair);
+    const Problem p = makeMapProblem(m.env, m.fields, cs);
+    std::vector<Outcome> out;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      TrialSpec t;
+      t.start = Point2(1 - 0.035355339059327376 - 0.0501, 0.0);
+      t.noise.kind = "uniform";
+      t.noise.eps = 0.02;
+      t.seed = seed;
+      t.simulation.recordArc = false;
+      validate(p, t);
+      const TrialResult tr = runTrial(p, t);
+      out.push_back(tr.sim.outcome);
+      if (moved) moved->push_back(tr.plan->startRepair);
+    }
+    return out;
+  };
+  std::vector<double> moved;
+  const std::vector<Outcome> repaired = outcomes(0.02, &moved), refused = outcomes(0.0, nullptr);
+  int inside = 0;
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    EXPECT_EQ(repaired[k], Outcome::kReached) << "seed " << k + 1;
+    EXPECT_LE(moved[k], 0.02 + 1e-4);
+    EXPECT_EQ(refused[k] == Outcome::kNoPlan, moved[k] > 0) << "seed " << k + 1;
+    inside += moved[k] > 0;
+  }
+  EXPECT_GE(inside, 1);  // some measured starts were inside the margin
 }
 
 TEST(PlannerNoPlan, EnclosedGoalGivesNoPlan) {
@@ -461,7 +541,12 @@ TEST(PlannerPaths, ValidPathsAroundA3dBallSameSeedSamePath) {
 TEST(PlannerNoPlan, InvalidStartAndGoalIn3dAreNamed) {
   const EnvironmentSpec e = ballMap();
   const PlanningContext ctx = makePlanningContext(e, field(e));
-  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(0, 0, 1.0), 1).failure, "start_invalid");
+  EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(0, 0, 0.5), 1).failure, "start_invalid");
+  // 0.02 m from the ball (radius 1 + vehicle 0.1): repaired along the radius to the margin.
+  const PlanResult near = plan(ctx, spec3d("RRTConnect"), v3(0, 0.6, 0.8) * 1.12, 1);
+  ASSERT_EQ(near.status, PlanStatus::kExact) << near.failure;
+  EXPECT_NEAR(near.startRepair, 0.03 + 1e-6 * ctx.extent(), 1e-9);
+  EXPECT_EQ(near.path.front(), Vec(v3(0, 0.6, 0.8) * 1.12));
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), v3(5, 0, 0), 1).failure, "start_invalid");
   EXPECT_EQ(plan(ctx, spec3d("RRTConnect"), hb::testing::v2(-3, 0), 1).failure, "start_invalid");
   PlanningContext bad = ctx;

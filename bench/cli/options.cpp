@@ -103,6 +103,10 @@ void addPlannerOptions(CLI::App& app, PlannerSpec& p) {
   app.add_option("--clearance-margin", p.clearanceMargin,
                  "ompl:*: clearance (m) beyond the vehicle radius for valid states")
       ->capture_default_str();
+  app.add_option("--start-repair", p.startRepair,
+                 "ompl:*: largest move of an invalid measured start, fraction of the extent "
+                 "(0 = refuse it)")
+      ->capture_default_str();
   app.add_option("--plan-resolution", p.resolution,
                  "ompl:*: motion-check resolution, fraction of the space extent")
       ->capture_default_str();
@@ -282,6 +286,7 @@ constexpr ParameterFlag kParameterFlags[] = {
     {"--objective", "objective"},
     {"--simplify", "simplify"},
     {"--clearance-margin", "clearance_margin"},
+    {"--start-repair", "start_repair"},
     {"--plan-resolution", "resolution"},
     {"--path-spacing", "path_spacing"},
     {"--replan-period", "replan_period"},
@@ -299,6 +304,7 @@ double flagValue(const CommonOptions& o, const std::string& parameter) {
   if (parameter == "plan_iterations") return static_cast<double>(p.iterationBudget);
   if (parameter == "simplify") return p.simplify ? 1.0 : 0.0;
   if (parameter == "clearance_margin") return p.clearanceMargin;
+  if (parameter == "start_repair") return p.startRepair;
   if (parameter == "resolution") return p.resolution;
   if (parameter == "path_spacing") return p.pathSpacing;
   if (parameter == "replan_period") return p.replanPeriod;
