@@ -97,6 +97,13 @@ void SeparatrixAdversary::onStateEvent(double, const Vec& x, int) {
   ++switches_;
 }
 
+void SeparatrixAdversary::reaim(const Vec& x, int) {
+  const double sigma = boundary_->signedValue(x) >= 0.0 ? 1.0 : -1.0;
+  if (sigma != sigma_) ++switches_;
+  sigma_ = sigma;
+  apply(x);
+}
+
 void SeparatrixAdversary::apply(const Vec& x) {
   e_ = -eps_ * sigma_ * boundary_->normal(x);
 }

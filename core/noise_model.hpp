@@ -39,6 +39,10 @@ class NoiseModel {
 
   virtual void onJump(double /*t*/, const Vec& /*x*/, int /*q*/) {}
 
+  // Re-reads the state after a time in which its state events went unwatched (a part of
+  // NearestSaddleNoise coming into force): an adversary re-takes the side of x, as at reset.
+  virtual void reaim(const Vec& /*x*/, int /*q*/) {}
+
   // Number of changes of e so far (for throughput and for the finiteness claim of Thm 2.6).
   long switches() const { return switches_; }
 
@@ -143,6 +147,7 @@ class SeparatrixAdversary final : public NoiseModel {
   bool hasStateEvent() const override { return eps_ > 0; }
   double stateEventValue(const Vec& x) const override;
   void onStateEvent(double t, const Vec& x, int q) override;
+  void reaim(const Vec& x, int q) override;
 
  private:
   void apply(const Vec& x);

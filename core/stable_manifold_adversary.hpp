@@ -26,6 +26,7 @@ class StableManifoldAdversary final : public NoiseModel {
   bool hasStateEvent() const override { return eps_ > 0; }
   double stateEventValue(const Vec& x) const override;
   void onStateEvent(double t, const Vec& x, int q) override;
+  void reaim(const Vec& x, int /*q*/) override { aim(x); }
   const Vec& direction() const { return d_; }
 
  private:

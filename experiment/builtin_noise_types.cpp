@@ -63,7 +63,7 @@ class BinaryNoiseType final : public NoiseType {
   }
 };
 
-// Theorem 2.6's adversary: across the start's decision boundary, with hysteresis eps / 2. Where
+// Theorem 2.6's adversary: across the given decision boundary, with hysteresis eps / 2. Where
 // the saddle's unstable subspace is given (3-D: a plane), across the stable curve within it, so
 // that no unstable direction is left free.
 class SeparatrixNoiseType final : public NoiseType {

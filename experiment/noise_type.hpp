@@ -17,9 +17,9 @@ namespace hb {
 
 // What a trial's noise may aim at, in the workspace (the decision point's coordinates, m).
 struct NoiseContext {
-  std::shared_ptr<const DecisionBoundary> boundary;  // the start's decision boundary M, or null
-  Vec at;  // the start's decision point (binary noise reads M's normal here)
-  // The start's saddle and an orthonormal basis of its unstable subspace (columns), when the
+  std::shared_ptr<const DecisionBoundary> boundary;  // the decision boundary M attacked, or null
+  Vec at;  // where binary noise reads M's normal (a decision point)
+  // The attacked saddle and an orthonormal basis of its unstable subspace (columns), when the
   // problem gives one (3-D maps); empty otherwise.
   Vec saddle;
   Eigen::MatrixXd unstable;
@@ -35,8 +35,9 @@ class NoiseType {
   virtual bool random() const { return false; }
   // Changes its value every tau seconds (the spec's tau is its hold time).
   virtual bool held() const { return false; }
-  // Aims at the start's decision boundary: a problem without one (a planner, a map without a
-  // saddle) cannot meet it. `spec` matters where a given direction replaces the boundary.
+  // Aims at a decision boundary (the one nearest the state, experiment/trial.hpp): a problem
+  // without one (a planner, a map without a saddle) cannot meet it. `spec` matters where a given
+  // direction replaces the boundary.
   virtual bool needsBoundary(const NoiseSpec& /*spec*/) const { return false; }
   // Aims at the controller's jump set: a controller with one mode would meet zero noise.
   virtual bool needsJumpSet() const { return false; }

@@ -50,7 +50,7 @@ struct Problem {
   // is the collision set whose minimum along the arc is the trial's minimum clearance.
   std::vector<std::shared_ptr<const TerminalSet>> hazards;
   // Obstacle maps: one decision boundary per saddle of the single-barrier V (the tangent of its
-  // stable manifold, normal = the unstable direction); a trial attacks the one nearest its start.
+  // stable manifold, normal = the unstable direction); a trial attacks the one nearest its state.
   struct SaddleBoundary {
     Vec saddle;
     std::shared_ptr<const DecisionBoundary> boundary;

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/limits.hpp"
+#include "core/nearest_saddle_noise.hpp"
 #include "core/terminal_set.hpp"
 #include "environments/map_limits.hpp"
 #include "plants/plant_noise.hpp"
@@ -171,14 +172,18 @@ void validate(const Problem& problem, const TrialSpec& spec) {
   }
 }
 
-std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec) {
+namespace {
+
+// The noise of a trial attacked at one saddle (null: the problem's own boundary), binary noise
+// reading the boundary's normal at `at` (a decision point).
+std::unique_ptr<NoiseModel> makeSaddleNoise(const Problem& problem, const TrialSpec& spec,
+                                            const Problem::SaddleBoundary* saddle, const Vec& at) {
   NoiseContext ctx;
-  ctx.boundary = problem.boundaryFor(spec.start);
-  ctx.at = problem.decisionPoint(spec.start);
+  ctx.boundary = saddle ? saddle->boundary : problem.boundary;
+  ctx.at = at;
   // 3-D maps: the saddle's unstable subspace is a plane, and the separatrix adversary attacks
   // it across the stable curve; a hyperplane would leave the second unstable direction free.
-  if (const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
-      saddle && saddle->unstable.cols() > 0) {
+  if (saddle && saddle->unstable.cols() > 0) {
     ctx.saddle = saddle->saddle;
     ctx.unstable = saddle->unstable;
   }
@@ -190,7 +195,6 @@ std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSp
       if (name == c.name) channels.push_back({c.first, c.count, eps});
   // The Theorem 2.6 adversary classifies the full state against the loop's own stable manifold
   // (through the realiser's side point); the other models see the decision point.
-  const Problem::SaddleBoundary* saddle = problem.saddleFor(spec.start);
   const SaddleRates rates =
       saddle && NoiseRegistry::global().get(spec.noise.kind).readsManifoldSide()
           ? SaddleRates{saddle->unstableRate, saddle->stableRate}
@@ -198,6 +202,35 @@ std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSp
   return std::make_unique<PlantNoise>(std::move(workspace), problem.realiser,
                                       problem.workspaceSystem, problem.plant->stateDim(),
                                       std::move(channels), spec.noise.tau, rates);
+}
+
+}  // namespace
+
+std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec) {
+  const Vec z0 = problem.decisionPoint(spec.start);
+  const Problem::SaddleBoundary* first = problem.saddleFor(spec.start);
+  const bool aimsAtSaddles =
+      spec.noise.eps > 0 && NoiseRegistry::global().get(spec.noise.kind).needsBoundary(spec.noise);
+  if (!aimsAtSaddles || problem.attackSaddles.size() < 2)
+    return makeSaddleNoise(problem, spec, first, z0);
+  // Several saddles: the model of the one nearest the state is in force (its decision boundary
+  // is the one the state is at). Binary noise reads the start's boundary at the start and every
+  // other at its saddle, where a trial meets it.
+  std::vector<NearestSaddleNoise::Part> parts;
+  for (const Problem::SaddleBoundary& s : problem.attackSaddles)
+    parts.push_back({s.saddle, makeSaddleNoise(problem, spec, &s, &s == first ? z0 : s.saddle)});
+  std::shared_ptr<const Realiser> realiser = problem.realiser;
+  NearestSaddleNoise::Locate locate = [realiser](const Vec& x, Vec& z) {
+    if (realiser) {
+      realiser->decisionPoint(x, z);
+    } else {
+      z = x.head(z.size());
+    }
+  };
+  // Half the bound, as the separatrix adversary's own band: a handover needs the state to move
+  // at least eps / 4 towards the other saddle.
+  return std::make_unique<NearestSaddleNoise>(std::move(parts), std::move(locate),
+                                              0.5 * spec.noise.eps);
 }
 
 namespace {

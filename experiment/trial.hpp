@@ -57,8 +57,9 @@ double chatterEventBound(const SimulationOptions& s);
 // the chattering limit only.)
 double arcSampleBound(const SimulationOptions& s, const NoiseSpec& n);
 
-// The trial's noise model: the spec's model on the workspace (aimed at the decision point, at
-// the saddle nearest the start), wrapped with the plant's further channels (plants/
+// The trial's noise model: the spec's model on the workspace (aimed at the decision point; a
+// model aimed at a decision boundary attacks the saddle nearest the state, core/
+// nearest_saddle_noise.hpp), wrapped with the plant's further channels (plants/
 // plant_noise.hpp) on plants other than the single integrator.
 std::unique_ptr<NoiseModel> makeTrialNoise(const Problem& problem, const TrialSpec& spec);
 

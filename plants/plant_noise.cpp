@@ -68,6 +68,12 @@ void PlantNoise::onJump(double t, const Vec& x, int q) {
   compose();
 }
 
+void PlantNoise::reaim(const Vec& x, int q) {
+  q_ = q;
+  workspace_->reaim(seen(x), q);
+  compose();
+}
+
 // Uniform in the channel's closed ball: a direction from normals, a radius eps u^(1/k).
 void PlantNoise::drawChannels() {
   for (const Channel& c : channels_) {

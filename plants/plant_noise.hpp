@@ -50,6 +50,7 @@ class PlantNoise final : public NoiseModel {
   }
   void onStateEvent(double t, const Vec& x, int q) override;
   void onJump(double t, const Vec& x, int q) override;
+  void reaim(const Vec& x, int q) override;
 
  private:
   // The point the workspace model reads: z = Z(x), or the side point for a lagging realiser

@@ -70,5 +70,37 @@ TEST(Allocation, MapHybridTrialAllocationsDoNotGrowWithItsLength) {
   }
 }
 
+// A pure feedback with several saddles: the trial's noise (experiment/trial.hpp) is one model per
+// saddle, the nearest in force; its handover event runs every step.
+TEST(Allocation, NearestSaddleNoiseAllocationsDoNotGrowWithItsLength) {
+  const EnvironmentSpec env = hb::testing::shippedMap("sphere_world");
+  ControllerSpec spec;
+  spec.kind = "single-barrier";
+  const Problem p = makeMapProblem(env, buildMapFields(env), spec);
+  ASSERT_GE(p.attackSaddles.size(), 2u);
+  const auto& s = p.attackSaddles.front();
+  const Vec x0 = s.saddle + 2e-4 * s.boundary->normal(s.saddle);
+  for (const char* noise : {"separatrix", "binary"}) {
+    auto allocations = [&](double horizon) {
+      TrialSpec t;
+      t.start = x0;
+      t.noise.kind = noise;
+      t.noise.eps = 0.001;
+      t.noise.tau = 0.01;
+      t.simulation.horizon = horizon;
+      t.simulation.recordArc = false;
+      NoiseRegistry::global();
+      const long before = hb::testing::allocationCount();
+      auto model = makeTrialNoise(p, t);
+      const SimulationResult r = Simulator(t.simulation).run(*p.system, *model, x0, 0, {}, 3);
+      EXPECT_GE(r.stats.steps, 10 * horizon) << noise;
+      return hb::testing::allocationCount() - before;
+    };
+    const long shortRun = allocations(2.0);
+    EXPECT_EQ(shortRun, allocations(20.0)) << noise;
+    EXPECT_LT(shortRun, 60) << noise;
+  }
+}
+
 }  // namespace
 }  // namespace hb

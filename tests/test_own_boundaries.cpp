@@ -13,7 +13,10 @@
 #include <vector>
 
 #include "construction/map_fields.hpp"
+#include "core/nearest_saddle_noise.hpp"
 #include "core/polyline_boundary.hpp"
+#include "core/simulator.hpp"
+#include "core/terminal_set.hpp"
 #include "environments/environment_loader.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/own_saddles.hpp"
@@ -262,6 +265,61 @@ TEST(OwnBoundaries, APlannerHasNoneAndAHybridKeepsTheMapsSaddles) {
   const Problem hybrid = problemOf({"paper_ex52", "hybrid", {}});
   ASSERT_EQ(hybrid.attackSaddles.size(), hybrid.saddles.size());
   EXPECT_EQ(hybrid.attackSaddles.front().boundary, hybrid.saddles.front().boundary);
+}
+
+// A trial meets the decision boundary of the saddle it reaches, not of the one nearest its
+// start. On saddle_behind_saddle.yaml the near disk's stable manifold is the x-axis out to the
+// far disk; a start on it at x = 5.5 is nearer the far disk's saddle. The noise hands over to
+// the near saddle's adversary once that saddle is nearer, and pushes across its manifold from
+// then on.
+TEST(OwnBoundaries, TheAdversaryInForceIsTheOneOfTheSaddleNearestTheState) {
+  const EnvironmentSpec env =
+      loadEnvironment(hb::testing::sourcePath("tests/maps/saddle_behind_saddle.yaml"));
+  const Problem p =
+      hb::testing::mapProblem(env, "single-barrier", {}, VehicleSpec::singleIntegrator(2.0));
+  ASSERT_EQ(p.attackSaddles.size(), 2u);
+  const auto nearness = [](const Problem::SaddleBoundary& s) {
+    return (s.saddle - hb::testing::v2(2, 0)).norm();
+  };
+  const bool firstIsNear = nearness(p.attackSaddles[0]) < nearness(p.attackSaddles[1]);
+  const Problem::SaddleBoundary& nearSaddle = p.attackSaddles[firstIsNear ? 0 : 1];
+  const Problem::SaddleBoundary& farSaddle = p.attackSaddles[firstIsNear ? 1 : 0];
+  EXPECT_NEAR(nearSaddle.saddle[1], 0.0, 1e-6);  // on the axis, behind the near disk
+  const Vec x0 = p.startState(hb::testing::v2(5.5, 1e-4));
+  ASSERT_EQ(p.saddleFor(x0), &farSaddle);
+
+  TrialSpec t;
+  t.start = x0;
+  t.noise.kind = "separatrix";
+  t.noise.eps = 1e-3;
+  t.simulation.horizon = 10.0;
+  t.simulation.recordArc = false;
+  validate(p, t);
+  auto noise = makeTrialNoise(p, t);
+  auto* nearest = dynamic_cast<NearestSaddleNoise*>(noise.get());
+  ASSERT_NE(nearest, nullptr);
+  const GoalBalls goal(p.environment.targets, 0.25);
+  std::vector<const TerminalSet*> terminals{&goal};
+  for (const auto& h : p.hazards) terminals.push_back(h.get());
+  const SimulationResult r =
+      Simulator(t.simulation).run(*p.system, *noise, x0, 0, terminals, t.seed);
+  EXPECT_EQ(p.attackSaddles[nearest->active()].saddle, nearSaddle.saddle);
+  EXPECT_GE(nearest->handovers(), 1);
+  // At the end e is the near adversary's: eps along its manifold's normal.
+  const Vec n = nearSaddle.boundary->normal(r.x);
+  EXPECT_NEAR(std::abs(r.e.dot(n)), 1e-3, 1e-12);
+  // Held there for the horizon; without noise, or attacked only at the saddle nearest the start,
+  // the same start goes round the near disk and reaches the target.
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_LT((r.x - nearSaddle.saddle).norm(), 0.01);
+  SimulationOptions twice = t.simulation;
+  twice.horizon = 2 * t.simulation.horizon;
+  ZeroNoise zero;
+  EXPECT_EQ(Simulator(twice).run(*p.system, zero, x0, 0, terminals, t.seed).outcome,
+            Outcome::kReached);
+  SeparatrixAdversary startsOnly(1e-3, farSaddle.boundary);
+  EXPECT_EQ(Simulator(twice).run(*p.system, startsOnly, x0, 0, terminals, t.seed).outcome,
+            Outcome::kReached);
 }
 
 }  // namespace

@@ -10,7 +10,12 @@ namespace hb::testing {
 Problem shippedMapProblem(const std::string& map, const std::string& contender,
                           const std::vector<std::pair<const char*, double>>& params,
                           const VehicleSpec& vehicle) {
-  const EnvironmentSpec env = shippedMap(map);
+  return mapProblem(shippedMap(map), contender, params, vehicle);
+}
+
+Problem mapProblem(const EnvironmentSpec& env, const std::string& contender,
+                   const std::vector<std::pair<const char*, double>>& params,
+                   const VehicleSpec& vehicle) {
   const MapFields fields = buildMapFields(contenderMap(env, vehicle));
   ControllerSpec cs;
   cs.kind = contender;

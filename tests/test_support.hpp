@@ -131,6 +131,10 @@ inline EnvironmentSpec shippedMap(const std::string& name) {
 Problem shippedMapProblem(const std::string& map, const std::string& contender,
                           const std::vector<std::pair<const char*, double>>& params,
                           const VehicleSpec& vehicle);
+// The same on a map already loaded (a test map of tests/maps/).
+Problem mapProblem(const EnvironmentSpec& env, const std::string& contender,
+                   const std::vector<std::pair<const char*, double>>& params,
+                   const VehicleSpec& vehicle);
 
 // One trial of `p` from the plant state at rest at decision point z0, under the noise model
 // `noise` of bound eps, goal ball 0.25 m, no arc kept.
