@@ -16,8 +16,6 @@
 #include <numbers>
 #include <sstream>
 
-#include <Eigen/Geometry>
-
 #include "geometry/convex_decomposition.hpp"
 #include "geometry/point_in_polygon.hpp"
 #include "geometry/polygon.hpp"
@@ -26,6 +24,7 @@
 
 #include "environments/map_limits.hpp"
 #include "environments/map_reader.hpp"
+#include "environments/obstacle_outline.hpp"
 #include "environments/spatial_map_reader.hpp"
 #include "environments/yaml_fields.hpp"
 
@@ -41,23 +40,13 @@ bool inBox(const Point2& p, const Point2& lo, const Point2& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
-// The outline of a box or polygon obstacle (a box's four corners, counter-clockwise).
-std::vector<Point2> outlineOf(const ObstacleSpec& ob) {
-  if (ob.kind == ObstacleKind::kPolygon) return ob.vertices;
-  const Eigen::Rotation2Dd r(ob.angle);
-  std::vector<Point2> out;
-  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-    out.push_back(ob.center + r * s.cwiseProduct(ob.halfExtents));
-  return out;
-}
-
 // Whether the obstacle and the closed workspace box share a point (touching counts).
 bool overlapsBox(const ObstacleSpec& ob, const Point2& lo, const Point2& hi) {
   if (ob.kind == ObstacleKind::kCircle) {
     const Point2 nearest = ob.center.cwiseMax(lo).cwiseMin(hi);
     return (ob.center - nearest).norm() <= ob.radius;
   }
-  const std::vector<Point2> outline = outlineOf(ob);
+  const std::vector<Point2> outline = obstacleOutline(ob);
   const std::vector<Point2> box = {lo, Point2(hi.x(), lo.y()), hi, Point2(lo.x(), hi.y())};
   for (const Point2& v : outline)
     if (inBox(v, lo, hi)) return true;
@@ -240,7 +229,7 @@ ObstacleSpec Reader::obstacle(const Field& f, const EnvironmentSpec& spec) const
     bool inside = (ob.center - disk.center).norm() + ob.radius <= disk.radius + tol;
     if (ob.kind != ObstacleKind::kCircle) {
       inside = true;
-      for (const Point2& v : outlineOf(ob))
+      for (const Point2& v : obstacleOutline(ob))
         inside = inside && (v - disk.center).norm() <= disk.radius + tol;
     }
     if (!inside) {

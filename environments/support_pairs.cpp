@@ -8,9 +8,8 @@
 #include <memory>
 #include <numbers>
 
-#include <Eigen/Geometry>
-
 #include "environments/obstacle_field.hpp"
+#include "environments/obstacle_outline.hpp"
 
 namespace hb {
 namespace {
@@ -19,22 +18,12 @@ struct Box2 {
   Point2 lo, hi;
 };
 
-// A box's corners or a polygon's vertices, in the order the boundary is walked.
-std::vector<Point2> corners(const ObstacleSpec& o) {
-  if (o.kind == ObstacleKind::kPolygon) return o.vertices;
-  const Eigen::Rotation2Dd r(o.angle);
-  std::vector<Point2> out;
-  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-    out.push_back(o.center + r * s.cwiseProduct(o.halfExtents));
-  return out;
-}
-
 Box2 boundsOf(const ObstacleSpec& o) {
   if (o.kind == ObstacleKind::kCircle) {
     const Point2 r(o.radius, o.radius);
     return {o.center - r, o.center + r};
   }
-  const std::vector<Point2> c = corners(o);
+  const std::vector<Point2> c = obstacleOutline(o);
   Box2 b{c.front(), c.front()};
   for (const Point2& p : c) {
     b.lo = b.lo.cwiseMin(p);
@@ -60,7 +49,7 @@ std::vector<Point2> boundarySamples(const ObstacleSpec& o, double step) {
     }
     return ring;
   }
-  const std::vector<Point2> c = corners(o);
+  const std::vector<Point2> c = obstacleOutline(o);
   double perimeter = 0;
   for (std::size_t i = 0; i < c.size(); ++i) perimeter += (c[(i + 1) % c.size()] - c[i]).norm();
   if (perimeter / step > static_cast<double>(kMaxBoundarySamples) - static_cast<double>(c.size()))

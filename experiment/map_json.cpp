@@ -1,23 +1,8 @@
 #include "experiment/map_json.hpp"
 
-#include <Eigen/Geometry>
+#include "environments/obstacle_outline.hpp"
 
 namespace hb {
-
-namespace {
-
-// The outline of a box or polygon (counter-clockwise), for plots.
-std::vector<Point2> outline(const ObstacleSpec& o) {
-  if (o.kind == ObstacleKind::kPolygon) return o.vertices;
-  std::vector<Point2> v;
-  const Eigen::Rotation2Dd r(o.angle);
-  for (const Point2& s : {Point2(1, 1), Point2(-1, 1), Point2(-1, -1), Point2(1, -1)})
-    v.push_back(o.center + r * Point2(s.x() * o.halfExtents.x(), s.y() * o.halfExtents.y()));
-  if (o.kind == ObstacleKind::kCircle) v.clear();
-  return v;
-}
-
-}  // namespace
 
 const char* kindName(ObstacleKind k) {
   switch (k) {
@@ -38,7 +23,7 @@ nlohmann::json obstacleJson(const ObstacleSpec& o) {
     j["radius"] = o.radius;
   } else {
     nlohmann::json v = nlohmann::json::array();
-    for (const Point2& p : outline(o)) v.push_back(vecJson(p));
+    for (const Point2& p : obstacleOutline(o)) v.push_back(vecJson(p));
     j["outline"] = v;
   }
   return j;

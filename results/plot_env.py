@@ -93,13 +93,16 @@ def load_obstacle(o, path, where):
     kind = need(o, "type", "str", path, where)
     shape = {"name": o.get("name", "?") if isinstance(o.get("name"), str) else "?",
              "type": kind}
+    # A circle is drawn from its centre and radius; every other type from the outline the map's
+    # report writes for it (experiment/map_json.cpp), so a new polygonal type needs no code here.
     if kind == "circle":
         shape["center"] = need(o, "center", "point", path, where)
         shape["radius"] = float(need(o, "radius", "size", path, where))
-    elif kind in ("box", "polygon"):
+    elif "outline" in o:
         shape["outline"] = np.array(need(o, "outline", "outline", path, where), float)
     else:
-        raise InputError(path, f"key '{where}type' has unknown obstacle type {shown(kind)}")
+        raise InputError(path, f"key '{where}type' is {shown(kind)}, which is not a circle and "
+                         "has no outline")
     return shape
 
 

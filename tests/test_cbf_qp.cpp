@@ -1,5 +1,5 @@
 // The CBF-QP safety filter (controllers/cbf_qp_controller.hpp) and the reproduction of Reis,
-// Aguiar and Tabuada 2021 (controllers/cbf_equilibria.hpp) with the real FCL distances:
+// Aguiar and Tabuada 2021 (tests/cbf_closed_forms.hpp) with the real FCL distances:
 // parameters and their errors, the exactness of the pruning, the inside-obstacle and
 // infeasible-QP behaviour, no allocation per evaluation, the boundary equilibrium (location,
 // eigenvalues, the gain condition, its basin of attraction) and runs on the shipped maps. In R^3
@@ -16,12 +16,12 @@
 #include <new>
 #include <random>
 
-#include "controllers/cbf_equilibria.hpp"
 #include "controllers/cbf_qp_controller.hpp"
 #include "environments/environment_loader.hpp"
 #include "environments/obstacle_field.hpp"
 #include "experiment/env_problem.hpp"
 #include "experiment/trial.hpp"
+#include "tests/cbf_closed_forms.hpp"
 
 #include "allocation_counter.hpp"
 #include "tests/map_baselines.hpp"

@@ -281,14 +281,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Runs the binary with stdout discarded; returns the exit code and what it wrote to stderr.
 CliRun runStderr(const std::string& args) {
-  const std::string cmd = std::string(HB_BINARY) + " " + args + " 2>&1 >/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string err;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) err.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), err};
+  return hb::testing::run(args, true);
 }
 
 // One printable line under 200 characters that names `mentions`.

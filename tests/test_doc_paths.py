@@ -17,9 +17,9 @@ import re
 import subprocess
 import sys
 
-TOP = {"analysis", "bench", "contenders", "controllers", "core", "docs", "environments",
-       "experiment", "geometry", "planners", "plants", "results", "scripts", "suite", "tests",
-       ".ci"}
+TOP = {"analysis", "bench", "construction", "contenders", "controllers", "core", "docs",
+       "environments", "experiment", "geometry", "planners", "plants", "results", "scripts",
+       "suite", "tests", ".ci"}
 EXTENSIONS = (".hpp", ".cpp", ".py", ".sh", ".yaml", ".md", ".txt", ".json", ".csv", ".png",
               ".dict", ".supp")
 # Written by the main job or a run, not committed (each folder's README says so).

@@ -52,8 +52,10 @@ goal_radius: 0.1
 arcs: {start_sets: [pts, low, side], eps: all}
 )";
 
-fs::path baseDir() {
-  return fs::temp_directory_path() / ("hb_test_result_dir_" + std::to_string(::getpid()));
+// This test process's directory for the suite's shards and the copies each test damages.
+const fs::path& baseDir() {
+  static const fs::path d = hb::testing::tempDir("result_directory");
+  return d;
 }
 
 // Every entry under `root` (not following symlinks): a directory, a link's target or the bytes.

@@ -26,9 +26,8 @@ using hb::testing::readFile;
 
 const std::string kSmoke = hb::testing::sourcePath("bench/suites/smoke.yaml");
 
-fs::path tempRoot() {
-  const fs::path d = fs::temp_directory_path() / ("hb_slurm_cmd_" + std::to_string(::getpid()));
-  fs::create_directories(d);
+const fs::path& tempRoot() {
+  static const fs::path d = hb::testing::tempDir("slurm_command");
   return d;
 }
 

@@ -162,8 +162,7 @@ goal_radius: 0.05
 }
 
 int run(const std::string& args) {
-  const int rc = std::system((std::string(HB_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return hb::testing::run(args).code;
 }
 
 TEST(Suite3d, OneAndTwoThreadsWriteTheSameTrials) {

@@ -44,7 +44,9 @@ inline CliRun run(const std::string& args, bool stderrOnly = false) {
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  // fread, not fgets: every byte the program wrote, a NUL included (the error tests look).
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
   return {WEXITSTATUS(status), out};
 }

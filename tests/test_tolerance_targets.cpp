@@ -76,9 +76,10 @@ horizon: 20
 goal_radius: 0.25
 tolerance: {threshold: 1.0, resolution: 0.001}
 )";
-  const std::string cmd = std::string(HB_BINARY) + " run " + (dir / "targets.yaml").string() +
-                          " --out " + (dir / "out").string() + " --no-progress > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const hb::testing::CliRun r =
+      hb::testing::run("run " + (dir / "targets.yaml").string() + " --out " +
+                       (dir / "out").string() + " --no-progress");
+  ASSERT_EQ(r.code, 0) << r.out;
   const auto eps = tolerances(dir / "out" / "tolerance.csv");
   for (const char* map : {"paper_ex52", "sphere_world"}) {
     const std::string m = map;

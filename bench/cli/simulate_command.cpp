@@ -68,7 +68,9 @@ Command addSimulate(CLI::App& app) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [k, v] : problem.parameters) params[k] = v;
     if (!problem.parameters.empty()) s["parameters"] = params;
-    if (o->controller.kind == "hybrid")
+    // A contender with the paper's hysteresis parameters (the hybrid) gets them as numbers, for
+    // the plot scripts that draw its sets.
+    if (params.contains("mu") && params.contains("lambda") && params.contains("gamma"))
       s["hysteresis"] = {{"mu", std::stod(params["mu"].get<std::string>())},
                          {"lambda", std::stod(params["lambda"].get<std::string>())},
                          {"gamma", std::stod(params["gamma"].get<std::string>())}};
