@@ -68,11 +68,7 @@ inline std::vector<ObstaclePiece> pieces(const EnvironmentSpec& e) {
   return out;
 }
 
-inline Vec vec3(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p.x(), p.y(), p.z();
-  return v;
-}
+using hb::testing::toVec;
 
 class Collision3d final : public TerminalSet {
  public:

@@ -13,6 +13,7 @@
 
 #include "analysis/critical_points_nd.hpp"
 #include "tests/sphere_field3d.hpp"
+#include "tests/test_support.hpp"
 
 namespace hb {
 namespace {
@@ -48,11 +49,7 @@ CriticalPointOptionsNd box() {
   return o;
 }
 
-Vec vec3(const Eigen::Vector3d& p) {
-  Vec v(3);
-  v << p[0], p[1], p[2];
-  return v;
-}
+using hb::testing::toVec;
 
 class BallSaddle : public ::testing::TestWithParam<double> {};
 
@@ -62,14 +59,14 @@ TEST_P(BallSaddle, MatchesTheAxisEquation) {
   const auto pts = findCriticalPointsNd(*v, {}, box());
   ASSERT_EQ(pts.size(), 2u);
   EXPECT_EQ(pts[0].kind, CriticalKind::kMinimum);
-  EXPECT_LT((pts[0].position - vec3(kTarget)).norm(), 1e-8);
+  EXPECT_LT((pts[0].position - toVec(kTarget)).norm(), 1e-8);
   EXPECT_EQ(pts[0].morseIndex(), 0);
 
   const CriticalPointNd& s = pts[1];
   ASSERT_EQ(s.kind, CriticalKind::kSaddle);
   const Eigen::Vector3d axis = (kBall.center - kTarget).normalized();
   const Eigen::Vector3d expected = kBall.center + axisSaddle(width) * axis;
-  EXPECT_LT((s.position - vec3(expected)).norm(), 1e-6);
+  EXPECT_LT((s.position - toVec(expected)).norm(), 1e-6);
   ASSERT_EQ(s.morseIndex(), 2);
   const Eigen::MatrixXd u = s.unstableBasis();
   const Eigen::MatrixXd st = s.stableBasis();
@@ -101,7 +98,7 @@ TEST(BarrierLyapunov, GradientMatchesFiniteDifferences) {
     m[i] -= 1e-6;
     EXPECT_NEAR(g[i], (v->value(p) - v->value(m)) / 2e-6, 1e-6);
   }
-  EXPECT_TRUE(std::isinf(v->value(vec3(kBall.center))));
+  EXPECT_TRUE(std::isinf(v->value(toVec(kBall.center))));
   EXPECT_NEAR(v->domainClearance(x),
               (Eigen::Vector3d(3.4, 0.9, -0.2) - kBall.center).norm() - kBall.radius, 1e-12);
 }

@@ -596,8 +596,8 @@ CbfQpParameters full3(double xx, double xy, double xz, double yy, double yz, dou
 // The controller the contender builds on a 3-D map (no nearest-first field), or with one.
 std::shared_ptr<const CbfQpController> make3(const EnvironmentSpec& e, CbfQpParameters p,
                                              bool nearestFirst = false) {
-  return std::make_shared<CbfQpController>(vec3(e.target), pieces(e),
-                                           nearestFirst ? field(e) : nullptr, p);
+  return std::make_shared<CbfQpController>(e.target, pieces(e), nearestFirst ? field(e) : nullptr,
+                                           p);
 }
 
 TEST(CbfQpIn3d, AnswerSatisfiesEveryConstraintAndEqualsTheUnprunedQp) {
@@ -644,7 +644,7 @@ TEST(CbfQpIn3d, OneActiveConstraintIsTheProjectionOntoItsHalfSpace) {
   const Eigen::Vector3d un = -(y - e.target);
   ASSERT_LT(n.dot(un), -2.0 * h);  // violated by u_nom
   const Eigen::Vector3d expected = un + (-2.0 * h - n.dot(un)) * n;
-  const CbfQpStep s = c->step(vec3(y));
+  const CbfQpStep s = c->step(toVec(y));
   EXPECT_EQ(s.activeCount, 1);
   EXPECT_LT((s.u - expected).norm(), 1e-12);
 }
@@ -658,7 +658,7 @@ TEST(CbfQpIn3d, FarFromObstaclesItIsTheAnisotropicNominal) {
   k << 1, 0.2, 0.1, 0.2, 2, -0.3, 0.1, -0.3, 0.5;
   EXPECT_EQ(c->gain(), k);
   const Eigen::Vector3d y(3.3, 0.4, 0.2);  // |u_nom| < 1 m/s, the ball 2.2 m away
-  const CbfQpStep s = c->step(vec3(y));
+  const CbfQpStep s = c->step(toVec(y));
   EXPECT_EQ(s.activeCount, 0);
   EXPECT_LT((s.u - (-k * (y - e.target))).norm(), 1e-12);
 }

@@ -49,11 +49,11 @@ TEST(Contenders3d, FclPiecesGiveTheClosedFormController) {
   Context3d k;
   k.map = ballMap(true);
   const auto cbf = buildContender("cbf-qp", ParameterValues{}, k.c).controller;
-  const auto ref = std::make_shared<CbfQpController>(vec3(k.map.target), pieces(k.map), nullptr,
-                                                     CbfQpParameters{});
+  const auto ref =
+      std::make_shared<CbfQpController>(k.map.target, pieces(k.map), nullptr, CbfQpParameters{});
   const auto pf = buildContender("potential-field", ParameterValues{}, k.c).controller;
-  const auto pfRef = makePotentialField(vec3(k.map.target), pieces(k.map), field(k.map),
-                                        PotentialFieldParameters{});
+  const auto pfRef =
+      makePotentialField(k.map.target, pieces(k.map), field(k.map), PotentialFieldParameters{});
   int n = 0;
   for (double x = -3.5; x <= 3.5; x += 0.5)
     for (double y = -3.5; y <= 3.5; y += 0.7)

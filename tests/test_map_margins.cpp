@@ -89,11 +89,7 @@ double bruteForce(const Field& f, const Field& g, const Point2& lo, const Point2
       .d;
 }
 
-Vec vec(const Point2& p) {
-  Vec v(2);
-  v << p.x(), p.y();
-  return v;
-}
+using hb::testing::toVec;
 
 TEST(MapMargins, PaperEx52AgreesWithAFineGrid) {
   const EnvironmentSpec env = hb::testing::shippedMap("paper_ex52");
@@ -109,9 +105,9 @@ TEST(MapMargins, PaperEx52AgreesWithAFineGrid) {
   const Point2 lo(m.site.region.lo[0], m.site.region.lo[1]);
   const Point2 hi(m.site.region.hi[0], m.site.region.hi[1]);
   auto away = [&](const Point2& p) { return fields.obstacles->clearance(p).distance < m.band; };
-  const Field d0 = [&](const Point2& p) { return c.jumpSetValue(vec(p), 0); };
-  const Field d1 = [&](const Point2& p) { return c.jumpSetValue(vec(p), 1); };
-  const Field c0 = [&](const Point2& p) { return c.flowSetValue(vec(p), 0); };
+  const Field d0 = [&](const Point2& p) { return c.jumpSetValue(toVec(p), 0); };
+  const Field d1 = [&](const Point2& p) { return c.jumpSetValue(toVec(p), 1); };
+  const Field c0 = [&](const Point2& p) { return c.flowSetValue(toVec(p), 0); };
   const double h = 0.01;
   double fine = 0.0;
 

@@ -242,7 +242,7 @@ TEST(PotentialFieldIn3d, ValueAndGradientOfOneBall) {
   p.kAtt = 2.0;
   p.eta = 0.3;
   p.rho0 = 1.0;
-  const PotentialField u(vec3(e.target), pieces(e), field(e), p);
+  const PotentialField u(e.target, pieces(e), field(e), p);
   for (const Vec& x : {v3(0.3, 1.4, 0.2), v3(-1.2, -0.3, 0.5), v3(1.7, 0.4, -0.6), v3(-2, 1, 2)}) {
     const double rho = x.norm() - 1.1;
     const double rep = rho <= 1 ? 0.5 * 0.3 * std::pow(1 / rho - 1, 2) : 0.0;
@@ -266,8 +266,7 @@ TEST(PotentialFieldIn3d, ValueAndGradientOfOneBall) {
 TEST(PotentialFieldIn3d, ReachesTheTargetFromGenericStartsSafelyWithinTheSpeedBound) {
   for (const bool forest : {false, true}) {
     const EnvironmentSpec e = ballMap(forest);
-    const auto c =
-        makePotentialField(vec3(e.target), pieces(e), field(e), PotentialFieldParameters{});
+    const auto c = makePotentialField(e.target, pieces(e), field(e), PotentialFieldParameters{});
     for (const Vec& x0 : genericStarts()) {
       if (field(e)->clearance(x0).distance <= 0.05) continue;
       const SimulationResult r = test3d::run(e, c, x0, 0.8, 120.0);

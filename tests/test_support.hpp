@@ -168,4 +168,12 @@ inline Vec v3(double a, double b, double c) {
   return v;
 }
 
+// An Eigen point (plane or space) as a Vec, the state type.
+inline Vec toVec(const Eigen::Vector2d& p) {
+  return v2(p.x(), p.y());
+}
+inline Vec toVec(const Eigen::Vector3d& p) {
+  return v3(p.x(), p.y(), p.z());
+}
+
 }  // namespace hb::testing
