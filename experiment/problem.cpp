@@ -108,11 +108,6 @@ const Problem::SaddleBoundary* Problem::saddleFor(const Vec& start) const {
   return best;
 }
 
-std::shared_ptr<const DecisionBoundary> Problem::boundaryFor(const Vec& start) const {
-  const SaddleBoundary* s = saddleFor(start);
-  return s ? s->boundary : boundary;
-}
-
 Problem makeExample(const std::string& example, const ControllerSpec& spec,
                     const VehicleSpec& vehicle) {
   if (example == "5.1") return makeExample51(spec, vehicle);

@@ -87,9 +87,6 @@ struct Problem {
   // The contender's parameters as used, defaults and map values resolved.
   std::vector<std::pair<std::string, std::string>> parameters;
 
-  // The decision boundary a trial from `start` (a plant state) is attacked at: the one of the
-  // attacked saddle nearest its decision point.
-  std::shared_ptr<const DecisionBoundary> boundaryFor(const Vec& start) const;
   // The attacked saddle nearest the decision point of `start`, or null when there is none.
   const SaddleBoundary* saddleFor(const Vec& start) const;
   // z = Z(x): the workspace point the contender decides from (m).
